@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# The hemosph command: YAML cases -> scene, run loop, outputs, check and validate.
+# yaml-cpp and HDF5 are used here and nowhere else.
+add_library(hemosph_app
+  case/units.cpp case/schema.cpp case/reader.cpp
+  scene.cpp run_loop.cpp check.cpp validate.cpp
+  output/snapshot_writer.cpp output/probe_writer.cpp
+  validation/morris_1997.cpp validation/monitor.cpp)
+target_include_directories(hemosph_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hemosph_app PUBLIC hemosph_coupling yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+                      PRIVATE HDF5::HDF5)
+
+add_executable(hemosph main.cpp)
+target_compile_definitions(hemosph PRIVATE HEMOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hemosph PRIVATE hemosph_app CLI11::CLI11)
+set_target_properties(hemosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

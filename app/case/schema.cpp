@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: MIT
+#include "app/case/schema.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+#include <sstream>
+
+#include "fluid/kernels/kernel.hpp"
+#include "fluid/model.hpp"
+
+namespace hemosph::app {
+namespace {
+
+template <class Table>
+std::vector<std::string> names_of(const Table& t) {
+  std::vector<std::string> out;
+  for (const auto& c : t) out.emplace_back(c.name);
+  return out;
+}
+
+KeySpec section(std::string path, std::string meaning) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::section;
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeySpec quantity(std::string path, Dimension d, std::string unit, std::string def, std::string meaning) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::quantity;
+  k.dimension = d;
+  k.unit = std::move(unit);
+  k.default_value = std::move(def);
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeySpec positive(KeySpec k) {
+  k.lower = 0.0;
+  k.lower_inclusive = false;
+  return k;
+}
+KeySpec non_negative(KeySpec k) {
+  k.lower = 0.0;
+  return k;
+}
+KeySpec range(KeySpec k, double lo, double hi) {
+  k.lower = lo;
+  k.upper = hi;
+  return k;
+}
+KeySpec vector(std::string path, Dimension d, std::string unit, std::string def, std::string meaning) {
+  KeySpec k = quantity(std::move(path), d, std::move(unit), std::move(def), std::move(meaning));
+  k.kind = ValueKind::vector;
+  return k;
+}
+KeySpec choice(std::string path, std::vector<std::string> choices, std::string def, std::string meaning) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = ValueKind::choice;
+  k.choices = std::move(choices);
+  k.default_value = std::move(def);
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeySpec simple(std::string path, ValueKind kind, std::string def, std::string meaning) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.kind = kind;
+  k.default_value = std::move(def);
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeySpec computed(KeySpec k, std::string how) {
+  k.default_value.clear();
+  k.computed_default = std::move(how);
+  return k;
+}
+KeySpec optional(KeySpec k) {
+  k.optional = true;
+  return k;
+}
+
+std::vector<KeySpec> build_schema() {
+  using fluid::kDensityDiffusions, fluid::kDensityModels, fluid::kIntegrators, fluid::kViscosityModels;
+  const std::vector<std::string> sides = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  std::vector<KeySpec> s;
+  s.push_back(computed(simple("name", ValueKind::text, "", "Case name used in outputs."), "the file name without .yaml"));
+  s.push_back(optional(simple("description", ValueKind::text, "", "What the case is for (free text).")));
+  s.push_back(range(simple("dimension", ValueKind::integer, "", "Spatial dimension: 2 or 3."), 2, 3));
+
+  s.push_back(section("domain", "The box the fluid lives in. Walls are built outside it, on the faces listed in `walls`."));
+  s.push_back(vector("domain.min", dim::length, "m", "", "Lower corner of the domain."));
+  s.push_back(vector("domain.max", dim::length, "m", "", "Upper corner of the domain."));
+  s.push_back(simple("domain.periodic", ValueKind::axes, "[]", "Periodic axes, e.g. [x] (section 4.5.3)."));
+
+  s.push_back(section("particles", "Resolution and kernel."));
+  s.push_back(positive(quantity("particles.spacing", dim::length, "m", "", "Initial particle spacing dp.")));
+  s.push_back(range(quantity("particles.smoothing_ratio", dim::none, "", "1.3", "Smoothing length over spacing, h/dp."), 0.5, 5.0));
+  s.push_back(choice("particles.kernel", fluid::kernel_names(), "wendland_c2", "Smoothing kernel (Eq. 2-19..2-24, Wendland C2)."));
+  s.push_back(computed(range(simple("particles.wall_layers", ValueKind::integer, "", "Layers of boundary particles behind each wall."), 1, 20),
+                       "ceil(kernel support / dp), enough to cover the support"));
+
+  s.push_back(section("fluid", "The fluid's properties and initial state."));
+  s.push_back(positive(quantity("fluid.density", dim::density, "kg/m^3", "1000 kg/m^3", "Rest density rho0.")));
+  s.push_back(optional(non_negative(quantity("fluid.kinematic_viscosity", dim::kinematic_viscosity, "m^2/s", "",
+                                             "Kinematic viscosity nu; give this or dynamic_viscosity."))));
+  s.push_back(optional(non_negative(quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, "Pa*s", "",
+                                             "Dynamic viscosity mu; give this or kinematic_viscosity."))));
+  s.push_back(computed(positive(quantity("fluid.sound_speed", dim::velocity, "m/s", "", "Artificial sound speed c0.")),
+                       "10 max(U, sqrt(2 g H)), the lower bound of Eq. 3-19, from the velocity scale U of `hemosph check`"));
+  s.push_back(choice("fluid.eos", {"tait", "linear"}, "tait", "Equation of state: Tait (Eq. 3-15) or linear (Eq. 3-17)."));
+  s.push_back(range(quantity("fluid.gamma", dim::none, "", "7", "Tait exponent."), 1.0, 10.0));
+  s.push_back(quantity("fluid.background_pressure", dim::pressure, "Pa", "0 Pa", "Added to the EOS pressure (reporting absolute pressure; Morris's p = c^2 rho is c0^2 rho0)."));
+  s.push_back(section("fluid.region", "Box filled with fluid on the lattice; default: the whole domain."));
+  s.push_back(computed(vector("fluid.region.min", dim::length, "m", "", "Lower corner of the fluid block."), "domain.min"));
+  s.push_back(computed(vector("fluid.region.max", dim::length, "m", "", "Upper corner of the fluid block."), "domain.max"));
+  s.push_back(vector("fluid.initial_velocity", dim::velocity, "m/s", "0", "Initial velocity of all fluid."));
+  s.push_back(simple("fluid.hydrostatic_start", ValueKind::boolean, "true", "Start with the hydrostatic density of the fluid column under gravity."));
+
+  s.push_back(vector("gravity", dim::acceleration, "m/s^2", "0", "Gravity (conservative; balanced by hydrostatic pressure)."));
+  s.push_back(section("body_force", "Driving body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase)."));
+  s.push_back(vector("body_force.mean", dim::acceleration, "m/s^2", "0", "Mean part (a pressure gradient over density)."));
+  s.push_back(vector("body_force.amplitude", dim::acceleration, "m/s^2", "0", "Oscillating part."));
+  s.push_back(positive(quantity("body_force.period", dim::time, "s", "0.8 s", "Period T (one heartbeat).")));
+  s.push_back(quantity("body_force.phase", dim::none, "rad", "0", "Phase (rad, or deg with unit)."));
+
+  s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
+  s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
+  s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Prescribed wall velocity (tangential, along a periodic axis)."));
+  s.push_back(computed(simple("walls[].name", ValueKind::text, "", "Name in probes and summaries."), "the side"));
+
+  s.push_back(section("methods", "Numerical methods, by name."));
+  s.push_back(choice("methods.viscosity", names_of(kViscosityModels), "morris_1997", "Viscosity model."));
+  s.push_back(non_negative(quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
+  s.push_back(choice("methods.density", names_of(kDensityModels), "continuity", "Density evolution."));
+  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term."));
+  s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
+  s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
+  s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator."));
+  s.push_back(range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."), 1, 100000));
+  s.push_back(range(quantity("methods.noslip_beta_max", dim::none, "", "10", "Cap of the no-slip factor beta = 1 + d_wall/d_fluid (Morris et al. 1997; their 1.5 clips the first wall layer and lets the fluid slip)."), 1.0, 100.0));
+  s.push_back(range(quantity("methods.viscosity_eta2", dim::none, "", "0.001", "eta^2/h^2, the guard against r -> 0 in the laminar viscosity (Eq. 3-11 uses 0.01, which biases the viscosity low by 0.6-3.7 %)."), 0.0, 0.1));
+  s.push_back(simple("methods.boundary_density_floor", ValueKind::boolean, "true", "Keep wall-particle density >= rho0 (no suction into walls)."));
+
+  s.push_back(section("time", "Time span and step control."));
+  s.push_back(positive(quantity("time.end", dim::time, "s", "", "Simulated end time.")));
+  s.push_back(range(quantity("time.cfl_acoustic", dim::none, "", "0.4", "lambda_1 of Eq. 4-4."), 1e-4, 1.0));
+  s.push_back(range(quantity("time.cfl_force", dim::none, "", "0.25", "lambda_2 of Eq. 4-4."), 1e-4, 1.0));
+  s.push_back(range(quantity("time.cfl_viscous", dim::none, "", "0.125", "Factor of the viscous limit dt <= c h^2/nu."), 1e-4, 1.0));
+  s.push_back(non_negative(simple("time.max_steps", ValueKind::integer, "0", "Stop after this many steps (0: no limit).")));
+
+  s.push_back(section("output", "What is written and how often."));
+  s.push_back(computed(positive(quantity("output.interval", dim::time, "s", "", "Snapshot interval.")), "time.end / 20"));
+  s.push_back(computed(positive(quantity("output.probe_interval", dim::time, "s", "", "Probe (CSV) interval.")), "output.interval / 10"));
+  s.push_back(simple("output.snapshots", ValueKind::boolean, "true", "Write HDF5/XDMF snapshots."));
+  s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
+  s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
+
+  s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic"}, "", "Which check."));
+  s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
+  s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
+  s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
+  s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
+  s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
+  return s;
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& case_schema() {
+  static const std::vector<KeySpec> schema = build_schema();
+  return schema;
+}
+
+std::string normalise_path(const std::string& path) {
+  static const std::regex index(R"(\[[0-9]+\])");
+  return std::regex_replace(path, index, "[]");
+}
+
+const KeySpec* find_key_spec(const std::string& path) {
+  const std::string p = normalise_path(path);
+  for (const auto& k : case_schema())
+    if (k.path == p) return &k;
+  return nullptr;
+}
+
+std::string schema_markdown() {
+  std::ostringstream o;
+  o << "# Case file reference\n\n"
+       "Generated by `hemosph schema` from the schema the reader enforces (do not edit by hand: "
+       "`build/hemosph schema > docs/cases.md`).\n\n"
+       "A case is a YAML file. Quantities carry units (`dp: 0.5 um`, `1.0e-6 m^2/s`, `1.2 mPa*s`, "
+       "`2.0e-4 m/s^2`, `120 mmHg`, `30 deg`); a plain number means SI. Vectors have one entry per axis "
+       "(`[2.0e-4 m/s^2, 0]`). Unknown keys, wrong types, missing required keys, values out of range and "
+       "units of the wrong dimension are errors that name the file, line, column and key.\n\n"
+       "| key | type | unit | default | meaning |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto& k : case_schema()) {
+    std::string type;
+    switch (k.kind) {
+      case ValueKind::section: type = "section"; break;
+      case ValueKind::list: type = "list of sections"; break;
+      case ValueKind::quantity: type = "quantity"; break;
+      case ValueKind::vector: type = "vector"; break;
+      case ValueKind::integer: type = "integer"; break;
+      case ValueKind::boolean: type = "boolean"; break;
+      case ValueKind::choice: type = "one of"; break;
+      case ValueKind::text: type = "text"; break;
+      case ValueKind::axes: type = "axes"; break;
+      case ValueKind::overrides: type = "map key.path: value"; break;
+    }
+    if (k.kind == ValueKind::choice) {
+      type += ":";
+      for (const auto& c : k.choices) type += " `" + c + "`";
+    }
+    std::string def = !k.default_value.empty()     ? "`" + k.default_value + "`"
+                      : !k.computed_default.empty() ? k.computed_default
+                      : (k.optional || k.kind == ValueKind::section) ? "(absent)"
+                                                                     : "**required**";
+    std::string meaning = k.meaning;
+    if (k.lower || k.upper) {
+      meaning += " Range: ";
+      if (k.lower) meaning += (k.lower_inclusive ? ">= " : "> ") + fmt::format("{:g}", *k.lower);
+      if (k.lower && k.upper) meaning += ", ";
+      if (k.upper) meaning += (k.upper_inclusive ? "<= " : "< ") + fmt::format("{:g}", *k.upper);
+      meaning += " (SI).";
+    }
+    o << "| `" << k.path << "` | " << type << " | " << (k.unit.empty() ? "" : "`" + k.unit + "`") << " | " << def
+      << " | " << meaning << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace hemosph::app

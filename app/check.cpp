@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "app/check.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "app/scene.hpp"
+#include "fluid/time_step.hpp"
+
+namespace hemosph::app {
+namespace {
+
+template <int D>
+std::size_t field_bytes(const fluid::ParticleSet<D>& p) {
+  std::size_t bytes = 0;
+  for (const auto* f : p.registry.fields())
+    if (f->active()) bytes += f->size() * static_cast<std::size_t>(f->components()) *
+                              (f->element_type() == fluid::ElementType::f64 ? 8 : f->element_type() == fluid::ElementType::u8 ? 1 : 4);
+  return bytes;
+}
+
+std::string human_bytes(double b) {
+  return b > 1e9 ? fmt::format("{:.2f} GB", b / 1e9) : b > 1e6 ? fmt::format("{:.1f} MB", b / 1e6) : fmt::format("{:.0f} kB", b / 1e3);
+}
+
+std::string human_time(double s) {
+  if (s < 120) return fmt::format("{:.1f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  if (s < 172800) return fmt::format("{:.1f} h", s / 3600);
+  return fmt::format("{:.1f} days", s / 86400);
+}
+
+template <int D>
+int check_scene(const CaseReader& r, std::ostream& o) {
+  auto scene = build_scene<D>(r);
+  auto& S = *scene;
+  auto& solver = *S.solver;
+  const auto& m = solver.model();
+  int warnings = 0;
+  auto warn = [&](const std::string& w) {
+    o << "  warning: " << w << "\n";
+    ++warnings;
+  };
+
+  o << fmt::format("case {} ({}), {}D\n", S.run.name, r.file(), D);
+  for (const auto& note : S.notes) o << "  note: " << note << "\n";
+  const std::size_t n = S.fluid_count + S.boundary_count;
+  o << fmt::format("particles: {} fluid + {} boundary = {} ({} wall layers)\n", S.fluid_count, S.boundary_count, n,
+                   S.wall_layers);
+
+  // Calibration: initialise and take a few steps of the case itself.
+  const auto t0 = std::chrono::steady_clock::now();
+  S.coupling.publish(solver.particles());
+  solver.initialize();
+  const double neighbours = static_cast<double>(solver.current_rates().pairs) / static_cast<double>(n);
+  const auto initial = solver.limits();
+  const int calib_steps = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
+  const auto t1 = std::chrono::steady_clock::now();
+  for (int k = 0; k < calib_steps; ++k) solver.advance(initial.min());
+  const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps;
+  (void)t0;
+  const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
+  o << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
+                   human_bytes(bytes), bytes / static_cast<double>(n));
+  o << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
+                   fluid::kernel_name(m.kernel), m.h, m.h / m.dp, m.support_radius(), neighbours);
+
+  // Limits from the case's scales (the state at t = 0 can be at rest).
+  const FlowScales& sc = S.scales;
+  const double f = (m.gravity + m.body_force.mean).norm() + m.body_force.amplitude.norm();
+  const fluid::TimeStepLimits L =
+      fluid::time_step_limits(m, m.c0, sc.velocity, f, m.viscosity == fluid::ViscosityModel::artificial ? 0.0 : sc.kinematic_viscosity);
+  struct Row {
+    const char* name;
+    std::string formula;
+    double value;
+  };
+  std::vector<Row> rows = {
+      {"acoustic", fmt::format("{:g} h / (c0 + U)", m.cfl_acoustic), L.acoustic},
+      {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m.cfl_force, f), L.force},
+      {"viscous", fmt::format("{:g} h^2 / nu", m.cfl_viscous), L.viscous},
+  };
+  const double dt = L.min();
+  o << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
+  for (const auto& row : rows)
+    o << fmt::format("  {:<9} {:<48} {}{}\n", row.name, row.formula,
+                     std::isfinite(row.value) ? fmt::format("{:.4g} s", row.value) : std::string("none"),
+                     row.value == dt ? "   <- dominates" : "");
+  std::vector<double> finite;
+  for (const auto& row : rows)
+    if (std::isfinite(row.value)) finite.push_back(row.value);
+  std::sort(finite.begin(), finite.end());
+  if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
+    warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", L.dominant(),
+                     finite[1] / finite[0],
+                     L.dominant() == "viscous" ? " (implicit viscosity or a larger spacing would lift it)"
+                     : L.dominant() == "acoustic" ? " (the sound speed may be higher than the flow needs)" : ""));
+  const double steps = std::ceil(S.run.end_time / dt);
+  const double evals = m.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
+  o << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S.run.end_time, steps, evals);
+  o << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
+                   human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps);
+
+  // Dimensionless numbers.
+  const double nu = sc.kinematic_viscosity;
+  o << "dimensionless numbers:\n";
+  o << fmt::format("  velocity scale U = {:.4g} m/s ({}), length L = {:.4g} m\n", sc.velocity,
+                   sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
+  if (nu > 0) o << fmt::format("  Reynolds U L / nu = {:.4g}\n", sc.velocity * sc.length / nu);
+  o << fmt::format("  Mach U / c0 = {:.3g}\n", sc.velocity / m.c0);
+  if (m.body_force.periodic()) {
+    const double omega = 2.0 * std::numbers::pi / m.body_force.period;
+    if (nu > 0) o << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n", 0.5 * sc.length * std::sqrt(omega / nu), m.body_force.period);
+  }
+  const double g = m.gravity.norm();
+  const double bound = 10.0 * std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
+  if (m.c0 < bound * (1 - 1e-12))
+    warn(fmt::format("sound speed c0 = {:.4g} m/s breaks Eq. 3-19, c0 >= 10 max(U, sqrt(2 g H)) = {:.4g} m/s: "
+                     "density errors above 1 %",
+                     m.c0, bound));
+  else
+    o << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m.c0, bound);
+  o << (warnings ? fmt::format("{} warning(s)\n", warnings) : std::string("case is valid\n"));
+  return warnings;
+}
+
+}  // namespace
+
+int check_case(const CaseReader& reader, std::ostream& out) {
+  return with_dimension(reader.dimension(), [&]<int D>() { return check_scene<D>(reader, out); });
+}
+
+}  // namespace hemosph::app

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#include "app/output/probe_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hemosph::app {
+
+template <int D>
+ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene) : path_(path), out_(path) {
+  if (!out_) throw std::runtime_error("cannot write " + path);
+  const char* ax = "xyz";
+  const std::string per_depth = D == 2 ? "_per_m" : "";  // 2D quantities are per unit depth
+  out_ << "# hemosph probes of case " << scene.run.name << "; 2D extensive quantities are per metre of depth\n";
+  out_ << "time_s,step,dt_s,dt_limit,kinetic_energy_J" << per_depth;
+  for (int a = 0; a < D; ++a) out_ << ",momentum_" << ax[a] << "_kg_m_s" << per_depth;
+  out_ << ",max_speed_m_s,density_min_kg_m3,density_max_kg_m3";
+  for (const auto& b : scene.coupling.bodies())
+    for (int a = 0; a < D; ++a) out_ << ",force_" << b.name << "_" << ax[a] << "_N" << per_depth;
+  out_ << "\n";
+  out_.flush();
+}
+
+template <int D>
+void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& dt_limit) {
+  const auto& p = scene.solver->particles();
+  double ke = 0.0, vmax = 0.0, rmin = std::numeric_limits<double>::infinity(), rmax = 0.0;
+  fluid::Vec<D> mom = fluid::Vec<D>::Zero();
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (!p.is_fluid(i)) continue;
+    const double v2 = p.velocity[i].squaredNorm();
+    ke += 0.5 * p.mass[i] * v2;
+    mom += p.mass[i] * p.velocity[i];
+    vmax = std::max(vmax, v2);
+    rmin = std::min(rmin, p.density[i]);
+    rmax = std::max(rmax, p.density[i]);
+  }
+  out_ << fmt::format("{:.9g},{},{:.6g},{},{:.9g}", scene.solver->time(), scene.solver->step_count(), dt, dt_limit, ke);
+  for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", mom[a]);
+  out_ << fmt::format(",{:.9g},{:.9g},{:.9g}", std::sqrt(vmax), rmin, rmax);
+  for (const auto& b : scene.coupling.bodies())
+    for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", b.force[a]);
+  out_ << "\n";
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write to " + path_ + " (disk full?)");
+}
+
+template class ProbeWriter<2>;
+template class ProbeWriter<3>;
+
+}  // namespace hemosph::app

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// probes.csv: one row per probe interval with the run's integral quantities (kinetic energy,
+// momentum, extreme speed and density, the time step and its limiting term) and the force the fluid
+// exerts on each body. Rows are flushed as written, so a stopped run keeps them.
+#pragma once
+#include <fstream>
+#include <string>
+
+#include "app/scene.hpp"
+
+namespace hemosph::app {
+
+template <int D>
+class ProbeWriter {
+ public:
+  ProbeWriter(const std::string& path, const Scene<D>& scene);
+  void write(const Scene<D>& scene, double dt, const std::string& dt_limit);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+}  // namespace hemosph::app

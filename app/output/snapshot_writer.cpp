@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+#include "app/output/snapshot_writer.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace hemosph::app {
+namespace {
+
+struct H5Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~H5Handle() {
+    if (id >= 0) close(id);
+  }
+};
+
+void check(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+template <class T>
+void write_dataset(hid_t group, const std::string& name, hid_t type, const std::vector<T>& data, std::size_t rows,
+                   int cols) {
+  const hsize_t dims[2] = {rows, static_cast<hsize_t>(cols)};
+  H5Handle space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
+  check(space.id, "create dataspace for " + name);
+  H5Handle set{H5Dcreate2(group, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
+  check(set.id, "create dataset " + name);
+  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw std::runtime_error("HDF5: cannot write dataset " + name);
+}
+
+void write_attribute(hid_t obj, const char* name, hid_t type, const void* value) {
+  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+  H5Handle attr{H5Acreate2(obj, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  check(attr.id, std::string("create attribute ") + name);
+  H5Awrite(attr.id, type, value);
+}
+
+}  // namespace
+
+SnapshotWriter::SnapshotWriter(const std::string& directory)
+    : h5_((std::filesystem::path(directory) / "snapshots.h5").string()),
+      xdmf_((std::filesystem::path(directory) / "snapshots.xdmf").string()) {
+  H5Handle file{H5Fcreate(h5_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+  check(file.id, "create " + h5_);
+  H5Handle frames{H5Gcreate2(file.id, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+  check(frames.id, "create group /frames in " + h5_);
+  write_xdmf();
+}
+
+template <int D>
+void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uint64_t step) {
+  const std::size_t n = p.n_real;
+  // Rows in id order (ids are 0..n-1), so that a particle keeps its row across frames.
+  std::vector<std::size_t> row(n);
+  for (std::size_t i = 0; i < n; ++i) row[i] = p.id[i];
+
+  H5Handle file{H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+  check(file.id, "open " + h5_);
+  const std::string group_name = fmt::format("/frames/{:06d}", frames_.size());
+  H5Handle group{H5Gcreate2(file.id, group_name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+  check(group.id, "create group " + group_name);
+  write_attribute(group.id, "time", H5T_NATIVE_DOUBLE, &time);
+  const unsigned long long step_value = step;
+  write_attribute(group.id, "step", H5T_NATIVE_ULLONG, &step_value);
+
+  Frame frame{group_name, time, n, {}};
+  for (const fluid::FieldBase* f : p.registry.fields()) {
+    if (!f->has(fluid::kOutput) || !f->active()) continue;
+    const int comps = f->components();
+    switch (f->element_type()) {
+      case fluid::ElementType::f64: {
+        const int out_comps = comps == D ? 3 : comps;  // vectors padded to 3D for ParaView
+        std::vector<double> data(n * static_cast<std::size_t>(out_comps), 0.0);
+        const auto* src = static_cast<const double*>(f->raw());
+        for (std::size_t i = 0; i < n; ++i)
+          for (int c = 0; c < comps; ++c) data[row[i] * static_cast<std::size_t>(out_comps) + static_cast<std::size_t>(c)] = src[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)];
+        write_dataset(group.id, f->name(), H5T_NATIVE_DOUBLE, data, n, out_comps);
+        frame.fields.push_back({f->name(), "Float", 8, out_comps});
+        break;
+      }
+      case fluid::ElementType::u8: {
+        std::vector<std::uint8_t> data(n);
+        const auto* src = static_cast<const std::uint8_t*>(f->raw());
+        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
+        write_dataset(group.id, f->name(), H5T_NATIVE_UINT8, data, n, 1);
+        frame.fields.push_back({f->name(), "UChar", 1, 1});
+        break;
+      }
+      case fluid::ElementType::u32: {
+        std::vector<std::uint32_t> data(n);
+        const auto* src = static_cast<const std::uint32_t*>(f->raw());
+        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
+        write_dataset(group.id, f->name(), H5T_NATIVE_UINT32, data, n, 1);
+        frame.fields.push_back({f->name(), "UInt", 4, 1});
+        break;
+      }
+      case fluid::ElementType::i32: {
+        std::vector<std::int32_t> data(n);
+        const auto* src = static_cast<const std::int32_t*>(f->raw());
+        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
+        write_dataset(group.id, f->name(), H5T_NATIVE_INT32, data, n, 1);
+        frame.fields.push_back({f->name(), "Int", 4, 1});
+        break;
+      }
+    }
+  }
+  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
+  frames_.push_back(std::move(frame));
+  write_xdmf();
+}
+
+void SnapshotWriter::write_xdmf() const {
+  const std::string h5_name = std::filesystem::path(h5_).filename().string();
+  const std::string tmp = xdmf_ + ".tmp";
+  {
+    std::ofstream o(tmp);
+    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+         "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Frame& fr : frames_) {
+      o << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n", fr.group.substr(fr.group.rfind('/') + 1));
+      o << fmt::format("    <Time Value=\"{:.17g}\"/>\n", fr.time);
+      o << fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", fr.count);
+      for (const FieldInfo& f : fr.fields) {
+        const std::string item = fmt::format(
+            "<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"{}\" Format=\"HDF\">{}:{}/{}</DataItem>",
+            fr.count, f.components > 1 ? " " + std::to_string(f.components) : "", f.number_type, f.precision, h5_name,
+            fr.group, f.name);
+        if (f.name == "position") {
+          o << "    <Geometry GeometryType=\"XYZ\">\n     " << item << "\n    </Geometry>\n";
+        } else {
+          o << fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n     {}\n    </Attribute>\n",
+                           f.name, f.components == 3 ? "Vector" : "Scalar", item);
+        }
+      }
+      o << "   </Grid>\n";
+    }
+    o << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, xdmf_);
+}
+
+template void SnapshotWriter::write<2>(const fluid::ParticleSet<2>&, double, std::uint64_t);
+template void SnapshotWriter::write<3>(const fluid::ParticleSet<3>&, double, std::uint64_t);
+
+}  // namespace hemosph::app

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Particle snapshots: one HDF5 file per run (snapshots.h5), one group per frame
+// (/frames/000012 with attributes time and step), one dataset per output field of the registry,
+// rows in particle-id order; and an XDMF 3 sidecar (snapshots.xdmf, a temporal collection of
+// Polyvertex grids) that ParaView opens directly. The file is closed after every frame and the
+// XDMF is replaced atomically, so a run that dies keeps every frame it finished.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fluid/particles.hpp"
+
+namespace hemosph::app {
+
+class SnapshotWriter {
+ public:
+  // Creates (truncates) DIR/snapshots.h5 and DIR/snapshots.xdmf.
+  explicit SnapshotWriter(const std::string& directory);
+  template <int D>
+  void write(const fluid::ParticleSet<D>& particles, double time, std::uint64_t step);
+  std::size_t frames() const { return frames_.size(); }
+  const std::string& h5_path() const { return h5_; }
+  const std::string& xdmf_path() const { return xdmf_; }
+
+  struct FieldInfo {
+    std::string name;
+    std::string number_type;  // XDMF NumberType
+    int precision = 8;
+    int components = 1;
+  };
+
+ private:
+  struct Frame {
+    std::string group;
+    double time;
+    std::size_t count;
+    std::vector<FieldInfo> fields;
+  };
+  void write_xdmf() const;
+
+  std::string h5_, xdmf_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace hemosph::app

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+#include "app/run_loop.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "app/output/probe_writer.hpp"
+#include "app/output/snapshot_writer.hpp"
+#include "app/validation/monitor.hpp"
+#include "fluid/simulation_error.hpp"
+
+namespace hemosph::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string hms(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60) : fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+template <int D>
+void check_density_band(const Scene<D>& s) {
+  const auto& p = s.solver->particles();
+  const double rho0 = s.solver->model().rho0, band = s.run.density_band;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (std::abs(p.density[i] / rho0 - 1.0) <= band) continue;
+    std::string where;
+    for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", p.position[i][a]);
+    throw fluid::SimulationError(
+        fmt::format("density {:.6g} kg/m^3 of {} particle id {} at ({}) m is outside rho0 (1 +- {:g}) (checks.density_band); "
+                    "likely cause: sound speed too low for the flow (Mach number too high) or an unstable time step",
+                    p.density[i], p.is_fluid(i) ? "fluid" : "boundary", p.id[i], where, band),
+        s.solver->time(), s.solver->step_count(), p.id[i]);
+  }
+}
+
+template <int D>
+nlohmann::json parameters_json(const Scene<D>& s) {
+  const auto& m = s.solver->model();
+  nlohmann::json j;
+  j["dimension"] = D;
+  j["spacing_m"] = m.dp;
+  j["smoothing_length_m"] = m.h;
+  j["kernel"] = fluid::kernel_name(m.kernel);
+  j["rest_density_kg_m3"] = m.rho0;
+  j["sound_speed_m_s"] = m.c0;
+  j["kinematic_viscosity_m2_s"] = s.scales.kinematic_viscosity;
+  j["viscosity"] = std::string(fluid::choice_name(fluid::kViscosityModels, m.viscosity));
+  j["density"] = std::string(fluid::choice_name(fluid::kDensityModels, m.density));
+  j["density_diffusion"] = std::string(fluid::choice_name(fluid::kDensityDiffusions, m.diffusion));
+  j["integrator"] = std::string(fluid::choice_name(fluid::kIntegrators, m.integrator));
+  j["fluid_particles"] = s.fluid_count;
+  j["boundary_particles"] = s.boundary_count;
+  j["end_time_s"] = s.run.end_time;
+  return j;
+}
+
+}  // namespace
+
+bool RunOutcome::validation_passed() const {
+  if (!completed || metrics.empty()) return false;
+  for (const auto& m : metrics)
+    if (!m.pass) return false;
+  return true;
+}
+
+template <int D>
+RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
+  std::ostream& log = opt.log ? *opt.log : std::cerr;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(opt.out_dir, ec);
+  if (ec || access(opt.out_dir.c_str(), W_OK) != 0)
+    throw std::runtime_error("output folder " + opt.out_dir + " cannot be created or is not writable" +
+                             (ec ? ": " + ec.message() : ""));
+
+  RunOutcome out;
+  const auto wall0 = Clock::now();
+  auto monitor = make_monitor(s);
+  std::unique_ptr<SnapshotWriter> snapshots;
+  if (s.run.snapshots) snapshots = std::make_unique<SnapshotWriter>(opt.out_dir);
+  ProbeWriter<D> probes((fs::path(opt.out_dir) / "probes.csv").string(), s);
+  for (const auto& note : s.notes) log << "note: " << note << "\n";
+
+  auto& solver = *s.solver;
+  s.coupling.publish(solver.particles());
+  solver.initialize();
+  s.coupling.collect(solver.particles());
+
+  const double T = s.run.end_time;
+  const double eps = 1e-9 * std::min(s.run.probe_interval, T);
+  std::vector<double> extra = monitor ? monitor->sample_times() : std::vector<double>{};
+  std::size_t next_extra = 0;
+  long k_out = 0, k_probe = 0;
+  double last_dt = 0.0;
+  std::string last_limit = "-";
+  auto sample_all = [&](bool force) {
+    const double t = solver.time();
+    bool probe_due = force || t >= (static_cast<double>(k_probe) * s.run.probe_interval) - eps;
+    if (probe_due) {
+      probes.write(s, last_dt, last_limit);
+      while (static_cast<double>(k_probe) * s.run.probe_interval <= t + eps) ++k_probe;
+    }
+    bool extra_due = next_extra < extra.size() && t >= extra[next_extra] - eps;
+    while (next_extra < extra.size() && extra[next_extra] <= t + eps) ++next_extra;
+    if (monitor && (probe_due || extra_due)) monitor->sample(t, s);
+    if (snapshots && (force || t >= static_cast<double>(k_out) * s.run.output_interval - eps)) {
+      snapshots->write(solver.particles(), t, solver.step_count());
+      while (static_cast<double>(k_out) * s.run.output_interval <= t + eps) ++k_out;
+    }
+  };
+
+  const std::size_t n = solver.particles().n_real;
+  const bool tty = isatty(STDERR_FILENO) && opt.log == nullptr;
+  auto last_print = Clock::now();
+  auto progress = [&](bool final_line) {
+    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    const double t = solver.time();
+    const double rate = wall > 0 ? static_cast<double>(solver.particle_updates()) / wall : 0.0;
+    const double eta = t > 0 ? wall * (T - t) / t : std::nan("");
+    const std::string line = fmt::format(
+        "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({})  {:.3g} particle-steps/s  ETA {}", s.run.name,
+        t, T, 100.0 * t / T, solver.step_count(), last_dt, last_limit, rate, hms(eta));
+    log << (tty ? "\r" + line + "   " : line) << (final_line || !tty ? "\n" : "") << std::flush;
+  };
+
+  try {
+    sample_all(true);
+    while (solver.time() < T - eps) {
+      double t_next = std::min(T, static_cast<double>(k_probe) * s.run.probe_interval);
+      t_next = std::min(t_next, static_cast<double>(k_out) * s.run.output_interval);
+      if (next_extra < extra.size()) t_next = std::min(t_next, extra[next_extra]);
+      const auto lim = solver.limits();
+      const double remaining = t_next - solver.time();
+      const double limit = lim.min();
+      // Land exactly on t_next without a sliver of a step: split the last two steps evenly.
+      const double dt_max = remaining <= limit ? remaining : remaining < 2.0 * limit ? 0.5 * remaining : limit;
+      last_dt = solver.advance(dt_max);
+      last_limit = last_dt < limit * (1 - 1e-12) ? "output time" : lim.dominant();
+      s.coupling.collect(solver.particles());
+      check_density_band(s);
+      sample_all(false);
+      if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() > (tty ? 0.5 : 10.0)) {
+        progress(false);
+        last_print = Clock::now();
+      }
+      if (s.run.max_steps > 0 && solver.step_count() >= static_cast<std::uint64_t>(s.run.max_steps)) {
+        out.error = fmt::format("stopped after time.max_steps = {} steps at t = {:.6g} s", s.run.max_steps, solver.time());
+        break;
+      }
+    }
+    if (out.error.empty()) out.completed = true;
+    sample_all(true);
+  } catch (const fluid::SimulationError& e) {
+    out.error = fmt::format("run stopped at t = {:.6g} s, step {}: {}", e.time, e.step, e.what());
+  }
+  if (opt.progress) progress(true);
+
+  out.steps = solver.step_count();
+  out.simulated_time = solver.time();
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  out.particle_steps_per_second = static_cast<double>(solver.particle_updates()) / std::max(out.wall_seconds, 1e-9);
+  if (monitor && out.completed) out.metrics = monitor->results();
+
+  nlohmann::json j;
+  j["case"] = s.run.name;
+  j["case_file"] = opt.case_file;
+  j["status"] = out.completed ? "completed" : "stopped";
+  if (!out.error.empty()) j["error"] = out.error;
+  j["parameters"] = parameters_json(s);
+  j["notes"] = s.notes;
+  j["steps"] = out.steps;
+  j["simulated_time_s"] = out.simulated_time;
+  j["wall_seconds"] = out.wall_seconds;
+  j["threads"] = omp_get_max_threads();
+  j["particles"] = n;
+  j["particle_steps_per_second"] = out.particle_steps_per_second;
+  j["pair_interactions_per_second"] = static_cast<double>(solver.pair_interactions()) / std::max(out.wall_seconds, 1e-9);
+  const auto& st = solver.stage_seconds();
+  j["stage_seconds"] = {{"neighbours", st.neighbours}, {"rates", st.rates}, {"integrate", st.integrate}};
+  if (monitor) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& m : out.metrics)
+      rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance},
+                      {"pass", m.pass}});
+    j["validation"] = {{"type", s.validation->type}, {"reference_file", s.validation->reference}, {"rows", rows},
+                       {"pass", out.validation_passed()}};
+  }
+  {
+    const std::string path = (fs::path(opt.out_dir) / "summary.json").string();
+    std::ofstream o(path + ".tmp");
+    o << j.dump(2) << "\n";
+    o.close();
+    if (!o) throw std::runtime_error("cannot write " + path);
+    fs::rename(path + ".tmp", path);
+  }
+
+  // One-paragraph summary.
+  log << fmt::format(
+      "\n{} {} {} steps to t = {:.6g} s in {} wall ({:.3g} particle-steps/s, {} particles: {} fluid, {} boundary, "
+      "{} threads). Output in {}: {}probes.csv, summary.json.{}\n",
+      s.run.name, out.completed ? "completed" : "STOPPED after", out.steps, out.simulated_time, hms(out.wall_seconds),
+      out.particle_steps_per_second, n, s.fluid_count, s.boundary_count, omp_get_max_threads(), opt.out_dir,
+      snapshots ? fmt::format("snapshots.xdmf/.h5 ({} frames), ", snapshots->frames()) : "",
+      out.error.empty() ? "" : "\n" + out.error);
+  for (const auto& m : out.metrics)
+    log << fmt::format("  {}: {:.4g} (tolerance {:g}) vs {} -> {}\n", m.metric, m.value, m.tolerance, m.reference,
+                       m.pass ? "pass" : "FAIL");
+  return out;
+}
+
+template RunOutcome run_scene<2>(Scene<2>&, const RunOptions&);
+template RunOutcome run_scene<3>(Scene<3>&, const RunOptions&);
+
+}  // namespace hemosph::app

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// `hemosph run`: drives a scene to its end time, landing exactly on output, probe and validation
+// times; shows progress on stderr; writes snapshots, probes and summary.json; stops cleanly with a
+// located message when the run blows up (frames and probes already written stay readable).
+#pragma once
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/scene.hpp"
+#include "app/validation/metric.hpp"
+
+namespace hemosph::app {
+
+struct RunOptions {
+  std::string out_dir;
+  std::string case_file;
+  bool progress = true;   // progress lines on the log stream
+  std::ostream* log = nullptr;  // default std::cerr
+};
+
+struct RunOutcome {
+  bool completed = false;
+  std::string error;  // why the run stopped early
+  std::uint64_t steps = 0;
+  double simulated_time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  std::vector<MetricRow> metrics;
+  bool validation_passed() const;
+};
+
+template <int D>
+RunOutcome run_scene(Scene<D>& scene, const RunOptions& options);
+
+}  // namespace hemosph::app

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: MIT
+#include "app/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <set>
+
+#include "bodies/walls/box_walls.hpp"
+#include "fluid/model.hpp"
+
+namespace hemosph::app {
+namespace {
+
+template <int D>
+fluid::Vec<D> to_vec(const std::vector<double>& v) {
+  fluid::Vec<D> out;
+  for (int a = 0; a < D; ++a) out[a] = v[static_cast<std::size_t>(a)];
+  return out;
+}
+
+const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+// Number of spacings in a length, if it is a whole number (to 1e-6).
+std::optional<long> whole_spacings(double length, double dp) {
+  const double n = length / dp;
+  const long k = std::lround(n);
+  if (k >= 1 && std::abs(n - static_cast<double>(k)) < 1e-6 * std::max(1.0, n)) return k;
+  return std::nullopt;
+}
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
+  auto scene = std::make_unique<Scene<D>>();
+  Scene<D>& S = *scene;
+  fluid::Model<D> m;
+  fluid::Domain<D> domain;
+
+  // Run settings.
+  S.run.name = r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
+  S.run.end_time = r.quantity("time.end");
+  S.run.output_interval = r.optional_quantity("output.interval").value_or(S.run.end_time / 20.0);
+  S.run.probe_interval = r.optional_quantity("output.probe_interval").value_or(S.run.output_interval / 10.0);
+  if (S.run.output_interval > S.run.end_time) r.fail("output.interval", "is longer than time.end");
+  if (S.run.probe_interval > S.run.output_interval)
+    r.fail("output.probe_interval", "must not be longer than output.interval");
+  S.run.snapshots = r.boolean("output.snapshots");
+  S.run.max_steps = r.integer("time.max_steps");
+  S.run.density_band = r.quantity("checks.density_band");
+
+  // Domain and resolution.
+  domain.lo = to_vec<D>(r.vector("domain.min"));
+  domain.hi = to_vec<D>(r.vector("domain.max"));
+  for (int a = 0; a < D; ++a)
+    if (!(domain.hi[a] > domain.lo[a]))
+      r.fail("domain.max", fmt::format("must exceed domain.min along {} ({:g} m <= {:g} m)", axis_name(a), domain.hi[a], domain.lo[a]));
+  for (int a : r.axes("domain.periodic")) domain.periodic[static_cast<std::size_t>(a)] = true;
+
+  m.dp = r.quantity("particles.spacing");
+  m.h = r.quantity("particles.smoothing_ratio") * m.dp;
+  m.kernel = *fluid::kernel_by_name(r.choice("particles.kernel"));
+  const double radius = m.support_radius();
+  if (m.dp > 0.5 * (domain.hi - domain.lo).minCoeff())
+    r.fail("particles.spacing", fmt::format("{:g} m is more than half the smallest domain extent ({:g} m)", m.dp,
+                                            (domain.hi - domain.lo).minCoeff()));
+  const double cells = ((domain.hi - domain.lo) / radius).prod();
+  if (cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", cells));
+
+  // Walls (parsed early: the lattice and scales depend on them).
+  std::vector<bodies::BoxWall<D>> walls;
+  std::set<std::string> sides;
+  for (std::size_t w = 0; w < r.list_size("walls"); ++w) {
+    const std::string base = fmt::format("walls[{}]", w);
+    const std::string side = r.choice(base + ".side");
+    bodies::BoxWall<D> wall;
+    wall.axis = side[0] - 'x';
+    wall.upper = side.substr(2) == "max";
+    wall.name = r.optional_text(base + ".name").value_or(side);
+    if (wall.axis >= D) r.fail(base + ".side", fmt::format("'{}' does not exist in {}D", side, D));
+    if (!sides.insert(side).second) r.fail(base + ".side", "a wall on '" + side + "' is already listed");
+    if (domain.periodic[static_cast<std::size_t>(wall.axis)])
+      r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic", side,
+                                         axis_name(wall.axis)));
+    wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
+    for (int a = 0; a < D; ++a) {
+      if (wall.velocity[a] == 0.0) continue;
+      if (a == wall.axis)
+        r.fail(base + ".velocity", "has a component normal to the wall; only tangential wall motion is supported");
+      if (!domain.periodic[static_cast<std::size_t>(a)])
+        r.fail(base + ".velocity", fmt::format("moves along {}, which is not periodic: the wall would leave the domain",
+                                               axis_name(a)));
+    }
+    walls.push_back(std::move(wall));
+  }
+  for (int a = 0; a < D; ++a) {
+    const bool upper_wall = sides.count(std::string(axis_name(a)) + "_max") > 0;
+    if (!domain.periodic[static_cast<std::size_t>(a)] && !upper_wall) continue;
+    if (!whole_spacings(domain.hi[a] - domain.lo[a], m.dp)) {
+      const double n = (domain.hi[a] - domain.lo[a]) / m.dp;
+      r.fail("particles.spacing",
+             fmt::format("the domain length along {} ({:g} m) is {:.4g} spacings; it must be a whole number when that "
+                         "axis is periodic or walled on both sides (e.g. dp = {:g} m)",
+                         axis_name(a), domain.hi[a] - domain.lo[a], n,
+                         (domain.hi[a] - domain.lo[a]) / std::max(1.0, std::round(n))));
+    }
+    if (domain.periodic[static_cast<std::size_t>(a)] && domain.hi[a] - domain.lo[a] < radius)
+      r.fail("domain.max", fmt::format("the periodic length along {} ({:g} m) is shorter than the kernel support {:g} m",
+                                       axis_name(a), domain.hi[a] - domain.lo[a], radius));
+  }
+
+  // Fluid.
+  m.rho0 = r.quantity("fluid.density");
+  const std::string viscosity = r.choice("methods.viscosity");
+  m.viscosity = *fluid::choice_by_name(fluid::kViscosityModels, viscosity);
+  const auto nu_in = r.optional_quantity("fluid.kinematic_viscosity");
+  const auto mu_in = r.optional_quantity("fluid.dynamic_viscosity");
+  if (nu_in && mu_in)
+    r.fail("fluid.dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
+  const double nu = nu_in ? *nu_in : mu_in ? *mu_in / m.rho0 : 0.0;
+  if (m.viscosity != fluid::ViscosityModel::artificial) {
+    if (!nu_in && !mu_in)
+      r.fail("fluid", "methods.viscosity = " + viscosity + " needs fluid.kinematic_viscosity or fluid.dynamic_viscosity");
+    if (nu == 0.0)
+      r.fail(nu_in ? "fluid.kinematic_viscosity" : "fluid.dynamic_viscosity",
+             "is zero but methods.viscosity = " + viscosity + " is a physical viscosity; use artificial for inviscid flow");
+  } else if (nu_in || mu_in) {
+    S.notes.push_back("methods.viscosity = artificial: the fluid viscosity given is not used by the momentum equation");
+  }
+  m.artificial_alpha = r.quantity("methods.artificial_alpha");
+  if (m.viscosity == fluid::ViscosityModel::artificial && m.artificial_alpha == 0.0)
+    r.fail("methods.artificial_alpha", "is zero with methods.viscosity = artificial: the flow would have no viscosity at all");
+
+  m.gravity = to_vec<D>(r.vector("gravity"));
+  m.body_force.mean = to_vec<D>(r.vector("body_force.mean"));
+  m.body_force.amplitude = to_vec<D>(r.vector("body_force.amplitude"));
+  m.body_force.period = r.quantity("body_force.period");
+  m.body_force.phase = r.quantity("body_force.phase");
+
+  fluid::Vec<D> region_lo = r.has("fluid.region.min") ? to_vec<D>(r.vector("fluid.region.min")) : domain.lo;
+  fluid::Vec<D> region_hi = r.has("fluid.region.max") ? to_vec<D>(r.vector("fluid.region.max")) : domain.hi;
+  for (int a = 0; a < D; ++a) {
+    if (region_lo[a] < domain.lo[a] - 1e-12 || region_hi[a] > domain.hi[a] + 1e-12)
+      r.fail("fluid.region", fmt::format("extends outside the domain along {}", axis_name(a)));
+    if (!(region_hi[a] > region_lo[a])) r.fail("fluid.region.max", fmt::format("must exceed fluid.region.min along {}", axis_name(a)));
+  }
+
+  // Flow scales (for the automatic sound speed and the dimensionless numbers of `check`).
+  FlowScales& sc = S.scales;
+  sc.kinematic_viscosity = nu;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < D; ++a)
+    if (sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max"))
+      gap = std::min(gap, domain.hi[a] - domain.lo[a]);
+  const double g = m.gravity.norm();
+  if (g > 0.0) {
+    const fluid::Vec<D> up = -m.gravity / g;
+    double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < (1 << D); ++c) {
+      fluid::Vec<D> corner;
+      for (int a = 0; a < D; ++a) corner[a] = (c >> a) & 1 ? region_hi[a] : region_lo[a];
+      top = std::max(top, corner.dot(up));
+      bottom = std::min(bottom, corner.dot(up));
+    }
+    sc.depth = top - bottom;
+  }
+  sc.length = std::isfinite(gap) ? gap : (sc.depth > 0 ? sc.depth : (region_hi - region_lo).minCoeff());
+  auto consider = [&](double u, std::string how) {
+    if (u > sc.velocity) sc.velocity = u, sc.velocity_source = std::move(how);
+  };
+  for (const auto& w : walls) consider(w.velocity.norm(), "wall speed of " + w.name);
+  consider(to_vec<D>(r.vector("fluid.initial_velocity")).norm(), "initial velocity");
+  const double f = m.body_force.mean.norm() + m.body_force.amplitude.norm();
+  if (f > 0.0) {
+    if (std::isfinite(gap) && nu > 0.0) {
+      double u = f * gap * gap / (8.0 * nu);
+      std::string how = "body force in a channel, F L^2/(8 nu)";
+      if (m.body_force.periodic()) {
+        const double omega = 2.0 * std::numbers::pi / m.body_force.period;
+        const double u_inertial = m.body_force.mean.norm() * gap * gap / (8.0 * nu) + m.body_force.amplitude.norm() / omega;
+        if (u_inertial < u) u = u_inertial, how = "body force, steady part F L^2/(8 nu) + oscillating part F/omega";
+      }
+      consider(u, how);
+    } else {
+      consider(std::sqrt(f * sc.length), "body force over the fluid extent, sqrt(F L)");
+    }
+  }
+  if (auto c = r.optional_quantity("fluid.sound_speed")) {
+    m.c0 = *c;
+  } else {
+    const double scale = std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
+    if (!(scale > 0.0))
+      r.fail("fluid.sound_speed", "cannot be chosen automatically: nothing drives a flow (no body force, gravity, "
+                                  "moving wall or initial velocity); give fluid.sound_speed");
+    m.c0 = 10.0 * scale;
+    S.notes.push_back(fmt::format("fluid.sound_speed = {:.4g} m/s (automatic: 10 max(U, sqrt(2 g H)), Eq. 3-19)", m.c0));
+  }
+  const double gamma = r.quantity("fluid.gamma");
+  const double background = r.quantity("fluid.background_pressure");
+  if (r.choice("fluid.eos") == "tait") m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, background};
+  else m.eos = fluid::eos::Linear{m.rho0, m.c0, background};
+
+  // Methods and time-step control.
+  m.density = *fluid::choice_by_name(fluid::kDensityModels, r.choice("methods.density"));
+  m.diffusion = *fluid::choice_by_name(fluid::kDensityDiffusions, r.choice("methods.density_diffusion"));
+  m.delta = r.quantity("methods.delta");
+  m.xsph_epsilon = r.quantity("methods.xsph");
+  m.integrator = *fluid::choice_by_name(fluid::kIntegrators, r.choice("methods.integrator"));
+  m.verlet_reset_steps = static_cast<int>(r.integer("methods.verlet_reset_steps"));
+  m.noslip_beta_max = r.quantity("methods.noslip_beta_max");
+  m.viscosity_eta2 = r.quantity("methods.viscosity_eta2");
+  m.clamp_boundary_density = r.boolean("methods.boundary_density_floor");
+  m.cfl_acoustic = r.quantity("time.cfl_acoustic");
+  m.cfl_force = r.quantity("time.cfl_force");
+  m.cfl_viscous = r.quantity("time.cfl_viscous");
+
+  // Particles: fluid lattice lo + (k + 1/2) dp inside the region, hydrostatic density if asked.
+  S.solver = std::make_unique<fluid::Solver<D>>(m, domain);
+  fluid::ParticleSet<D>& p = S.solver->particles();
+  const double volume = std::pow(m.dp, D);
+  const double mu = nu * m.rho0;
+  const bool hydrostatic = r.boolean("fluid.hydrostatic_start") && g > 0.0;
+  double surface = 0.0;
+  fluid::Vec<D> up = fluid::Vec<D>::Zero();
+  if (hydrostatic) {
+    up = -m.gravity / g;
+    surface = -std::numeric_limits<double>::infinity();
+    for (int c = 0; c < (1 << D); ++c) {
+      fluid::Vec<D> corner;
+      for (int a = 0; a < D; ++a) corner[a] = (c >> a) & 1 ? region_hi[a] : region_lo[a];
+      surface = std::max(surface, corner.dot(up));
+    }
+  }
+  auto start_density = [&](const fluid::Vec<D>& x, bool wall) {
+    if (!hydrostatic) return m.rho0;
+    const double p_h = m.rho0 * g * (surface - x.dot(up)) + background;
+    const double rho = fluid::eos_density(m.eos, p_h);
+    return wall && m.clamp_boundary_density ? std::max(rho, m.rho0) : rho;
+  };
+  const fluid::Vec<D> v0 = to_vec<D>(r.vector("fluid.initial_velocity"));
+  std::array<long, D> k0{}, k1{};
+  for (int a = 0; a < D; ++a) {
+    k0[static_cast<std::size_t>(a)] = static_cast<long>(std::ceil((region_lo[a] - domain.lo[a]) / m.dp - 0.5 - 1e-9));
+    k1[static_cast<std::size_t>(a)] = static_cast<long>(std::floor((region_hi[a] - domain.lo[a]) / m.dp - 0.5 + 1e-9));
+    if (k1[static_cast<std::size_t>(a)] < k0[static_cast<std::size_t>(a)])
+      r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), m.dp));
+  }
+  std::array<long, D> k = k0;
+  for (bool more = true; more;) {
+    fluid::Vec<D> x;
+    for (int a = 0; a < D; ++a) x[a] = domain.lo[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * m.dp;
+    const std::size_t i = p.add(fluid::Kind::fluid, x, m.rho0 * volume, start_density(x, false), mu);
+    p.velocity[i] = v0;
+    more = false;
+    for (int a = 0; a < D; ++a) {
+      if (++k[static_cast<std::size_t>(a)] <= k1[static_cast<std::size_t>(a)]) {
+        more = true;
+        break;
+      }
+      k[static_cast<std::size_t>(a)] = k0[static_cast<std::size_t>(a)];
+    }
+  }
+  S.fluid_count = p.n_real;
+
+  const auto layers_given = r.optional_integer("particles.wall_layers");
+  S.wall_layers = layers_given ? static_cast<int>(*layers_given) : static_cast<int>(std::ceil(radius / m.dp - 1e-9));
+  if (layers_given && *layers_given * m.dp < radius - 0.5 * m.dp)
+    S.notes.push_back(fmt::format("particles.wall_layers = {} covers {:g} m, less than the kernel support {:g} m: "
+                                  "fluid next to walls sees a truncated kernel",
+                                  *layers_given, *layers_given * m.dp, radius));
+  bodies::fill_box_walls<D>(walls, domain.lo, domain.hi, domain.periodic, m.dp, S.wall_layers);
+  for (auto& w : walls) {
+    const std::size_t first = p.n_real;
+    S.coupling.add_wall(w, p, m.rho0, mu, volume);
+    for (std::size_t i = first; i < p.n_real; ++i) p.density[i] = start_density(p.position[i], true);
+  }
+  S.boundary_count = p.n_real - S.fluid_count;
+
+  // Validation.
+  if (r.has("validation")) {
+    ValidationSpec v;
+    v.type = r.choice("validation.type");
+    if (auto ref = r.optional_text("validation.reference")) {
+      v.reference = (std::filesystem::path(r.directory()) / *ref).lexically_normal().string();
+      if (!std::filesystem::exists(v.reference)) r.fail("validation.reference", "file not found: " + v.reference);
+    }
+    v.tolerance = r.quantity("validation.tolerance");
+    v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");
+    v.force_tolerance = r.optional_quantity("validation.force_tolerance");
+    S.validation = v;
+  }
+  return scene;
+}
+
+template std::unique_ptr<Scene<2>> build_scene<2>(const CaseReader&);
+template std::unique_ptr<Scene<3>> build_scene<3>(const CaseReader&);
+
+}  // namespace hemosph::app

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// A case turned into things that run: the fluid solver with its particles, the walls as bodies in
+// the coupling layer, the run settings, and the scales `hemosph check` reports. Every cross-key rule
+// (contradictions, impossible geometry, missing viscosity) is checked here with a located error.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/case/reader.hpp"
+#include "coupling/coupling_layer.hpp"
+#include "fluid/solver.hpp"
+
+namespace hemosph::app {
+
+struct RunSettings {
+  std::string name;
+  double end_time = 0.0;
+  double output_interval = 0.0;
+  double probe_interval = 0.0;
+  bool snapshots = true;
+  long max_steps = 0;
+  double density_band = 0.2;
+};
+
+// Scales of the flow, estimated before running (Reynolds, Mach and the automatic sound speed).
+struct FlowScales {
+  double velocity = 0.0;        // U
+  std::string velocity_source;  // how U was estimated
+  double length = 0.0;          // L of the Reynolds number (gap between walls, or the fluid depth)
+  double depth = 0.0;           // H of sqrt(2 g H)
+  double kinematic_viscosity = 0.0;
+};
+
+struct ValidationSpec {
+  std::string type;
+  std::string reference;  // resolved path, may be empty
+  double tolerance = 0.01;
+  std::optional<double> transient_tolerance;
+  std::optional<double> force_tolerance;
+};
+
+template <int D>
+struct Scene {
+  RunSettings run;
+  FlowScales scales;
+  std::optional<ValidationSpec> validation;
+  std::unique_ptr<fluid::Solver<D>> solver;
+  coupling::CouplingLayer<D> coupling;
+  std::vector<std::string> notes;  // defaults the scene computed, printed by run and check
+  std::size_t fluid_count = 0, boundary_count = 0;
+  int wall_layers = 0;
+};
+
+template <int D>
+std::unique_ptr<Scene<D>> build_scene(const CaseReader& reader);
+
+// Calls f.template operator()<D>() with the case's dimension as a compile-time constant.
+template <class F>
+decltype(auto) with_dimension(int dimension, F&& f) {
+  if (dimension == 2) return f.template operator()<2>();
+  return f.template operator()<3>();
+}
+
+}  // namespace hemosph::app

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#include "app/validate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "app/case/reader.hpp"
+#include "app/run_loop.hpp"
+#include "app/scene.hpp"
+
+namespace hemosph::app {
+
+ValidationResult run_validation_case(const std::string& case_file, bool full, const std::string& out_dir,
+                                     const std::vector<std::string>& extra_sets) {
+  ValidationResult result;
+  std::vector<std::string> sets;
+  if (!full) sets = CaseReader(case_file).overrides("validation.quick");
+  sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
+  const CaseReader reader(case_file, sets);
+  std::ostringstream log;
+  with_dimension(reader.dimension(), [&]<int D>() {
+    auto scene = build_scene<D>(reader);
+    result.case_name = scene->run.name + (full ? "" : " (quick)");
+    RunOptions opt;
+    opt.out_dir = (std::filesystem::path(out_dir) / scene->run.name).string();
+    opt.case_file = case_file;
+    opt.progress = false;
+    opt.log = &log;
+    const RunOutcome o = run_scene<D>(*scene, opt);
+    result.rows = o.metrics;
+    result.wall_seconds = o.wall_seconds;
+    if (!o.completed) result.error = o.error;
+    else if (o.metrics.empty()) result.error = "the case has no validation block";
+  });
+  return result;
+}
+
+bool validate_folder(const std::string& folder, bool full, const std::string& out_dir, std::ostream& out) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    out << "no cases (*.yaml) in " << folder << "\n";
+    return false;
+  }
+  bool all = true;
+  const std::string head = fmt::format("{:<28} {:<58} {:>10} {:<40} {:>9} {:<5} {:>8}", "case", "metric", "value",
+                                       "reference", "tolerance", "pass", "wall s");
+  out << head << "\n" << std::string(head.size(), '-') << "\n";
+  for (const auto& f : files) {
+    ValidationResult r;
+    try {
+      r = run_validation_case(f, full, out_dir);
+    } catch (const std::exception& e) {
+      r.case_name = fs::path(f).stem().string();
+      r.error = e.what();
+    }
+    if (!r.error.empty()) {
+      out << fmt::format("{:<28} ERROR: {}\n", r.case_name, r.error);
+      all = false;
+      continue;
+    }
+    for (std::size_t k = 0; k < r.rows.size(); ++k) {
+      const auto& m = r.rows[k];
+      out << fmt::format("{:<28} {:<58} {:>10.4g} {:<40} {:>9.3g} {:<5} {:>8}\n", k == 0 ? r.case_name : "", m.metric,
+                         m.value, m.reference, m.tolerance, m.pass ? "pass" : "FAIL",
+                         k == 0 ? fmt::format("{:.1f}", r.wall_seconds) : "");
+      all = all && m.pass;
+    }
+  }
+  out << (all ? "all validation rows pass\n" : "VALIDATION FAILED\n");
+  return all;
+}
+
+}  // namespace hemosph::app

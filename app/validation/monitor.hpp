@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+// A validation case's measurements during a run: the times it needs the run to land on exactly,
+// what it records at those times and at every probe, and its table rows at the end.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "app/scene.hpp"
+#include "app/validation/metric.hpp"
+
+namespace hemosph::app {
+
+template <int D>
+class Monitor {
+ public:
+  virtual ~Monitor() = default;
+  virtual std::vector<double> sample_times() const { return {}; }
+  // Called at the sample times and at every probe time (and at the end).
+  virtual void sample(double t, Scene<D>& scene) = 0;
+  virtual std::vector<MetricRow> results() const = 0;
+};
+
+// The monitor for the scene's validation block (nullptr without one). Throws CaseError-style
+// std::runtime_error when the case does not fit the validation type.
+template <int D>
+std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene);
+
+}  // namespace hemosph::app

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+// Density diffusion ("delta-SPH") of Molteni & Colagrossi (2009), added to the continuity equation
+// Eq. 2-43 between fluid particles:
+//   drho_i/dt += delta h c0 sum_j psi_ij . grad_i W_ij V_j,  psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / |x_ij|^2,
+// with V_j = m_j / rho_j and 0.01 h^2 added to |x_ij|^2 against division by zero.
+#pragma once
+
+namespace hemosph::fluid::density {
+
+// The j-term; density_difference is rho_j - rho_i (Fourtakas et al. 2019 pass its dynamic part).
+inline double diffusion_term(double delta_h_c0, double density_difference, double r_dot_gradW, double r2, double h,
+                             double volume_j) {
+  return delta_h_c0 * 2.0 * density_difference * (-r_dot_gradW) / (r2 + 0.01 * h * h) * volume_j;
+}
+
+}  // namespace hemosph::fluid::density

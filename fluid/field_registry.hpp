@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+// Registry of per-particle fields (structure of arrays). Each field says whether it follows the
+// particles when they are re-sorted by cell key, whether it is written to snapshots, whether it
+// belongs in a checkpoint and whether periodic images copy it; sorting, output and images walk
+// the registry, so none of them can forget a field.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hemosph::fluid {
+
+enum FieldFlag : unsigned {
+  kSorted = 1u << 0,      // permuted with the particles
+  kOutput = 1u << 1,      // written to snapshots
+  kCheckpoint = 1u << 2,  // needed to continue a run
+  kImaged = 1u << 3,      // copied to periodic images (ghosts) from their source particle
+};
+
+enum class ElementType { f64, u8, u32, i32 };
+
+class FieldBase {
+ public:
+  FieldBase(std::string name, std::string unit, unsigned flags) : name_(std::move(name)), unit_(std::move(unit)), flags_(flags) {}
+  virtual ~FieldBase() = default;
+  FieldBase(const FieldBase&) = delete;
+  FieldBase& operator=(const FieldBase&) = delete;
+
+  const std::string& name() const { return name_; }
+  const std::string& unit() const { return unit_; }
+  bool has(FieldFlag f) const { return (flags_ & f) != 0; }
+  bool active() const { return active_; }
+  void set_active(bool a) { active_ = a; }
+
+  virtual void resize(std::size_t n) = 0;
+  // this[k] = old this[order[k]] for k < order.size(); entries past order.size() are kept.
+  virtual void permute(const std::vector<std::uint32_t>& order) = 0;
+  virtual void copy_element(std::size_t dst, std::size_t src) = 0;
+  virtual std::size_t size() const = 0;
+  virtual ElementType element_type() const = 0;
+  virtual int components() const = 0;  // scalars per particle
+  virtual const void* raw() const = 0;
+  virtual void* raw() = 0;
+
+ private:
+  std::string name_, unit_;
+  unsigned flags_;
+  bool active_ = true;
+};
+
+namespace detail {
+template <class T> struct ElementTraits;
+template <> struct ElementTraits<double> { static constexpr ElementType type = ElementType::f64; static constexpr int n = 1; };
+template <> struct ElementTraits<std::uint8_t> { static constexpr ElementType type = ElementType::u8; static constexpr int n = 1; };
+template <> struct ElementTraits<std::uint32_t> { static constexpr ElementType type = ElementType::u32; static constexpr int n = 1; };
+template <> struct ElementTraits<std::int32_t> { static constexpr ElementType type = ElementType::i32; static constexpr int n = 1; };
+template <class T>
+  requires requires { T::RowsAtCompileTime; }
+struct ElementTraits<T> {
+  static constexpr ElementType type = ElementType::f64;
+  static constexpr int n = T::RowsAtCompileTime * T::ColsAtCompileTime;
+};
+}  // namespace detail
+
+template <class T>
+class Field final : public FieldBase {
+ public:
+  using FieldBase::FieldBase;
+  T& operator[](std::size_t i) { return data_[i]; }
+  const T& operator[](std::size_t i) const { return data_[i]; }
+  std::vector<T>& data() { return data_; }
+  const std::vector<T>& data() const { return data_; }
+
+  void resize(std::size_t n) override {
+    if (active()) data_.resize(n);
+  }
+  void permute(const std::vector<std::uint32_t>& order) override {
+    if (!active()) return;
+    scratch_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) scratch_[k] = data_[order[k]];
+    std::copy(scratch_.begin(), scratch_.end(), data_.begin());
+  }
+  void copy_element(std::size_t dst, std::size_t src) override {
+    if (active()) data_[dst] = data_[src];
+  }
+  std::size_t size() const override { return data_.size(); }
+  ElementType element_type() const override { return detail::ElementTraits<T>::type; }
+  int components() const override { return detail::ElementTraits<T>::n; }
+  const void* raw() const override { return data_.data(); }
+  void* raw() override { return data_.data(); }
+
+ private:
+  std::vector<T> data_;
+  std::vector<T> scratch_;  // reused by permute: no allocation per sort once warmed up
+};
+
+class FieldRegistry {
+ public:
+  void add(FieldBase& f) { fields_.push_back(&f); }
+  const std::vector<FieldBase*>& fields() const { return fields_; }
+  void resize(std::size_t n) {
+    for (auto* f : fields_) f->resize(n);
+  }
+  void permute_sorted(const std::vector<std::uint32_t>& order) {
+    for (auto* f : fields_)
+      if (f->has(kSorted)) f->permute(order);
+  }
+  void copy_imaged(std::size_t dst, std::size_t src) {
+    for (auto* f : fields_)
+      if (f->has(kImaged)) f->copy_element(dst, src);
+  }
+  FieldBase* find(const std::string& name) const {
+    for (auto* f : fields_)
+      if (f->name() == name) return f;
+    return nullptr;
+  }
+
+ private:
+  std::vector<FieldBase*> fields_;
+};
+
+}  // namespace hemosph::fluid

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// Symplectic position-Verlet predictor-corrector, dissertation Eq. 4-7/4-8 in the form used by
+// DualSPHysics (Monaghan 2005; Crespo et al. 2015), which also predicts the velocity so that the
+// velocity-dependent forces of the corrector are evaluated at the half step:
+//   predictor  v' = v^n + dt/2 a^n,  x' = x^n + dt/2 xdot^n,  rho' = rho^n + dt/2 D^n
+//   corrector  v^{n+1} = v^n + dt a',  x^{n+1} = x^n + dt (v^n + v^{n+1})/2 + dt (xdot' - v'),
+//              rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -dt D'/rho'
+// (xdot - v is the XSPH correction, Eq. 3-8). Walls keep their prescribed velocity and move with it;
+// their density follows continuity (dynamic boundary, section 4.5.2), floored at rho0 if asked.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+
+#include "fluid/model.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid::integrators {
+
+template <int D>
+void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
+  const bool continuity = m.density == DensityModel::continuity;
+  const auto n = static_cast<std::int64_t>(p.n_real);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    p.position0[i] = p.position[i];
+    p.velocity0[i] = p.velocity[i];
+    p.density0[i] = p.density[i];
+    p.position[i] += 0.5 * dt * p.position_rate[i];
+    if (p.is_fluid(i)) p.velocity[i] += 0.5 * dt * p.acceleration[i];
+    if (continuity) {
+      double rho = p.density[i] + 0.5 * dt * p.density_rate[i];
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      p.density[i] = rho;
+    }
+  }
+}
+
+template <int D>
+void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt) {
+  const bool continuity = m.density == DensityModel::continuity;
+  const auto n = static_cast<std::int64_t>(p.n_real);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    if (p.is_fluid(i)) {
+      const Vec<D> v_half = p.velocity[i];
+      p.velocity[i] = p.velocity0[i] + dt * p.acceleration[i];
+      p.position[i] = p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
+    } else {
+      p.position[i] = p.position0[i] + dt * p.position_rate[i];
+    }
+    if (continuity) {
+      const double eps = -p.density_rate[i] / p.density[i] * dt;
+      double rho = p.density0[i] * (2.0 - eps) / (2.0 + eps);
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      p.density[i] = rho;
+    }
+  }
+}
+
+}  // namespace hemosph::fluid::integrators

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// Verlet scheme of Monaghan (1989) as used in DualSPHysics, dissertation Eq. 4-5/4-6:
+//   v^{n+1} = v^{n-1} + 2 dt a^n,  x^{n+1} = x^n + dt xdot^n + dt^2/2 a^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,
+// and every `reset` steps an Euler step (v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt D^n) that
+// re-couples the two leapfrog sequences (the dissertation's "stop divergence" step; Eq. 4-6 prints
+// 0.5 dt F without the square). One rate evaluation per step. velocity0/density0 hold step n-1.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+
+#include "fluid/model.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid::integrators {
+
+template <int D>
+void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
+  const bool continuity = m.density == DensityModel::continuity;
+  const auto n = static_cast<std::int64_t>(p.n_real);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const Vec<D> v_n = p.velocity[i];
+    const double rho_n = p.density[i];
+    if (p.is_fluid(i)) {
+      p.position[i] += dt * p.position_rate[i] + (0.5 * dt * dt) * p.acceleration[i];
+      p.velocity[i] = euler ? Vec<D>(v_n + dt * p.acceleration[i]) : Vec<D>(p.velocity0[i] + 2.0 * dt * p.acceleration[i]);
+    } else {
+      p.position[i] += dt * p.position_rate[i];
+    }
+    if (continuity) {
+      double rho = euler ? rho_n + dt * p.density_rate[i] : p.density0[i] + 2.0 * dt * p.density_rate[i];
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      p.density[i] = rho;
+    }
+    p.velocity0[i] = v_n;
+    p.density0[i] = rho_n;
+  }
+}
+
+}  // namespace hemosph::fluid::integrators

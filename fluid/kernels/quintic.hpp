@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// Quintic (M6) spline kernel, Morris, Fox & Zhu (1997); dissertation Eq. 2-24. The printed form has
+// typos (-5 (2 - R)^5 + 15 (1 - R)^4); the M6 spline is
+//   w = (3 - q)^5 - 6 (2 - q)^5 + 15 (1 - q)^5,  each term active while its bracket is > 0,
+// with alpha_d h^D = 1/120 (1D), 7/(478 pi) (2D), 1/(120 pi) (3D). (The dissertation's 3D value
+// 3/(359 pi) is 0.3 % off the exact normalisation; the tests integrate the kernel to check.)
+// Support radius 3h.
+#pragma once
+#include <numbers>
+
+namespace hemosph::fluid::kernels {
+
+struct Quintic {
+  static constexpr const char* name = "quintic";
+  static constexpr const char* reference = "Morris, Fox & Zhu 1997 M6 spline (Eq. 2-24, corrected)";
+  static constexpr double support = 3.0;
+
+  static constexpr double sigma(int dim) {
+    return dim == 1 ? 1.0 / 120.0 : dim == 2 ? 7.0 / (478.0 * std::numbers::pi) : 1.0 / (120.0 * std::numbers::pi);
+  }
+  static constexpr double w(double q) {
+    double s = 0.0;
+    if (q < 3.0) s += pow5(3.0 - q);
+    if (q < 2.0) s -= 6.0 * pow5(2.0 - q);
+    if (q < 1.0) s += 15.0 * pow5(1.0 - q);
+    return s;
+  }
+  static constexpr double dw(double q) {
+    double s = 0.0;
+    if (q < 3.0) s -= 5.0 * pow4(3.0 - q);
+    if (q < 2.0) s += 30.0 * pow4(2.0 - q);
+    if (q < 1.0) s -= 75.0 * pow4(1.0 - q);
+    return s;
+  }
+
+ private:
+  static constexpr double pow4(double x) { return x * x * x * x; }
+  static constexpr double pow5(double x) { return x * x * x * x * x; }
+};
+
+}  // namespace hemosph::fluid::kernels

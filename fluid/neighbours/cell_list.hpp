@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// Cell-linked-list neighbour search with the sorted 64-bit cell-key method of dissertation
+// section 4.3.2: key = (cell index << 32) | particle index, keys sorted (LSD radix sort on the cell
+// bits, O(N)), and a cell's particles found where the high 32 bits change. Cells are as wide as the
+// kernel support, so the neighbours of a particle lie in the 3^D cells around it; the cells of one
+// x-row are contiguous in the sorted order, so a row is one range [start(c-1), start(c+2)).
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "fluid/vec.hpp"
+
+namespace hemosph::fluid {
+
+template <int D>
+class CellList {
+ public:
+  // A grid of cells of width >= cell_size covering [lo, hi], plus one empty layer of cells around it
+  // so that the 3^D stencil never leaves the grid.
+  void configure(const Vec<D>& lo, const Vec<D>& hi, double cell_size) {
+    cell_ = cell_size;
+    inv_cell_ = 1.0 / cell_size;
+    std::uint64_t total = 1;
+    for (int a = 0; a < D; ++a) {
+      dims_[a] = static_cast<std::int64_t>(std::ceil((hi[a] - lo[a]) * inv_cell_)) + 2;
+      if (dims_[a] < 3) dims_[a] = 3;
+      total *= static_cast<std::uint64_t>(dims_[a]);
+    }
+    if (total >= (std::uint64_t{1} << 32) - 1)
+      throw std::runtime_error("cell grid too large (more than 2^32 cells): domain too big for the kernel support");
+    origin_ = lo - Vec<D>::Constant(cell_);
+    n_cells_ = static_cast<std::uint32_t>(total);
+    cell_start_.assign(n_cells_ + 1, 0);
+  }
+
+  double cell_size() const { return cell_; }
+  std::uint32_t cell_count() const { return n_cells_; }
+
+  // Sorts particles [0, n) by cell. Returns the index of a particle outside the grid, if any (the
+  // list is then not usable).
+  std::optional<std::size_t> build(const Vec<D>* x, std::size_t n) {
+    if (n >= std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("more than 2^32 particles");
+    keys_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t c = cell_of(x[i]);
+      if (c < 0) return i;
+      keys_[i] = (static_cast<std::uint64_t>(c) << 32) | static_cast<std::uint64_t>(i);
+    }
+    radix_sort_high_bits();
+    order_.resize(n);
+    std::fill(cell_start_.begin(), cell_start_.end(), 0u);
+    for (std::size_t k = 0; k < n; ++k) {
+      order_[k] = static_cast<std::uint32_t>(keys_[k] & 0xffffffffu);
+      ++cell_start_[(keys_[k] >> 32) + 1];
+    }
+    for (std::uint32_t c = 0; c < n_cells_; ++c) cell_start_[c + 1] += cell_start_[c];
+    return std::nullopt;
+  }
+
+  // Particle indices in cell-key order.
+  const std::vector<std::uint32_t>& order() const { return order_; }
+
+  // Calls f(j) for every particle j in the 3^D cells around x (candidates; the caller tests r < radius).
+  template <class F>
+  void for_each_candidate(const Vec<D>& x, F&& f) const {
+    std::array<std::int64_t, D> c{};
+    for (int a = 0; a < D; ++a) c[a] = static_cast<std::int64_t>(std::floor((x[a] - origin_[a]) * inv_cell_));
+    if constexpr (D == 2) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) row(c[0] + dims_[0] * (c[1] + dy), f);
+    } else {
+      for (std::int64_t dz = -1; dz <= 1; ++dz)
+        for (std::int64_t dy = -1; dy <= 1; ++dy) row(c[0] + dims_[0] * ((c[1] + dy) + dims_[1] * (c[2] + dz)), f);
+    }
+  }
+
+ private:
+  std::int64_t cell_of(const Vec<D>& x) const {
+    std::int64_t lin = 0, stride = 1;
+    for (int a = 0; a < D; ++a) {
+      const double s = (x[a] - origin_[a]) * inv_cell_;
+      if (!(s >= 1.0) || s >= static_cast<double>(dims_[a] - 1)) return -1;  // also catches NaN
+      lin += static_cast<std::int64_t>(s) * stride;
+      stride *= dims_[a];
+    }
+    return lin;
+  }
+
+  template <class F>
+  void row(std::int64_t centre, F& f) const {
+    const std::uint32_t begin = cell_start_[centre - 1], end = cell_start_[centre + 2];
+    for (std::uint32_t k = begin; k < end; ++k) f(order_[k]);
+  }
+
+  // Stable LSD radix sort of keys_ by their high 32 bits (the low 32 bits are the particle index,
+  // already ascending, so stability keeps them in order).
+  void radix_sort_high_bits() {
+    constexpr int kBits = 11;
+    constexpr std::uint32_t kBuckets = 1u << kBits;
+    int cell_bits = 1;
+    while (cell_bits < 32 && (std::uint64_t{1} << cell_bits) < n_cells_) ++cell_bits;
+    scratch_.resize(keys_.size());
+    std::array<std::uint32_t, kBuckets> count{};
+    for (int shift = 32; shift < 32 + cell_bits; shift += kBits) {
+      count.fill(0);
+      for (std::uint64_t k : keys_) ++count[(k >> shift) & (kBuckets - 1)];
+      std::uint32_t sum = 0;
+      for (auto& c : count) {
+        const std::uint32_t here = c;
+        c = sum;
+        sum += here;
+      }
+      for (std::uint64_t k : keys_) scratch_[count[(k >> shift) & (kBuckets - 1)]++] = k;
+      keys_.swap(scratch_);
+    }
+  }
+
+  double cell_ = 1.0, inv_cell_ = 1.0;
+  Vec<D> origin_ = Vec<D>::Zero();
+  std::array<std::int64_t, D> dims_{};
+  std::uint32_t n_cells_ = 0;
+  std::vector<std::uint64_t> keys_, scratch_;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> cell_start_;
+};
+
+}  // namespace hemosph::fluid

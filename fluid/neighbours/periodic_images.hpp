@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// Periodic boundaries (dissertation section 4.5.3) as ghost particles: every particle within one
+// support radius of a periodic face gets a shifted copy beyond the opposite face. Axes are treated in
+// turn and earlier images are imaged again, which fills edges and corners. Ghosts are the same
+// mechanism MPI halos will use (DESIGN.md section 8). Requires each periodic length >= the radius.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+#include "fluid/domain.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid {
+
+template <int D>
+void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double radius) {
+  p.resize_images(0);
+  for (int a = 0; a < D; ++a) {
+    if (!domain.periodic[a]) continue;
+    const double L = domain.hi[a] - domain.lo[a];
+    if (L < radius)
+      throw std::runtime_error("periodic length along axis " + std::to_string(a) + " is shorter than the kernel support");
+    const std::size_t candidates = p.n_total;
+    for (std::size_t k = 0; k < candidates; ++k) {
+      const double xa = p.position[k][a];
+      const bool near_lo = xa < domain.lo[a] + radius, near_hi = xa >= domain.hi[a] - radius;
+      if (!near_lo && !near_hi) continue;
+      const std::uint32_t source = k < p.n_real ? static_cast<std::uint32_t>(k) : p.image_source[k - p.n_real];
+      Vec<D> shift = p.position[k] - p.position[source];
+      shift[a] += near_lo ? L : -L;
+      const std::size_t img = p.n_total - p.n_real;
+      p.resize_images(img + 1);
+      p.copy_image(img, source, shift);
+      if (near_lo && near_hi) {  // L < 2 radius: the particle needs an image on both sides
+        Vec<D> other = shift;
+        other[a] -= 2.0 * L;
+        p.resize_images(img + 2);
+        p.copy_image(img + 1, source, other);
+      }
+    }
+  }
+}
+
+}  // namespace hemosph::fluid

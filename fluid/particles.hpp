@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// Particle storage: one array per field (structure of arrays), registered in a FieldRegistry.
+// Indices [0, n_real) are the particles of the run; [n_real, n_total) are periodic images
+// (ghosts) rebuilt at every neighbour update, each a shifted copy of image_source[k - n_real].
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "fluid/field_registry.hpp"
+#include "fluid/vec.hpp"
+
+namespace hemosph::fluid {
+
+enum class Kind : std::uint8_t { fluid = 0, boundary = 1 };
+
+template <int D>
+class ParticleSet {
+ public:
+  ParticleSet() {
+    for (FieldBase* f : std::initializer_list<FieldBase*>{
+             &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
+             &wall_distance, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
+             &sps_stress})
+      registry.add(*f);
+    sps_stress.set_active(false);
+  }
+  ParticleSet(const ParticleSet&) = delete;
+  ParticleSet& operator=(const ParticleSet&) = delete;
+
+  static constexpr unsigned kState = kSorted | kOutput | kCheckpoint | kImaged;
+  Field<Vec<D>> position{"position", "m", kState};
+  Field<Vec<D>> velocity{"velocity", "m/s", kState};
+  Field<double> density{"density", "kg/m^3", kState};
+  Field<double> pressure{"pressure", "Pa", kSorted | kOutput | kImaged};
+  Field<double> mass{"mass", "kg", kSorted | kCheckpoint | kImaged};
+  Field<double> viscosity{"dynamic_viscosity", "Pa*s", kSorted | kCheckpoint | kImaged};
+  Field<std::uint8_t> kind{"kind", "", kState};
+  Field<std::uint32_t> id{"id", "", kState};
+  Field<std::int32_t> body{"body", "", kState};  // owning body for boundary particles, -1 for fluid
+  // Boundary particles: unit normal of the wall surface they sit behind (pointing into the fluid) and
+  // their distance behind it; used by the no-slip velocity extrapolation of Morris et al. (1997).
+  Field<Vec<D>> wall_normal{"wall_normal", "", kSorted | kCheckpoint | kImaged};
+  Field<double> wall_distance{"wall_distance", "m", kSorted | kCheckpoint | kImaged};
+  // Rates of the last evaluation. For boundary particles `acceleration` is the force the fluid exerts
+  // on them per unit of their mass (they do not move by it).
+  Field<Vec<D>> acceleration{"acceleration", "m/s^2", kSorted};
+  Field<double> density_rate{"density_rate", "kg/(m^3*s)", kSorted};
+  Field<Vec<D>> position_rate{"position_rate", "m/s", kSorted};  // dx/dt incl. XSPH (Eq. 3-8)
+  // Integrator state at the start of the step (symplectic) or the previous step (Verlet).
+  Field<Vec<D>> position0{"position_start", "m", kSorted | kCheckpoint};
+  Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint};
+  Field<double> density0{"density_start", "kg/m^3", kSorted | kCheckpoint};
+  // Sub-particle-scale stress (laminar_sps only).
+  Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};
+
+  FieldRegistry registry;
+  std::size_t n_real = 0;
+  std::size_t n_total = 0;
+  std::vector<std::uint32_t> image_source;  // source index of each periodic image
+
+  bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
+
+  // Appends one particle of the run (not an image); returns its index.
+  std::size_t add(Kind k, const Vec<D>& x, double m, double rho, double mu, std::int32_t body_id = -1) {
+    const std::size_t i = n_real;
+    set_real_count(n_real + 1);
+    position[i] = x;
+    velocity[i] = Vec<D>::Zero();
+    density[i] = rho;
+    pressure[i] = 0.0;
+    mass[i] = m;
+    viscosity[i] = mu;
+    kind[i] = static_cast<std::uint8_t>(k);
+    id[i] = static_cast<std::uint32_t>(i);
+    body[i] = body_id;
+    wall_normal[i] = Vec<D>::Zero();
+    wall_distance[i] = 0.0;
+    acceleration[i] = Vec<D>::Zero();
+    density_rate[i] = 0.0;
+    position_rate[i] = Vec<D>::Zero();
+    return i;
+  }
+
+  void set_real_count(std::size_t n) {
+    n_real = n;
+    n_total = n;
+    image_source.clear();
+    registry.resize(n);
+  }
+
+  // Drops the images and appends a new set; the caller fills their fields through copy_image().
+  void resize_images(std::size_t n_images) {
+    n_total = n_real + n_images;
+    image_source.resize(n_images);
+    registry.resize(n_total);
+  }
+  // Copies one field from the sources to their images (after a pass that changed it).
+  template <class T>
+  void refresh_images(Field<T>& f) {
+    for (std::size_t k = 0; k < image_source.size(); ++k) f[n_real + k] = f[image_source[k]];
+  }
+  void copy_image(std::size_t image_index, std::uint32_t source, const Vec<D>& shift) {
+    const std::size_t k = n_real + image_index;
+    image_source[image_index] = source;
+    registry.copy_imaged(k, source);
+    position[k] = position[source] + shift;
+  }
+};
+
+}  // namespace hemosph::fluid

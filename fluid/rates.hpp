@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// The rates of one evaluation (step 3 of DESIGN.md section 3): density rate, acceleration and
+// position rate of every particle of the run, from its neighbours in the cell list. Each particle
+// gathers its own sums (no scatter), so the result does not depend on the thread count.
+#pragma once
+#include <cstdint>
+
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid {
+
+struct RatesStats {
+  double max_fluid_acceleration = 0.0;  // |dv/dt| incl. body force, fluid only (Eq. 4-3)
+  double max_mu = 0.0;                  // max |h v_ij . r_ij / (r^2 + eta^2)| (Eq. 4-2)
+  double max_sound_speed = 0.0;
+  double max_kinematic_viscosity = 0.0;
+  std::uint64_t pairs = 0;  // interacting pairs (r < support), counted once per ordered pair
+};
+
+// Requires: pressure of all particles (incl. images) up to date, images built, cells built over
+// [0, n_total). With DensityModel::summation the density (and pressure) is computed here first.
+template <int D>
+RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time);
+
+}  // namespace hemosph::fluid

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+#include "fluid/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "fluid/integrators/symplectic.hpp"
+#include "fluid/integrators/verlet.hpp"
+#include "fluid/neighbours/periodic_images.hpp"
+#include "fluid/simulation_error.hpp"
+
+namespace hemosph::fluid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+template <int D>
+std::string describe(const ParticleSet<D>& p, std::size_t i) {
+  std::ostringstream s;
+  s << (p.is_fluid(i) ? "fluid" : "boundary") << " particle id " << p.id[i] << " at (";
+  for (int a = 0; a < D; ++a) s << (a ? ", " : "") << p.position[i][a];
+  s << ") m";
+  if (!p.is_fluid(i)) s << " of body " << p.body[i];
+  return s.str();
+}
+
+}  // namespace
+
+template <int D>
+Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d_(domain) {
+  p_.sps_stress.set_active(m_.viscosity == ViscosityModel::laminar_sps);
+}
+
+template <int D>
+void Solver<D>::initialize() {
+  // Cell grid over the domain and every particle (walls sit outside the domain), one support
+  // radius wider for periodic images and for motion on open sides.
+  const double radius = m_.support_radius();
+  Vec<D> lo = d_.lo, hi = d_.hi;
+  for (std::size_t i = 0; i < p_.n_real; ++i) {
+    lo = lo.cwiseMin(p_.position[i]);
+    hi = hi.cwiseMax(p_.position[i]);
+  }
+  for (int a = 0; a < D; ++a) {
+    if (d_.periodic[a]) {
+      lo[a] = d_.lo[a];
+      hi[a] = d_.hi[a];
+    }
+  }
+  cells_.configure(lo - Vec<D>::Constant(radius), hi + Vec<D>::Constant(radius), radius);
+  fresh_ = false;
+  evaluate(t_);
+}
+
+template <int D>
+void Solver<D>::check_state() const {
+  for (std::size_t i = 0; i < p_.n_real; ++i) {
+    const bool finite = p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]);
+    if (!finite)
+      throw SimulationError("non-finite position, velocity or density of " + describe(p_, i) +
+                                " (likely cause: a time step above the stability limit, or an unstable parameter set)",
+                            t_, step_, p_.id[i]);
+    if (!p_.is_fluid(i)) continue;
+    for (int a = 0; a < D; ++a) {
+      if (d_.periodic[a]) continue;
+      const double tol = 0.5 * m_.dp;
+      if (p_.position[i][a] < d_.lo[a] - tol || p_.position[i][a] > d_.hi[a] + tol)
+        throw SimulationError(describe(p_, i) + " left the domain through the " + std::string(1, "xyz"[a]) +
+                                  (p_.position[i][a] < d_.lo[a] ? "_min" : "_max") +
+                                  " side (a wall was penetrated or an open side crossed; likely cause: time step or "
+                                  "sound speed too small for the flow)",
+                              t_, step_, p_.id[i]);
+    }
+  }
+}
+
+template <int D>
+void Solver<D>::update_neighbours() {
+  const auto t0 = Clock::now();
+  const auto n = static_cast<std::int64_t>(p_.n_real);
+  p_.resize_images(0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) d_.wrap(p_.position[static_cast<std::size_t>(i)]);
+  check_state();
+  if (m_.density == DensityModel::continuity) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      p_.pressure[static_cast<std::size_t>(i)] = eos_pressure(m_.eos, p_.density[static_cast<std::size_t>(i)]);
+  }
+  // Re-sort the particles of the run by cell key for memory locality, then image and list all.
+  if (auto bad = cells_.build(p_.position.data().data(), p_.n_real))
+    throw SimulationError(describe(p_, *bad) + " is outside the neighbour grid", t_, step_, p_.id[*bad]);
+  p_.registry.permute_sorted(cells_.order());
+  build_periodic_images(p_, d_, m_.support_radius());
+  if (auto bad = cells_.build(p_.position.data().data(), p_.n_total))
+    throw SimulationError("periodic image of particle index " + std::to_string(*bad) + " is outside the neighbour grid",
+                          t_, step_);
+  seconds_.neighbours += seconds_since(t0);
+}
+
+template <int D>
+void Solver<D>::evaluate(double t) {
+  update_neighbours();
+  const auto t0 = Clock::now();
+  stats_ = compute_rates(p_, cells_, m_, t);
+  pairs_total_ += stats_.pairs;
+  seconds_.rates += seconds_since(t0);
+  fresh_ = true;
+}
+
+template <int D>
+const RatesStats& Solver<D>::current_rates() {
+  if (!fresh_) evaluate(t_);
+  return stats_;
+}
+
+template <int D>
+TimeStepLimits Solver<D>::limits() {
+  const RatesStats& s = current_rates();
+  return time_step_limits(m_, std::max(s.max_sound_speed, m_.c0), s.max_mu, s.max_fluid_acceleration,
+                          s.max_kinematic_viscosity);
+}
+
+template <int D>
+double Solver<D>::advance(double dt_max) {
+  const double dt = std::min(limits().min(), dt_max);
+  if (!(dt > 0.0)) throw SimulationError("time step collapsed to " + std::to_string(dt) + " s", t_, step_);
+  if (m_.integrator == IntegratorKind::symplectic) {
+    auto t0 = Clock::now();
+    integrators::symplectic_predict(p_, m_, dt);
+    seconds_.integrate += seconds_since(t0);
+    evaluate(t_ + 0.5 * dt);
+    t0 = Clock::now();
+    integrators::symplectic_correct(p_, m_, dt);
+    seconds_.integrate += seconds_since(t0);
+  } else {
+    const auto t0 = Clock::now();
+    const bool euler = m_.verlet_reset_steps <= 1 || step_ % static_cast<std::uint64_t>(m_.verlet_reset_steps) == 0;
+    integrators::verlet_step(p_, m_, dt, euler);
+    seconds_.integrate += seconds_since(t0);
+  }
+  t_ += dt;
+  ++step_;
+  particle_steps_ += p_.n_real;
+  fresh_ = false;
+  return dt;
+}
+
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace hemosph::fluid

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// The fluid time step as a recipe (DESIGN.md section 3, steps 2-4 and 6): neighbours, rates,
+// predictor, rates, corrector (symplectic) or one Verlet update; then the next step's limits.
+// Bodies are outside: the coupling layer writes wall kinematics into the boundary particles
+// before a step and reads the forces on them after it.
+#pragma once
+#include <cstdint>
+
+#include "fluid/domain.hpp"
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/particles.hpp"
+#include "fluid/rates.hpp"
+#include "fluid/time_step.hpp"
+
+namespace hemosph::fluid {
+
+struct StageSeconds {
+  double neighbours = 0.0;  // wrap, checks, sort, periodic images, cell list
+  double rates = 0.0;       // density/forces
+  double integrate = 0.0;   // predictor/corrector updates
+};
+
+template <int D>
+class Solver {
+ public:
+  Solver(const Model<D>& model, const Domain<D>& domain);
+
+  ParticleSet<D>& particles() { return p_; }
+  const ParticleSet<D>& particles() const { return p_; }
+  const Model<D>& model() const { return m_; }
+  const Domain<D>& domain() const { return d_; }
+  double time() const { return t_; }
+  std::uint64_t step_count() const { return step_; }
+
+  // Call once after the particles are placed: sizes the cell grid, sets pressures, first rates.
+  void initialize();
+  // Limits of the next step, from the rates of the current state.
+  TimeStepLimits limits();
+  // Advances one step of min(limits().min(), dt_max) and returns it. Throws SimulationError on blow-up.
+  double advance(double dt_max);
+  // Rates of the current state (recomputed if the state changed since the last evaluation).
+  const RatesStats& current_rates();
+
+  std::uint64_t pair_interactions() const { return pairs_total_; }
+  std::uint64_t particle_updates() const { return particle_steps_; }
+  const StageSeconds& stage_seconds() const { return seconds_; }
+
+ private:
+  void evaluate(double t);
+  void update_neighbours();
+  void check_state() const;
+
+  Model<D> m_;
+  Domain<D> d_;
+  ParticleSet<D> p_;
+  CellList<D> cells_;
+  RatesStats stats_;
+  bool fresh_ = false;
+  double t_ = 0.0;
+  std::uint64_t step_ = 0;
+  std::uint64_t pairs_total_ = 0, particle_steps_ = 0;
+  StageSeconds seconds_;
+};
+
+}  // namespace hemosph::fluid

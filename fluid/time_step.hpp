@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// Adaptive time step, dissertation Eq. 4-1..4-4 plus the viscous limit of Morris et al. (1997):
+//   acoustic/CFL  dt_cv = lambda_1 h / (c_max (1 + 0.6 alpha) + max_ij |mu_ij|)   (Eq. 4-2; the
+//                 relative-velocity term is always counted, as in Monaghan & Kos 1999, so that
+//                 a flow with |u| not << c is still bounded; alpha = 0 without artificial viscosity)
+//   force         dt_f  = lambda_2 sqrt(h / max_i |f_i|)                          (Eq. 4-3)
+//   viscous       dt_nu = 0.125 h^2 / nu_max          (explicit laminar viscosity only)
+//   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "fluid/model.hpp"
+
+namespace hemosph::fluid {
+
+struct TimeStepLimits {
+  double acoustic = std::numeric_limits<double>::infinity();
+  double force = std::numeric_limits<double>::infinity();
+  double viscous = std::numeric_limits<double>::infinity();
+
+  double min() const { return std::min({acoustic, force, viscous}); }
+  std::string dominant() const {
+    const double m = min();
+    return m == acoustic ? "acoustic" : m == force ? "force" : "viscous";
+  }
+};
+
+template <int D>
+TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, double max_force, double nu_max) {
+  TimeStepLimits L;
+  const double alpha = m.viscosity == ViscosityModel::artificial ? m.artificial_alpha : 0.0;
+  L.acoustic = m.cfl_acoustic * m.h / (c_max * (1.0 + 0.6 * alpha) + max_mu);
+  if (max_force > 0.0) L.force = m.cfl_force * std::sqrt(m.h / max_force);
+  if (m.viscosity != ViscosityModel::artificial && nu_max > 0.0) L.viscous = m.cfl_viscous * m.h * m.h / nu_max;
+  return L;
+}
+
+}  // namespace hemosph::fluid

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// Artificial viscosity of Monaghan (1992), dissertation Eq. 3-9/3-10:
+//   Pi_ij = -alpha c mu_ij / rho_mean  if v_ij . r_ij < 0, else 0,
+//   mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),  eta^2 = 0.01 h^2,
+// added to the momentum equation as dv_i/dt += -sum_j m_j Pi_ij grad_i W_ij. The mean sound speed is
+// taken as c0 (for weakly compressible flow the two differ by under 1 %).
+#pragma once
+
+namespace hemosph::fluid::viscosity {
+
+// mu_ij of Eq. 3-10; its largest magnitude also enters the time-step limit Eq. 4-2.
+inline double monaghan_mu(double h, double v_dot_r, double r2) { return h * v_dot_r / (r2 + 0.01 * h * h); }
+
+inline double monaghan_pi(double alpha, double c, double mu_ij, double v_dot_r, double rho_mean) {
+  return v_dot_r < 0.0 ? -alpha * c * mu_ij / rho_mean : 0.0;
+}
+
+}  // namespace hemosph::fluid::viscosity

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// Laminar viscosity of Morris, Fox & Zhu (1997), dissertation Eq. 3-11:
+//   dv_i/dt += sum_j m_j (mu_i + mu_j) (r_ij . grad_i W_ij) / (rho_i rho_j (r_ij^2 + 0.01 h^2)) v_ij
+// and their no-slip treatment of walls: a wall particle B seen from fluid particle A carries the
+// velocity extrapolated through the wall surface, so that v_AB = beta (v_A - v_wall) with
+//   beta = min(beta_max, 1 + d_B / d_A),
+// d_A, d_B the normal distances of A and B from the wall surface (beta_max = 1.5 in the paper).
+// (Eq. 3-12 as printed mixes a 4/rho_mean factor with mu; with rho_i = rho_j it reduces to Eq. 3-11.)
+// The guard eta^2 against r -> 0 is 0.01 h^2 in Eq. 3-11, but it biases the operator: on a lattice
+// the viscosity comes out 0.6 % (quintic, h = dp) to 3.7 % (Wendland C2, h = 1.3 dp) low, an error
+// that does not shrink with dp. eta^2 = 0.001 h^2 cuts the bias tenfold (see docs/validation.md);
+// particles never come closer than about dp/2, so the guard is not needed for stability.
+#pragma once
+#include <algorithm>
+
+namespace hemosph::fluid::viscosity {
+
+// Coefficient K with dv_i/dt += m_j K v_ij. Symmetric in i and j (each product is of an i/j pair),
+// so the pair force is exactly antisymmetric.
+inline double morris_coefficient(double mu_i, double mu_j, double rho_i, double rho_j, double r_dot_gradW, double r2,
+                                 double eta2) {
+  return (mu_i + mu_j) * r_dot_gradW / ((rho_i * rho_j) * (r2 + eta2));
+}
+
+// beta for a fluid particle at normal distance d_fluid from the wall surface and a wall particle at
+// d_wall behind it.
+inline double morris_noslip_beta(double d_fluid, double d_wall, double beta_max) {
+  return d_fluid > 0.0 ? std::min(beta_max, 1.0 + d_wall / d_fluid) : beta_max;
+}
+
+}  // namespace hemosph::fluid::viscosity
