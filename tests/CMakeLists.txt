@@ -1,1 +1,21 @@
 # SPDX-License-Identifier: MIT
+# GoogleTest suites through ctest. Labels: fluid, app, validation, coupling (default suite);
+# full (long validations, excluded by scripts/test.sh).
+include(GoogleTest)
+
+function(hemosph_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hemosph_app GTest::gtest_main HDF5::HDF5)
+  target_compile_definitions(${name} PRIVATE HEMOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hemosph_test(test_fluid fluid
+  fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp)
+
+hemosph_test(test_app app
+  app/test_units.cpp app/test_case_errors.cpp)
+
+add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
+         ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
+set_tests_properties(broken_cases_cli PROPERTIES LABELS app)

@@ -28,7 +28,7 @@ output:
   interval: 0.075 s
 validation:
   type: morris1997_couette
-  reference: ../../../shared/validation/morris1997_startup_poiseuille_couette.csv
+  reference: reference/morris1997_startup_poiseuille_couette.csv
   tolerance: 0.01            # steady state: the issue target
   transient_tolerance: 0.01  # start-up rows
   quick:

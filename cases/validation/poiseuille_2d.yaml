@@ -29,7 +29,7 @@ output:
   interval: 0.075 s
 validation:
   type: morris1997_poiseuille
-  reference: ../../../shared/validation/morris1997_startup_poiseuille_couette.csv
+  reference: reference/morris1997_startup_poiseuille_couette.csv
   tolerance: 0.01            # steady state: the issue target (measured 0.45 % at L/20, 0.12 % at L/40)
   transient_tolerance: 0.01  # start-up rows; at L/20 they measure 0.4-0.8 %
   quick:

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <tuple>
 #include <variant>
+
+#include "fluid/vec.hpp"
 #include <vector>
 
 #include "fluid/kernels/cubic_spline.hpp"

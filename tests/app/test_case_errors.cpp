@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// The corpus of broken case files (tests/cases_broken, one mistake each, the expected message in the
+// first line as "# expect: ..."): every one is rejected with a CaseError that names the file and,
+// where the mistake is on a line, the line and column, and says what is wrong.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "app/case/reader.hpp"
+#include "app/scene.hpp"
+
+using namespace hemosph::app;
+namespace fs = std::filesystem;
+
+namespace {
+
+void load(const std::string& file) {
+  const CaseReader r(file);
+  with_dimension(r.dimension(), [&]<int D>() { (void)build_scene<D>(r); });
+}
+
+}  // namespace
+
+TEST(CaseErrors, EveryBrokenCaseGivesALocatedError) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(HEMOSPH_SOURCE_DIR "/tests/cases_broken"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 20u);
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::string first;
+    std::getline(in, first);
+    ASSERT_EQ(first.rfind("# expect: ", 0), 0u) << f;
+    const std::string expect = first.substr(10);
+    std::size_t lines = 1;
+    for (std::string l; std::getline(in, l);) ++lines;
+    try {
+      load(f.string());
+      ADD_FAILURE() << f.filename() << " was accepted";
+    } catch (const CaseError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(expect), std::string::npos) << f.filename() << ": message was: " << what;
+      EXPECT_EQ(e.location.rfind(f.string(), 0), 0u) << f.filename() << ": location " << e.location;
+      std::smatch m;
+      const std::string loc = e.location;
+      if (std::regex_search(loc, m, std::regex(R"(:(\d+):(\d+)$)"))) {
+        EXPECT_GE(std::stoul(m[1]), 2u) << f.filename() << " (line 1 is the expectation comment)";
+        EXPECT_LE(std::stoul(m[1]), lines) << f.filename();
+      } else {
+        // Only whole-file problems have no line: an empty file.
+        EXPECT_NE(what.find("empty"), std::string::npos) << f.filename() << ": no line in " << what;
+      }
+    }
+  }
+}
+
+TEST(CaseErrors, MissingFile) {
+  try {
+    CaseReader r("/nonexistent/case.yaml");
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("case file not found"), std::string::npos);
+  }
+}
+
+TEST(CaseErrors, SetOverridesAreValidatedAndLocated) {
+  const std::string text = "dimension: 2\ndomain: {min: [0, 0], max: [1 mm, 1 mm], periodic: [x]}\n"
+                           "particles: {spacing: 50 um}\nfluid: {kinematic_viscosity: 1.0e-6 m^2/s}\n"
+                           "body_force: {mean: [1.0e-4 m/s^2, 0]}\nwalls: [{side: y_min}, {side: y_max}]\ntime: {end: 0.1 s}\n";
+  EXPECT_NO_THROW(CaseReader::from_string(text, "inline.yaml"));
+  try {
+    CaseReader::from_string(text, "inline.yaml", {"particles.spacing=-1 um"});
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.location, "--set particles.spacing=-1 um");
+    EXPECT_NE(std::string(e.what()).find("must be > 0"), std::string::npos);
+  }
+  try {
+    CaseReader::from_string(text, "inline.yaml", {"particles.spacng=1 um"});
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
+  }
+  const CaseReader r = CaseReader::from_string(text, "inline.yaml", {"particles.spacing=25 um", "walls[1].velocity=[1 mm/s, 0]"});
+  EXPECT_DOUBLE_EQ(r.quantity("particles.spacing"), 25e-6);
+  EXPECT_DOUBLE_EQ(r.vector("walls[1].velocity")[0], 1e-3);
+}
+
+TEST(CaseErrors, DefaultsComeFromTheSchema) {
+  const CaseReader r = CaseReader::from_string(
+      "dimension: 3\ndomain: {min: [0, 0, 0], max: [1, 1, 1]}\nparticles: {spacing: 0.1}\ntime: {end: 1}\n"
+      "methods: {viscosity: artificial}\ngravity: [0, 0, -9.81]\n");
+  EXPECT_DOUBLE_EQ(r.quantity("fluid.density"), 1000.0);
+  EXPECT_DOUBLE_EQ(r.quantity("particles.smoothing_ratio"), 1.3);
+  EXPECT_EQ(r.choice("particles.kernel"), "wendland_c2");
+  EXPECT_DOUBLE_EQ(r.quantity("body_force.period"), 0.8);
+  EXPECT_FALSE(r.optional_quantity("fluid.sound_speed").has_value());  // computed, not defaulted
+  EXPECT_EQ(r.vector("body_force.mean"), (std::vector<double>{0, 0, 0}));
+}

@@ -1,0 +1,2 @@
+# expect: the case file is empty
+# nothing here
