@@ -104,18 +104,21 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   long k_out = 0, k_probe = 0;
   double last_dt = 0.0;
   std::string last_limit = "-";
+  double last_probe = -1.0, last_frame = -1.0;
   auto sample_all = [&](bool force) {
     const double t = solver.time();
-    bool probe_due = force || t >= (static_cast<double>(k_probe) * s.run.probe_interval) - eps;
+    bool probe_due = (force && t != last_probe) || t >= (static_cast<double>(k_probe) * s.run.probe_interval) - eps;
     if (probe_due) {
       probes.write(s, last_dt, last_limit);
+      last_probe = t;
       while (static_cast<double>(k_probe) * s.run.probe_interval <= t + eps) ++k_probe;
     }
     bool extra_due = next_extra < extra.size() && t >= extra[next_extra] - eps;
     while (next_extra < extra.size() && extra[next_extra] <= t + eps) ++next_extra;
     if (monitor && (probe_due || extra_due)) monitor->sample(t, s);
-    if (snapshots && (force || t >= static_cast<double>(k_out) * s.run.output_interval - eps)) {
+    if (snapshots && ((force && t != last_frame) || t >= static_cast<double>(k_out) * s.run.output_interval - eps)) {
       snapshots->write(solver.particles(), t, solver.step_count());
+      last_frame = t;
       while (static_cast<double>(k_out) * s.run.output_interval <= t + eps) ++k_out;
     }
   };

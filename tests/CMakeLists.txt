@@ -14,8 +14,16 @@ hemosph_test(test_fluid fluid
   fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp)
 
 hemosph_test(test_app app
-  app/test_units.cpp app/test_case_errors.cpp)
+  app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp)
 
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
 set_tests_properties(broken_cases_cli PROPERTIES LABELS app)
+
+hemosph_test(test_validation validation
+  validation/test_morris_1997.cpp validation/test_hydrostatic.cpp)
+
+# The full-resolution validation table (minutes): ctest -L full, or build/hemosph validate --full.
+add_test(NAME validate_full COMMAND hemosph validate --full --out ${CMAKE_BINARY_DIR}/validate_full
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 3600)

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// Outputs of a short run read back: the XDMF sidecar references datasets that exist in the HDF5
+// file with the declared shapes (what ParaView's reader relies on), frames are in time order and in
+// particle-id order, and probes.csv / summary.json are complete.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "app/case/reader.hpp"
+#include "app/run_loop.hpp"
+#include "app/scene.hpp"
+
+using namespace hemosph::app;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kCase = R"(
+name: output_check
+dimension: 3
+domain: {min: [0, 0, 0], max: [0.4 mm, 0.3 mm, 0.2 mm], periodic: [x, z]}
+particles: {spacing: 50 um}
+fluid: {kinematic_viscosity: 1.0e-6 m^2/s}
+body_force: {mean: [1.0e-3 m/s^2, 0, 0]}
+walls: [{side: y_min}, {side: y_max}]
+time: {end: 2 ms}
+output: {interval: 0.5 ms}
+)";
+
+std::vector<hsize_t> dataset_shape(hid_t file, const std::string& path) {
+  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (d < 0) return {};
+  const hid_t s = H5Dget_space(d);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(s)));
+  H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+  H5Sclose(s);
+  H5Dclose(d);
+  return dims;
+}
+
+}  // namespace
+
+TEST(Output, XdmfReferencesMatchTheHdf5File) {
+  const fs::path dir = fs::temp_directory_path() / "hemosph_test_output";
+  fs::remove_all(dir);
+  const CaseReader r = CaseReader::from_string(kCase, "output_check.yaml");
+  auto scene = build_scene<3>(r);
+  const std::size_t n = scene->fluid_count + scene->boundary_count;
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  std::ostringstream log;
+  opt.log = &log;
+  const RunOutcome o = run_scene<3>(*scene, opt);
+  ASSERT_TRUE(o.completed) << o.error;
+
+  std::ifstream in(dir / "snapshots.xdmf");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  const std::string text = xml.str();
+  ASSERT_NE(text.find("<Xdmf Version=\"3.0\">"), std::string::npos);
+  ASSERT_NE(text.find("CollectionType=\"Temporal\""), std::string::npos);
+
+  const hid_t file = H5Fopen((dir / "snapshots.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const std::regex item(R"re(<DataItem Dimensions="(\d+)( (\d+))?" NumberType="(\w+)" Precision="(\d)" Format="HDF">snapshots\.h5:([^<]+)</DataItem>)re");
+  std::size_t items = 0, geometries = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    const auto shape = dataset_shape(file, m[6]);
+    ASSERT_FALSE(shape.empty()) << "missing dataset " << m[6];
+    EXPECT_EQ(shape[0], std::stoul(m[1])) << m[6];
+    EXPECT_EQ(shape[0], n) << m[6];
+    EXPECT_EQ(shape.size() == 2 ? shape[1] : 1u, m[3].matched ? std::stoul(m[3]) : 1u) << m[6];
+    if (std::string(m[6]).find("/position") != std::string::npos) ++geometries;
+    ++items;
+  }
+  // 2 ms at 0.5 ms intervals: frames at 0, 0.5, 1, 1.5, 2 ms.
+  EXPECT_EQ(geometries, 5u);
+  EXPECT_GE(items, 5u * 6u);  // position, velocity, density, pressure, kind, id, body per frame
+
+  // Times ascend; the last frame is at the end time.
+  std::vector<double> times;
+  const std::regex time_re(R"re(<Time Value="([^"]+)"/>)re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), time_re); it != std::sregex_iterator(); ++it)
+    times.push_back(std::stod((*it)[1]));
+  ASSERT_EQ(times.size(), 5u);
+  for (std::size_t k = 1; k < times.size(); ++k) EXPECT_GT(times[k], times[k - 1]);
+  EXPECT_NEAR(times.back(), 2e-3, 1e-15);
+
+  // Rows are in id order: the id dataset is 0..n-1.
+  std::vector<std::uint32_t> ids(n);
+  const hid_t d = H5Dopen2(file, "/frames/000004/id", H5P_DEFAULT);
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data()), 0);
+  H5Dclose(d);
+  for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(ids[k], k);
+  H5Fclose(file);
+
+  // Probes: header + one row per probe interval (0.05 ms) + the start.
+  std::ifstream probes(dir / "probes.csv");
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(probes, line))
+    if (!line.empty() && line[0] != '#' && line.rfind("time_s", 0) != 0) ++rows;
+  EXPECT_EQ(rows, 41u);
+
+  std::ifstream sj(dir / "summary.json");
+  const auto j = nlohmann::json::parse(sj);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["particles"], n);
+  EXPECT_GT(j["particle_steps_per_second"].get<double>(), 0.0);
+  EXPECT_EQ(j["parameters"]["kernel"], "wendland_c2");
+}
