@@ -41,12 +41,12 @@ int main(int argc, char** argv) {
   auto* run = cli.add_subcommand("run", "Run a case");
   run->add_option("case", case_file, "Case file (YAML)")->required();
   run->add_option("--out", out_dir, "Output folder (default: runs/<case name>)");
-  run->add_option("--set", sets, "Override a key: --set key.path=value (repeatable)");
+  run->add_option("--set", sets, "Override a key: --set key.path=value (repeatable)")->expected(1)->take_all();
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
   auto* check = cli.add_subcommand("check", "Validate a case and estimate its cost without running it");
   check->add_option("case", case_file, "Case file (YAML)")->required();
-  check->add_option("--set", sets, "Override a key: --set key.path=value (repeatable)");
+  check->add_option("--set", sets, "Override a key: --set key.path=value (repeatable)")->expected(1)->take_all();
   check->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
   bool full = false;

@@ -1,1 +1,4 @@
 # SPDX-License-Identifier: MIT
+# Throughput benchmarks (not part of the test suite): build/bench/bench_throughput --help
+add_executable(bench_throughput throughput.cpp)
+target_link_libraries(bench_throughput PRIVATE hemosph_app)

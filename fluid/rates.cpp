@@ -69,6 +69,9 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const double h = model.h, r2max = W.radius() * W.radius();
   const double delta_h_c0 = model.delta * h * model.c0;
   const double eta2 = model.viscosity_eta2 * h * h;
+  const bool hydrostatic_correction =
+      model.diffusion == DensityDiffusion::fourtakas_2019 && model.gravity.squaredNorm() > 0.0;
+  const double inv_c0_squared = 1.0 / (model.c0 * model.c0);
   const Vec<D> body = model.body_acceleration(time);
   const bool artificial = model.viscosity == ViscosityModel::artificial;
   const bool laminar = !artificial;
@@ -108,8 +111,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       drho += m_j * vij.dot(gradW);
       if (fi && fj && model.diffusion != DensityDiffusion::none) {
         double drho_ji = rho_j - rho_i;
-        if (model.diffusion == DensityDiffusion::fourtakas_2019)
-          drho_ji -= density::hydrostatic_density_difference<D>(model.eos, model.rho0, model.gravity, r);
+        if (hydrostatic_correction)
+          drho_ji -= density::hydrostatic_density_difference<D>(model.rho0, inv_c0_squared, model.gravity, r);
         drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, r2, h, m_j / rho_j);
       }
 

@@ -217,7 +217,8 @@ std::string schema_markdown() {
     }
     std::string def = !k.default_value.empty()     ? "`" + k.default_value + "`"
                       : !k.computed_default.empty() ? k.computed_default
-                      : (k.optional || k.kind == ValueKind::section) ? "(absent)"
+                      : k.kind == ValueKind::section ? ""
+                      : k.optional ? "(absent)"
                                                                      : "**required**";
     std::string meaning = k.meaning;
     if (k.lower || k.upper) {
@@ -225,7 +226,7 @@ std::string schema_markdown() {
       if (k.lower) meaning += (k.lower_inclusive ? ">= " : "> ") + fmt::format("{:g}", *k.lower);
       if (k.lower && k.upper) meaning += ", ";
       if (k.upper) meaning += (k.upper_inclusive ? "<= " : "< ") + fmt::format("{:g}", *k.upper);
-      meaning += " (SI).";
+      meaning += k.unit.empty() ? "." : " (SI).";
     }
     o << "| `" << k.path << "` | " << type << " | " << (k.unit.empty() ? "" : "`" + k.unit + "`") << " | " << def
       << " | " << meaning << " |\n";

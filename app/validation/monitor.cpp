@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
@@ -60,7 +61,10 @@ class StartupChannel final : public Monitor<D> {
     const double err = morris1997::relative_l2(u, ue);
     if (listed) rows_.push_back({fmt::format("L2 velocity error at t = {:g} s", t), err,
                                  fmt::format("Morris 1997 series, t = {:g} s", t), transient_tol_, err <= transient_tol_});
-    if (at_end) {
+    // The steady row only once the slowest start-up mode, exp(-pi^2 nu t / L^2) (Poiseuille decays
+    // faster), has fallen below a tenth of the tolerance; earlier the comparison would be meaningless.
+    const double slowest = std::exp(-std::numbers::pi * std::numbers::pi * nu_ * t / (L_ * L_));
+    if (at_end && slowest < 0.1 * tol_) {
       std::vector<double> steady;
       for (std::size_t i = 0; i < p.n_real; ++i)
         if (p.is_fluid(i)) steady.push_back(exact(p.position[i][1] - y0_, std::numeric_limits<double>::infinity()));

@@ -4,17 +4,18 @@
 // density difference between the two positions under gravity g:
 //   p^H_j - p^H_i = rho0 g . (x_j - x_i),  rho^H_ji = EOS^-1(p^H difference) - rho0.
 // This removes the spurious flux that plain delta-SPH drives down a hydrostatic column.
+// Across one kernel support the hydrostatic pressure change is a tiny fraction of the Tait B, so the
+// EOS inverse is linearised: rho^H_ji = (p^H_j - p^H_i) / c0^2, exact for the linear EOS and within
+// (gamma - 1)/2 * rho0 |g| 2h / B (below 1e-4 for Eq. 3-19 sound speeds) of Fourtakas's Tait form.
 #pragma once
-#include "fluid/eos/eos.hpp"
 #include "fluid/vec.hpp"
 
 namespace hemosph::fluid::density {
 
+// x_ij = x_i - x_j; inv_c0_squared = 1 / c0^2.
 template <int D>
-double hydrostatic_density_difference(const Eos& eos, double rho0, const Vec<D>& gravity, const Vec<D>& x_ij) {
-  const double dp = -rho0 * gravity.dot(x_ij);  // p^H(x_j) - p^H(x_i), with x_ij = x_i - x_j
-  const double p_ref = eos_pressure(eos, rho0);
-  return eos_density(eos, p_ref + dp) - rho0;
+double hydrostatic_density_difference(double rho0, double inv_c0_squared, const Vec<D>& gravity, const Vec<D>& x_ij) {
+  return -rho0 * gravity.dot(x_ij) * inv_c0_squared;
 }
 
 }  // namespace hemosph::fluid::density

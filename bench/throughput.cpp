@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// Throughput of the fluid step on a standard 3D scene: a channel periodic along x and z between
+// walls of dynamic boundary particles, Wendland C2 with h = 1.3 dp, symplectic, laminar viscosity,
+// Fourtakas density diffusion. For each particle count and thread count: warm-up steps, then
+// repeats of timed steps; prints particle-steps/s (median of the repeats, with min and max), pair
+// interactions/s and the time split by stage.
+//   bench_throughput [N ...] [--steps S] [--repeats R] [--threads T ...]
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "app/case/reader.hpp"
+#include "app/scene.hpp"
+
+using namespace hemosph;
+
+namespace {
+
+std::unique_ptr<app::Scene<3>> channel(double target_particles) {
+  // Cube-ish channel of n x n x n spacings, n chosen for the target count.
+  const int n = std::max(8, static_cast<int>(std::lround(std::cbrt(target_particles))));
+  const double dp = 1e-5, L = n * dp;
+  const std::string yaml = fmt::format(R"(
+name: bench_channel_3d
+dimension: 3
+domain: {{min: [0, 0, 0], max: [{L}, {L}, {L}], periodic: [x, z]}}
+particles: {{spacing: {dp}, smoothing_ratio: 1.3, kernel: wendland_c2}}
+fluid: {{kinematic_viscosity: 1.0e-6 m^2/s, sound_speed: 1 m/s}}
+body_force: {{mean: [10 m/s^2, 0, 0]}}
+walls: [{{side: y_min}}, {{side: y_max}}]
+methods: {{viscosity: morris_1997, density_diffusion: fourtakas_2019}}
+time: {{end: 1 s}}
+)",
+                                       fmt::arg("L", L), fmt::arg("dp", dp));
+  return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<double> counts;
+  std::vector<int> threads;
+  int steps = 20, repeats = 3;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--steps" && k + 1 < argc) steps = std::atoi(argv[++k]);
+    else if (a == "--repeats" && k + 1 < argc) repeats = std::atoi(argv[++k]);
+    else if (a == "--threads") {
+      while (k + 1 < argc && argv[k + 1][0] != '-') threads.push_back(std::atoi(argv[++k]));
+    } else counts.push_back(std::atof(a.c_str()));
+  }
+  if (counts.empty()) counts = {25000, 100000};
+  if (threads.empty()) threads = {1, omp_get_num_procs()};
+
+  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9}\n", "particles", "threads",
+             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %");
+  for (double target : counts) {
+    for (int t : threads) {
+      omp_set_num_threads(t);
+      auto scene = channel(target);
+      auto& solver = *scene->solver;
+      solver.initialize();
+      for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up
+      std::vector<double> rates;
+      const auto st0 = solver.stage_seconds();
+      const auto pairs0 = solver.pair_interactions();
+      double total_wall = 0.0;
+      for (int r = 0; r < repeats; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int s = 0; s < steps; ++s) solver.advance(1e9);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        total_wall += wall;
+        rates.push_back(static_cast<double>(solver.particles().n_real) * steps / wall);
+      }
+      std::sort(rates.begin(), rates.end());
+      const auto& st = solver.stage_seconds();
+      const double nb = st.neighbours - st0.neighbours, ra = st.rates - st0.rates, in = st.integrate - st0.integrate;
+      const double sum = nb + ra + in;
+      const double pairs = static_cast<double>(solver.pair_interactions() - pairs0);
+      fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f}\n",
+                 solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(), pairs / total_wall,
+                 pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)), 100 * nb / sum,
+                 100 * ra / sum, 100 * in / sum);
+    }
+  }
+}
