@@ -65,6 +65,11 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.h = r.quantity("particles.smoothing_ratio") * m.dp;
   m.kernel = *fluid::kernel_by_name(r.choice("particles.kernel"));
   const double radius = m.support_radius();
+  if (radius < 2.0 * m.dp * (1.0 - 1e-9))
+    r.fail("particles.smoothing_ratio",
+           fmt::format("gives the {} kernel a support radius of {:.3g} dp; it needs at least 2 dp to reach enough "
+                       "neighbours (smoothing_ratio >= {:.3g} for this kernel)",
+                       fluid::kernel_name(m.kernel), radius / m.dp, 2.0 / fluid::kernel_support(m.kernel)));
   if (m.dp > 0.5 * (domain.hi - domain.lo).minCoeff())
     r.fail("particles.spacing", fmt::format("{:g} m is more than half the smallest domain extent ({:g} m)", m.dp,
                                             (domain.hi - domain.lo).minCoeff()));

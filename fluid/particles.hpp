@@ -48,7 +48,7 @@ class ParticleSet {
   Field<Vec<D>> position_rate{"position_rate", "m/s", kSorted};  // dx/dt incl. XSPH (Eq. 3-8)
   // Integrator state at the start of the step (symplectic) or the previous step (Verlet).
   Field<Vec<D>> position0{"position_start", "m", kSorted | kCheckpoint};
-  Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint};
+  Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint | kImaged};
   Field<double> density0{"density_start", "kg/m^3", kSorted | kCheckpoint};
   // Sub-particle-scale stress (laminar_sps only).
   Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};

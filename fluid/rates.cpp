@@ -38,7 +38,8 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
 
 // Sub-particle-scale stress from the velocity gradient of Eq. 3-5 (fluid particles; walls carry none).
 template <class Shape, int D>
-void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W) {
+void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+              const Field<Vec<D>>& velocity) {
   const double r2max = W.radius() * W.radius();
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static)
@@ -48,7 +49,7 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
       p.sps_stress[i] = Mat<D>::Zero();
       continue;
     }
-    const Vec<D> xi = p.position[i], vi = p.velocity[i];
+    const Vec<D> xi = p.position[i], vi = velocity[i];
     Mat<D> grad_v = Mat<D>::Zero();
     cells.for_each_candidate(xi, [&](std::uint32_t j) {
       if (j == i) return;
@@ -56,7 +57,7 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
       const double r2 = r.squaredNorm();
       if (r2 >= r2max) return;
       const Vec<D> gradW = W.gradient_factor(std::sqrt(r2)) * r;
-      grad_v -= (p.mass[j] / (0.5 * (p.density[i] + p.density[j]))) * (vi - p.velocity[j]) * gradW.transpose();
+      grad_v -= (p.mass[j] / (0.5 * (p.density[i] + p.density[j]))) * (vi - velocity[j]) * gradW.transpose();
     });
     p.sps_stress[i] = viscosity::sps_stress<D>(grad_v, p.density[i], model.dp, model.sps_smagorinsky, model.sps_blin);
   }
@@ -65,7 +66,7 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
 
 template <class Shape, int D>
 RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
-                     double time) {
+                     double time, const Field<Vec<D>>& viscous_velocity) {
   const double h = model.h, r2max = W.radius() * W.radius();
   const double delta_h_c0 = model.delta * h * model.c0;
   const double eta2 = model.viscosity_eta2 * h * h;
@@ -86,7 +87,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const bool fi = p.is_fluid(i);
-    const Vec<D> xi = p.position[i], vi = p.velocity[i];
+    const Vec<D> xi = p.position[i], vi = p.velocity[i], vvi = viscous_velocity[i];
     const double rho_i = p.density[i], p_i = p.pressure[i], mu_i = p.viscosity[i];
     const double p_over_rho2_i = p_i / (rho_i * rho_i);
     Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero();
@@ -127,7 +128,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
         acc -= (m_j * pi_ij) * gradW;
       }
       if (laminar) {
-        Vec<D> v_visc = vij;
+        Vec<D> v_visc = vvi - viscous_velocity[j];
         if (fi != fj) {  // no-slip: extrapolate the fluid velocity through the wall surface
           const std::size_t b = fi ? j : i;
           const Vec<D> x_fluid_minus_wall = fi ? r : Vec<D>(-r);
@@ -161,19 +162,21 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 }  // namespace
 
 template <int D>
-RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time) {
+RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
+                         bool lagged_viscosity) {
+  const Field<Vec<D>>& viscous_velocity = lagged_viscosity ? p.velocity0 : p.velocity;
   return std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
         const Kernel<Shape, D> W(model.h);
         if (model.density == DensityModel::summation) summation_density(p, cells, model, W);
-        if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W);
-        return main_pass(p, cells, model, W, time);
+        if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
+        return main_pass(p, cells, model, W, time, viscous_velocity);
       },
       model.kernel);
 }
 
-template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double);
-template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double);
+template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, bool);
+template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, bool);
 
 }  // namespace hemosph::fluid

@@ -21,7 +21,10 @@ struct RatesStats {
 
 // Requires: pressure of all particles (incl. images) up to date, images built, cells built over
 // [0, n_total). With DensityModel::summation the density (and pressure) is computed here first.
+// lagged_viscosity: the laminar and SPS terms use velocity0 (the previous step's velocity) instead
+// of the current one; the Verlet integrator needs it (see integrators/verlet.hpp).
 template <int D>
-RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time);
+RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
+                         bool lagged_viscosity = false);
 
 }  // namespace hemosph::fluid

@@ -104,10 +104,18 @@ template <int D>
 void Solver<D>::evaluate(double t) {
   update_neighbours();
   const auto t0 = Clock::now();
-  stats_ = compute_rates(p_, cells_, m_, t);
+  // Verlet's leapfrog steps take the viscous terms at the previous step's velocity (not at the
+  // Euler steps, nor at the first step, which is one).
+  const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
+  stats_ = compute_rates(p_, cells_, m_, t, lagged);
   pairs_total_ += stats_.pairs;
   seconds_.rates += seconds_since(t0);
   fresh_ = true;
+}
+
+template <int D>
+bool Solver<D>::verlet_euler_step() const {
+  return m_.verlet_reset_steps <= 1 || step_ % static_cast<std::uint64_t>(m_.verlet_reset_steps) == 0;
 }
 
 template <int D>
@@ -137,8 +145,7 @@ double Solver<D>::advance(double dt_max) {
     seconds_.integrate += seconds_since(t0);
   } else {
     const auto t0 = Clock::now();
-    const bool euler = m_.verlet_reset_steps <= 1 || step_ % static_cast<std::uint64_t>(m_.verlet_reset_steps) == 0;
-    integrators::verlet_step(p_, m_, dt, euler);
+    integrators::verlet_step(p_, m_, dt, verlet_euler_step());
     seconds_.integrate += seconds_since(t0);
   }
   t_ += dt;

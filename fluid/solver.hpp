@@ -50,6 +50,7 @@ class Solver {
   void evaluate(double t);
   void update_neighbours();
   void check_state() const;
+  bool verlet_euler_step() const;  // is the next Verlet step one of the periodic Euler steps
 
   Model<D> m_;
   Domain<D> d_;

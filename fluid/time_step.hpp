@@ -4,8 +4,10 @@
 //                 relative-velocity term is always counted, as in Monaghan & Kos 1999, so that
 //                 a flow with |u| not << c is still bounded; alpha = 0 without artificial viscosity)
 //   force         dt_f  = lambda_2 sqrt(h / max_i |f_i|)                          (Eq. 4-3)
-//   viscous       dt_nu = 0.125 h^2 / nu_max          (explicit laminar viscosity only)
-//   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default).
+//   viscous       dt_nu = 0.125 h^2 / nu_max          (explicit laminar viscosity only; half
+//                 that with Verlet, whose leapfrog step spans 2 dt)
+//   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default; the acoustic and
+//   viscous limits are halved for the Verlet scheme, see below).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -33,8 +35,16 @@ TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, 
   TimeStepLimits L;
   const double alpha = m.viscosity == ViscosityModel::artificial ? m.artificial_alpha : 0.0;
   L.acoustic = m.cfl_acoustic * m.h / (c_max * (1.0 + 0.6 * alpha) + max_mu);
+  // The two-step leapfrog of Verlet is stable for oscillations up to omega dt = 1, half the range
+  // of the symplectic scheme (omega dt = 2): its acoustic step is halved (measured: the hydrostatic
+  // column blew up with Verlet at lambda_1 = 0.3 and 0.4, ran at 0.2; symplectic ran at 0.6).
+  if (m.integrator == IntegratorKind::verlet) L.acoustic *= 0.5;
   if (max_force > 0.0) L.force = m.cfl_force * std::sqrt(m.h / max_force);
-  if (m.viscosity != ViscosityModel::artificial && nu_max > 0.0) L.viscous = m.cfl_viscous * m.h * m.h / nu_max;
+  if (m.viscosity != ViscosityModel::artificial && nu_max > 0.0) {
+    L.viscous = m.cfl_viscous * m.h * m.h / nu_max;
+    // Verlet advances the (lagged) viscous term over 2 dt: half the step for the same stability.
+    if (m.integrator == IntegratorKind::verlet) L.viscous *= 0.5;
+  }
   return L;
 }
 

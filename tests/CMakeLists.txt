@@ -27,3 +27,7 @@ hemosph_test(test_validation validation
 add_test(NAME validate_full COMMAND hemosph validate --full --out ${CMAKE_BINARY_DIR}/validate_full
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 3600)
+
+add_test(NAME paraview_opens_xdmf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/paraview_open.sh $<TARGET_FILE:hemosph>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraview_opens_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 77)

@@ -4,6 +4,11 @@
 // and every `reset` steps an Euler step (v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt D^n) that
 // re-couples the two leapfrog sequences (the dissertation's "stop divergence" step; Eq. 4-6 prints
 // 0.5 dt F without the square). One rate evaluation per step. velocity0/density0 hold step n-1.
+// The leapfrog update is unstable for a diffusion term (Richardson's scheme): with the laminar
+// viscosity at its explicit limit the run blew up within 300 steps even with an Euler step every
+// 5 steps. So on the leapfrog steps the viscous and SPS terms are evaluated at v^{n-1} (lagged
+// diffusion, as leapfrog ocean models do): a forward-Euler step of 2 dt for the dissipative part,
+// stable under half the usual viscous time-step limit (time_step.hpp).
 #pragma once
 #include <algorithm>
 #include <cstdint>

@@ -19,3 +19,15 @@ TEST(Hydrostatic, QuickCasePasses) {
     EXPECT_TRUE(row.pass) << row.metric;
   }
 }
+
+TEST(Hydrostatic, QuickCasePassesWithVerlet) {
+  // Verlet with its halved acoustic step (time_step.hpp) holds the column as well as symplectic.
+  const auto r = run_validation_case(HEMOSPH_SOURCE_DIR "/cases/validation/hydrostatic_2d.yaml", false,
+                                     (std::filesystem::temp_directory_path() / "hemosph_test_validation").string(),
+                                     {"methods.integrator=verlet"});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  for (const auto& row : r.rows) {
+    std::printf("  %-60s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
+    EXPECT_TRUE(row.pass) << row.metric;
+  }
+}

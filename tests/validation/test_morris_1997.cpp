@@ -77,3 +77,14 @@ TEST(Morris1997, PoiseuilleConvergesAtSecondOrder) {
   }
   EXPECT_LT(errors.back(), 2e-3);  // measured 9.0e-4 at L/40
 }
+
+TEST(Morris1997, OtherMethodsPassThePoiseuilleQuickCase) {
+  // The same quick case (L/20) with the other integrator, density and viscosity models: each stays
+  // within the 1 % tolerance (measured: Verlet 0.45 %, summation 0.46 %, laminar + SPS 0.45 %,
+  // linear EOS 0.45 % at steady state).
+  for (const char* set : {"methods.integrator=verlet", "methods.density=summation", "methods.viscosity=laminar_sps",
+                          "fluid.eos=linear"}) {
+    std::printf("%s\n", set);
+    expect_all_rows_pass(run_validation_case(kCases + "poiseuille_2d.yaml", false, kOut, {set}));
+  }
+}
