@@ -35,6 +35,15 @@ void write_dataset(hid_t group, const std::string& name, hid_t type, const std::
     throw std::runtime_error("HDF5: cannot write dataset " + name);
 }
 
+// One integer field, rows permuted to id order.
+template <class T>
+void write_integers(hid_t group, const fluid::FieldBase& f, const std::vector<std::size_t>& row, hid_t type) {
+  std::vector<T> data(row.size());
+  const auto* src = static_cast<const T*>(f.raw());
+  for (std::size_t i = 0; i < row.size(); ++i) data[row[i]] = src[i];
+  write_dataset(group, f.name(), type, data, row.size(), 1);
+}
+
 void write_attribute(hid_t obj, const char* name, hid_t type, const void* value) {
   H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
   H5Handle attr{H5Acreate2(obj, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
@@ -85,30 +94,18 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
         frame.fields.push_back({f->name(), "Float", 8, out_comps});
         break;
       }
-      case fluid::ElementType::u8: {
-        std::vector<std::uint8_t> data(n);
-        const auto* src = static_cast<const std::uint8_t*>(f->raw());
-        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
-        write_dataset(group.id, f->name(), H5T_NATIVE_UINT8, data, n, 1);
+      case fluid::ElementType::u8:
+        write_integers<std::uint8_t>(group.id, *f, row, H5T_NATIVE_UINT8);
         frame.fields.push_back({f->name(), "UChar", 1, 1});
         break;
-      }
-      case fluid::ElementType::u32: {
-        std::vector<std::uint32_t> data(n);
-        const auto* src = static_cast<const std::uint32_t*>(f->raw());
-        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
-        write_dataset(group.id, f->name(), H5T_NATIVE_UINT32, data, n, 1);
+      case fluid::ElementType::u32:
+        write_integers<std::uint32_t>(group.id, *f, row, H5T_NATIVE_UINT32);
         frame.fields.push_back({f->name(), "UInt", 4, 1});
         break;
-      }
-      case fluid::ElementType::i32: {
-        std::vector<std::int32_t> data(n);
-        const auto* src = static_cast<const std::int32_t*>(f->raw());
-        for (std::size_t i = 0; i < n; ++i) data[row[i]] = src[i];
-        write_dataset(group.id, f->name(), H5T_NATIVE_INT32, data, n, 1);
+      case fluid::ElementType::i32:
+        write_integers<std::int32_t>(group.id, *f, row, H5T_NATIVE_INT32);
         frame.fields.push_back({f->name(), "Int", 4, 1});
         break;
-      }
     }
   }
   if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
