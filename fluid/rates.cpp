@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/rates.hpp"
+#include "fluid/parallel.hpp"
 
 #include <cmath>
 
@@ -13,20 +14,27 @@
 namespace hemosph::fluid {
 namespace {
 
+// Whether the pair loops of this evaluation are worth a parallel region (see parallel.hpp): the
+// lattice neighbour count of the kernel support times the particles.
+template <int D>
+bool parallel_pairs(const ParticleSet<D>& p, const Model<D>& m) {
+  const double s = m.support_radius() / m.dp;
+  const double neighbours = D == 2 ? 3.14159 * s * s : 4.18879 * s * s * s;
+  return static_cast<double>(p.n_real) * neighbours > kParallelPairs;
+}
+
 // Density by kernel summation, Eq. 2-38 (self contribution included).
 template <class Shape, int D>
 void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W) {
-  const double r2max = W.radius() * W.radius();
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static)
+  const bool parallel = parallel_pairs(p, model);
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const Vec<D> xi = p.position[i];
-    double rho = p.mass[i] * W.value(0.0);
-    cells.for_each_candidate(xi, [&](std::uint32_t j) {
-      if (j == i) return;
-      const double r2 = (xi - p.position[j]).squaredNorm();
-      if (r2 < r2max) rho += p.mass[j] * W.value(std::sqrt(r2));
+    double rho = 0.0;  // the particle's own entry (r = 0) is included
+    cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>&, double r2) {
+      rho += p.mass[j] * W.value(std::sqrt(r2));
     });
     if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
     p.density[i] = rho;
@@ -40,9 +48,9 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
 template <class Shape, int D>
 void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
               const Field<Vec<D>>& velocity) {
-  const double r2max = W.radius() * W.radius();
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static)
+  const bool parallel = parallel_pairs(p, model);
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (!p.is_fluid(i)) {
@@ -51,11 +59,8 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
     }
     const Vec<D> xi = p.position[i], vi = velocity[i];
     Mat<D> grad_v = Mat<D>::Zero();
-    cells.for_each_candidate(xi, [&](std::uint32_t j) {
+    cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i) return;
-      const Vec<D> r = xi - p.position[j];
-      const double r2 = r.squaredNorm();
-      if (r2 >= r2max) return;
       const Vec<D> gradW = W.gradient_factor(std::sqrt(r2)) * r;
       grad_v -= (p.mass[j] / (0.5 * (p.density[i] + p.density[j]))) * (vi - velocity[j]) * gradW.transpose();
     });
@@ -66,8 +71,9 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
 
 template <class Shape, int D>
 RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
-                     double time, const Field<Vec<D>>& viscous_velocity) {
-  const double h = model.h, r2max = W.radius() * W.radius();
+                     double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
+  const double h = model.h;
+  const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
   const double delta_h_c0 = model.delta * h * model.c0;
   const double eta2 = model.viscosity_eta2 * h * h;
   const bool hydrostatic_correction =
@@ -80,51 +86,62 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool xsph = model.xsph_epsilon != 0.0;
   const bool continuity = model.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
+  const auto n_all = static_cast<std::int64_t>(p.n_total);
+  ws.inv_density.resize(p.n_total);
+  ws.pressure_over_density2.resize(p.n_total);
+#pragma omp parallel for schedule(static) if (n_all > kParallelParticleLoop)
+  for (std::int64_t k = 0; k < n_all; ++k) {
+    const auto j = static_cast<std::size_t>(k);
+    ws.inv_density[j] = 1.0 / p.density[j];
+    ws.pressure_over_density2[j] = p.pressure[j] * ws.inv_density[j] * ws.inv_density[j];
+  }
+  const double* inv_rho = ws.inv_density.data();
+  const double* p_rho2 = ws.pressure_over_density2.data();
+  const bool parallel = parallel_pairs(p, model);
 
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0;
   std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c) reduction(+ : pairs)
+#pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c) reduction(+ : pairs) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const bool fi = p.is_fluid(i);
     const Vec<D> xi = p.position[i], vi = p.velocity[i], vvi = viscous_velocity[i];
-    const double rho_i = p.density[i], p_i = p.pressure[i], mu_i = p.viscosity[i];
-    const double p_over_rho2_i = p_i / (rho_i * rho_i);
+    const double rho_i = p.density[i], mu_i = p.viscosity[i];
+    const double p_over_rho2_i = p_rho2[i], inv_rho_i = inv_rho[i];
     Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero();
     double drho = 0.0, mu_max_i = 0.0;
     std::uint64_t pairs_i = 0;
 
-    cells.for_each_candidate(xi, [&](std::uint32_t j) {
+    cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i) return;
       const bool fj = p.is_fluid(j);
       if (!fi && !fj) return;  // wall-wall pairs carry nothing
-      const Vec<D> r = xi - p.position[j];
-      const double r2 = r.squaredNorm();
-      if (r2 >= r2max) return;
       ++pairs_i;
       const double rr = std::sqrt(r2);
       const Vec<D> gradW = W.gradient_factor(rr) * r;
       const double r_dot_gradW = r.dot(gradW);
       const Vec<D> vij = vi - p.velocity[j];
-      const double m_j = p.mass[j], rho_j = p.density[j];
+      const double m_j = p.mass[j];
+      const double inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
 
       // Continuity, Eq. 2-43, with density diffusion between fluid particles.
       drho += m_j * vij.dot(gradW);
       if (fi && fj && model.diffusion != DensityDiffusion::none) {
-        double drho_ji = rho_j - rho_i;
+        double drho_ji = p.density[j] - rho_i;
         if (hydrostatic_correction)
           drho_ji -= density::hydrostatic_density_difference<D>(model.rho0, inv_c0_squared, model.gravity, r);
-        drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, r2, h, m_j / rho_j);
+        drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, inv_r2_eta2, m_j * inv_rho[j]);
       }
 
       // Symmetric pressure gradient, Eq. 2-47.
-      acc -= (m_j * (p_over_rho2_i + p.pressure[j] / (rho_j * rho_j))) * gradW;
+      acc -= (m_j * (p_over_rho2_i + p_rho2[j])) * gradW;
 
       const double v_dot_r = vij.dot(r);
-      const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, r2);
+      const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
       mu_max_i = std::max(mu_max_i, std::abs(mu_ij));
       if (artificial) {
-        const double pi_ij = viscosity::monaghan_pi(model.artificial_alpha, model.c0, mu_ij, v_dot_r, 0.5 * (rho_i + rho_j));
+        const double pi_ij =
+            viscosity::monaghan_pi(model.artificial_alpha, model.c0, mu_ij, v_dot_r, 0.5 * (rho_i + p.density[j]));
         acc -= (m_j * pi_ij) * gradW;
       }
       if (laminar) {
@@ -135,11 +152,14 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
           const double d_fluid = x_fluid_minus_wall.dot(p.wall_normal[b]) - p.wall_distance[b];
           v_visc *= viscosity::morris_noslip_beta(d_fluid, p.wall_distance[b], model.noslip_beta_max);
         }
-        acc += (m_j * viscosity::morris_coefficient(mu_i, p.viscosity[j], rho_i, rho_j, r_dot_gradW, r2, eta2)) * v_visc;
+        const double inv_r2_visc = eta2 == eta2_monaghan ? inv_r2_eta2 : 1.0 / (r2 + eta2);
+        acc += (m_j * viscosity::morris_coefficient(mu_i, p.viscosity[j], inv_rho_i * inv_rho[j], r_dot_gradW,
+                                                    inv_r2_visc)) *
+               v_visc;
       }
       if (sps && fi && fj)
-        acc += m_j * ((p.sps_stress[i] / (rho_i * rho_i) + p.sps_stress[j] / (rho_j * rho_j)) * gradW);
-      if (xsph && fi && fj) xsph_sum -= xsph_weight(model.xsph_epsilon, m_j, rho_i, rho_j, W.value(rr)) * vij;
+        acc += m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
+      if (xsph && fi && fj) xsph_sum -= xsph_weight(model.xsph_epsilon, m_j, rho_i, p.density[j], W.value(rr)) * vij;
     });
 
     pairs += pairs_i;
@@ -163,7 +183,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 
 template <int D>
 RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         bool lagged_viscosity) {
+                         RatesWorkspace& workspace, bool lagged_viscosity) {
   const Field<Vec<D>>& viscous_velocity = lagged_viscosity ? p.velocity0 : p.velocity;
   return std::visit(
       [&](auto shape) {
@@ -171,12 +191,12 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
         const Kernel<Shape, D> W(model.h);
         if (model.density == DensityModel::summation) summation_density(p, cells, model, W);
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
-        return main_pass(p, cells, model, W, time, viscous_velocity);
+        return main_pass(p, cells, model, W, time, viscous_velocity, workspace);
       },
       model.kernel);
 }
 
-template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, bool);
-template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, bool);
+template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&, bool);
+template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&, bool);
 
 }  // namespace hemosph::fluid

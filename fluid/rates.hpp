@@ -4,6 +4,7 @@
 // gathers its own sums (no scatter), so the result does not depend on the thread count.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
@@ -19,12 +20,18 @@ struct RatesStats {
   std::uint64_t pairs = 0;  // interacting pairs (r < support), counted once per ordered pair
 };
 
+// Per-particle values the pair loop reads instead of dividing per pair; reused between calls.
+struct RatesWorkspace {
+  std::vector<double> inv_density;             // 1 / rho
+  std::vector<double> pressure_over_density2;  // p / rho^2
+};
+
 // Requires: pressure of all particles (incl. images) up to date, images built, cells built over
 // [0, n_total). With DensityModel::summation the density (and pressure) is computed here first.
 // lagged_viscosity: the laminar and SPS terms use velocity0 (the previous step's velocity) instead
 // of the current one; the Verlet integrator needs it (see integrators/verlet.hpp).
 template <int D>
 RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         bool lagged_viscosity = false);
+                         RatesWorkspace& workspace, bool lagged_viscosity = false);
 
 }  // namespace hemosph::fluid

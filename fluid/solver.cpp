@@ -8,6 +8,7 @@
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
 #include "fluid/neighbours/periodic_images.hpp"
+#include "fluid/parallel.hpp"
 #include "fluid/simulation_error.hpp"
 
 namespace hemosph::fluid {
@@ -81,11 +82,11 @@ void Solver<D>::update_neighbours() {
   const auto t0 = Clock::now();
   const auto n = static_cast<std::int64_t>(p_.n_real);
   p_.resize_images(0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t i = 0; i < n; ++i) d_.wrap(p_.position[static_cast<std::size_t>(i)]);
   check_state();
   if (m_.density == DensityModel::continuity) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
     for (std::int64_t i = 0; i < n; ++i)
       p_.pressure[static_cast<std::size_t>(i)] = eos_pressure(m_.eos, p_.density[static_cast<std::size_t>(i)]);
   }
@@ -107,7 +108,7 @@ void Solver<D>::evaluate(double t) {
   // Verlet's leapfrog steps take the viscous terms at the previous step's velocity (not at the
   // Euler steps, nor at the first step, which is one).
   const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
-  stats_ = compute_rates(p_, cells_, m_, t, lagged);
+  stats_ = compute_rates(p_, cells_, m_, t, workspace_, lagged);
   pairs_total_ += stats_.pairs;
   seconds_.rates += seconds_since(t0);
   fresh_ = true;

@@ -57,6 +57,7 @@ class Solver {
   ParticleSet<D> p_;
   CellList<D> cells_;
   RatesStats stats_;
+  RatesWorkspace workspace_;
   bool fresh_ = false;
   double t_ = 0.0;
   std::uint64_t step_ = 0;

@@ -7,7 +7,9 @@ function(hemosph_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hemosph_app GTest::gtest_main HDF5::HDF5)
   target_compile_definitions(${name} PRIVATE HEMOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # ctest runs two tests at once on two cores: one OpenMP thread each, or the spinning threads of
+  # two processes fight over the cores (a 8 s test took 120 s). Tests that need threads set them.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 hemosph_test(test_fluid fluid
@@ -18,7 +20,7 @@ hemosph_test(test_app app
 
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
-set_tests_properties(broken_cases_cli PROPERTIES LABELS app)
+set_tests_properties(broken_cases_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1)
 
 hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp)
@@ -30,4 +32,4 @@ set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 3600)
 
 add_test(NAME paraview_opens_xdmf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/paraview_open.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR})
-set_tests_properties(paraview_opens_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 77)
+set_tests_properties(paraview_opens_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 77 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -7,10 +7,11 @@
 
 namespace hemosph::fluid::density {
 
-// The j-term; density_difference is rho_j - rho_i (Fourtakas et al. 2019 pass its dynamic part).
-inline double diffusion_term(double delta_h_c0, double density_difference, double r_dot_gradW, double r2, double h,
+// The j-term; density_difference is rho_j - rho_i (Fourtakas et al. 2019 pass its dynamic part),
+// inv_r2_eta2 = 1/(|x_ij|^2 + 0.01 h^2).
+inline double diffusion_term(double delta_h_c0, double density_difference, double r_dot_gradW, double inv_r2_eta2,
                              double volume_j) {
-  return delta_h_c0 * 2.0 * density_difference * (-r_dot_gradW) / (r2 + 0.01 * h * h) * volume_j;
+  return delta_h_c0 * 2.0 * density_difference * (-r_dot_gradW) * inv_r2_eta2 * volume_j;
 }
 
 }  // namespace hemosph::fluid::density

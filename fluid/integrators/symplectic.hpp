@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "fluid/model.hpp"
+#include "fluid/parallel.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::fluid::integrators {
@@ -20,7 +21,7 @@ template <int D>
 void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     p.position0[i] = p.position[i];
@@ -40,7 +41,7 @@ template <int D>
 void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (p.is_fluid(i)) {

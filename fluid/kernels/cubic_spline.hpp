@@ -33,6 +33,14 @@ struct CubicSpline {
     }
     return 0.0;
   }
+  static constexpr double dw_over_q(double q) {
+    if (q < 1.0) return -3.0 + 2.25 * q;
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.75 * t * t / q;
+    }
+    return 0.0;
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

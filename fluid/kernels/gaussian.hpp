@@ -24,6 +24,7 @@ struct Gaussian {
   }
   static double w(double q) { return q < support ? std::exp(-q * q) : 0.0; }
   static double dw(double q) { return q < support ? -2.0 * q * std::exp(-q * q) : 0.0; }
+  static double dw_over_q(double q) { return q < support ? -2.0 * std::exp(-q * q) : 0.0; }
 };
 
 }  // namespace hemosph::fluid::kernels

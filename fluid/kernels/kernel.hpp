@@ -31,8 +31,16 @@ class Kernel {
   double radius() const { return radius_; }          // support radius k h
   double value(double r) const { return norm_ * Shape::w(r * inv_h_); }
   double derivative(double r) const { return norm_ * inv_h_ * Shape::dw(r * inv_h_); }  // dW/dr
-  // grad_i W_ij = gradient_factor(r) * (x_i - x_j); zero for coincident points.
-  double gradient_factor(double r) const { return r > 0.0 ? derivative(r) / r : 0.0; }
+  // grad_i W_ij = gradient_factor(r) * (x_i - x_j) = (dW/dr / r) (x_i - x_j). Shapes that can give
+  // dw/dq / q without a division (Wendland, cubic, Lucy, Gaussian) provide dw_over_q.
+  double gradient_factor(double r) const {
+    const double q = r * inv_h_;
+    if constexpr (requires { Shape::dw_over_q(q); }) {
+      return norm_ * inv_h_ * inv_h_ * Shape::dw_over_q(q);
+    } else {
+      return q > 0.0 ? norm_ * inv_h_ * inv_h_ * Shape::dw(q) / q : 0.0;
+    }
+  }
 
  private:
   double h_, inv_h_, radius_, norm_;

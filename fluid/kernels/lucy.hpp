@@ -26,6 +26,11 @@ struct Lucy {
     const double t = 1.0 - q;
     return -12.0 * q * t * t;
   }
+  static constexpr double dw_over_q(double q) {
+    if (q >= 1.0) return 0.0;
+    const double t = 1.0 - q;
+    return -12.0 * t * t;
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

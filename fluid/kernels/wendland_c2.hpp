@@ -26,6 +26,11 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * q * t * t * t;
   }
+  static constexpr double dw_over_q(double q) {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * t * t * t;
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Cell-linked-list neighbour search with the sorted 64-bit cell-key method of dissertation
 // section 4.3.2: key = (cell index << 32) | particle index, keys sorted (LSD radix sort on the cell
-// bits, O(N)), and a cell's particles found where the high 32 bits change. Cells are as wide as the
-// kernel support, so the neighbours of a particle lie in the 3^D cells around it; the cells of one
-// x-row are contiguous in the sorted order, so a row is one range [start(c-1), start(c+2)).
+// bits, O(N)), and a cell's particles found where the high 32 bits change. Cells are half the kernel
+// support wide, so the neighbours of a particle lie in the 5^D cells around it; the cells of one
+// x-row are contiguous in the sorted order, so a row is one range [start(c-2), start(c+3)).
+// The list keeps a copy of the positions in that order, so the distance tests stream through
+// memory; only the neighbours found are looked up by index.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -21,20 +23,22 @@ namespace hemosph::fluid {
 template <int D>
 class CellList {
  public:
-  // A grid of cells of width >= cell_size covering [lo, hi], plus one empty layer of cells around it
-  // so that the 3^D stencil never leaves the grid.
-  void configure(const Vec<D>& lo, const Vec<D>& hi, double cell_size) {
-    cell_ = cell_size;
-    inv_cell_ = 1.0 / cell_size;
+  // A grid covering [lo, hi] for neighbours within `radius`: cells of width radius / split, searched
+  // split cells deep around a particle's own cell, plus `split` empty layers of cells around the grid
+  // so that the stencil never leaves it. split = 2 scans 15.6 r^3 of space per particle instead of
+  // 27 r^3 (3D), 42 % fewer distance tests.
+  void configure(const Vec<D>& lo, const Vec<D>& hi, double radius, int split = 2) {
+    split_ = split;
+    cell_ = radius / split;
+    inv_cell_ = 1.0 / cell_;
     std::uint64_t total = 1;
     for (int a = 0; a < D; ++a) {
-      dims_[a] = static_cast<std::int64_t>(std::ceil((hi[a] - lo[a]) * inv_cell_)) + 2;
-      if (dims_[a] < 3) dims_[a] = 3;
+      dims_[a] = static_cast<std::int64_t>(std::ceil((hi[a] - lo[a]) * inv_cell_)) + 2 * split;
       total *= static_cast<std::uint64_t>(dims_[a]);
     }
     if (total >= (std::uint64_t{1} << 32) - 1)
       throw std::runtime_error("cell grid too large (more than 2^32 cells): domain too big for the kernel support");
-    origin_ = lo - Vec<D>::Constant(cell_);
+    origin_ = lo - Vec<D>::Constant(split * cell_);
     n_cells_ = static_cast<std::uint32_t>(total);
     cell_start_.assign(n_cells_ + 1, 0);
   }
@@ -54,9 +58,11 @@ class CellList {
     }
     radix_sort_high_bits();
     order_.resize(n);
+    sorted_x_.resize(n);
     std::fill(cell_start_.begin(), cell_start_.end(), 0u);
     for (std::size_t k = 0; k < n; ++k) {
       order_[k] = static_cast<std::uint32_t>(keys_[k] & 0xffffffffu);
+      sorted_x_[k] = x[order_[k]];
       ++cell_start_[(keys_[k] >> 32) + 1];
     }
     for (std::uint32_t c = 0; c < n_cells_; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -66,16 +72,28 @@ class CellList {
   // Particle indices in cell-key order.
   const std::vector<std::uint32_t>& order() const { return order_; }
 
-  // Calls f(j) for every particle j in the 3^D cells around x (candidates; the caller tests r < radius).
+  // Calls f(j, x - x_j, |x - x_j|^2) for every listed particle j with |x - x_j| < radius, where
+  // radius is at most the cell size (the positions are those of the last build). f sees x's own
+  // entry too, at distance 0, if x is a listed particle.
   template <class F>
-  void for_each_candidate(const Vec<D>& x, F&& f) const {
+  void for_each_neighbour(const Vec<D>& x, double radius, F&& f) const {
+    const double r2max = radius * radius;
     std::array<std::int64_t, D> c{};
     for (int a = 0; a < D; ++a) c[a] = static_cast<std::int64_t>(std::floor((x[a] - origin_[a]) * inv_cell_));
+    auto row = [&](std::int64_t centre) {
+      const std::uint32_t begin = cell_start_[centre - split_], end = cell_start_[centre + split_ + 1];
+      for (std::uint32_t k = begin; k < end; ++k) {
+        const Vec<D> r = x - sorted_x_[k];
+        const double r2 = r.squaredNorm();
+        if (r2 < r2max) f(order_[k], r, r2);
+      }
+    };
+    const std::int64_t w = split_;
     if constexpr (D == 2) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) row(c[0] + dims_[0] * (c[1] + dy), f);
+      for (std::int64_t dy = -w; dy <= w; ++dy) row(c[0] + dims_[0] * (c[1] + dy));
     } else {
-      for (std::int64_t dz = -1; dz <= 1; ++dz)
-        for (std::int64_t dy = -1; dy <= 1; ++dy) row(c[0] + dims_[0] * ((c[1] + dy) + dims_[1] * (c[2] + dz)), f);
+      for (std::int64_t dz = -w; dz <= w; ++dz)
+        for (std::int64_t dy = -w; dy <= w; ++dy) row(c[0] + dims_[0] * ((c[1] + dy) + dims_[1] * (c[2] + dz)));
     }
   }
 
@@ -84,17 +102,11 @@ class CellList {
     std::int64_t lin = 0, stride = 1;
     for (int a = 0; a < D; ++a) {
       const double s = (x[a] - origin_[a]) * inv_cell_;
-      if (!(s >= 1.0) || s >= static_cast<double>(dims_[a] - 1)) return -1;  // also catches NaN
+      if (!(s >= split_) || s >= static_cast<double>(dims_[a] - split_)) return -1;  // also catches NaN
       lin += static_cast<std::int64_t>(s) * stride;
       stride *= dims_[a];
     }
     return lin;
-  }
-
-  template <class F>
-  void row(std::int64_t centre, F& f) const {
-    const std::uint32_t begin = cell_start_[centre - 1], end = cell_start_[centre + 2];
-    for (std::uint32_t k = begin; k < end; ++k) f(order_[k]);
   }
 
   // Stable LSD radix sort of keys_ by their high 32 bits (the low 32 bits are the particle index,
@@ -120,12 +132,14 @@ class CellList {
     }
   }
 
+  int split_ = 2;
   double cell_ = 1.0, inv_cell_ = 1.0;
   Vec<D> origin_ = Vec<D>::Zero();
   std::array<std::int64_t, D> dims_{};
   std::uint32_t n_cells_ = 0;
   std::vector<std::uint64_t> keys_, scratch_;
   std::vector<std::uint32_t> order_;
+  std::vector<Vec<D>> sorted_x_;
   std::vector<std::uint32_t> cell_start_;
 };
 

@@ -8,8 +8,8 @@
 
 namespace hemosph::fluid::viscosity {
 
-// mu_ij of Eq. 3-10; its largest magnitude also enters the time-step limit Eq. 4-2.
-inline double monaghan_mu(double h, double v_dot_r, double r2) { return h * v_dot_r / (r2 + 0.01 * h * h); }
+// mu_ij of Eq. 3-10 from 1/(r^2 + eta^2); its largest magnitude also enters the time-step limit Eq. 4-2.
+inline double monaghan_mu(double h, double v_dot_r, double inv_r2_eta2) { return h * v_dot_r * inv_r2_eta2; }
 
 inline double monaghan_pi(double alpha, double c, double mu_ij, double v_dot_r, double rho_mean) {
   return v_dot_r < 0.0 ? -alpha * c * mu_ij / rho_mean : 0.0;

@@ -15,11 +15,12 @@
 
 namespace hemosph::fluid::viscosity {
 
-// Coefficient K with dv_i/dt += m_j K v_ij. Symmetric in i and j (each product is of an i/j pair),
-// so the pair force is exactly antisymmetric.
-inline double morris_coefficient(double mu_i, double mu_j, double rho_i, double rho_j, double r_dot_gradW, double r2,
-                                 double eta2) {
-  return (mu_i + mu_j) * r_dot_gradW / ((rho_i * rho_j) * (r2 + eta2));
+// Coefficient K with dv_i/dt += m_j K v_ij, from 1/(rho_i rho_j) and 1/(r^2 + eta^2) (computed once
+// per particle and pair). Symmetric in i and j (each product is of an i/j pair), so the pair force
+// is exactly antisymmetric.
+inline double morris_coefficient(double mu_i, double mu_j, double inv_rho_i_rho_j, double r_dot_gradW,
+                                 double inv_r2_eta2) {
+  return (mu_i + mu_j) * r_dot_gradW * (inv_rho_i_rho_j * inv_r2_eta2);
 }
 
 // beta for a fluid particle at normal distance d_fluid from the wall surface and a wall particle at

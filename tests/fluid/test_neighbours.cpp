@@ -40,9 +40,10 @@ void compare_with_all_pairs(std::array<bool, D> periodic, unsigned seed, std::si
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::multiset<std::uint32_t> found;
-    cells.for_each_candidate(p.position[i], [&](std::uint32_t j) {
-      if (j == i) return;
-      if ((p.position[i] - p.position[j]).norm() < radius) found.insert(j < n ? j : p.image_source[j - n]);
+    cells.for_each_neighbour(p.position[i], radius, [&](std::uint32_t j, const Vec<D>& r, double r2) {
+      EXPECT_NEAR(r2, (p.position[i] - p.position[j]).squaredNorm(), 1e-15);
+      EXPECT_LT(r.norm(), radius);
+      if (j != i) found.insert(j < n ? j : p.image_source[j - n]);
     });
     const std::multiset<std::uint32_t> expected(reference[i].begin(), reference[i].end());
     ASSERT_EQ(found, expected) << "particle " << i;
@@ -80,9 +81,10 @@ TEST(Neighbours, KeysAreSortedByCellThenIndex) {
   for (auto& xi : x) xi = Vec<3>(u(rng), u(rng), u(rng));
   ASSERT_FALSE(cells.build(x.data(), x.size()).has_value());
   const auto& order = cells.order();
+  // Cells of half the radius (0.125), origin two cells below lo: 8 + 4 = 12 cells per axis.
   auto cell = [&](const Vec<3>& p) {
-    const auto c = ((p.array() + 0.25) / 0.25).floor();  // origin at lo - one cell
-    return static_cast<long>(c[0]) + 6 * (static_cast<long>(c[1]) + 6 * static_cast<long>(c[2]));
+    const auto c = ((p.array() + 0.25) / 0.125).floor();
+    return static_cast<long>(c[0]) + 12 * (static_cast<long>(c[1]) + 12 * static_cast<long>(c[2]));
   };
   for (std::size_t k = 1; k < order.size(); ++k) {
     const long a = cell(x[order[k - 1]]), b = cell(x[order[k]]);

@@ -11,7 +11,9 @@ using namespace hemosph::app;
 
 TEST(Hydrostatic, QuickCasePasses) {
   const auto r = run_validation_case(HEMOSPH_SOURCE_DIR "/cases/validation/hydrostatic_2d.yaml", false,
-                                     (std::filesystem::temp_directory_path() / "hemosph_test_validation").string());
+                                     (std::filesystem::temp_directory_path() / "hemosph_test_validation" /
+                                      ::testing::UnitTest::GetInstance()->current_test_info()->name())
+                                         .string());
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.rows.size(), 2u);
   for (const auto& row : r.rows) {
@@ -23,7 +25,9 @@ TEST(Hydrostatic, QuickCasePasses) {
 TEST(Hydrostatic, QuickCasePassesWithVerlet) {
   // Verlet with its halved acoustic step (time_step.hpp) holds the column as well as symplectic.
   const auto r = run_validation_case(HEMOSPH_SOURCE_DIR "/cases/validation/hydrostatic_2d.yaml", false,
-                                     (std::filesystem::temp_directory_path() / "hemosph_test_validation").string(),
+                                     (std::filesystem::temp_directory_path() / "hemosph_test_validation" /
+                                      ::testing::UnitTest::GetInstance()->current_test_info()->name())
+                                         .string(),
                                      {"methods.integrator=verlet"});
   ASSERT_TRUE(r.error.empty()) << r.error;
   for (const auto& row : r.rows) {

@@ -15,7 +15,12 @@ using namespace hemosph::app;
 
 namespace {
 const std::string kCases = HEMOSPH_SOURCE_DIR "/cases/validation/";
-const std::string kOut = (std::filesystem::temp_directory_path() / "hemosph_test_validation").string();
+// Each test writes under its own folder: ctest runs them in parallel.
+std::string out_dir() {
+  return (std::filesystem::temp_directory_path() / "hemosph_test_validation" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name())
+      .string();
+}
 
 void expect_all_rows_pass(const ValidationResult& r) {
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -49,18 +54,18 @@ TEST(Morris1997, SeriesReproducesThePublishedTable) {
 }
 
 TEST(Morris1997, PoiseuilleQuickCasePasses) {
-  expect_all_rows_pass(run_validation_case(kCases + "poiseuille_2d.yaml", false, kOut));
+  expect_all_rows_pass(run_validation_case(kCases + "poiseuille_2d.yaml", false, out_dir()));
 }
 
 TEST(Morris1997, CouetteQuickCasePasses) {
-  expect_all_rows_pass(run_validation_case(kCases + "couette_2d.yaml", false, kOut));
+  expect_all_rows_pass(run_validation_case(kCases + "couette_2d.yaml", false, out_dir()));
 }
 
 TEST(Morris1997, PoiseuilleConvergesAtSecondOrder) {
   // Error of the start-up profile at t = 0.225 s at L/10, L/20, L/40 (quintic kernel, h = dp).
   std::vector<double> errors;
   for (const char* dp : {"100 um", "50 um", "25 um"}) {
-    const auto r = run_validation_case(kCases + "poiseuille_2d.yaml", true, kOut,
+    const auto r = run_validation_case(kCases + "poiseuille_2d.yaml", true, out_dir(),
                                        {std::string("particles.spacing=") + dp, "time.end=0.225 s"});
     ASSERT_TRUE(r.error.empty()) << r.error;
     double e = std::nan("");
@@ -85,6 +90,6 @@ TEST(Morris1997, OtherMethodsPassThePoiseuilleQuickCase) {
   for (const char* set : {"methods.integrator=verlet", "methods.density=summation", "methods.viscosity=laminar_sps",
                           "fluid.eos=linear"}) {
     std::printf("%s\n", set);
-    expect_all_rows_pass(run_validation_case(kCases + "poiseuille_2d.yaml", false, kOut, {set}));
+    expect_all_rows_pass(run_validation_case(kCases + "poiseuille_2d.yaml", false, out_dir(), {set}));
   }
 }
