@@ -7,9 +7,8 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
-#include <set>
 
-#include "bodies/walls/box_walls.hpp"
+#include "app/geometry.hpp"
 #include "fluid/model.hpp"
 
 namespace hemosph::app {
@@ -24,14 +23,6 @@ fluid::Vec<D> to_vec(const std::vector<double>& v) {
 
 const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
 
-// Number of spacings in a length, if it is a whole number (to 1e-6).
-std::optional<long> whole_spacings(double length, double dp) {
-  const double n = length / dp;
-  const long k = std::lround(n);
-  if (k >= 1 && std::abs(n - static_cast<double>(k)) < 1e-6 * std::max(1.0, n)) return k;
-  return std::nullopt;
-}
-
 }  // namespace
 
 template <int D>
@@ -39,7 +30,6 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   auto scene = std::make_unique<Scene<D>>();
   Scene<D>& S = *scene;
   fluid::Model<D> m;
-  fluid::Domain<D> domain;
 
   // Run settings.
   S.run.name = r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
@@ -53,14 +43,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.run.max_steps = r.integer("time.max_steps");
   S.run.density_band = r.quantity("checks.density_band");
 
-  // Domain and resolution.
-  domain.lo = to_vec<D>(r.vector("domain.min"));
-  domain.hi = to_vec<D>(r.vector("domain.max"));
-  for (int a = 0; a < D; ++a)
-    if (!(domain.hi[a] > domain.lo[a]))
-      r.fail("domain.max", fmt::format("must exceed domain.min along {} ({:g} m <= {:g} m)", axis_name(a), domain.hi[a], domain.lo[a]));
-  for (int a : r.axes("domain.periodic")) domain.periodic[static_cast<std::size_t>(a)] = true;
-
+  // Resolution, then the geometry it is built at.
   m.dp = r.quantity("particles.spacing");
   m.h = r.quantity("particles.smoothing_ratio") * m.dp;
   m.kernel = *fluid::kernel_by_name(r.choice("particles.kernel"));
@@ -70,53 +53,23 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
            fmt::format("gives the {} kernel a support radius of {:.3g} dp; it needs at least 2 dp to reach enough "
                        "neighbours (smoothing_ratio >= {:.3g} for this kernel)",
                        fluid::kernel_name(m.kernel), radius / m.dp, 2.0 / fluid::kernel_support(m.kernel)));
-  if (m.dp > 0.5 * (domain.hi - domain.lo).minCoeff())
-    r.fail("particles.spacing", fmt::format("{:g} m is more than half the smallest domain extent ({:g} m)", m.dp,
-                                            (domain.hi - domain.lo).minCoeff()));
+  const auto layers_given = r.optional_integer("particles.wall_layers");
+  S.wall_layers = layers_given ? static_cast<int>(*layers_given) : static_cast<int>(std::ceil(radius / m.dp - 1e-9));
+  if (layers_given && *layers_given * m.dp < radius - 0.5 * m.dp)
+    S.notes.push_back(fmt::format("particles.wall_layers = {} covers {:g} m, less than the kernel support {:g} m: "
+                                  "fluid next to walls sees a truncated kernel",
+                                  *layers_given, *layers_given * m.dp, radius));
+  Geometry<D> geo = read_geometry<D>(r, m.dp, radius, S.wall_layers);
+  const fluid::Domain<D>& domain = geo.domain;
+  S.conduit = geo.conduit;
+  S.conduit_gap = geo.gap;
+  S.vessel = geo.vessel;
   const double cells = ((domain.hi - domain.lo) / radius).prod();
   if (cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", cells));
-
-  // Walls (parsed early: the lattice and scales depend on them).
-  std::vector<bodies::BoxWall<D>> walls;
-  std::set<std::string> sides;
-  for (std::size_t w = 0; w < r.list_size("walls"); ++w) {
-    const std::string base = fmt::format("walls[{}]", w);
-    const std::string side = r.choice(base + ".side");
-    bodies::BoxWall<D> wall;
-    wall.axis = side[0] - 'x';
-    wall.upper = side.substr(2) == "max";
-    wall.name = r.optional_text(base + ".name").value_or(side);
-    if (wall.axis >= D) r.fail(base + ".side", fmt::format("'{}' does not exist in {}D", side, D));
-    if (!sides.insert(side).second) r.fail(base + ".side", "a wall on '" + side + "' is already listed");
-    if (domain.periodic[static_cast<std::size_t>(wall.axis)])
-      r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic", side,
-                                         axis_name(wall.axis)));
-    wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
-    for (int a = 0; a < D; ++a) {
-      if (wall.velocity[a] == 0.0) continue;
-      if (a == wall.axis)
-        r.fail(base + ".velocity", "has a component normal to the wall; only tangential wall motion is supported");
-      if (!domain.periodic[static_cast<std::size_t>(a)])
-        r.fail(base + ".velocity", fmt::format("moves along {}, which is not periodic: the wall would leave the domain",
-                                               axis_name(a)));
-    }
-    walls.push_back(std::move(wall));
-  }
-  for (int a = 0; a < D; ++a) {
-    const bool upper_wall = sides.count(std::string(axis_name(a)) + "_max") > 0;
-    if (!domain.periodic[static_cast<std::size_t>(a)] && !upper_wall) continue;
-    if (!whole_spacings(domain.hi[a] - domain.lo[a], m.dp)) {
-      const double n = (domain.hi[a] - domain.lo[a]) / m.dp;
-      r.fail("particles.spacing",
-             fmt::format("the domain length along {} ({:g} m) is {:.4g} spacings; it must be a whole number when that "
-                         "axis is periodic or walled on both sides (e.g. dp = {:g} m)",
-                         axis_name(a), domain.hi[a] - domain.lo[a], n,
-                         (domain.hi[a] - domain.lo[a]) / std::max(1.0, std::round(n))));
-    }
-    if (domain.periodic[static_cast<std::size_t>(a)] && domain.hi[a] - domain.lo[a] < radius)
-      r.fail("domain.max", fmt::format("the periodic length along {} ({:g} m) is shorter than the kernel support {:g} m",
-                                       axis_name(a), domain.hi[a] - domain.lo[a], radius));
-  }
+  if (geo.vessel && geo.vessel->s0 > 0.0)
+    S.notes.push_back(fmt::format("stenosis: s0 = {:.4g}, throat radius {:.4g} m of {:.4g} m, length {:.4g} m at x = {:.4g} m",
+                                  geo.vessel->s0, geo.vessel->throat_radius(), geo.vessel->radius,
+                                  geo.vessel->stenosis_length, geo.vessel->center));
 
   // Fluid.
   m.rho0 = r.quantity("fluid.density");
@@ -146,21 +99,12 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.body_force.period = r.quantity("body_force.period");
   m.body_force.phase = r.quantity("body_force.phase");
 
-  fluid::Vec<D> region_lo = r.has("fluid.region.min") ? to_vec<D>(r.vector("fluid.region.min")) : domain.lo;
-  fluid::Vec<D> region_hi = r.has("fluid.region.max") ? to_vec<D>(r.vector("fluid.region.max")) : domain.hi;
-  for (int a = 0; a < D; ++a) {
-    if (region_lo[a] < domain.lo[a] - 1e-12 || region_hi[a] > domain.hi[a] + 1e-12)
-      r.fail("fluid.region", fmt::format("extends outside the domain along {}", axis_name(a)));
-    if (!(region_hi[a] > region_lo[a])) r.fail("fluid.region.max", fmt::format("must exceed fluid.region.min along {}", axis_name(a)));
-  }
+  const fluid::Vec<D> region_lo = geo.region_lo, region_hi = geo.region_hi;
 
   // Flow scales (for the automatic sound speed and the dimensionless numbers of `check`).
   FlowScales& sc = S.scales;
   sc.kinematic_viscosity = nu;
-  double gap = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < D; ++a)
-    if (sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max"))
-      gap = std::min(gap, domain.hi[a] - domain.lo[a]);
+  const double gap = geo.gap;
   const double g = m.gravity.norm();
   if (g > 0.0) {
     const fluid::Vec<D> up = -m.gravity / g;
@@ -177,17 +121,19 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   auto consider = [&](double u, std::string how) {
     if (u > sc.velocity) sc.velocity = u, sc.velocity_source = std::move(how);
   };
-  for (const auto& w : walls) consider(w.velocity.norm(), "wall speed of " + w.name);
+  for (const auto& w : geo.walls) consider(w.velocity.norm(), "wall speed of " + w.name);
   consider(to_vec<D>(r.vector("fluid.initial_velocity")).norm(), "initial velocity");
   const double f = m.body_force.mean.norm() + m.body_force.amplitude.norm();
   if (f > 0.0) {
-    if (std::isfinite(gap) && nu > 0.0) {
-      double u = f * gap * gap / (8.0 * nu);
-      std::string how = "body force in a channel, F L^2/(8 nu)";
+    if (const auto u_steady = geo.peak_speed(f, nu)) {
+      double u = *u_steady;
+      std::string how = geo.vessel && geo.vessel->s0 > 0.0 ? "body force, peak speed at the throat by lubrication"
+                        : geo.conduit == Conduit::pipe   ? "body force in a pipe, F R^2/(4 nu)"
+                                                         : "body force in a channel, F L^2/(8 nu)";
       if (m.body_force.periodic()) {
         const double omega = 2.0 * std::numbers::pi / m.body_force.period;
-        const double u_inertial = m.body_force.mean.norm() * gap * gap / (8.0 * nu) + m.body_force.amplitude.norm() / omega;
-        if (u_inertial < u) u = u_inertial, how = "body force, steady part F L^2/(8 nu) + oscillating part F/omega";
+        const double u_inertial = *geo.peak_speed(m.body_force.mean.norm(), nu) + m.body_force.amplitude.norm() / omega;
+        if (u_inertial < u) u = u_inertial, how = "body force, steady part + oscillating part F/omega";
       }
       consider(u, how);
     } else {
@@ -247,38 +193,41 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     return wall && m.clamp_boundary_density ? std::max(rho, m.rho0) : rho;
   };
   const fluid::Vec<D> v0 = to_vec<D>(r.vector("fluid.initial_velocity"));
-  std::array<long, D> k0{}, k1{};
-  for (int a = 0; a < D; ++a) {
-    k0[static_cast<std::size_t>(a)] = static_cast<long>(std::ceil((region_lo[a] - domain.lo[a]) / m.dp - 0.5 - 1e-9));
-    k1[static_cast<std::size_t>(a)] = static_cast<long>(std::floor((region_hi[a] - domain.lo[a]) / m.dp - 0.5 + 1e-9));
-    if (k1[static_cast<std::size_t>(a)] < k0[static_cast<std::size_t>(a)])
-      r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), m.dp));
-  }
-  std::array<long, D> k = k0;
-  for (bool more = true; more;) {
-    fluid::Vec<D> x;
-    for (int a = 0; a < D; ++a) x[a] = domain.lo[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * m.dp;
-    const std::size_t i = p.add(fluid::Kind::fluid, x, m.rho0 * volume, start_density(x, false), mu);
-    p.velocity[i] = v0;
-    more = false;
+  if (!geo.fluid_points.empty()) {
+    for (const auto& fp : geo.fluid_points) {
+      const std::size_t i = p.add(fluid::Kind::fluid, fp.position, m.rho0 * fp.volume, start_density(fp.position, false), mu);
+      p.velocity[i] = v0;
+    }
+  } else {
+    std::array<long, D> k0{}, k1{};
     for (int a = 0; a < D; ++a) {
-      if (++k[static_cast<std::size_t>(a)] <= k1[static_cast<std::size_t>(a)]) {
-        more = true;
-        break;
+      const auto A = static_cast<std::size_t>(a);
+      k0[A] = static_cast<long>(std::ceil((region_lo[a] - geo.lattice_origin[a]) / m.dp - 0.5 - 1e-9));
+      k1[A] = static_cast<long>(std::floor((region_hi[a] - geo.lattice_origin[a]) / m.dp - 0.5 + 1e-9));
+      if (k1[A] < k0[A]) r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), m.dp));
+    }
+    std::array<long, D> k = k0;
+    for (bool more = true; more;) {
+      fluid::Vec<D> x;
+      for (int a = 0; a < D; ++a) x[a] = geo.lattice_origin[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * m.dp;
+      if (geo.holds_fluid(x)) {
+        const std::size_t i = p.add(fluid::Kind::fluid, x, m.rho0 * volume, start_density(x, false), mu);
+        p.velocity[i] = v0;
       }
-      k[static_cast<std::size_t>(a)] = k0[static_cast<std::size_t>(a)];
+      more = false;
+      for (int a = 0; a < D; ++a) {
+        if (++k[static_cast<std::size_t>(a)] <= k1[static_cast<std::size_t>(a)]) {
+          more = true;
+          break;
+        }
+        k[static_cast<std::size_t>(a)] = k0[static_cast<std::size_t>(a)];
+      }
     }
   }
+  if (p.n_real == 0) r.fail("particles.spacing", "no fluid particle fits in the fluid region at this spacing");
   S.fluid_count = p.n_real;
 
-  const auto layers_given = r.optional_integer("particles.wall_layers");
-  S.wall_layers = layers_given ? static_cast<int>(*layers_given) : static_cast<int>(std::ceil(radius / m.dp - 1e-9));
-  if (layers_given && *layers_given * m.dp < radius - 0.5 * m.dp)
-    S.notes.push_back(fmt::format("particles.wall_layers = {} covers {:g} m, less than the kernel support {:g} m: "
-                                  "fluid next to walls sees a truncated kernel",
-                                  *layers_given, *layers_given * m.dp, radius));
-  bodies::fill_box_walls<D>(walls, domain.lo, domain.hi, domain.periodic, m.dp, S.wall_layers);
-  for (auto& w : walls) {
+  for (auto& w : geo.walls) {
     const std::size_t first = p.n_real;
     S.coupling.add_wall(w, p, m.rho0, mu, volume);
     for (std::size_t i = first; i < p.n_real; ++i) p.density[i] = start_density(p.position[i], true);
@@ -296,6 +245,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     v.tolerance = r.quantity("validation.tolerance");
     v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");
     v.force_tolerance = r.optional_quantity("validation.force_tolerance");
+    if (auto ph = r.optional_quantity("validation.phase_tolerance")) v.phase_tolerance = *ph * 180.0 / std::numbers::pi;
     S.validation = v;
   }
   return scene;

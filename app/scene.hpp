@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/case/reader.hpp"
+#include "app/geometry.hpp"
 #include "coupling/coupling_layer.hpp"
 #include "fluid/solver.hpp"
 
@@ -39,6 +40,7 @@ struct ValidationSpec {
   double tolerance = 0.01;
   std::optional<double> transient_tolerance;
   std::optional<double> force_tolerance;
+  std::optional<double> phase_tolerance;  // degrees
 };
 
 template <int D>
@@ -51,6 +53,9 @@ struct Scene {
   std::vector<std::string> notes;  // defaults the scene computed, printed by run and check
   std::size_t fluid_count = 0, boundary_count = 0;
   int wall_layers = 0;
+  Conduit conduit = Conduit::none;              // what the walls make: a channel, a pipe, or neither
+  double conduit_gap = 0.0;                      // channel width or pipe diameter
+  std::optional<bodies::VesselProfile> vessel;  // for vessel cases
 };
 
 template <int D>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bodies/walls/box_walls.hpp"
+#include "bodies/walls/wall.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::coupling {
@@ -24,7 +24,7 @@ class CouplingLayer {
   };
 
   // Adds the wall's particles to the fluid as boundary particles of mass rho0 * volume.
-  int add_wall(const bodies::BoxWall<D>& wall, fluid::ParticleSet<D>& p, double rho0, double mu, double volume) {
+  int add_wall(const bodies::Wall<D>& wall, fluid::ParticleSet<D>& p, double rho0, double mu, double volume) {
     const int index = static_cast<int>(bodies_.size());
     bodies_.push_back({wall.name, wall.velocity, fluid::Vec<D>::Zero(), wall.particles.size()});
     for (const auto& w : wall.particles) {

@@ -90,10 +90,21 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(simple("description", ValueKind::text, "", "What the case is for (free text).")));
   s.push_back(range(simple("dimension", ValueKind::integer, "", "Spatial dimension: 2 or 3."), 2, 3));
 
-  s.push_back(section("domain", "The box the fluid lives in. Walls are built outside it, on the faces listed in `walls`."));
+  s.push_back(optional(section("domain", "The box the fluid lives in. Walls are built outside it, on the faces listed in `walls`. Give this or `vessel`.")));
   s.push_back(vector("domain.min", dim::length, "m", "", "Lower corner of the domain."));
   s.push_back(vector("domain.max", dim::length, "m", "", "Upper corner of the domain."));
   s.push_back(simple("domain.periodic", ValueKind::axes, "[]", "Periodic axes, e.g. [x] (section 4.5.3)."));
+
+  s.push_back(optional(section("vessel", "A vessel along x, periodic (instead of `domain` and `walls`): a plane channel between walls at y = +-R(x) (2D) or a tube of radius R(x) (3D), filled with fluid.")));
+  s.push_back(choice("vessel.shape", {"channel", "tube"}, "", "channel (2D) or tube (3D)."));
+  s.push_back(positive(quantity("vessel.radius", dim::length, "m", "", "R0: half-width of the channel, radius of the tube.")));
+  s.push_back(positive(quantity("vessel.length", dim::length, "m", "", "Periodic length along x (a whole number of spacings).")));
+  s.push_back(optional(section("vessel.stenosis", "Cosine stenosis R(x) = R0 [1 - s0 (1 + cos(2 pi (x - xc)/Ls))] over |x - xc| <= Ls/2 (Varghese et al. 2007). Give one of area_reduction, diameter_reduction, s0.")));
+  s.push_back(optional(range(quantity("vessel.stenosis.area_reduction", dim::none, "", "", "Cross-section reduction at the throat (e.g. 75 %): of the disc in a tube, of the width in a channel."), 0.0, 0.99)));
+  s.push_back(optional(range(quantity("vessel.stenosis.diameter_reduction", dim::none, "", "", "Diameter reduction at the throat, 2 s0."), 0.0, 0.99)));
+  s.push_back(optional(range(quantity("vessel.stenosis.s0", dim::none, "", "", "Severity s0 (throat radius R0 (1 - 2 s0))."), 0.0, 0.495)));
+  s.push_back(computed(positive(quantity("vessel.stenosis.length", dim::length, "m", "", "Stenosis length Ls.")), "4 vessel.radius (2 diameters, as Varghese et al.)"));
+  s.push_back(computed(quantity("vessel.stenosis.center", dim::length, "m", "", "Throat position xc."), "vessel.length / 2"));
 
   s.push_back(section("particles", "Resolution and kernel."));
   s.push_back(positive(quantity("particles.spacing", dim::length, "m", "", "Initial particle spacing dp.")));
@@ -159,10 +170,11 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
+  s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
   s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
   return s;

@@ -1,177 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "app/validation/monitor.hpp"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
-#include <set>
 #include <stdexcept>
 
-#include "app/validation/morris_1997.hpp"
-
 namespace hemosph::app {
-namespace {
-
-// Start-up Poiseuille / Couette (Morris et al. 1997): flow along x between walls on y_min / y_max.
-template <int D>
-class StartupChannel final : public Monitor<D> {
- public:
-  StartupChannel(const Scene<D>& s, bool couette) : couette_(couette) {
-    const auto& solver = *s.solver;
-    const auto& d = solver.domain();
-    y0_ = d.lo[1];
-    L_ = d.hi[1] - d.lo[1];
-    nu_ = s.scales.kinematic_viscosity;
-    tol_ = s.validation->tolerance;
-    transient_tol_ = s.validation->transient_tolerance.value_or(tol_);
-    F_ = solver.model().body_force.mean[0];
-    for (const auto& b : s.coupling.bodies())
-      if (b.name == "y_max" || b.velocity[0] != 0.0) V0_ = std::max(V0_, b.velocity[0]);
-    if (!(nu_ > 0.0)) throw std::runtime_error("validation: the Morris start-up flows need a physical viscosity");
-    if (couette_ && V0_ == 0.0) throw std::runtime_error("validation: Couette needs a moving wall (walls[].velocity along x)");
-    if (!couette_ && F_ == 0.0) throw std::runtime_error("validation: Poiseuille needs body_force.mean along x");
-    end_ = s.run.end_time;
-    std::set<double> times;
-    if (!s.validation->reference.empty()) {
-      for (const auto& row : morris1997::read_reference(s.validation->reference))
-        if (row.flow == (couette_ ? "couette" : "poiseuille") && std::isfinite(row.t) && row.t <= end_ + 1e-12)
-          times.insert(row.t);
-    }
-    times_.assign(times.begin(), times.end());
-  }
-
-  std::vector<double> sample_times() const override { return times_; }
-
-  void sample(double t, Scene<D>& s) override {
-    const bool listed = std::any_of(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
-    const bool at_end = std::abs(t - end_) < 1e-9 * end_;
-    if ((!listed && !at_end) || t == last_sampled_) return;
-    last_sampled_ = t;
-    const auto& p = s.solver->particles();
-    std::vector<double> u, ue;
-    for (std::size_t i = 0; i < p.n_real; ++i) {
-      if (!p.is_fluid(i)) continue;
-      const double y = p.position[i][1] - y0_;
-      u.push_back(p.velocity[i][0]);
-      ue.push_back(exact(y, t));
-    }
-    const double err = morris1997::relative_l2(u, ue);
-    if (listed) rows_.push_back({fmt::format("L2 velocity error at t = {:g} s", t), err,
-                                 fmt::format("Morris 1997 series, t = {:g} s", t), transient_tol_, err <= transient_tol_});
-    // The steady row only once the slowest start-up mode, exp(-pi^2 nu t / L^2) (Poiseuille decays
-    // faster), has fallen below a tenth of the tolerance; earlier the comparison would be meaningless.
-    const double slowest = std::exp(-std::numbers::pi * std::numbers::pi * nu_ * t / (L_ * L_));
-    if (at_end && slowest < 0.1 * tol_) {
-      std::vector<double> steady;
-      for (std::size_t i = 0; i < p.n_real; ++i)
-        if (p.is_fluid(i)) steady.push_back(exact(p.position[i][1] - y0_, std::numeric_limits<double>::infinity()));
-      const double e = morris1997::relative_l2(u, steady);
-      rows_.push_back({fmt::format("L2 velocity error vs steady state (t = {:g} s)", t), e,
-                       "Morris 1997 steady profile", tol_, e <= tol_});
-    }
-  }
-
-  std::vector<MetricRow> results() const override { return rows_; }
-
- private:
-  double exact(double y, double t) const {
-    return couette_ ? morris1997::couette(y, t, L_, V0_, nu_) : morris1997::poiseuille(y, t, L_, F_, nu_);
-  }
-  bool couette_;
-  double y0_ = 0, L_ = 0, nu_ = 0, F_ = 0, V0_ = 0, tol_ = 0, transient_tol_ = 0, end_ = 0;
-  double last_sampled_ = -1.0;
-  std::vector<double> times_;
-  std::vector<MetricRow> rows_;
-};
-
-// Hydrostatic column: pressure of the first wall layer under the fluid against rho0 g (H + dp/2)
-// (the layer sits dp/2 below the wall surface), and the total vertical wall force against the
-// weight of the fluid. Both averaged over the second half of the run (acoustic oscillations).
-template <int D>
-class Hydrostatic final : public Monitor<D> {
- public:
-  explicit Hydrostatic(const Scene<D>& s) {
-    const auto& m = s.solver->model();
-    g_ = m.gravity.norm();
-    if (g_ == 0.0) throw std::runtime_error("validation: hydrostatic needs gravity");
-    axis_ = -1;
-    for (int a = 0; a < D; ++a)
-      if (m.gravity[a] != 0.0) {
-        if (axis_ >= 0) throw std::runtime_error("validation: hydrostatic needs gravity along one axis");
-        axis_ = a;
-      }
-    const bool down_is_min = m.gravity[axis_] < 0.0;
-    const std::string bottom = std::string(1, static_cast<char>('x' + axis_)) + (down_is_min ? "_min" : "_max");
-    for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b)
-      if (s.coupling.bodies()[b].name == bottom) bottom_ = static_cast<int>(b);
-    if (bottom_ < 0) throw std::runtime_error("validation: hydrostatic needs a wall named " + bottom);
-    rho0_ = m.rho0;
-    dp_ = m.dp;
-    H_ = s.scales.depth;
-    margin_ = m.support_radius();
-    lo_ = s.solver->domain().lo;
-    hi_ = s.solver->domain().hi;
-    fluid_weight_ = static_cast<double>(s.fluid_count) * rho0_ * std::pow(dp_, D) * g_;
-    tol_ = s.validation->tolerance;
-    force_tol_ = s.validation->force_tolerance.value_or(tol_);
-    end_ = s.run.end_time;
-  }
-
-  void sample(double t, Scene<D>& s) override {
-    if (t < 0.5 * end_ || t == last_sampled_) return;
-    last_sampled_ = t;
-    const auto& p = s.solver->particles();
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < p.n_real; ++i) {
-      if (p.body[i] != bottom_ || std::abs(p.wall_distance[i] - 0.5 * dp_) > 1e-6 * dp_) continue;
-      bool central = true;
-      for (int a = 0; a < D; ++a)
-        if (a != axis_ && (p.position[i][a] < lo_[a] + margin_ || p.position[i][a] > hi_[a] - margin_)) central = false;
-      if (!central) continue;
-      sum += p.pressure[i];
-      ++n;
-    }
-    if (n == 0) return;
-    pressure_sum_ += sum / static_cast<double>(n);
-    double vertical = 0.0;
-    for (const auto& b : s.coupling.bodies()) vertical += b.force.dot(s.solver->model().gravity) / g_;  // along g
-    force_sum_ += vertical;
-    ++samples_;
-  }
-
-  std::vector<MetricRow> results() const override {
-    if (samples_ == 0) return {{"bottom wall pressure", std::nan(""), "no samples in the second half of the run", tol_, false}};
-    const double p_ref = rho0_ * g_ * (H_ + 0.5 * dp_);
-    const double p_err = std::abs(pressure_sum_ / samples_ / p_ref - 1.0);
-    const double f_err = std::abs(force_sum_ / samples_ / fluid_weight_ - 1.0);
-    return {{fmt::format("bottom wall pressure rel. error (mean {:.5g} Pa)", pressure_sum_ / samples_), p_err,
-             fmt::format("rho0 g (H + dp/2) = {:.5g} Pa", p_ref), tol_, p_err <= tol_},
-            {fmt::format("wall force vs fluid weight rel. error (mean {:.5g} N)", force_sum_ / samples_), f_err,
-             fmt::format("M g = {:.5g} N", fluid_weight_), force_tol_, f_err <= force_tol_}};
-  }
-
- private:
-  double g_ = 0, rho0_ = 0, dp_ = 0, H_ = 0, margin_ = 0, fluid_weight_ = 0, tol_ = 0, force_tol_ = 0, end_ = 0;
-  double last_sampled_ = -1.0;
-  int axis_ = -1, bottom_ = -1;
-  fluid::Vec<D> lo_, hi_;
-  double pressure_sum_ = 0.0, force_sum_ = 0.0;
-  std::size_t samples_ = 0;
-};
-
-}  // namespace
 
 template <int D>
 std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene) {
   if (!scene.validation) return nullptr;
   const std::string& type = scene.validation->type;
-  if (type == "morris1997_poiseuille") return std::make_unique<StartupChannel<D>>(scene, false);
-  if (type == "morris1997_couette") return std::make_unique<StartupChannel<D>>(scene, true);
-  if (type == "hydrostatic") return std::make_unique<Hydrostatic<D>>(scene);
+  if (type == "morris1997_poiseuille") return make_startup_channel_monitor(scene, false);
+  if (type == "morris1997_couette") return make_startup_channel_monitor(scene, true);
+  if (type == "hydrostatic") return make_hydrostatic_monitor(scene);
+  if (type == "womersley") return make_womersley_monitor(scene);
   throw std::runtime_error("unknown validation type " + type);
 }
 

@@ -25,4 +25,12 @@ class Monitor {
 template <int D>
 std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene);
 
+// The monitors, one file each.
+template <int D>
+std::unique_ptr<Monitor<D>> make_startup_channel_monitor(const Scene<D>& scene, bool couette);  // morris_1997_monitor.cpp
+template <int D>
+std::unique_ptr<Monitor<D>> make_hydrostatic_monitor(const Scene<D>& scene);  // hydrostatic_monitor.cpp
+template <int D>
+std::unique_ptr<Monitor<D>> make_womersley_monitor(const Scene<D>& scene);  // womersley_monitor.cpp
+
 }  // namespace hemosph::app

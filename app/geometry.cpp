@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+#include "app/geometry.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "bodies/walls/box_walls.hpp"
+
+namespace hemosph::app {
+namespace {
+
+template <int D>
+fluid::Vec<D> to_vec(const std::vector<double>& v) {
+  fluid::Vec<D> out;
+  for (int a = 0; a < D; ++a) out[a] = v[static_cast<std::size_t>(a)];
+  return out;
+}
+
+const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+bool whole_spacings(double length, double dp) {
+  const double n = length / dp;
+  // A seam of 1e-4 spacing at the periodic boundary is harmless; it lets 6-digit inputs through.
+  return std::lround(n) >= 1 && std::abs(n - std::round(n)) < 1e-4;
+}
+
+void require_whole(const CaseReader& r, const std::string& key, const char* what, double length, double dp) {
+  if (whole_spacings(length, dp)) return;
+  const double n = length / dp;
+  r.fail(key, fmt::format("{} ({:g} m) is {:.4g} spacings; it must be a whole number of particles.spacing (e.g. dp = "
+                          "{:g} m)",
+                          what, length, n, length / std::max(1.0, std::round(n))));
+}
+
+template <int D>
+Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int layers) {
+  Geometry<D> g;
+  auto& domain = g.domain;
+  domain.lo = to_vec<D>(r.vector("domain.min"));
+  domain.hi = to_vec<D>(r.vector("domain.max"));
+  for (int a = 0; a < D; ++a)
+    if (!(domain.hi[a] > domain.lo[a]))
+      r.fail("domain.max", fmt::format("must exceed domain.min along {} ({:g} m <= {:g} m)", axis_name(a), domain.hi[a],
+                                       domain.lo[a]));
+  for (int a : r.axes("domain.periodic")) domain.periodic[static_cast<std::size_t>(a)] = true;
+  if (dp > 0.5 * (domain.hi - domain.lo).minCoeff())
+    r.fail("particles.spacing", fmt::format("{:g} m is more than half the smallest domain extent ({:g} m)", dp,
+                                            (domain.hi - domain.lo).minCoeff()));
+
+  std::vector<bodies::BoxFace> faces;
+  std::set<std::string> sides;
+  for (std::size_t w = 0; w < r.list_size("walls"); ++w) {
+    const std::string base = fmt::format("walls[{}]", w);
+    const std::string side = r.choice(base + ".side");
+    bodies::BoxFace face{side[0] - 'x', side.substr(2) == "max"};
+    bodies::Wall<D> wall;
+    wall.name = r.optional_text(base + ".name").value_or(side);
+    if (face.axis >= D) r.fail(base + ".side", fmt::format("'{}' does not exist in {}D", side, D));
+    if (!sides.insert(side).second) r.fail(base + ".side", "a wall on '" + side + "' is already listed");
+    if (domain.periodic[static_cast<std::size_t>(face.axis)])
+      r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic", side,
+                                         axis_name(face.axis)));
+    wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
+    for (int a = 0; a < D; ++a) {
+      if (wall.velocity[a] == 0.0) continue;
+      if (a == face.axis)
+        r.fail(base + ".velocity", "has a component normal to the wall; only tangential wall motion is supported");
+      if (!domain.periodic[static_cast<std::size_t>(a)])
+        r.fail(base + ".velocity", fmt::format("moves along {}, which is not periodic: the wall would leave the domain",
+                                               axis_name(a)));
+    }
+    faces.push_back(face);
+    g.walls.push_back(std::move(wall));
+  }
+  for (int a = 0; a < D; ++a) {
+    const bool both = sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max");
+    if (both) g.gap = std::min(g.gap, domain.hi[a] - domain.lo[a]);
+    const bool upper_wall = sides.count(std::string(axis_name(a)) + "_max") > 0;
+    if (!domain.periodic[static_cast<std::size_t>(a)] && !upper_wall) continue;
+    require_whole(r, "particles.spacing",
+                  fmt::format("the domain length along {} (periodic or walled on both sides)", axis_name(a)).c_str(),
+                  domain.hi[a] - domain.lo[a], dp);
+    if (domain.periodic[static_cast<std::size_t>(a)] && domain.hi[a] - domain.lo[a] < support)
+      r.fail("domain.max", fmt::format("the periodic length along {} ({:g} m) is shorter than the kernel support {:g} m",
+                                       axis_name(a), domain.hi[a] - domain.lo[a], support));
+  }
+  if (std::isfinite(g.gap)) g.conduit = Conduit::channel;
+  bodies::fill_box_walls<D>(g.walls, faces, domain.lo, domain.hi, domain.periodic, dp, layers);
+
+  g.region_lo = r.has("fluid.region.min") ? to_vec<D>(r.vector("fluid.region.min")) : domain.lo;
+  g.region_hi = r.has("fluid.region.max") ? to_vec<D>(r.vector("fluid.region.max")) : domain.hi;
+  for (int a = 0; a < D; ++a) {
+    if (g.region_lo[a] < domain.lo[a] - 1e-12 || g.region_hi[a] > domain.hi[a] + 1e-12)
+      r.fail("fluid.region", fmt::format("extends outside the domain along {}", axis_name(a)));
+    if (!(g.region_hi[a] > g.region_lo[a]))
+      r.fail("fluid.region.max", fmt::format("must exceed fluid.region.min along {}", axis_name(a)));
+  }
+  g.lattice_origin = domain.lo;
+  return g;
+}
+
+template <int D>
+Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int layers) {
+  for (const char* other : {"domain", "walls", "fluid.region"})
+    if (r.has(other))
+      r.fail(other, "contradicts `vessel`: the vessel defines the domain, its wall and where the fluid is");
+  Geometry<D> g;
+  const std::string shape = r.choice("vessel.shape");
+  if ((D == 2) != (shape == "channel"))
+    r.fail("vessel.shape", fmt::format("'{}' is not available in {}D (2D: channel, 3D: tube)", shape, D));
+  bodies::VesselProfile v;
+  v.radius = r.quantity("vessel.radius");
+  v.length = r.quantity("vessel.length");
+  require_whole(r, "vessel.length", "the vessel length", v.length, dp);
+  if (v.length < support) r.fail("vessel.length", fmt::format("is shorter than the kernel support {:g} m", support));
+  if (v.radius < 2.0 * dp) r.fail("vessel.radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+  if (r.has("vessel.stenosis")) {
+    int given = 0;
+    for (const char* k : {"vessel.stenosis.area_reduction", "vessel.stenosis.diameter_reduction", "vessel.stenosis.s0"})
+      given += r.has(k) ? 1 : 0;
+    if (given != 1)
+      r.fail("vessel.stenosis", "give exactly one of area_reduction, diameter_reduction or s0");
+    if (auto a = r.optional_quantity("vessel.stenosis.area_reduction"))
+      // The cross-section is the width of a channel and the disc of a tube: 1 - 2 s0 = (1 - a) or sqrt(1 - a).
+      v.s0 = 0.5 * (1.0 - (D == 2 ? 1.0 - *a : std::sqrt(1.0 - *a)));
+    else if (auto d = r.optional_quantity("vessel.stenosis.diameter_reduction"))
+      v.s0 = 0.5 * *d;
+    else
+      v.s0 = r.quantity("vessel.stenosis.s0");
+    v.stenosis_length = r.optional_quantity("vessel.stenosis.length").value_or(4.0 * v.radius);
+    v.center = r.optional_quantity("vessel.stenosis.center").value_or(0.5 * v.length);
+    if (v.stenosis_length > v.length)
+      r.fail("vessel.stenosis.length", fmt::format("({:g} m) exceeds the vessel length {:g} m", v.stenosis_length, v.length));
+    if (v.throat_radius() < 2.0 * dp)
+      r.fail("vessel.stenosis", fmt::format("leaves a throat radius of {:g} m, under 2 particle spacings", v.throat_radius()));
+  }
+  g.vessel = v;
+  g.conduit = D == 2 ? Conduit::channel : Conduit::pipe;
+  g.gap = 2.0 * v.radius;
+  const double outer = v.radius + layers * dp;
+  g.domain.lo = fluid::Vec<D>::Constant(-outer);
+  g.domain.hi = fluid::Vec<D>::Constant(outer);
+  g.domain.lo[0] = 0.0;
+  g.domain.hi[0] = v.length;
+  g.domain.periodic[0] = true;
+  g.region_lo = g.domain.lo;
+  g.region_hi = g.domain.hi;
+  g.lattice_origin = fluid::Vec<D>::Constant(-v.radius);
+  g.lattice_origin[0] = 0.0;
+  g.fluid_points = bodies::vessel_fluid<D>(v, dp);
+  bodies::Wall<D> wall;
+  wall.name = "vessel_wall";
+  wall.particles = bodies::vessel_wall<D>(v, dp, layers);
+  g.walls.push_back(std::move(wall));
+  return g;
+}
+
+}  // namespace
+
+template <int D>
+std::optional<double> Geometry<D>::peak_speed(double force, double nu) const {
+  if (conduit == Conduit::none || !(nu > 0.0)) return std::nullopt;
+  if (!vessel) return conduit == Conduit::pipe ? force * gap * gap / (16.0 * nu) : force * gap * gap / (8.0 * nu);
+  // Lubrication: q = F L / int 3 nu / (2 h^3) dx (channel, per depth), Q = F L / int 8 nu / (pi R^4) dx.
+  const auto& v = *vessel;
+  const int n = 2000;
+  double resistance = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double R = v.R((k + 0.5) * v.length / n);
+    resistance += (conduit == Conduit::channel ? 1.5 * nu / (R * R * R) : 8.0 * nu / (M_PI * R * R * R * R)) * v.length / n;
+  }
+  const double flux = force * v.length / resistance, Rt = v.throat_radius();
+  return conduit == Conduit::channel ? 1.5 * flux / (2.0 * Rt) : 2.0 * flux / (M_PI * Rt * Rt);
+}
+
+template <int D>
+Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wall_layers) {
+  if (r.has("vessel")) return vessel_geometry<D>(r, dp, support, wall_layers);
+  if (!r.has("domain")) r.fail("domain", "missing: give `domain` (a box with walls) or `vessel`");
+  return box_geometry<D>(r, dp, support, wall_layers);
+}
+
+template struct Geometry<2>;
+template struct Geometry<3>;
+template Geometry<2> read_geometry<2>(const CaseReader&, double, double, int);
+template Geometry<3> read_geometry<3>(const CaseReader&, double, double, int);
+
+}  // namespace hemosph::app

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// The geometry of a case: either a box (`domain` with `walls` on its faces and a fluid block) or a
+// vessel (`vessel`: a periodic channel or tube, optionally stenosed, filled with fluid). Either way
+// the scene gets the domain, the walls with their particles, where fluid goes on the lattice, and
+// the flow scales the geometry implies.
+#pragma once
+#include <functional>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "app/case/reader.hpp"
+#include "bodies/walls/vessel.hpp"
+#include "bodies/walls/wall.hpp"
+#include "fluid/domain.hpp"
+
+namespace hemosph::app {
+
+enum class Conduit { none, channel, pipe };
+
+template <int D>
+struct Geometry {
+  fluid::Domain<D> domain;
+  std::vector<bodies::Wall<D>> walls;
+  fluid::Vec<D> region_lo, region_hi;  // box scanned for fluid lattice points
+  fluid::Vec<D> lattice_origin;        // the lattice is origin + (k + 1/2) dp
+  std::function<bool(const fluid::Vec<D>&)> holds_fluid = [](const fluid::Vec<D>&) { return true; };
+  // Where given (vessels), the fluid particles themselves with their volumes, instead of the lattice.
+  std::vector<bodies::FluidPoint<D>> fluid_points;
+  double gap = std::numeric_limits<double>::infinity();  // distance between opposite walls
+  Conduit conduit = Conduit::none;
+  std::optional<bodies::VesselProfile> vessel;
+
+  // Peak speed of the steady flow a body force F drives through the conduit (lubrication
+  // estimate through a stenosis), or nullopt without one.
+  std::optional<double> peak_speed(double force, double nu) const;
+};
+
+template <int D>
+Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wall_layers);
+
+}  // namespace hemosph::app

@@ -1,0 +1,38 @@
+# Womersley flow in a 3D periodic circular pipe, alpha = R sqrt(omega / nu) = 3 (Womersley 1955).
+# Water in a tube of radius R = 1.07047 mm, driven by the 0.8 s oscillating body force
+# A/rho cos(omega t) from rest. After the start-up transient (e-folding time R^2/(5.78 nu) = 0.2 s)
+# the last period is compared with the exact solution: amplitude and phase of the centre-line
+# velocity, the flow rate and the wall shear stress (from the force gathered on the wall particles).
+name: womersley_pipe_3d
+dimension: 3
+vessel:
+  shape: tube
+  radius: 1.07047 mm        # R, from womersley_test_parameters.csv (alpha = 3, water, T = 0.8 s)
+  length: 535.235 um        # 6 spacings, periodic
+particles:
+  spacing: 89.2058 um       # R/12
+  smoothing_ratio: 1.0
+  kernel: quintic
+fluid:
+  density: 1000 kg/m^3
+  kinematic_viscosity: 1.0e-6 m^2/s
+  sound_speed: 5 mm/s       # 20x the steady centre-line speed scale U_P = A R^2 / (4 mu) = 0.25 mm/s
+body_force:
+  amplitude: [8.7266e-4 m/s^2, 0, 0]  # A/rho, Re = U_P 2R/nu = 0.54
+  period: 0.8 s
+  phase: 90 deg             # sin(omega t + 90 deg) = cos(omega t), the convention of the tables
+methods:
+  viscosity: morris_1997
+time:
+  end: 2.4 s                # 3 periods
+output:
+  interval: 0.1 s
+validation:
+  type: womersley
+  reference: reference/womersley_flowrate_wss.csv
+  tolerance: 0.02           # the issue's 2 % amplitude target
+  phase_tolerance: 2 deg
+  # Flow-rate amplitude error measured at R/6, R/8, R/10: 3.4 %, 2.1 %, 1.25 %; 2 % needs R/10.
+  quick:
+    particles.spacing: 107.047 um  # R/10
+    vessel.length: 642.282 um
