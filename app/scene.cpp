@@ -165,6 +165,12 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.noslip_beta_max = r.quantity("methods.noslip_beta_max");
   m.viscosity_eta2 = r.quantity("methods.viscosity_eta2");
   m.clamp_boundary_density = r.boolean("methods.boundary_density_floor");
+  m.wall_model = *fluid::choice_by_name(fluid::kWallModels, r.choice("methods.wall_model"));
+  m.lj_strength = r.optional_quantity("methods.lj_strength").value_or(m.c0 * m.c0 / 40.0);
+  m.repulsive_coefficient = r.quantity("methods.repulsive_coefficient");
+  m.lj_p1 = r.quantity("methods.lj_p1");
+  m.lj_p2 = r.quantity("methods.lj_p2");
+  if (m.lj_p2 >= m.lj_p1) r.fail("methods.lj_p2", "must be below methods.lj_p1 (the repulsive exponent)");
   m.cfl_acoustic = r.quantity("time.cfl_acoustic");
   m.cfl_force = r.quantity("time.cfl_force");
   m.cfl_viscous = r.quantity("time.cfl_viscous");
@@ -245,6 +251,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     v.tolerance = r.quantity("validation.tolerance");
     v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");
     v.force_tolerance = r.optional_quantity("validation.force_tolerance");
+    v.noise_tolerance = r.optional_quantity("validation.noise_tolerance");
     if (auto ph = r.optional_quantity("validation.phase_tolerance")) v.phase_tolerance = *ph * 180.0 / std::numbers::pi;
     S.validation = v;
   }

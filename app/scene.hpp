@@ -41,6 +41,7 @@ struct ValidationSpec {
   std::optional<double> transient_tolerance;
   std::optional<double> force_tolerance;
   std::optional<double> phase_tolerance;  // degrees
+  std::optional<double> noise_tolerance;
 };
 
 template <int D>

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "fluid/eos/eos.hpp"
 #include "fluid/kernels/kernel.hpp"
@@ -18,6 +19,7 @@ enum class ViscosityModel { artificial, morris_1997, laminar_sps };
 enum class DensityModel { continuity, summation };
 enum class DensityDiffusion { none, molteni_colagrossi_2009, fourtakas_2019 };
 enum class IntegratorKind { symplectic, verlet };
+enum class WallModel { dynamic, adami_2012, lennard_jones, monaghan_repulsive };
 
 // Name tables: the YAML names (and what they mean) for each choice.
 template <class E>
@@ -42,6 +44,13 @@ inline constexpr std::array<NamedChoice<DensityDiffusion>, 3> kDensityDiffusions
     {DensityDiffusion::fourtakas_2019, "fourtakas_2019",
      "Molteni-Colagrossi with the hydrostatic part removed, Fourtakas et al. (2019)"},
 }};
+inline constexpr std::array<NamedChoice<WallModel>, 4> kWallModels{{
+    {WallModel::dynamic, "dynamic", "dynamic boundary particles: density by continuity, pressure by EOS (section 4.5.2)"},
+    {WallModel::adami_2012, "adami_2012", "pressure and no-slip velocity extrapolated from the fluid, Adami et al. (2012)"},
+    {WallModel::lennard_jones, "lennard_jones", "Lennard-Jones repulsion of the first wall layer, Eq. 4-18 (Monaghan 1994)"},
+    {WallModel::monaghan_repulsive, "monaghan_repulsive",
+     "repulsive function of the first wall layer, Eq. 4-19..4-21 (Monaghan & Kos 1999)"},
+}};
 inline constexpr std::array<NamedChoice<IntegratorKind>, 2> kIntegrators{{
     {IntegratorKind::symplectic, "symplectic", "symplectic predictor-corrector, Eq. 4-7/4-8"},
     {IntegratorKind::verlet, "verlet", "Verlet with a periodic Euler step, Eq. 4-6"},
@@ -60,17 +69,53 @@ std::string_view choice_name(const Table& table, E value) {
   return "?";
 }
 
-// Body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase) (DESIGN.md section 4).
+// Driving body force per unit mass (DESIGN.md section 4): either
+//   f(t) = mean + amplitude sin(2 pi t / period + phase),
+// or a tabulated waveform over one period, f(t) = direction * value(t mod period), linear between
+// the tabulated points and wrapping around; applied to all fluid or only to the fluid in an inlet slab
+// start <= x_axis < start + thickness (dissertation section 4.1 item 4), periodic along that axis.
 template <int D>
 struct Forcing {
   Vec<D> mean = Vec<D>::Zero();
   Vec<D> amplitude = Vec<D>::Zero();
   double period = 0.8;  // s, one heartbeat
   double phase = 0.0;   // rad
-  bool periodic() const { return amplitude.squaredNorm() > 0.0; }
+  std::vector<double> table_time, table_value;  // one period, times ascending in [0, period)
+  Vec<D> direction = Vec<D>::Unit(0);
+  bool slab = false;
+  int slab_axis = 0;
+  double slab_start = 0.0, slab_thickness = 0.0, slab_wrap = 0.0;  // slab_wrap: the periodic length
+
+  bool tabulated() const { return !table_time.empty(); }
+  bool periodic() const { return tabulated() || amplitude.squaredNorm() > 0.0; }
   Vec<D> at(double t) const {
+    if (tabulated()) return direction * table(t);
     if (!periodic()) return mean;
     return mean + amplitude * std::sin(2.0 * std::numbers::pi * t / period + phase);
+  }
+  bool applies(const Vec<D>& x) const {
+    if (!slab) return true;
+    double u = x[slab_axis] - slab_start;
+    if (slab_wrap > 0.0) u -= slab_wrap * std::floor(u / slab_wrap);
+    return u >= 0.0 && u < slab_thickness;
+  }
+
+ private:
+  double table(double t) const {
+    const double u = t - period * std::floor(t / period);
+    const std::size_t n = table_time.size();
+    if (n == 1) return table_value[0];
+    // The bracketing pair (a, b), wrapping from the last point to the first of the next period.
+    std::size_t a = n - 1, b = 0;
+    double ta = table_time[n - 1] - period, tb = table_time[0];
+    for (std::size_t k = 0; k < n && table_time[k] <= u; ++k) {
+      a = k;
+      b = (k + 1) % n;
+      ta = table_time[k];
+      tb = k + 1 < n ? table_time[k + 1] : table_time[0] + period;
+    }
+    const double w = tb > ta ? (u - ta) / (tb - ta) : 0.0;
+    return table_value[a] + w * (table_value[b] - table_value[a]);
   }
 };
 
@@ -98,6 +143,10 @@ struct Model {
   double delta = 0.1;
   double xsph_epsilon = 0.0;
   bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
+  WallModel wall_model = WallModel::dynamic;
+  double lj_strength = 0.0;            // D of the Lennard-Jones walls, m^2/s^2
+  double lj_p1 = 12.0, lj_p2 = 4.0;
+  double repulsive_coefficient = 0.02;  // Monaghan's beta = 0.02 c0^2 / y
 
   Vec<D> gravity = Vec<D>::Zero();  // conservative part, balanced by hydrostatic pressure
   Forcing<D> body_force;            // driving part (pressure-gradient substitute, pulsatile)
@@ -109,6 +158,7 @@ struct Model {
   double cfl_viscous = 0.125;  // Morris et al. 1997: dt <= 0.125 h^2 / nu
 
   double support_radius() const { return kernel_support(kernel) * h; }
+  // Gravity plus the driving force where it applies (everywhere unless an inlet slab is set).
   Vec<D> body_acceleration(double t) const { return gravity + body_force.at(t); }
 };
 

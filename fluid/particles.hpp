@@ -19,10 +19,11 @@ class ParticleSet {
   ParticleSet() {
     for (FieldBase* f : std::initializer_list<FieldBase*>{
              &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
-             &wall_distance, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
+             &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
              &sps_stress})
       registry.add(*f);
     sps_stress.set_active(false);
+    noslip_velocity.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -41,6 +42,8 @@ class ParticleSet {
   // their distance behind it; used by the no-slip velocity extrapolation of Morris et al. (1997).
   Field<Vec<D>> wall_normal{"wall_normal", "", kSorted | kCheckpoint | kImaged};
   Field<double> wall_distance{"wall_distance", "m", kSorted | kCheckpoint | kImaged};
+  // Wall velocity seen by the viscous term under the Adami et al. (2012) wall model.
+  Field<Vec<D>> noslip_velocity{"noslip_velocity", "m/s", kImaged};
   // Rates of the last evaluation. For boundary particles `acceleration` is the force the fluid exerts
   // on them per unit of their mass (they do not move by it).
   Field<Vec<D>> acceleration{"acceleration", "m/s^2", kSorted};

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "fluid/boundary/adami_2012.hpp"
+#include "fluid/boundary/repulsive_walls.hpp"
 #include "fluid/density/fourtakas_2019.hpp"
 #include "fluid/density/molteni_colagrossi_2009.hpp"
 #include "fluid/viscosity/monaghan_1992.hpp"
@@ -26,6 +28,7 @@ bool parallel_pairs(const ParticleSet<D>& p, const Model<D>& m) {
 // Density by kernel summation, Eq. 2-38 (self contribution included).
 template <class Shape, int D>
 void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W) {
+  const bool kernel_walls = model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
   const auto n = static_cast<std::int64_t>(p.n_real);
   const bool parallel = parallel_pairs(p, model);
 #pragma omp parallel for schedule(static) if (parallel)
@@ -34,7 +37,7 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
     const Vec<D> xi = p.position[i];
     double rho = 0.0;  // the particle's own entry (r = 0) is included
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>&, double r2) {
-      rho += p.mass[j] * W.value(std::sqrt(r2));
+      if (kernel_walls || p.is_fluid(j)) rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
     });
     if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
     p.density[i] = rho;
@@ -79,12 +82,16 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool hydrostatic_correction =
       model.diffusion == DensityDiffusion::fourtakas_2019 && model.gravity.squaredNorm() > 0.0;
   const double inv_c0_squared = 1.0 / (model.c0 * model.c0);
-  const Vec<D> body = model.body_acceleration(time);
+  const Vec<D> drive = model.body_force.at(time);
   const bool artificial = model.viscosity == ViscosityModel::artificial;
   const bool laminar = !artificial;
   const bool sps = model.viscosity == ViscosityModel::laminar_sps;
   const bool xsph = model.xsph_epsilon != 0.0;
   const bool continuity = model.density == DensityModel::continuity;
+  // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
+  // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
+  const bool kernel_walls = model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
+  const bool adami = model.wall_model == WallModel::adami_2012;
   const auto n = static_cast<std::int64_t>(p.n_real);
   const auto n_all = static_cast<std::int64_t>(p.n_total);
   ws.inv_density.resize(p.n_total);
@@ -124,29 +131,48 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       const double m_j = p.mass[j];
       const double inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
 
-      // Continuity, Eq. 2-43, with density diffusion between fluid particles.
-      drho += m_j * vij.dot(gradW);
-      if (fi && fj && model.diffusion != DensityDiffusion::none) {
-        double drho_ji = p.density[j] - rho_i;
-        if (hydrostatic_correction)
-          drho_ji -= density::hydrostatic_density_difference<D>(model.rho0, inv_c0_squared, model.gravity, r);
-        drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, inv_r2_eta2, m_j * inv_rho[j]);
-      }
-
-      // Symmetric pressure gradient, Eq. 2-47.
-      acc -= (m_j * (p_over_rho2_i + p_rho2[j])) * gradW;
-
+      const bool wall_pair = fi != fj;
       const double v_dot_r = vij.dot(r);
       const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
-      mu_max_i = std::max(mu_max_i, std::abs(mu_ij));
-      if (artificial) {
-        const double pi_ij =
-            viscosity::monaghan_pi(model.artificial_alpha, model.c0, mu_ij, v_dot_r, 0.5 * (rho_i + p.density[j]));
-        acc -= (m_j * pi_ij) * gradW;
+      if (!wall_pair || kernel_walls) {
+        // Continuity, Eq. 2-43, with density diffusion between fluid particles.
+        drho += m_j * vij.dot(gradW);
+        if (!wall_pair && model.diffusion != DensityDiffusion::none) {
+          double drho_ji = p.density[j] - rho_i;
+          if (hydrostatic_correction)
+            drho_ji -= density::hydrostatic_density_difference<D>(model.rho0, inv_c0_squared, model.gravity, r);
+          drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, inv_r2_eta2, m_j * inv_rho[j]);
+        }
+        // Symmetric pressure gradient, Eq. 2-47.
+        acc -= (m_j * (p_over_rho2_i + p_rho2[j])) * gradW;
+        mu_max_i = std::max(mu_max_i, std::abs(mu_ij));
+        if (artificial) {
+          const double pi_ij =
+              viscosity::monaghan_pi(model.artificial_alpha, model.c0, mu_ij, v_dot_r, 0.5 * (rho_i + p.density[j]));
+          acc -= (m_j * pi_ij) * gradW;
+        }
+      } else {
+        // Repulsive walls: the first wall layer pushes the fluid; equal and opposite on the wall.
+        const std::size_t b = fi ? j : i;
+        if (p.wall_distance[b] < model.dp) {
+          const Vec<D> x_fw = fi ? r : Vec<D>(-r);
+          const Vec<D> a_fluid =
+              model.wall_model == WallModel::lennard_jones
+                  ? boundary::lennard_jones<D>(x_fw, r2, model.dp, model.lj_strength, model.lj_p1, model.lj_p2)
+                  : boundary::monaghan_repulsion<D>(x_fw, p.wall_normal[b], p.wall_distance[b], h, model.dp, model.c0,
+                                                    model.repulsive_coefficient);
+          if (fi) acc += a_fluid;
+          else acc -= (m_j / p.mass[i]) * a_fluid;
+        }
       }
       if (laminar) {
-        Vec<D> v_visc = vvi - viscous_velocity[j];
-        if (fi != fj) {  // no-slip: extrapolate the fluid velocity through the wall surface
+        Vec<D> v_visc;
+        if (!wall_pair) {
+          v_visc = vvi - viscous_velocity[j];
+        } else if (adami) {  // the wall's extrapolated no-slip velocity (Adami et al. 2012)
+          v_visc = fi ? Vec<D>(vvi - p.noslip_velocity[j]) : Vec<D>(p.noslip_velocity[i] - viscous_velocity[j]);
+        } else {  // no-slip of Morris et al. (1997): extrapolate the fluid velocity through the wall surface
+          v_visc = vvi - viscous_velocity[j];
           const std::size_t b = fi ? j : i;
           const Vec<D> x_fluid_minus_wall = fi ? r : Vec<D>(-r);
           const double d_fluid = x_fluid_minus_wall.dot(p.wall_normal[b]) - p.wall_distance[b];
@@ -164,7 +190,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 
     pairs += pairs_i;
     if (fi) {
-      acc += body;
+      acc += model.gravity;
+      if (model.body_force.applies(xi)) acc += drive;
       max_acc = std::max(max_acc, acc.norm());
       max_mu = std::max(max_mu, mu_max_i);
       max_nu = std::max(max_nu, mu_i / rho_i);
@@ -190,6 +217,9 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
         using Shape = decltype(shape);
         const Kernel<Shape, D> W(model.h);
         if (model.density == DensityModel::summation) summation_density(p, cells, model, W);
+        if (model.wall_model == WallModel::adami_2012)
+          boundary::adami_2012_wall_state(p, cells, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
+                                          model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
         return main_pass(p, cells, model, W, time, viscous_velocity, workspace);
       },

@@ -32,6 +32,7 @@ std::string describe(const ParticleSet<D>& p, std::size_t i) {
 template <int D>
 Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d_(domain) {
   p_.sps_stress.set_active(m_.viscosity == ViscosityModel::laminar_sps);
+  p_.noslip_velocity.set_active(m_.wall_model == WallModel::adami_2012);
 }
 
 template <int D>

@@ -66,6 +66,7 @@ std::string dimension_name(const Dimension& d) {
                                 {dim::dynamic_viscosity, "dynamic viscosity"},
                                 {dim::kinematic_viscosity, "kinematic viscosity"},
                                 {dim::force, "force"},
+                                {dim::velocity_squared, "squared speed"},
                                 {dim::none, "dimensionless number"}};
   for (const auto& n : names)
     if (n.d == d) return n.name;

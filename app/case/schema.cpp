@@ -150,6 +150,11 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
   s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
   s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator."));
+  s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them)."));
+  s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "", "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")), "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
+  s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02", "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));
+  s.push_back(range(quantity("methods.lj_p1", dim::none, "", "12", "Repulsive exponent p1 of Eq. 4-18."), 2.0, 24.0));
+  s.push_back(range(quantity("methods.lj_p2", dim::none, "", "4", "Attractive exponent p2 of Eq. 4-18 (Eq. 3-7 uses 6)."), 1.0, 12.0));
   s.push_back(range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."), 1, 100000));
   s.push_back(range(quantity("methods.noslip_beta_max", dim::none, "", "10", "Cap of the no-slip factor beta = 1 + d_wall/d_fluid (Morris et al. 1997; their 1.5 clips the first wall layer and lets the fluid slip)."), 1.0, 100.0));
   s.push_back(range(quantity("methods.viscosity_eta2", dim::none, "", "0.001", "eta^2/h^2, the guard against r -> 0 in the laminar viscosity (Eq. 3-11 uses 0.01, which biases the viscosity low by 0.6-3.7 %)."), 0.0, 0.1));
@@ -174,6 +179,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
+  s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 1 (start-up flows, in units of the wall shear stress)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
   s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));

@@ -40,6 +40,7 @@ inline constexpr Dimension pressure{{-1, 1, -2, 0, 0}};
 inline constexpr Dimension dynamic_viscosity{{-1, 1, -1, 0, 0}};
 inline constexpr Dimension kinematic_viscosity{{2, 0, -1, 0, 0}};
 inline constexpr Dimension force{{1, 1, -2, 0, 0}};
+inline constexpr Dimension velocity_squared{{2, 0, -2, 0, 0}};
 }  // namespace dim
 
 struct Quantity {

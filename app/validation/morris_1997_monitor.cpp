@@ -29,6 +29,11 @@ class StartupChannel final : public Monitor<D> {
     tol_ = s.validation->tolerance;
     transient_tol_ = s.validation->transient_tolerance.value_or(tol_);
     F_ = solver.model().body_force.mean[0];
+    rho_ = solver.model().rho0;
+    dp_ = solver.model().dp;
+    kernel_walls_ = solver.model().wall_model == fluid::WallModel::dynamic ||
+                    solver.model().wall_model == fluid::WallModel::adami_2012;
+    noise_tol_ = s.validation->noise_tolerance.value_or(1.0);
     for (const auto& b : s.coupling.bodies())
       if (b.name == "y_max" || b.velocity[0] != 0.0) V0_ = std::max(V0_, b.velocity[0]);
     if (!(nu_ > 0.0)) throw std::runtime_error("validation: the Morris start-up flows need a physical viscosity");
@@ -72,6 +77,20 @@ class StartupChannel final : public Monitor<D> {
       const double e = morris1997::relative_l2(u, steady);
       rows_.push_back({fmt::format("L2 velocity error vs steady state (t = {:g} s)", t), e,
                        "Morris 1997 steady profile", tol_, e <= tol_});
+      // The wall pressure should be uniform: its spread over the first wall layer, in units of the
+      // wall shear stress (rho F L / 2 or mu V0 / L), tells how noisy the wall model is.
+      double sum = 0.0, sq = 0.0, n = 0.0;
+      for (std::size_t i = 0; i < p.n_real; ++i)
+        if (!p.is_fluid(i) && p.wall_distance[i] < 0.5 * dp_ * 1.000001) {
+          sum += p.pressure[i];
+          sq += p.pressure[i] * p.pressure[i];
+          n += 1.0;
+        }
+      const double tau = couette_ ? rho_ * nu_ * V0_ / L_ : 0.5 * rho_ * F_ * L_;
+      const double spread = n > 0 ? std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n))) / tau : std::nan("");
+      if (kernel_walls_)
+        rows_.push_back({"wall pressure spread (RMS / wall shear stress)", spread, "uniform wall pressure",
+                         noise_tol_, spread <= noise_tol_});
     }
   }
 
@@ -83,7 +102,8 @@ class StartupChannel final : public Monitor<D> {
   }
   bool couette_;
   double y0_ = 0, L_ = 0, nu_ = 0, F_ = 0, V0_ = 0, tol_ = 0, transient_tol_ = 0, end_ = 0;
-  double last_sampled_ = -1.0;
+  double last_sampled_ = -1.0, rho_ = 0, dp_ = 0, noise_tol_ = 1.0;
+  bool kernel_walls_ = true;
   std::vector<double> times_;
   std::vector<MetricRow> rows_;
 };

@@ -15,7 +15,7 @@ TEST(Hydrostatic, QuickCasePasses) {
                                       ::testing::UnitTest::GetInstance()->current_test_info()->name())
                                          .string());
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.rows.size(), 2u);
+  ASSERT_EQ(r.rows.size(), 5u);
   for (const auto& row : r.rows) {
     std::printf("  %-60s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
     EXPECT_TRUE(row.pass) << row.metric;
