@@ -72,7 +72,7 @@ int check_scene(const CaseReader& r, std::ostream& o) {
 
   // Limits from the case's scales (the state at t = 0 can be at rest).
   const FlowScales& sc = S.scales;
-  const double f = (m.gravity + m.body_force.mean).norm() + m.body_force.amplitude.norm();
+  const double f = m.gravity.norm() + m.body_force.peak_magnitude();
   const fluid::TimeStepLimits L =
       fluid::time_step_limits(m, m.c0, sc.velocity, f, m.viscosity == fluid::ViscosityModel::artificial ? 0.0 : sc.kinematic_viscosity);
   struct Row {

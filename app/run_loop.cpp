@@ -14,6 +14,7 @@
 
 #include "app/output/probe_writer.hpp"
 #include "app/output/snapshot_writer.hpp"
+#include "app/output/vessel_probe.hpp"
 #include "app/validation/monitor.hpp"
 #include "fluid/simulation_error.hpp"
 
@@ -90,6 +91,8 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   std::unique_ptr<SnapshotWriter> snapshots;
   if (s.run.snapshots) snapshots = std::make_unique<SnapshotWriter>(opt.out_dir);
   ProbeWriter<D> probes((fs::path(opt.out_dir) / "probes.csv").string(), s);
+  std::unique_ptr<VesselProbe<D>> vessel;
+  if (s.vessel) vessel = std::make_unique<VesselProbe<D>>(opt.out_dir, s, s.run.axial_bins, s.run.reference_pressure);
   for (const auto& note : s.notes) log << "note: " << note << "\n";
 
   auto& solver = *s.solver;
@@ -104,12 +107,14 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   long k_out = 0, k_probe = 0;
   double last_dt = 0.0;
   std::string last_limit = "-";
-  double last_probe = -1.0, last_frame = -1.0;
+  double last_probe = -1.0, last_frame = -1.0, last_profile = -1.0;
+  long k_profile = 0;
   auto sample_all = [&](bool force) {
     const double t = solver.time();
     bool probe_due = (force && t != last_probe) || t >= (static_cast<double>(k_probe) * s.run.probe_interval) - eps;
     if (probe_due) {
       probes.write(s, last_dt, last_limit);
+      if (vessel) vessel->write_series(s);
       last_probe = t;
       while (static_cast<double>(k_probe) * s.run.probe_interval <= t + eps) ++k_probe;
     }
@@ -120,6 +125,11 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       snapshots->write(solver.particles(), t, solver.step_count());
       last_frame = t;
       while (static_cast<double>(k_out) * s.run.output_interval <= t + eps) ++k_out;
+    }
+    if (vessel && ((force && t != last_profile) || t >= static_cast<double>(k_profile) * s.run.output_interval - eps)) {
+      vessel->write_profile(s);
+      last_profile = t;
+      while (static_cast<double>(k_profile) * s.run.output_interval <= t + eps) ++k_profile;
     }
   };
 
@@ -191,6 +201,12 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   j["pair_interactions_per_second"] = static_cast<double>(solver.pair_interactions()) / std::max(out.wall_seconds, 1e-9);
   const auto& st = solver.stage_seconds();
   j["stage_seconds"] = {{"neighbours", st.neighbours}, {"rates", st.rates}, {"integrate", st.integrate}};
+  if (vessel) {
+    const auto& pk = vessel->peak();
+    j["vessel"] = {{"peak_wall_pressure_Pa", pk.pressure}, {"peak_wall_pressure_x_m", pk.x}, {"peak_wall_pressure_t_s", pk.t},
+                   {"flow_rate_last", vessel->mean_flow_rate()},
+                   {"pressure_reference", s.run.reference_pressure ? "outlet bin" : "relative (WCSPH)"}};
+  }
   if (monitor) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& m : out.metrics)
@@ -216,6 +232,9 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       out.particle_steps_per_second, n, s.fluid_count, s.boundary_count, omp_get_max_threads(), opt.out_dir,
       snapshots ? fmt::format("snapshots.xdmf/.h5 ({} frames), ", snapshots->frames()) : "",
       out.error.empty() ? "" : "\n" + out.error);
+  if (vessel)
+    log << fmt::format("  peak wall pressure {:.6g} Pa at x = {:.4g} m, t = {:.4g} s; vessel.csv and wall_profile.csv written\n",
+                       vessel->peak().pressure, vessel->peak().x, vessel->peak().t);
   for (const auto& m : out.metrics)
     log << fmt::format("  {}: {:.4g} (tolerance {:g}) vs {} -> {}\n", m.metric, m.value, m.tolerance, m.reference,
                        m.pass ? "pass" : "FAIL");

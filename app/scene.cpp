@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <numbers>
 
@@ -22,6 +24,35 @@ fluid::Vec<D> to_vec(const std::vector<double>& v) {
 }
 
 const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+// One period of a tabulated forcing: "time, value" rows (s, m/s^2), '#' comments and a header allowed.
+template <int D>
+void read_waveform(const CaseReader& r, const std::string& path, fluid::Forcing<D>& f) {
+  std::ifstream in(path);
+  if (!in) r.fail("body_force.waveform", "cannot open " + path);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string a, b;
+    std::getline(ss, a, ',');
+    std::getline(ss, b, ',');
+    const auto t = parse_quantity(a, nullptr), v = parse_quantity(b, nullptr);
+    if (!t || !v) {
+      if (f.table_time.empty()) continue;  // a header line
+      r.fail("body_force.waveform", fmt::format("{}:{}: expected 'time, value' numbers, got '{}'", path, number, line));
+    }
+    if (!f.table_time.empty() && !(t->value > f.table_time.back()))
+      r.fail("body_force.waveform", fmt::format("{}:{}: times must increase", path, number));
+    f.table_time.push_back(t->value);
+    f.table_value.push_back(v->value);
+  }
+  if (f.table_time.empty()) r.fail("body_force.waveform", path + " holds no data rows");
+  if (f.table_time.front() < 0.0 || f.table_time.back() >= f.period)
+    r.fail("body_force.waveform", fmt::format("{}: times must lie in [0, period) = [0, {:g}) s", path, f.period));
+}
 
 }  // namespace
 
@@ -64,6 +95,12 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.conduit = geo.conduit;
   S.conduit_gap = geo.gap;
   S.vessel = geo.vessel;
+  if (geo.vessel) {
+    const long bins = r.optional_integer("output.axial_bins")
+                          .value_or(std::max(4L, std::lround(geo.vessel->length / (4.0 * m.dp))));
+    S.run.axial_bins = static_cast<int>(bins);
+    S.run.reference_pressure = r.optional_quantity("vessel.reference_pressure");
+  }
   const double cells = ((domain.hi - domain.lo) / radius).prod();
   if (cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", cells));
   if (geo.vessel && geo.vessel->s0 > 0.0)
@@ -98,6 +135,26 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.body_force.amplitude = to_vec<D>(r.vector("body_force.amplitude"));
   m.body_force.period = r.quantity("body_force.period");
   m.body_force.phase = r.quantity("body_force.phase");
+  if (auto file = r.optional_text("body_force.waveform")) {
+    if (m.body_force.mean.squaredNorm() > 0.0 || m.body_force.amplitude.squaredNorm() > 0.0)
+      r.fail("body_force.waveform", "contradicts body_force.mean / amplitude: give either the waveform or them");
+    read_waveform(r, (std::filesystem::path(r.directory()) / *file).string(), m.body_force);
+    const auto dir = r.has("body_force.direction") ? to_vec<D>(r.vector("body_force.direction")) : fluid::Vec<D>::Unit(0);
+    if (!(dir.norm() > 0.0)) r.fail("body_force.direction", "must not be the zero vector");
+    m.body_force.direction = dir.normalized();
+  }
+  if (r.choice("body_force.region") == "inlet_slab") {
+    const auto thickness = r.optional_quantity("body_force.slab_thickness");
+    if (!thickness) r.fail("body_force.slab_thickness", "is required with body_force.region: inlet_slab");
+    m.body_force.slab = true;
+    m.body_force.slab_start = r.quantity("body_force.slab_start");
+    m.body_force.slab_thickness = *thickness;
+    if (geo.domain.periodic[0]) m.body_force.slab_wrap = geo.domain.hi[0] - geo.domain.lo[0];
+    if (m.body_force.slab_thickness < m.dp)
+      r.fail("body_force.slab_thickness", fmt::format("is under one particle spacing ({:g} m): no fluid would be driven", m.dp));
+    S.notes.push_back(fmt::format("body force acts only in the slab {:g} m <= x < {:g} m", m.body_force.slab_start,
+                                  m.body_force.slab_start + m.body_force.slab_thickness));
+  }
 
   const fluid::Vec<D> region_lo = geo.region_lo, region_hi = geo.region_hi;
 
@@ -123,7 +180,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   };
   for (const auto& w : geo.walls) consider(w.velocity.norm(), "wall speed of " + w.name);
   consider(to_vec<D>(r.vector("fluid.initial_velocity")).norm(), "initial velocity");
-  const double f = m.body_force.mean.norm() + m.body_force.amplitude.norm();
+  const double f = m.body_force.peak_magnitude();
   if (f > 0.0) {
     if (const auto u_steady = geo.peak_speed(f, nu)) {
       double u = *u_steady;
@@ -132,7 +189,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
                                                          : "body force in a channel, F L^2/(8 nu)";
       if (m.body_force.periodic()) {
         const double omega = 2.0 * std::numbers::pi / m.body_force.period;
-        const double u_inertial = *geo.peak_speed(m.body_force.mean.norm(), nu) + m.body_force.amplitude.norm() / omega;
+        const double steady = m.body_force.tabulated() ? 0.0 : m.body_force.mean.norm();
+        const double u_inertial = *geo.peak_speed(steady, nu) + (f - steady) / omega;
         if (u_inertial < u) u = u_inertial, how = "body force, steady part + oscillating part F/omega";
       }
       consider(u, how);
@@ -148,7 +206,18 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
       r.fail("fluid.sound_speed", "cannot be chosen automatically: nothing drives a flow (no body force, gravity, "
                                   "moving wall or initial velocity); give fluid.sound_speed");
     m.c0 = 10.0 * scale;
-    S.notes.push_back(fmt::format("fluid.sound_speed = {:.4g} m/s (automatic: 10 max(U, sqrt(2 g H)), Eq. 3-19)", m.c0));
+    std::string how = "10 max(U, sqrt(2 g H)), Eq. 3-19";
+    // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
+    // the pressure settle sooner (one crossing of the domain takes L/c0) with smaller density
+    // errors: raise c0 to where the acoustic limit meets the viscous one.
+    if (m.viscosity != fluid::ViscosityModel::artificial && nu > 0.0) {
+      const double c_free = r.quantity("time.cfl_acoustic") * nu / (r.quantity("time.cfl_viscous") * m.h);
+      if (c_free > m.c0) {
+        m.c0 = c_free;
+        how = "raised from 10 max(U, sqrt(2 g H)) to where the acoustic step equals the viscous one";
+      }
+    }
+    S.notes.push_back(fmt::format("fluid.sound_speed = {:.4g} m/s (automatic: {})", m.c0, how));
   }
   const double gamma = r.quantity("fluid.gamma");
   const double background = r.quantity("fluid.background_pressure");

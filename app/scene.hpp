@@ -23,6 +23,8 @@ struct RunSettings {
   bool snapshots = true;
   long max_steps = 0;
   double density_band = 0.2;
+  int axial_bins = 4;                        // vessel probes
+  std::optional<double> reference_pressure;  // vessel outlet level
 };
 
 // Scales of the flow, estimated before running (Reynolds, Mach and the automatic sound speed).

@@ -2,6 +2,7 @@
 // Everything the fluid solver needs to know about the physics and methods of a run, as plain values
 // (the app fills it from a YAML case; tests fill it directly). Methods are chosen by name.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -92,6 +93,13 @@ struct Forcing {
     if (tabulated()) return direction * table(t);
     if (!periodic()) return mean;
     return mean + amplitude * std::sin(2.0 * std::numbers::pi * t / period + phase);
+  }
+  // The largest |f(t)| over a period.
+  double peak_magnitude() const {
+    if (!tabulated()) return mean.norm() + amplitude.norm();
+    double m = 0.0;
+    for (double v : table_value) m = std::max(m, std::abs(v));
+    return m;
   }
   bool applies(const Vec<D>& x) const {
     if (!slab) return true;

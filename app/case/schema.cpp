@@ -105,6 +105,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(range(quantity("vessel.stenosis.s0", dim::none, "", "", "Severity s0 (throat radius R0 (1 - 2 s0))."), 0.0, 0.495)));
   s.push_back(computed(positive(quantity("vessel.stenosis.length", dim::length, "m", "", "Stenosis length Ls.")), "4 vessel.radius (2 diameters, as Varghese et al.)"));
   s.push_back(computed(quantity("vessel.stenosis.center", dim::length, "m", "", "Throat position xc."), "vessel.length / 2"));
+  s.push_back(optional(quantity("vessel.reference_pressure", dim::pressure, "Pa", "", "Absolute pressure of the outlet (the last axial bin) for reported wall pressures, e.g. 30 mmHg; without it pressures are relative (WCSPH).")));
 
   s.push_back(section("particles", "Resolution and kernel."));
   s.push_back(positive(quantity("particles.spacing", dim::length, "m", "", "Initial particle spacing dp.")));
@@ -120,7 +121,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(non_negative(quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, "Pa*s", "",
                                              "Dynamic viscosity mu; give this or kinematic_viscosity."))));
   s.push_back(computed(positive(quantity("fluid.sound_speed", dim::velocity, "m/s", "", "Artificial sound speed c0.")),
-                       "10 max(U, sqrt(2 g H)), the lower bound of Eq. 3-19, from the velocity scale U of `hemosph check`"));
+                       "10 max(U, sqrt(2 g H)), the lower bound of Eq. 3-19 with the velocity scale U of `hemosph check`; with a laminar viscosity raised to where the acoustic step equals the viscous one if that is faster (it costs no steps)"));
   s.push_back(choice("fluid.eos", {"tait", "linear"}, "tait", "Equation of state: Tait (Eq. 3-15) or linear (Eq. 3-17)."));
   s.push_back(range(quantity("fluid.gamma", dim::none, "", "7", "Tait exponent."), 1.0, 10.0));
   s.push_back(quantity("fluid.background_pressure", dim::pressure, "Pa", "0 Pa", "Added to the EOS pressure (reporting absolute pressure; Morris's p = c^2 rho is c0^2 rho0)."));
@@ -136,6 +137,11 @@ std::vector<KeySpec> build_schema() {
   s.push_back(vector("body_force.amplitude", dim::acceleration, "m/s^2", "0", "Oscillating part."));
   s.push_back(positive(quantity("body_force.period", dim::time, "s", "0.8 s", "Period T (one heartbeat).")));
   s.push_back(quantity("body_force.phase", dim::none, "rad", "0", "Phase (rad, or deg with unit)."));
+  s.push_back(optional(simple("body_force.waveform", ValueKind::text, "", "CSV file (relative to the case) of time (s) and acceleration (m/s^2) over one period, repeated with `period`, along `direction`; replaces mean and amplitude.")));
+  s.push_back(vector("body_force.direction", dim::none, "", "[1, 0, 0]", "Unit direction of the tabulated waveform (normalised)."));
+  s.push_back(choice("body_force.region", {"all", "inlet_slab"}, "all", "Where the driving force acts: on all fluid, or only in a slab across the x axis (the dissertation drives from the inlet, 4.1 item 4)."));
+  s.push_back(quantity("body_force.slab_start", dim::length, "m", "0", "Start of the inlet slab along x."));
+  s.push_back(optional(positive(quantity("body_force.slab_thickness", dim::length, "m", "", "Thickness of the inlet slab along x (required with region: inlet_slab)."))));
 
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
@@ -171,11 +177,12 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(positive(quantity("output.interval", dim::time, "s", "", "Snapshot interval.")), "time.end / 20"));
   s.push_back(computed(positive(quantity("output.probe_interval", dim::time, "s", "", "Probe (CSV) interval.")), "output.interval / 10"));
   s.push_back(simple("output.snapshots", ValueKind::boolean, "true", "Write HDF5/XDMF snapshots."));
+  s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "", "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."), 1, 10000), "vessel.length / (4 dp), at least 4"));
   s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));

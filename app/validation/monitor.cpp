@@ -13,6 +13,7 @@ std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene) {
   if (type == "morris1997_couette") return make_startup_channel_monitor(scene, true);
   if (type == "hydrostatic") return make_hydrostatic_monitor(scene);
   if (type == "womersley") return make_womersley_monitor(scene);
+  if (type == "stenosis_lubrication") return make_stenosis_monitor(scene);
   throw std::runtime_error("unknown validation type " + type);
 }
 

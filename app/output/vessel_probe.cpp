@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+#include "app/output/vessel_probe.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+namespace hemosph::app {
+
+template <int D>
+VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins, std::optional<double> reference)
+    : bins_(bins), reference_(reference) {
+  const auto& v = *s.vessel;
+  length_ = v.length;
+  dx_ = length_ / bins_;
+  auto bin_of = [&](double x) {
+    const double u = x - length_ * std::floor(x / length_);
+    return std::min(bins_ - 1, static_cast<int>(u / dx_));
+  };
+  if (v.s0 > 0.0) {
+    up_bin_ = bin_of(v.center - 0.5 * v.stenosis_length);
+    down_bin_ = bin_of(v.center + 0.5 * v.stenosis_length - 1e-12 * length_);
+  } else {
+    up_bin_ = bin_of(0.25 * length_);
+    down_bin_ = bin_of(0.75 * length_);
+  }
+  namespace fs = std::filesystem;
+  series_.open(fs::path(dir) / "vessel.csv");
+  profile_.open(fs::path(dir) / "wall_profile.csv");
+  if (!series_ || !profile_) throw std::runtime_error("cannot write vessel.csv / wall_profile.csv in " + dir);
+  const char* per = D == 2 ? " per m of depth" : "";
+  series_ << "# hemosph vessel probes of " << s.run.name << "; flow rate in m^" << (D == 2 ? "2" : "3") << "/s" << per
+          << "; pressures in Pa" << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
+          << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_ << " m\n";
+  series_ << "time_s,flow_rate,mean_velocity_m_s,pressure_drop_Pa,peak_wall_pressure_Pa,peak_wall_pressure_x_m,"
+             "max_wall_shear_stress_Pa\n";
+  profile_ << "# hemosph wall profile of " << s.run.name << ": " << bins_ << " axial bins of " << dx_ << " m\n";
+  profile_ << "time_s,x_m,wall_pressure_mean_Pa,wall_pressure_peak_Pa,wall_normal_stress_Pa,wall_shear_stress_Pa,"
+              "fluid_pressure_mean_Pa,flow_rate\n";
+}
+
+template <int D>
+typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
+  const auto& v = *s.vessel;
+  const auto& p = s.solver->particles();
+  const double dp = s.solver->model().dp;
+  Bins b;
+  for (auto* vec : {&b.x, &b.area, &b.p_sum, &b.n_first, &b.normal, &b.shear, &b.fluid_p, &b.fluid_n, &b.flux})
+    vec->assign(static_cast<std::size_t>(bins_), 0.0);
+  b.p_peak.assign(static_cast<std::size_t>(bins_), -1e300);
+  // Wall area of each bin: integral of (2 or 2 pi R) sqrt(1 + R'^2) dx (per unit depth in 2D).
+  for (int k = 0; k < bins_; ++k) {
+    const int m = 50;
+    for (int q = 0; q < m; ++q) {
+      const double x = (k + (q + 0.5) / m) * dx_;
+      const double perimeter = D == 2 ? 2.0 : 2.0 * std::numbers::pi * v.R(x);
+      b.area[static_cast<std::size_t>(k)] += perimeter * std::sqrt(1.0 + v.dR(x) * v.dR(x)) * dx_ / m;
+    }
+    b.x[static_cast<std::size_t>(k)] = (k + 0.5) * dx_;
+  }
+  auto bin_of = [&](double x) {
+    const double u = x - length_ * std::floor(x / length_);
+    return static_cast<std::size_t>(std::min(bins_ - 1, static_cast<int>(u / dx_)));
+  };
+  const fluid::Vec<D> axis = fluid::Vec<D>::Unit(0);
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    const std::size_t k = bin_of(p.position[i][0]);
+    if (p.is_fluid(i)) {
+      b.fluid_p[k] += p.pressure[i];
+      b.fluid_n[k] += 1.0;
+      b.flux[k] += p.mass[i] / p.density[i] * p.velocity[i][0];
+      continue;
+    }
+    const fluid::Vec<D>& n = p.wall_normal[i];
+    const fluid::Vec<D> force = p.mass[i] * p.acceleration[i];  // on the wall, from the fluid
+    fluid::Vec<D> t = axis - axis.dot(n) * n;
+    if (t.norm() > 0.0) t.normalize();
+    b.normal[k] -= force.dot(n);  // n points into the fluid: the fluid pushes along -n
+    b.shear[k] += force.dot(t);
+    if (p.wall_distance[i] < 0.5 * dp * 1.000001) {
+      b.p_sum[k] += p.pressure[i];
+      b.n_first[k] += 1.0;
+      b.p_peak[k] = std::max(b.p_peak[k], p.pressure[i]);
+    }
+  }
+  const std::size_t last = static_cast<std::size_t>(bins_ - 1);
+  const double shift = reference_ && b.fluid_n[last] > 0 ? *reference_ - b.fluid_p[last] / b.fluid_n[last] : 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(bins_); ++k) {
+    b.p_sum[k] = b.n_first[k] > 0 ? b.p_sum[k] / b.n_first[k] + shift : std::nan("");
+    if (b.n_first[k] > 0) b.p_peak[k] += shift;
+    b.normal[k] = b.normal[k] / b.area[k] + shift;
+    b.shear[k] /= b.area[k];
+    b.fluid_p[k] = b.fluid_n[k] > 0 ? b.fluid_p[k] / b.fluid_n[k] + shift : std::nan("");
+    b.flux[k] /= dx_;
+  }
+  return b;
+}
+
+template <int D>
+void VesselProbe<D>::write_series(const Scene<D>& s) {
+  const Bins b = measure(s);
+  double q = 0.0, shear_max = -1e300, peak = -1e300, peak_x = 0.0;
+  for (std::size_t k = 0; k < b.x.size(); ++k) {
+    q += b.flux[k] / static_cast<double>(bins_);
+    shear_max = std::max(shear_max, b.shear[k]);
+    if (b.n_first[k] > 0 && b.p_peak[k] > peak) peak = b.p_peak[k], peak_x = b.x[k];
+  }
+  last_flow_rate_ = q;
+  const double R0 = s.vessel->radius;
+  const double area0 = D == 2 ? 2.0 * R0 : std::numbers::pi * R0 * R0;
+  const double t = s.solver->time();
+  if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
+  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, q, q / area0,
+                         b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak,
+                         peak_x, shear_max);
+  series_.flush();
+}
+
+template <int D>
+void VesselProbe<D>::write_profile(const Scene<D>& s) {
+  const Bins b = measure(s);
+  const double t = s.solver->time();
+  for (std::size_t k = 0; k < b.x.size(); ++k)
+    profile_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, b.x[k], b.p_sum[k], b.p_peak[k],
+                            b.normal[k], b.shear[k], b.fluid_p[k], b.flux[k]);
+  profile_.flush();
+}
+
+template class VesselProbe<2>;
+template class VesselProbe<3>;
+
+}  // namespace hemosph::app

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Measurements along a vessel (channel or tube), in axial bins:
+//   vessel.csv (every probe interval): flow rate, mean velocity, the pressure drop across the
+//     stenosis (mean fluid pressure in the bin at its upstream end minus the one at its downstream
+//     end; a quarter and three quarters of the length without stenosis), the peak wall pressure
+//     and where it is, the largest wall shear stress;
+//   wall_profile.csv (every output interval): per bin the mean and peak pressure of the first wall
+//     layer, the normal and shear stress the fluid exerts on the wall (forces gathered on all wall
+//     layers over the bin's wall area), the mean fluid pressure and the flow rate.
+// WCSPH pressure is relative; with vessel.reference_pressure the reported pressures are shifted so
+// that the mean fluid pressure in the last bin (the segment's outlet) equals that level.
+#pragma once
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene.hpp"
+
+namespace hemosph::app {
+
+template <int D>
+class VesselProbe {
+ public:
+  VesselProbe(const std::string& directory, const Scene<D>& scene, int bins, std::optional<double> reference_pressure);
+  void write_series(const Scene<D>& scene);
+  void write_profile(const Scene<D>& scene);
+
+  struct Peak {
+    double pressure = -1e300, x = 0.0, t = 0.0;
+  };
+  const Peak& peak() const { return peak_; }
+  double mean_flow_rate() const { return last_flow_rate_; }
+
+  struct Bins {
+    std::vector<double> x, area, p_sum, p_peak, n_first, normal, shear, fluid_p, fluid_n, flux;
+  };
+  // Everything of one instant, with the reference shift applied to the pressures.
+  Bins measure(const Scene<D>& scene) const;
+
+ private:
+  int bins_;
+  double length_, dx_;
+  std::optional<double> reference_;
+  int up_bin_ = 0, down_bin_ = 0;
+  std::ofstream series_, profile_;
+  Peak peak_;
+  double last_flow_rate_ = 0.0;
+};
+
+}  // namespace hemosph::app
