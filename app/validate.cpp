@@ -17,7 +17,15 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
                                      const std::vector<std::string>& extra_sets) {
   ValidationResult result;
   std::vector<std::string> sets;
-  if (!full) sets = CaseReader(case_file).overrides("validation.quick");
+  if (!full) {
+    const CaseReader plain(case_file);
+    if (plain.boolean("validation.full_only")) {
+      result.case_name = plain.optional_text("name").value_or(std::filesystem::path(case_file).stem().string());
+      result.skipped = true;
+      return result;
+    }
+    sets = plain.overrides("validation.quick");
+  }
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   const CaseReader reader(case_file, sets);
   std::ostringstream log;
@@ -59,6 +67,10 @@ bool validate_folder(const std::string& folder, bool full, const std::string& ou
     } catch (const std::exception& e) {
       r.case_name = fs::path(f).stem().string();
       r.error = e.what();
+    }
+    if (r.skipped) {
+      out << fmt::format("{:<28} skipped: full resolution only (hemosph validate --full)\n", r.case_name);
+      continue;
     }
     if (!r.error.empty()) {
       out << fmt::format("{:<28} ERROR: {}\n", r.case_name, r.error);

@@ -16,6 +16,7 @@ struct ValidationResult {
   std::vector<MetricRow> rows;
   double wall_seconds = 0.0;
   std::string error;  // a case that failed to run
+  bool skipped = false;  // a full-only case in a quick validation
 };
 
 // Runs one validation case (quick variant unless full) with outputs under out_dir.

@@ -189,6 +189,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 1 (start-up flows, in units of the wall shear stress)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
+  s.push_back(simple("validation.full_only", ValueKind::boolean, "false", "Run only with `hemosph validate --full` (a case with no short variant)."));
   s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
   return s;
 }

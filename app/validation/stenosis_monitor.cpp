@@ -14,6 +14,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/validation/lubrication.hpp"
 #include "app/validation/monitor.hpp"
 
 namespace hemosph::app {
@@ -32,11 +33,7 @@ class StenosisLubrication final : public Monitor<D> {
     rho_ = m.rho0;
     tol_ = s.validation->tolerance;
     end_ = s.run.end_time;
-    const int n = 4000;
-    for (int k = 0; k < n; ++k) {
-      const double R = v_.R((k + 0.5) * v_.length / n);
-      resistance_ += resistance(R) * v_.length / n;
-    }
+    resistance_ = lubrication::period_resistance(v_, mu_, D == 3);
   }
 
   void sample(double t, Scene<D>& s) override {
@@ -71,9 +68,7 @@ class StenosisLubrication final : public Monitor<D> {
   }
 
  private:
-  double resistance(double R) const {  // pressure gradient per unit flow rate
-    return D == 2 ? 1.5 * mu_ / (R * R * R) : 8.0 * mu_ / (std::numbers::pi * R * R * R * R);
-  }
+  double resistance(double R) const { return lubrication::resistance(R, mu_, D == 3); }
   bodies::VesselProfile v_;
   double F_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, end_ = 0, last_ = -1.0, resistance_ = 0.0;
   std::vector<double> q_;
