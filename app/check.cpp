@@ -105,6 +105,15 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   o << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S.run.end_time, steps, evals);
   o << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
                    human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps);
+  if (m.body_force.periodic()) {
+    const double T = m.body_force.period, per_period = std::ceil(T / dt);
+    o << fmt::format("one forcing period ({:g} s): {:.4g} steps, {}{}\n", T, per_period, human_time(per_period * per_step),
+                     S.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S.run.end_time / T) : "");
+    if (per_period * per_step > 7200.0)
+      warn(fmt::format("a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
+                       "(quasi-steady flow), or lift the limit",
+                       T, L.viscous <= 1.01 * dt ? "viscous" : L.dominant(), human_time(per_period * per_step)));
+  }
 
   // Dimensionless numbers.
   const double nu = sc.kinematic_viscosity;

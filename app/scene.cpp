@@ -97,7 +97,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.vessel = geo.vessel;
   if (geo.vessel) {
     const long bins = r.optional_integer("output.axial_bins")
-                          .value_or(std::max(4L, std::lround(geo.vessel->length / (4.0 * m.dp))));
+                          .value_or(std::max(4L, std::lround(geo.vessel->length / (2.0 * m.dp))));
     S.run.axial_bins = static_cast<int>(bins);
     S.run.reference_pressure = r.optional_quantity("vessel.reference_pressure");
   }

@@ -67,10 +67,19 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
     return static_cast<std::size_t>(std::min(bins_ - 1, static_cast<int>(u / dx_)));
   };
   const fluid::Vec<D> axis = fluid::Vec<D>::Unit(0);
+  // A driving force on all fluid stands for the mean pressure gradient of the long vessel the
+  // segment belongs to: the physical pressure is the SPH pressure plus rho0 F (L - x), falling
+  // towards the outlet x = L. (With an inlet slab the SPH pressure carries the drop itself.)
+  const auto& m = s.solver->model();
+  const double gradient = m.body_force.slab ? 0.0 : m.rho0 * m.body_force.at(s.solver->time())[0];
+  auto physical = [&](double p_sph, double x) {
+    const double u = x - length_ * std::floor(x / length_);
+    return p_sph + gradient * (length_ - u);
+  };
   for (std::size_t i = 0; i < p.n_real; ++i) {
     const std::size_t k = bin_of(p.position[i][0]);
     if (p.is_fluid(i)) {
-      b.fluid_p[k] += p.pressure[i];
+      b.fluid_p[k] += physical(p.pressure[i], p.position[i][0]);
       b.fluid_n[k] += 1.0;
       b.flux[k] += p.mass[i] / p.density[i] * p.velocity[i][0];
       continue;
@@ -82,9 +91,10 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
     b.normal[k] -= force.dot(n);  // n points into the fluid: the fluid pushes along -n
     b.shear[k] += force.dot(t);
     if (p.wall_distance[i] < 0.5 * dp * 1.000001) {
-      b.p_sum[k] += p.pressure[i];
+      const double pw = physical(p.pressure[i], p.position[i][0]);
+      b.p_sum[k] += pw;
       b.n_first[k] += 1.0;
-      b.p_peak[k] = std::max(b.p_peak[k], p.pressure[i]);
+      b.p_peak[k] = std::max(b.p_peak[k], pw);
     }
   }
   const std::size_t last = static_cast<std::size_t>(bins_ - 1);
@@ -92,7 +102,7 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
   for (std::size_t k = 0; k < static_cast<std::size_t>(bins_); ++k) {
     b.p_sum[k] = b.n_first[k] > 0 ? b.p_sum[k] / b.n_first[k] + shift : std::nan("");
     if (b.n_first[k] > 0) b.p_peak[k] += shift;
-    b.normal[k] = b.normal[k] / b.area[k] + shift;
+    b.normal[k] = b.normal[k] / b.area[k] + gradient * (length_ - b.x[k]) + shift;
     b.shear[k] /= b.area[k];
     b.fluid_p[k] = b.fluid_n[k] > 0 ? b.fluid_p[k] / b.fluid_n[k] + shift : std::nan("");
     b.flux[k] /= dx_;

@@ -7,8 +7,12 @@
 //   wall_profile.csv (every output interval): per bin the mean and peak pressure of the first wall
 //     layer, the normal and shear stress the fluid exerts on the wall (forces gathered on all wall
 //     layers over the bin's wall area), the mean fluid pressure and the flow rate.
-// WCSPH pressure is relative; with vessel.reference_pressure the reported pressures are shifted so
-// that the mean fluid pressure in the last bin (the segment's outlet) equals that level.
+// Pressures are reported as the pressure of the long vessel the periodic segment stands for: a
+// driving force F on all fluid plays the mean pressure gradient, so rho0 F (L - x) is added to the
+// SPH pressure (which is periodic); the pressure drop across the stenosis is then the one a
+// pressure-driven vessel would show. WCSPH pressure is relative; with vessel.reference_pressure the
+// reported pressures are shifted so that the mean pressure in the last bin (the segment's outlet)
+// equals that level.
 #pragma once
 #include <fstream>
 #include <optional>
