@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,24 @@ void check_density_band(const Scene<D>& s) {
                     p.density[i], p.is_fluid(i) ? "fluid" : "boundary", p.id[i], where, band),
         s.solver->time(), s.solver->step_count(), p.id[i]);
   }
+}
+
+// Integral feedback of the flow-rate target: the force scale follows
+// d ln(scale)/dt = (Q* f(t)/mean f - Q) / (Q* tau), tau the viscous time R0^2/nu of the vessel,
+// from t = tau on: during the start-up from rest the flow lags the force, and integrating that lag
+// would overshoot (by 34 % in the quick stenosis case).
+template <int D>
+void steer_flow_rate(Scene<D>& s, double dt) {
+  if (s.solver->time() < s.run.target_time_constant) return;
+  const auto& p = s.solver->particles();
+  const auto& f = s.solver->model().body_force;
+  double flux = 0.0;
+  for (std::size_t i = 0; i < p.n_real; ++i)
+    if (p.is_fluid(i)) flux += p.mass[i] / p.density[i] * p.velocity[i][0];
+  const double q = flux / s.vessel->length;
+  const double target = *s.run.target_flow_rate * f.shape(s.solver->time())[0] / f.shape_mean_x();
+  const double error = std::clamp((target - q) / *s.run.target_flow_rate, -1.0, 1.0);
+  s.solver->set_forcing_scale(f.scale * std::exp(dt / s.run.target_time_constant * error));
 }
 
 template <int D>
@@ -161,6 +180,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       last_dt = solver.advance(dt_max);
       last_limit = last_dt < limit * (1 - 1e-12) ? "output time" : lim.dominant();
       s.coupling.collect(solver.particles());
+      if (s.run.target_flow_rate) steer_flow_rate(s, last_dt);
       check_density_band(s);
       sample_all(false);
       if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() > (tty ? 0.5 : 10.0)) {

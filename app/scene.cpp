@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "app/geometry.hpp"
+#include "app/validation/lubrication.hpp"
 #include "fluid/model.hpp"
 
 namespace hemosph::app {
@@ -157,6 +158,26 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   }
 
   const fluid::Vec<D> region_lo = geo.region_lo, region_hi = geo.region_hi;
+
+  if (auto u = r.optional_quantity("body_force.target_mean_velocity")) {
+    if (!geo.vessel) r.fail("body_force.target_mean_velocity", "needs a vessel (the flow rate is measured through its lumen)");
+    const double shape_mean = m.body_force.shape_mean_x();
+    if (!(shape_mean > 0.0))
+      r.fail("body_force.target_mean_velocity", "needs a driving force with a positive mean along x to scale");
+    if (!(nu > 0.0)) r.fail("body_force.target_mean_velocity", "needs a viscosity");
+    const auto& v = *geo.vessel;
+    const double area0 = D == 2 ? 2.0 * v.radius : std::numbers::pi * v.radius * v.radius;
+    const double q = *u * area0;
+    const double driven = m.body_force.slab ? m.body_force.slab_thickness : v.length;
+    // Feed-forward from the lubrication resistance, then the run loop's integral feedback.
+    const double force = q * lubrication::period_resistance(v, nu * m.rho0, D == 3) / (m.rho0 * driven);
+    m.body_force.scale = force / shape_mean;
+    S.run.target_flow_rate = q;
+    S.run.target_time_constant = v.radius * v.radius / nu;
+    S.notes.push_back(fmt::format("flow-rate target {:.4g} m^{}/s: driving force scaled by {:.4g} (mean {:.4g} m/s^2, "
+                                  "lubrication estimate), then adjusted by feedback (time constant {:.3g} s)",
+                                  q, D, m.body_force.scale, force, S.run.target_time_constant));
+  }
 
   // Flow scales (for the automatic sound speed and the dimensionless numbers of `check`).
   FlowScales& sc = S.scales;

@@ -24,6 +24,9 @@ struct RunSettings {
   long max_steps = 0;
   double density_band = 0.2;
   int axial_bins = 4;                        // vessel probes
+  // Flow-rate target (vessels): flow rate at the mean forcing, and the controller's time constant.
+  std::optional<double> target_flow_rate;
+  double target_time_constant = 0.0;
   std::optional<double> reference_pressure;  // vessel outlet level
 };
 

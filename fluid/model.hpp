@@ -83,23 +83,34 @@ struct Forcing {
   double phase = 0.0;   // rad
   std::vector<double> table_time, table_value;  // one period, times ascending in [0, period)
   Vec<D> direction = Vec<D>::Unit(0);
+  double scale = 1.0;  // set by a flow-rate controller; multiplies f(t)
   bool slab = false;
   int slab_axis = 0;
   double slab_start = 0.0, slab_thickness = 0.0, slab_wrap = 0.0;  // slab_wrap: the periodic length
 
   bool tabulated() const { return !table_time.empty(); }
   bool periodic() const { return tabulated() || amplitude.squaredNorm() > 0.0; }
-  Vec<D> at(double t) const {
+  Vec<D> at(double t) const { return scale * shape(t); }
+  // f(t) before the controller's scale.
+  Vec<D> shape(double t) const {
     if (tabulated()) return direction * table(t);
     if (!periodic()) return mean;
     return mean + amplitude * std::sin(2.0 * std::numbers::pi * t / period + phase);
   }
+  // The mean of the shape over a period, along x.
+  double shape_mean_x() const {
+    if (!tabulated()) return mean[0];
+    double sum = 0.0;
+    const int n = 1000;
+    for (int k = 0; k < n; ++k) sum += shape((k + 0.5) * period / n)[0];
+    return sum / n;
+  }
   // The largest |f(t)| over a period.
   double peak_magnitude() const {
-    if (!tabulated()) return mean.norm() + amplitude.norm();
+    if (!tabulated()) return scale * (mean.norm() + amplitude.norm());
     double m = 0.0;
     for (double v : table_value) m = std::max(m, std::abs(v));
-    return m;
+    return scale * m;
   }
   bool applies(const Vec<D>& x) const {
     if (!slab) return true;

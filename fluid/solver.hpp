@@ -42,6 +42,12 @@ class Solver {
   // Rates of the current state (recomputed if the state changed since the last evaluation).
   const RatesStats& current_rates();
 
+  // The flow-rate controller's handle on the driving force (1: as the case gives it).
+  void set_forcing_scale(double s) {
+    m_.body_force.scale = s;
+    fresh_ = false;
+  }
+
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }
   const StageSeconds& stage_seconds() const { return seconds_; }

@@ -140,6 +140,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(simple("body_force.waveform", ValueKind::text, "", "CSV file (relative to the case) of time (s) and acceleration (m/s^2) over one period, repeated with `period`, along `direction`; replaces mean and amplitude.")));
   s.push_back(vector("body_force.direction", dim::none, "", "[1, 0, 0]", "Unit direction of the tabulated waveform (normalised)."));
   s.push_back(choice("body_force.region", {"all", "inlet_slab"}, "all", "Where the driving force acts: on all fluid, or only in a slab across the x axis (the dissertation drives from the inlet, 4.1 item 4)."));
+  s.push_back(optional(positive(quantity("body_force.target_mean_velocity", dim::velocity, "m/s", "", "Vessels: scale the driving force so that the mean velocity over the unobstructed cross-section, Q / (pi R0^2) or q / (2 R0), follows this value times f(t)/mean f (start from the lubrication estimate, then integral feedback on the viscous time R0^2/nu)."))));
   s.push_back(quantity("body_force.slab_start", dim::length, "m", "0", "Start of the inlet slab along x."));
   s.push_back(optional(positive(quantity("body_force.slab_thickness", dim::length, "m", "", "Thickness of the inlet slab along x (required with region: inlet_slab)."))));
 

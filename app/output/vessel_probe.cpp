@@ -37,7 +37,7 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
           << "; pressures in Pa" << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
           << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_ << " m\n";
   series_ << "time_s,flow_rate,mean_velocity_m_s,pressure_drop_Pa,peak_wall_pressure_Pa,peak_wall_pressure_x_m,"
-             "max_wall_shear_stress_Pa\n";
+             "max_wall_shear_stress_Pa,driving_force_m_s2\n";
   profile_ << "# hemosph wall profile of " << s.run.name << ": " << bins_ << " axial bins of " << dx_ << " m\n";
   profile_ << "time_s,x_m,wall_pressure_mean_Pa,wall_pressure_peak_Pa,wall_normal_stress_Pa,wall_shear_stress_Pa,"
               "fluid_pressure_mean_Pa,flow_rate\n";
@@ -124,9 +124,9 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
   const double area0 = D == 2 ? 2.0 * R0 : std::numbers::pi * R0 * R0;
   const double t = s.solver->time();
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
-  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, q, q / area0,
+  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, q, q / area0,
                          b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak,
-                         peak_x, shear_max);
+                         peak_x, shear_max, s.solver->model().body_force.at(t)[0]);
   series_.flush();
 }
 

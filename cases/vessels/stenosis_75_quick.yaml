@@ -33,6 +33,7 @@ body_force:
   amplitude: [23.4 m/s^2, 0, 0]  # +-50 % over the heartbeat
   period: 0.8 s
   phase: 90 deg                  # the run starts at peak forcing
+  target_mean_velocity: 2 mm/s  # the same flow through both stenoses: the force is scaled to carry it
 methods:
   viscosity: morris_1997
   wall_model: adami_2012         # wall pressure follows the fluid's (docs/wall_models.md)
