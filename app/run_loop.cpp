@@ -175,10 +175,10 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       const auto lim = solver.limits();
       const double remaining = t_next - solver.time();
       const double limit = lim.min();
-      // Land exactly on t_next without a sliver of a step: split the last two steps evenly.
-      const double dt_max = remaining <= limit ? remaining : remaining < 2.0 * limit ? 0.5 * remaining : limit;
+      // Land exactly on t_next in as few equal steps as the limit allows (no sliver of a step).
+      const double dt_max = remaining / std::max(1.0, std::ceil(remaining / limit - 1e-9));
       last_dt = solver.advance(dt_max);
-      last_limit = last_dt < limit * (1 - 1e-12) ? "output time" : lim.dominant();
+      last_limit = last_dt < 0.5 * limit ? "output time" : lim.dominant();
       s.coupling.collect(solver.particles());
       if (s.run.target_flow_rate) steer_flow_rate(s, last_dt);
       check_density_band(s);

@@ -256,6 +256,10 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.viscosity_eta2 = r.quantity("methods.viscosity_eta2");
   m.clamp_boundary_density = r.boolean("methods.boundary_density_floor");
   m.wall_model = *fluid::choice_by_name(fluid::kWallModels, r.choice("methods.wall_model"));
+  m.shifting = r.choice("methods.shifting") == "lind_2012";
+  m.shifting_A = r.quantity("methods.shifting_coefficient");
+  m.shifting_free_surface = r.boolean("methods.shifting_free_surface");
+  m.concentration = geo.vessel.has_value();  // the vessel probes report voids
   m.lj_strength = r.optional_quantity("methods.lj_strength").value_or(m.c0 * m.c0 / 40.0);
   m.repulsive_coefficient = r.quantity("methods.repulsive_coefficient");
   m.lj_p1 = r.quantity("methods.lj_p1");

@@ -161,6 +161,10 @@ struct Model {
   DensityDiffusion diffusion = DensityDiffusion::none;
   double delta = 0.1;
   double xsph_epsilon = 0.0;
+  bool shifting = false;               // Lind et al. (2012), Eq. 4-9..4-17
+  double shifting_A = 2.0;
+  bool shifting_free_surface = true;
+  bool concentration = false;          // compute C_i = sum_j V_j W_ij (diagnostics: voids)
   bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
   WallModel wall_model = WallModel::dynamic;
   double lj_strength = 0.0;            // D of the Lennard-Jones walls, m^2/s^2

@@ -20,10 +20,13 @@ class ParticleSet {
     for (FieldBase* f : std::initializer_list<FieldBase*>{
              &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
              &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
-             &sps_stress})
+             &concentration_gradient, &position_divergence, &concentration, &sps_stress})
       registry.add(*f);
     sps_stress.set_active(false);
     noslip_velocity.set_active(false);
+    concentration_gradient.set_active(false);
+    position_divergence.set_active(false);
+    concentration.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -53,6 +56,11 @@ class ParticleSet {
   Field<Vec<D>> position0{"position_start", "m", kSorted | kCheckpoint};
   Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint | kImaged};
   Field<double> density0{"density_start", "kg/m^3", kSorted | kCheckpoint};
+  // Particle shifting (Lind et al. 2012): concentration gradient and divergence of position of the
+  // last evaluation; the kernel sum C (1 inside uniform fluid, lower in voids and at free surfaces).
+  Field<Vec<D>> concentration_gradient{"concentration_gradient", "1/m", kSorted};
+  Field<double> position_divergence{"position_divergence", "", kSorted};
+  Field<double> concentration{"concentration", "", kSorted | kOutput};
   // Sub-particle-scale stress (laminar_sps only).
   Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};
 

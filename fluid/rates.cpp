@@ -87,6 +87,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool laminar = !artificial;
   const bool sps = model.viscosity == ViscosityModel::laminar_sps;
   const bool xsph = model.xsph_epsilon != 0.0;
+  const bool diagnose = model.shifting || model.concentration;
   const bool continuity = model.density == DensityModel::continuity;
   // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
   // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
@@ -115,7 +116,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     const Vec<D> xi = p.position[i], vi = p.velocity[i], vvi = viscous_velocity[i];
     const double rho_i = p.density[i], mu_i = p.viscosity[i];
     const double p_over_rho2_i = p_rho2[i], inv_rho_i = inv_rho[i];
-    Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero();
+    Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero(), grad_c = Vec<D>::Zero();
+    double divergence = 0.0, conc = fi ? p.mass[i] * inv_rho_i * W.value(0.0) : 0.0;
     double drho = 0.0, mu_max_i = 0.0;
     std::uint64_t pairs_i = 0;
 
@@ -186,6 +188,12 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       if (sps && fi && fj)
         acc += m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
       if (xsph && fi && fj) xsph_sum -= xsph_weight(model.xsph_epsilon, m_j, rho_i, p.density[j], W.value(rr)) * vij;
+      if (diagnose && fi) {  // Eq. 4-11, 4-15 and the kernel sum, walls included
+        const double V_j = m_j * inv_rho[j];
+        grad_c += V_j * gradW;
+        divergence -= V_j * r_dot_gradW;
+        conc += V_j * W.value(rr);
+      }
     });
 
     pairs += pairs_i;
@@ -202,6 +210,11 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     }
     p.acceleration[i] = acc;
     p.density_rate[i] = continuity ? drho : 0.0;
+    if (model.shifting) {
+      p.concentration_gradient[i] = grad_c;
+      p.position_divergence[i] = fi ? divergence : static_cast<double>(D);
+    }
+    if (diagnose) p.concentration[i] = fi ? conc : 1.0;
   }
   return RatesStats{max_acc, max_mu, max_c, max_nu, pairs};
 }

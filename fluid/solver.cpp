@@ -33,6 +33,9 @@ template <int D>
 Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d_(domain) {
   p_.sps_stress.set_active(m_.viscosity == ViscosityModel::laminar_sps);
   p_.noslip_velocity.set_active(m_.wall_model == WallModel::adami_2012);
+  p_.concentration_gradient.set_active(m_.shifting);
+  p_.position_divergence.set_active(m_.shifting);
+  p_.concentration.set_active(m_.shifting || m_.concentration);
 }
 
 template <int D>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Set-up (packages + Release build), then the default job: the quick 75 % stenosis run of the
-# thrombus study (3D vessel of 40 um under the 0.8 s pulsatile forcing, a window at peak flow), its
+# thrombus study (3D vessel of 40 um under the 0.8 s pulsatile forcing, a 2 ms window at peak flow), its
 # 25 % twin, and the chart comparing their wall pressure. Pass a case file to run that instead.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -157,6 +157,9 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
   s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
   s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator."));
+  s.push_back(choice("methods.shifting", {"none", "lind_2012"}, "none", "Particle shifting (Fickian form of Lind et al. 2012, Eq. 4-9..4-14)."));
+  s.push_back(range(quantity("methods.shifting_coefficient", dim::none, "", "2", "A of Eq. 4-14 (1..6 proposed)."), 0.0, 10.0));
+  s.push_back(simple("methods.shifting_free_surface", ValueKind::boolean, "true", "Free-surface correction of the shift, Eq. 4-15..4-17."));
   s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them)."));
   s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "", "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")), "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
   s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02", "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));

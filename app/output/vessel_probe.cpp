@@ -37,7 +37,7 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
           << "; pressures in Pa" << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
           << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_ << " m\n";
   series_ << "time_s,flow_rate,mean_velocity_m_s,pressure_drop_Pa,peak_wall_pressure_Pa,peak_wall_pressure_x_m,"
-             "max_wall_shear_stress_Pa,driving_force_m_s2\n";
+             "max_wall_shear_stress_Pa,driving_force_m_s2,pressure_noise_Pa,void_fraction\n";
   profile_ << "# hemosph wall profile of " << s.run.name << ": " << bins_ << " axial bins of " << dx_ << " m\n";
   profile_ << "time_s,x_m,wall_pressure_mean_Pa,wall_pressure_peak_Pa,wall_normal_stress_Pa,wall_shear_stress_Pa,"
               "fluid_pressure_mean_Pa,flow_rate\n";
@@ -110,6 +110,40 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
   return b;
 }
 
+// Particle disorder: the RMS deviation of the fluid pressure from its mean over slices one spacing
+// thick (the cross-section pressure is uniform in this slow flow, so the deviation is noise, plus at
+// most the axial change across a slice), and the fraction of fluid particles at least one kernel
+// support from the wall whose kernel sum C = sum V W falls under 0.9 (voids).
+template <int D>
+std::pair<double, double> disorder(const Scene<D>& s, double length) {
+  const auto& p = s.solver->particles();
+  const auto& v = *s.vessel;
+  const double dp = s.solver->model().dp, support = s.solver->model().support_radius();
+  const auto slices = static_cast<std::size_t>(std::max(1L, std::lround(length / dp)));
+  std::vector<double> sum(slices, 0.0), count(slices, 0.0);
+  auto slice_of = [&](std::size_t i) {
+    const double x = p.position[i][0] - length * std::floor(p.position[i][0] / length);
+    return std::min(slices - 1, static_cast<std::size_t>(x / length * static_cast<double>(slices)));
+  };
+  for (std::size_t i = 0; i < p.n_real; ++i)
+    if (p.is_fluid(i)) sum[slice_of(i)] += p.pressure[i], count[slice_of(i)] += 1.0;
+  double sq = 0.0, n = 0.0, voids = 0.0, interior = 0.0;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (!p.is_fluid(i)) continue;
+    const std::size_t k = slice_of(i);
+    const double dev = p.pressure[i] - sum[k] / count[k];
+    sq += dev * dev;
+    n += 1.0;
+    const double x = p.position[i][0] - length * std::floor(p.position[i][0] / length);
+    const double rho = D == 2 ? std::abs(p.position[i][1]) : p.position[i].tail(D - 1).norm();
+    if (p.concentration.active() && v.wall_distance(x, rho) > support) {
+      interior += 1.0;
+      if (p.concentration[i] < 0.9) voids += 1.0;
+    }
+  }
+  return {n > 0 ? std::sqrt(sq / n) : 0.0, interior > 0 ? voids / interior : 0.0};
+}
+
 template <int D>
 void VesselProbe<D>::write_series(const Scene<D>& s) {
   const Bins b = measure(s);
@@ -124,9 +158,10 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
   const double area0 = D == 2 ? 2.0 * R0 : std::numbers::pi * R0 * R0;
   const double t = s.solver->time();
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
-  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, q, q / area0,
+  const auto [noise, voids] = disorder(s, length_);
+  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g}\n", t, q, q / area0,
                          b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak,
-                         peak_x, shear_max, s.solver->model().body_force.at(t)[0]);
+                         peak_x, shear_max, s.solver->model().body_force.at(t)[0], noise, voids);
   series_.flush();
 }
 

@@ -38,7 +38,7 @@ methods:
   viscosity: morris_1997
   wall_model: adami_2012         # wall pressure follows the fluid's (docs/wall_models.md)
 time:
-  end: 1 ms
+  end: 2 ms                 # the flow-rate controller needs about 5 R0^2/nu to settle
 output:
   interval: 0.05 ms
   probe_interval: 0.01 ms

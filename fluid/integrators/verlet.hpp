@@ -16,6 +16,7 @@
 #include "fluid/model.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/particles.hpp"
+#include "fluid/shifting_lind_2012.hpp"
 
 namespace hemosph::fluid::integrators {
 
@@ -30,6 +31,9 @@ void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
     const double rho_n = p.density[i];
     if (p.is_fluid(i)) {
       p.position[i] += dt * p.position_rate[i] + (0.5 * dt * dt) * p.acceleration[i];
+      if (m.shifting)
+        p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], v_n.norm(), m.h, dt,
+                                            m.shifting_A, m.shifting_free_surface);
       p.velocity[i] = euler ? Vec<D>(v_n + dt * p.acceleration[i]) : Vec<D>(p.velocity0[i] + 2.0 * dt * p.acceleration[i]);
     } else {
       p.position[i] += dt * p.position_rate[i];
