@@ -13,7 +13,8 @@ function(hemosph_test name label)
 endfunction()
 
 hemosph_test(test_fluid fluid
-  fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp)
+  fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp
+  fluid/test_forcing_shifting.cpp)
 
 hemosph_test(test_app app
   app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp)

@@ -190,7 +190,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
-  s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 1 (start-up flows, in units of the wall shear stress)."))));
+  s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
   s.push_back(simple("validation.full_only", ValueKind::boolean, "false", "Run only with `hemosph validate --full` (a case with no short variant)."));

@@ -33,7 +33,7 @@ class StartupChannel final : public Monitor<D> {
     dp_ = solver.model().dp;
     kernel_walls_ = solver.model().wall_model == fluid::WallModel::dynamic ||
                     solver.model().wall_model == fluid::WallModel::adami_2012;
-    noise_tol_ = s.validation->noise_tolerance.value_or(1.0);
+    noise_tol_ = s.validation->noise_tolerance.value_or(0.01);  // 1 % of the wall shear stress scale
     for (const auto& b : s.coupling.bodies())
       if (b.name == "y_max" || b.velocity[0] != 0.0) V0_ = std::max(V0_, b.velocity[0]);
     if (!(nu_ > 0.0)) throw std::runtime_error("validation: the Morris start-up flows need a physical viscosity");

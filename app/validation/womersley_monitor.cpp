@@ -48,6 +48,8 @@ class WomersleyMonitor final : public Monitor<D> {
     phase_tol_ = s.validation->phase_tolerance.value_or(2.0);
     end_ = s.run.end_time;
     dp_ = m.dp;
+    kernel_walls_ = m.wall_model == fluid::WallModel::dynamic || m.wall_model == fluid::WallModel::adami_2012;
+    noise_tol_ = s.validation->noise_tolerance.value_or(0.01);  // 1 % of the wall shear stress scale
     if (!(nu_ > 0.0) || force_amp_ == 0.0)
       throw std::runtime_error("validation: womersley needs a viscosity and body_force.amplitude along x");
     // Start-up transient: slowest mode exp(-lambda nu t / l^2), lambda = pi^2/4 (channel), 5.783 (pipe).
@@ -97,6 +99,12 @@ class WomersleyMonitor final : public Monitor<D> {
     }
     double wall_force = 0.0;
     for (const auto& b : s.coupling.bodies()) wall_force += b.force[0];
+    // Wall pressure spread: in this flow the pressure is uniform, so any spread over the first wall
+    // layer is the wall model's noise.
+    double ws = 0.0, wsq = 0.0, wn = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (!p.is_fluid(i) && p.wall_distance[i] < 0.5 * dp_ * 1.000001) ws += p.pressure[i], wsq += p.pressure[i] * p.pressure[i], wn += 1.0;
+    if (wn > 0) wall_spread2_ += std::max(0.0, wsq / wn - (ws / wn) * (ws / wn));
     const double wall_area = pipe ? 2.0 * std::numbers::pi * half_ * length_ : 2.0 * length_;  // per depth in 2D
     if (centre_n > 0) centre_z_ = centre_exact / centre_n;
     samples_.push_back({t, centre_n > 0 ? centre_sum / centre_n : std::nan(""), flux / length_, wall_force / wall_area});
@@ -136,6 +144,11 @@ class WomersleyMonitor final : public Monitor<D> {
             womersley::wall_shear_stress(geometry_, alpha_) * forcing);
     const double e = profile_error_ / profile_ref_;
     rows.push_back({"velocity profile L2 error, worst of 24 phases", e, "Womersley profile", 2.0 * tol_, e <= 2.0 * tol_});
+    if (kernel_walls_) {
+      const double spread = std::sqrt(wall_spread2_ / static_cast<double>(samples_.size())) / tau;
+      rows.push_back({"wall pressure spread (RMS over the first layer / A R/2 or A h)", spread, "uniform wall pressure",
+                      noise_tol_, spread <= noise_tol_});
+    }
     return rows;
   }
 
@@ -146,7 +159,8 @@ class WomersleyMonitor final : public Monitor<D> {
   womersley::Geometry geometry_{};
   double centre_ = 0.0, half_ = 0, nu_ = 0, rho_ = 0, force_amp_ = 0, force_mean_ = 0, phase_ = 0, period_ = 0;
   double omega_ = 0, alpha_ = 0, length_ = 0, tol_ = 0, phase_tol_ = 0, end_ = 0, dp_ = 0, last_ = -1.0;
-  double profile_error_ = 0.0, profile_ref_ = 0.0;
+  double profile_error_ = 0.0, profile_ref_ = 0.0, wall_spread2_ = 0.0, noise_tol_ = 1.0;
+  bool kernel_walls_ = true;
   cd centre_z_ = 0.0;
   std::vector<double> times_;
   std::vector<Sample> samples_;

@@ -64,7 +64,7 @@ void expect_quick_case_passes(const std::string& name) {
        ::testing::UnitTest::GetInstance()->current_test_info()->name())
           .string());
   ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.rows.size(), 7u);
+  ASSERT_EQ(r.rows.size(), 8u);
   for (const auto& row : r.rows) {
     std::printf("  %-55s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
     EXPECT_TRUE(row.pass) << row.metric;
