@@ -6,19 +6,11 @@
 #include <cmath>
 #include <set>
 
+#include "app/case/vectors.hpp"
 #include "bodies/walls/box_walls.hpp"
 
 namespace hemosph::app {
 namespace {
-
-template <int D>
-fluid::Vec<D> to_vec(const std::vector<double>& v) {
-  fluid::Vec<D> out;
-  for (int a = 0; a < D; ++a) out[a] = v[static_cast<std::size_t>(a)];
-  return out;
-}
-
-const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
 
 bool whole_spacings(double length, double dp) {
   const double n = length / dp;

@@ -10,21 +10,13 @@
 #include <limits>
 #include <numbers>
 
+#include "app/case/vectors.hpp"
 #include "app/geometry.hpp"
 #include "app/validation/lubrication.hpp"
 #include "fluid/model.hpp"
 
 namespace hemosph::app {
 namespace {
-
-template <int D>
-fluid::Vec<D> to_vec(const std::vector<double>& v) {
-  fluid::Vec<D> out;
-  for (int a = 0; a < D; ++a) out[a] = v[static_cast<std::size_t>(a)];
-  return out;
-}
-
-const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
 
 // One period of a tabulated forcing: "time, value" rows (s, m/s^2), '#' comments and a header allowed.
 template <int D>

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "app/validation/morris_1997.hpp"
 
+#include "app/validation/reference_csv.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 
 namespace hemosph::app::morris1997 {
 
@@ -37,28 +36,11 @@ double couette(double y, double t, double L, double V0, double nu) {
 }
 
 std::vector<ReferenceRow> read_reference(const std::string& csv_path) {
-  std::ifstream in(csv_path);
-  if (!in) throw std::runtime_error("cannot open reference " + csv_path);
   std::vector<ReferenceRow> rows;
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::stringstream s(line);
-    ReferenceRow r;
-    std::string t, y, u;
-    std::getline(s, r.flow, ',');
-    std::getline(s, t, ',');
-    std::getline(s, y, ',');
-    std::getline(s, u, ',');
-    r.t = (t == "inf" || t == "Inf") ? std::numeric_limits<double>::infinity() : std::stod(t);
-    r.y_over_L = std::stod(y);
-    r.u = std::stod(u);
-    rows.push_back(r);
+  for (const auto& c : read_reference_csv(csv_path)) {
+    const std::string& t = c.at(1);
+    rows.push_back({c.at(0), (t == "inf" || t == "Inf") ? std::numeric_limits<double>::infinity() : std::stod(t),
+                    std::stod(c.at(2)), std::stod(c.at(3))});
   }
   return rows;
 }

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "app/validation/womersley.hpp"
 
+#include "app/validation/reference_csv.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 
 namespace hemosph::app::womersley {
 namespace {
@@ -29,26 +28,6 @@ cd bessel(int n, cd z) {
 const cd kI{0.0, 1.0};
 cd sqrt_i() { return std::polar(1.0, std::numbers::pi / 4.0); }        // sqrt(i)
 cd i_three_halves() { return std::polar(1.0, 3.0 * std::numbers::pi / 4.0); }  // i^(3/2)
-
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open reference " + path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<std::string> cols;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cols.push_back(c);
-    rows.push_back(cols);
-  }
-  return rows;
-}
 
 Geometry geometry_of(const std::string& s) { return s == "pipe" ? Geometry::pipe : Geometry::channel; }
 
@@ -89,14 +68,14 @@ cd wall_shear_stress(Geometry g, double alpha) {
 
 std::vector<ProfileRow> read_profiles(const std::string& csv) {
   std::vector<ProfileRow> out;
-  for (const auto& c : csv_rows(csv))
+  for (const auto& c : read_reference_csv(csv))
     out.push_back({geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
   return out;
 }
 
 std::vector<IntegralRow> read_integrals(const std::string& csv) {
   std::vector<IntegralRow> out;
-  for (const auto& c : csv_rows(csv))
+  for (const auto& c : read_reference_csv(csv))
     out.push_back({geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
   return out;
 }

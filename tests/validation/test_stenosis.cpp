@@ -10,27 +10,18 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/validate.hpp"
+#include "tests/validation/quick_case.hpp"
 #include "app/validation/lubrication.hpp"
+#include "app/validation/reference_csv.hpp"
 
 using namespace hemosph;
 
 namespace {
 std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
   std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<double> r;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) r.push_back(std::stod(c));
-    rows.push_back(r);
+  for (const auto& cells : app::read_reference_csv(path)) {
+    rows.emplace_back();
+    for (const auto& c : cells) rows.back().push_back(std::stod(c));
   }
   return rows;
 }
@@ -65,22 +56,8 @@ TEST(Stenosis, LubricationIntegralMatchesThePublishedTable) {
   }
 }
 
-namespace {
-void expect_quick_case_passes(const std::string& name) {
-  const auto r = app::run_validation_case(HEMOSPH_SOURCE_DIR "/cases/validation/" + name + ".yaml", false,
-                                          (std::filesystem::temp_directory_path() / "hemosph_test_validation" /
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name())
-                                              .string());
-  ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.rows.size(), 3u);
-  for (const auto& row : r.rows) {
-    std::printf("  %-70s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
-    EXPECT_TRUE(row.pass) << row.metric;
-  }
-}
-}  // namespace
 
 // Measured at R0/10: flow rate 0.26 % and 0.87 %, excess pressure drop 1.1 % and 1.0 % off the
 // estimate for 25 % and 75 %; the tolerance is 5 %.
-TEST(Stenosis, Channel25QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_25_2d"); }
-TEST(Stenosis, Channel75QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_75_2d"); }
+TEST(Stenosis, Channel25QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_25_2d", 3); }
+TEST(Stenosis, Channel75QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_75_2d", 3); }

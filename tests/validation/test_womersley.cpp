@@ -52,29 +52,11 @@ TEST(Womersley, QuasiSteadyLimit) {
   }
 }
 
-#include <filesystem>
-
-#include "app/validate.hpp"
-
-namespace {
-void expect_quick_case_passes(const std::string& name) {
-  const auto r = hemosph::app::run_validation_case(
-      HEMOSPH_SOURCE_DIR "/cases/validation/" + name + ".yaml", false,
-      (std::filesystem::temp_directory_path() / "hemosph_test_validation" /
-       ::testing::UnitTest::GetInstance()->current_test_info()->name())
-          .string());
-  ASSERT_TRUE(r.error.empty()) << r.error;
-  ASSERT_EQ(r.rows.size(), 8u);
-  for (const auto& row : r.rows) {
-    std::printf("  %-55s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
-    EXPECT_TRUE(row.pass) << row.metric;
-  }
-}
-}  // namespace
+#include "tests/validation/quick_case.hpp"
 
 // Amplitude within 2 %, phase within 2 deg, for centre-line velocity, flow rate and wall shear
 // stress, and the profile within 4 % at every one of 24 phases (measured values printed; see
 // docs/validation.md).
-TEST(Womersley, ChannelAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_channel_2d"); }
-TEST(Womersley, ChannelAlpha05QuickCasePasses) { expect_quick_case_passes("womersley_channel_lowalpha_2d"); }
-TEST(Womersley, PipeAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_pipe_3d"); }
+TEST(Womersley, ChannelAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_channel_2d", 8); }
+TEST(Womersley, ChannelAlpha05QuickCasePasses) { expect_quick_case_passes("womersley_channel_lowalpha_2d", 8); }
+TEST(Womersley, PipeAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_pipe_3d", 8); }
