@@ -54,7 +54,6 @@ int check_scene(const CaseReader& r, std::ostream& o) {
                    S.wall_layers);
 
   // Calibration: initialise and take a few steps of the case itself.
-  const auto t0 = std::chrono::steady_clock::now();
   S.coupling.publish(solver.particles());
   solver.initialize();
   const double neighbours = static_cast<double>(solver.current_rates().pairs) / static_cast<double>(n);
@@ -63,7 +62,6 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   const auto t1 = std::chrono::steady_clock::now();
   for (int k = 0; k < calib_steps; ++k) solver.advance(initial.min());
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps;
-  (void)t0;
   const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
   o << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
                    human_bytes(bytes), bytes / static_cast<double>(n));

@@ -20,22 +20,30 @@ void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double ra
     const double L = domain.hi[a] - domain.lo[a];
     if (L < radius)
       throw std::runtime_error("periodic length along axis " + std::to_string(a) + " is shorter than the kernel support");
+    // Count first, so that the fields are resized once per axis, then copy.
     const std::size_t candidates = p.n_total;
+    std::size_t extra = 0;
+    for (std::size_t k = 0; k < candidates; ++k) {
+      const double xa = p.position[k][a];
+      extra += (xa < domain.lo[a] + radius ? 1 : 0) + (xa >= domain.hi[a] - radius ? 1 : 0);
+    }
+    std::size_t img = p.n_total - p.n_real;
+    p.resize_images(img + extra);
     for (std::size_t k = 0; k < candidates; ++k) {
       const double xa = p.position[k][a];
       const bool near_lo = xa < domain.lo[a] + radius, near_hi = xa >= domain.hi[a] - radius;
       if (!near_lo && !near_hi) continue;
       const std::uint32_t source = k < p.n_real ? static_cast<std::uint32_t>(k) : p.image_source[k - p.n_real];
-      Vec<D> shift = p.position[k] - p.position[source];
-      shift[a] += near_lo ? L : -L;
-      const std::size_t img = p.n_total - p.n_real;
-      p.resize_images(img + 1);
-      p.copy_image(img, source, shift);
-      if (near_lo && near_hi) {  // L < 2 radius: the particle needs an image on both sides
-        Vec<D> other = shift;
-        other[a] -= 2.0 * L;
-        p.resize_images(img + 2);
-        p.copy_image(img + 1, source, other);
+      const Vec<D> base = p.position[k] - p.position[source];
+      if (near_lo) {  // an image beyond the upper face
+        Vec<D> shift = base;
+        shift[a] += L;
+        p.copy_image(img++, source, shift);
+      }
+      if (near_hi) {  // and beyond the lower face (both when L < 2 radius)
+        Vec<D> shift = base;
+        shift[a] -= L;
+        p.copy_image(img++, source, shift);
       }
     }
   }
