@@ -55,14 +55,11 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
       r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic", side,
                                          axis_name(face.axis)));
     wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
-    for (int a = 0; a < D; ++a) {
-      if (wall.velocity[a] == 0.0) continue;
-      if (a == face.axis)
-        r.fail(base + ".velocity", "has a component normal to the wall; only tangential wall motion is supported");
-      if (!domain.periodic[static_cast<std::size_t>(a)])
-        r.fail(base + ".velocity", fmt::format("moves along {}, which is not periodic: the wall would leave the domain",
-                                               axis_name(a)));
-    }
+    if (wall.velocity[face.axis] != 0.0)
+      r.fail(base + ".velocity", "has a component normal to the wall; a wall can only slide along itself");
+    wall.particles_move = wall.velocity.squaredNorm() > 0.0;
+    for (int a = 0; a < D; ++a)
+      if (wall.velocity[a] != 0.0 && !domain.periodic[static_cast<std::size_t>(a)]) wall.particles_move = false;
     faces.push_back(face);
     g.walls.push_back(std::move(wall));
   }

@@ -32,6 +32,7 @@ class CouplingLayer {
       p.wall_normal[i] = w.normal;
       p.wall_distance[i] = w.depth;
       p.velocity[i] = wall.velocity;
+      p.position_rate[i] = wall.particles_move ? wall.velocity : fluid::Vec<D>::Zero();
     }
     return index;
   }

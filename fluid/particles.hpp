@@ -20,9 +20,10 @@ class ParticleSet {
     for (FieldBase* f : std::initializer_list<FieldBase*>{
              &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
              &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
-             &concentration_gradient, &position_divergence, &concentration, &sps_stress})
+             &concentration_gradient, &position_divergence, &concentration, &sps_stress, &viscous_acceleration})
       registry.add(*f);
     sps_stress.set_active(false);
+    viscous_acceleration.set_active(false);
     noslip_velocity.set_active(false);
     concentration_gradient.set_active(false);
     position_divergence.set_active(false);
@@ -51,7 +52,9 @@ class ParticleSet {
   // on them per unit of their mass (they do not move by it).
   Field<Vec<D>> acceleration{"acceleration", "m/s^2", kSorted};
   Field<double> density_rate{"density_rate", "kg/(m^3*s)", kSorted};
-  Field<Vec<D>> position_rate{"position_rate", "m/s", kSorted};  // dx/dt incl. XSPH (Eq. 3-8)
+  // dx/dt: of fluid incl. XSPH (Eq. 3-8), from the last evaluation; of boundary particles their
+  // motion, set by the body that owns them (zero for a surface that slides in place).
+  Field<Vec<D>> position_rate{"position_rate", "m/s", kSorted | kCheckpoint | kImaged};
   // Integrator state at the start of the step (symplectic) or the previous step (Verlet).
   Field<Vec<D>> position0{"position_start", "m", kSorted | kCheckpoint};
   Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint | kImaged};
@@ -63,6 +66,8 @@ class ParticleSet {
   Field<double> concentration{"concentration", "", kSorted | kOutput};
   // Sub-particle-scale stress (laminar_sps only).
   Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};
+  // Implicit viscosity only: the viscous acceleration of the last solve, the next solve's warm start.
+  Field<Vec<D>> viscous_acceleration{"viscous_acceleration", "m/s^2", kSorted};
 
   FieldRegistry registry;
   std::size_t n_real = 0;

@@ -134,11 +134,15 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       const double inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
 
       const bool wall_pair = fi != fj;
-      const double v_dot_r = vij.dot(r);
+      // A wall particle's velocity is that of its surface, which the viscous (no-slip) term sees;
+      // continuity and artificial viscosity take the particle's own motion (position_rate), zero
+      // for a surface sliding in place: a sliding lid must not compress the fluid at its ends.
+      const Vec<D> v_kin = wall_pair ? (fi ? Vec<D>(vi - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : vij;
+      const double v_dot_r = v_kin.dot(r);
       const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
       if (!wall_pair || kernel_walls) {
         // Continuity, Eq. 2-43, with density diffusion between fluid particles.
-        drho += m_j * vij.dot(gradW);
+        drho += m_j * v_kin.dot(gradW);
         if (!wall_pair && model.diffusion != DensityDiffusion::none) {
           double drho_ji = p.density[j] - rho_i;
           if (hydrostatic_correction)
@@ -205,9 +209,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       max_nu = std::max(max_nu, mu_i / rho_i);
       max_c = std::max(max_c, eos_sound_speed(model.eos, rho_i));
       p.position_rate[i] = vi + xsph_sum;
-    } else {
-      p.position_rate[i] = vi;  // walls move with their prescribed velocity
-    }
+    }  // a wall's position_rate is its body's: the owner sets it
     p.acceleration[i] = acc;
     p.density_rate[i] = continuity ? drho : 0.0;
     if (model.shifting) {

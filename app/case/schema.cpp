@@ -146,7 +146,7 @@ std::vector<KeySpec> build_schema() {
 
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
-  s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Prescribed wall velocity (tangential, along a periodic axis)."));
+  s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
   s.push_back(computed(simple("walls[].name", ValueKind::text, "", "Name in probes and summaries."), "the side"));
 
   s.push_back(section("methods", "Numerical methods, by name."));

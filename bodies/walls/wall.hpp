@@ -24,7 +24,11 @@ struct WallParticle {
 template <int D>
 struct Wall {
   std::string name;
-  Vector<D> velocity = Vector<D>::Zero();  // prescribed, tangential
+  // Velocity of the wall surface, tangential: the no-slip condition takes it. Along periodic axes
+  // the particles themselves translate with it (an endless plate); otherwise they stay in place and
+  // only the surface slides (a lid or a belt whose particles would otherwise leave its extent).
+  Vector<D> velocity = Vector<D>::Zero();
+  bool particles_move = false;
   std::vector<WallParticle<D>> particles;
 };
 

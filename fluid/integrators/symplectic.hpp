@@ -5,8 +5,8 @@
 //   predictor  v' = v^n + dt/2 a^n,  x' = x^n + dt/2 xdot^n,  rho' = rho^n + dt/2 D^n
 //   corrector  v^{n+1} = v^n + dt a',  x^{n+1} = x^n + dt (v^n + v^{n+1})/2 + dt (xdot' - v'),
 //              rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -dt D'/rho'
-// (xdot - v is the XSPH correction, Eq. 3-8). Walls keep their prescribed velocity and move with it;
-// their density follows continuity (dynamic boundary, section 4.5.2), floored at rho0 if asked.
+// (xdot - v is the XSPH correction, Eq. 3-8). Walls keep their prescribed velocity and move by their
+// position_rate; their density follows continuity (dynamic boundary, section 4.5.2), floored at rho0.
 #pragma once
 #include <algorithm>
 #include <cstdint>
