@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "app/scene.hpp"
+#include "app/validation/time_compression.hpp"
 #include "fluid/time_step.hpp"
 
 namespace hemosph::app {
@@ -81,8 +82,12 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   std::vector<Row> rows = {
       {"acoustic", fmt::format("{:g} h / (c0 + U)", m.cfl_acoustic), L.acoustic},
       {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m.cfl_force, f), L.force},
-      {"viscous", fmt::format("{:g} h^2 / nu", m.cfl_viscous), L.viscous},
+      {"viscous", m.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m.cfl_viscous,
+                                                     m.cfl_viscous * m.h * m.h / sc.kinematic_viscosity)
+                                       : fmt::format("{:g} h^2 / nu", m.cfl_viscous),
+       L.viscous},
   };
+  if (std::isfinite(L.cap)) rows.push_back({"max_step", "time.max_step", L.cap});
   const double dt = L.min();
   o << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
   for (const auto& row : rows)
@@ -104,13 +109,41 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   o << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
                    human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps);
   if (m.body_force.periodic()) {
-    const double T = m.body_force.period, per_period = std::ceil(T / dt);
-    o << fmt::format("one forcing period ({:g} s): {:.4g} steps, {}{}\n", T, per_period, human_time(per_period * per_step),
+    const double T = m.body_force.period, per_period = std::ceil(T / dt), K = S.run.time_compression;
+    o << fmt::format("one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S.run.physical_period,
+                     K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
+                     human_time(per_period * per_step),
                      S.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S.run.end_time / T) : "");
     if (per_period * per_step > 7200.0)
       warn(fmt::format("a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
                        "(quasi-steady flow), or lift the limit",
                        T, L.viscous <= 1.01 * dt ? "viscous" : L.dominant(), human_time(per_period * per_step)));
+  }
+
+  // Time compression of the pulse: the largest factors for 1 % and 5 % error (time_compression.hpp).
+  const double R_conduit = S.vessel ? S.vessel->radius : 0.5 * S.conduit_gap;
+  if (m.body_force.periodic() && S.conduit != Conduit::none && R_conduit > 0.0 && sc.kinematic_viscosity > 0.0) {
+    const auto g = S.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
+    const double alpha = R_conduit * std::sqrt(2.0 * std::numbers::pi / S.run.physical_period / sc.kinematic_viscosity);
+    std::vector<double> samples(256);
+    const fluid::Vec<D> dir = m.body_force.tabulated() ? m.body_force.direction : fluid::Vec<D>::Unit(0);
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      samples[k] = m.body_force.shape(m.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size())).dot(dir);
+    const auto w = compression::waveform_from_samples(samples);
+    const double k1 = compression::largest_factor(g, alpha, w, 0.01), k5 = compression::largest_factor(g, alpha, w, 0.05);
+    o << fmt::format("time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n", alpha);
+    o << fmt::format("  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
+                     alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
+    const double bound = r.quantity("body_force.max_compressed_womersley");
+    o << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound, std::pow(bound / alpha, 2));
+    o << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, time_compression.hpp)\n";
+    const double K = S.run.time_compression;
+    if (K != 1.0) {
+      const auto e = compression::compression_error(g, alpha, w, K);
+      o << fmt::format("  this case: K = {:g}, predicted error flow rate {:.3g} %, wall shear {:.3g} %, profile {:.3g} %\n", K,
+                       100.0 * e.flow_rate, 100.0 * e.wall_shear, 100.0 * e.profile);
+      if (e.max() > 0.05) warn(fmt::format("time compression {:g} costs {:.3g} % error (over 5 %)", K, 100.0 * e.max()));
+    }
   }
 
   // Dimensionless numbers.

@@ -82,6 +82,10 @@ nlohmann::json parameters_json(const Scene<D>& s) {
   j["fluid_particles"] = s.fluid_count;
   j["boundary_particles"] = s.boundary_count;
   j["end_time_s"] = s.run.end_time;
+  if (s.run.time_compression != 1.0) {
+    j["time_compression"] = s.run.time_compression;
+    j["physical_period_s"] = s.run.physical_period;
+  }
   return j;
 }
 
@@ -160,9 +164,13 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     const double t = solver.time();
     const double rate = wall > 0 ? static_cast<double>(solver.particle_updates()) / wall : 0.0;
     const double eta = t > 0 ? wall * (T - t) / t : std::nan("");
+    const std::string krylov =
+        solver.model().implicit_viscosity ? fmt::format("  {} {} it/step", solver.implicit_viscosity().symmetric() ? "CG" : "BiCGSTAB",
+                                                        solver.last_step_iterations())
+                                          : "";
     const std::string line = fmt::format(
-        "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({})  {:.3g} particle-steps/s  ETA {}", s.run.name,
-        t, T, 100.0 * t / T, solver.step_count(), last_dt, last_limit, rate, hms(eta));
+        "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({}){}  {:.3g} particle-steps/s  ETA {}", s.run.name,
+        t, T, 100.0 * t / T, solver.step_count(), last_dt, last_limit, krylov, rate, hms(eta));
     log << (tty ? "\r" + line + "   " : line) << (final_line || !tty ? "\n" : "") << std::flush;
   };
 
@@ -220,7 +228,12 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   j["particle_steps_per_second"] = out.particle_steps_per_second;
   j["pair_interactions_per_second"] = static_cast<double>(solver.pair_interactions()) / std::max(out.wall_seconds, 1e-9);
   const auto& st = solver.stage_seconds();
-  j["stage_seconds"] = {{"neighbours", st.neighbours}, {"rates", st.rates}, {"integrate", st.integrate}};
+  j["stage_seconds"] = {{"neighbours", st.neighbours}, {"rates", st.rates}, {"integrate", st.integrate}, {"implicit_viscosity", st.implicit}};
+  if (solver.model().implicit_viscosity)
+    j["implicit_viscosity"] = {{"solver", solver.implicit_viscosity().symmetric() ? "conjugate gradient" : "BiCGSTAB"},
+                               {"tolerance", solver.model().implicit_tolerance},
+                               {"iterations_total", solver.total_iterations()},
+                               {"iterations_per_step", out.steps > 0 ? static_cast<double>(solver.total_iterations()) / out.steps : 0.0}};
   if (vessel) {
     const auto& pk = vessel->peak();
     j["vessel"] = {{"peak_wall_pressure_Pa", pk.pressure}, {"peak_wall_pressure_x_m", pk.x}, {"peak_wall_pressure_t_s", pk.t},

@@ -136,6 +136,27 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     if (!(dir.norm() > 0.0)) r.fail("body_force.direction", "must not be the zero vector");
     m.body_force.direction = dir.normalized();
   }
+  S.run.physical_period = m.body_force.period;
+  if (const double K = r.quantity("body_force.time_compression"); K != 1.0) {
+    if (!m.body_force.periodic())
+      r.fail("body_force.time_compression", "needs a pulsatile forcing (body_force.amplitude or a waveform) to compress");
+    const double R = geo.vessel ? geo.vessel->radius : 0.5 * geo.gap;
+    if (!std::isfinite(R) || !(nu > 0.0))
+      r.fail("body_force.time_compression", "needs a channel or pipe (a vessel, or walls on both sides of one axis) and "
+                                            "a viscosity: its error is that of the Womersley response");
+    const double alpha = R * std::sqrt(2.0 * std::numbers::pi / m.body_force.period / nu);
+    const double bound = r.quantity("body_force.max_compressed_womersley");
+    if (alpha * std::sqrt(K) > bound)
+      r.fail("body_force.time_compression",
+             fmt::format("= {:g} raises the Womersley number from {:.3g} to {:.3g}, above body_force.max_compressed_womersley "
+                         "= {:g}: the flow would no longer be quasi-steady; the largest factor allowed is {:.4g}",
+                         K, alpha, alpha * std::sqrt(K), bound, (bound / alpha) * (bound / alpha)));
+    m.body_force.period /= K;
+    for (double& t : m.body_force.table_time) t /= K;
+    S.run.time_compression = K;
+    S.notes.push_back(fmt::format("time compression {:g}: the {:g} s pulse runs with period {:.4g} s (Womersley {:.3g} -> {:.3g})",
+                                  K, S.run.physical_period, m.body_force.period, alpha, alpha * std::sqrt(K)));
+  }
   if (r.choice("body_force.region") == "inlet_slab") {
     const auto thickness = r.optional_quantity("body_force.slab_thickness");
     if (!thickness) r.fail("body_force.slab_thickness", "is required with body_force.region: inlet_slab");
@@ -220,10 +241,22 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
                                   "moving wall or initial velocity); give fluid.sound_speed");
     m.c0 = 10.0 * scale;
     std::string how = "10 max(U, sqrt(2 g H)), Eq. 3-19";
+    // The pressure a body force builds through a stenosis must not compress the fluid by more than
+    // 1 % either: c0^2 >= dp / (0.01 rho0), the pressure term of Morris et al. (1997, sec. 2.2),
+    // with dp the range of the lubrication pressure at peak forcing.
+    if (geo.vessel && nu > 0.0 && f > 0.0) {
+      const double dp_range = lubrication::pressure_range(*geo.vessel, nu * m.rho0, D == 3, m.rho0 * f);
+      const double c_pressure = std::sqrt(dp_range / (0.01 * m.rho0));
+      if (c_pressure > m.c0) {
+        m.c0 = c_pressure;
+        how = fmt::format("raised from 10 max(U, sqrt(2 g H)) so that the lubrication pressure range {:.3g} Pa "
+                          "changes the density by 1 %", dp_range);
+      }
+    }
     // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
     // the pressure settle sooner (one crossing of the domain takes L/c0) with smaller density
     // errors: raise c0 to where the acoustic limit meets the viscous one.
-    if (m.viscosity != fluid::ViscosityModel::artificial && nu > 0.0) {
+    if (m.viscosity != fluid::ViscosityModel::artificial && nu > 0.0 && !r.boolean("methods.implicit_viscosity")) {
       const double c_free = r.quantity("time.cfl_acoustic") * nu / (r.quantity("time.cfl_viscous") * m.h);
       if (c_free > m.c0) {
         m.c0 = c_free;
@@ -247,6 +280,13 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.noslip_beta_max = r.quantity("methods.noslip_beta_max");
   m.viscosity_eta2 = r.quantity("methods.viscosity_eta2");
   m.clamp_boundary_density = r.boolean("methods.boundary_density_floor");
+  m.implicit_viscosity = r.boolean("methods.implicit_viscosity");
+  m.implicit_tolerance = r.quantity("methods.implicit_tolerance");
+  m.implicit_max_iterations = static_cast<int>(r.integer("methods.implicit_max_iterations"));
+  if (m.implicit_viscosity && m.viscosity == fluid::ViscosityModel::artificial)
+    r.fail("methods.implicit_viscosity", "needs a laminar viscosity (methods.viscosity: morris_1997 or laminar_sps), not artificial");
+  if (m.implicit_viscosity && m.integrator != fluid::IntegratorKind::symplectic)
+    r.fail("methods.implicit_viscosity", "needs methods.integrator: symplectic (the Verlet scheme lags its viscous term)");
   m.wall_model = *fluid::choice_by_name(fluid::kWallModels, r.choice("methods.wall_model"));
   m.shifting = r.choice("methods.shifting") == "lind_2012";
   m.shifting_A = r.quantity("methods.shifting_coefficient");
@@ -260,6 +300,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.cfl_acoustic = r.quantity("time.cfl_acoustic");
   m.cfl_force = r.quantity("time.cfl_force");
   m.cfl_viscous = r.quantity("time.cfl_viscous");
+  if (auto cap = r.optional_quantity("time.max_step")) m.max_step = *cap;
 
   // Particles: fluid lattice lo + (k + 1/2) dp inside the region, hydrostatic density if asked.
   S.solver = std::make_unique<fluid::Solver<D>>(m, domain);

@@ -28,6 +28,10 @@ struct RunSettings {
   std::optional<double> target_flow_rate;
   double target_time_constant = 0.0;
   std::optional<double> reference_pressure;  // vessel outlet level
+  // Time compression of the pulse (body_force.time_compression): the forcing runs with period
+  // physical_period / K; physical time = K t.
+  double time_compression = 1.0;
+  double physical_period = 0.0;
 };
 
 // Scales of the flow, estimated before running (Reynolds, Mach and the automatic sound speed).

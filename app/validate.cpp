@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <filesystem>
 #include <sstream>
 
@@ -29,6 +31,14 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   const CaseReader reader(case_file, sets);
   std::ostringstream log;
+  std::optional<ValidationResult> baseline;
+  if (auto b = reader.optional_text("validation.baseline")) {
+    const auto path = (std::filesystem::path(reader.directory()) / *b).lexically_normal().string();
+    if (!std::filesystem::exists(path)) reader.fail("validation.baseline", "file not found: " + path);
+    // At the same resolution: the baseline takes this case's particle spacing.
+    baseline = run_validation_case(path, full, out_dir,
+                                   {fmt::format("particles.spacing={:.17g} m", reader.quantity("particles.spacing"))});
+  }
   with_dimension(reader.dimension(), [&]<int D>() {
     auto scene = build_scene<D>(reader);
     result.case_name = scene->run.name + (full ? "" : " (quick)");
@@ -43,6 +53,32 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
     if (!o.completed) result.error = o.error;
     else if (o.metrics.empty()) result.error = "the case has no validation block";
   });
+  if (baseline && result.error.empty()) {
+    if (!baseline->error.empty()) {
+      result.error = "baseline " + baseline->case_name + ": " + baseline->error;
+      return result;
+    }
+    // Row by row against the baseline: this error / the baseline's, where both measure the same
+    // thing. A tenth of the row's tolerance is the floor of the denominator: errors far below the
+    // target are round-off and lattice noise, not a ratio worth holding a method to.
+    const double ratio = reader.quantity("validation.baseline_ratio");
+    std::vector<MetricRow> compared;
+    for (const auto& row : result.rows) {
+      compared.push_back(row);
+      for (const auto& base : baseline->rows) {
+        if (base.metric != row.metric || !(row.tolerance > 0.0)) continue;
+        const double denominator = std::max(std::abs(base.value), 0.1 * row.tolerance);
+        MetricRow r;
+        r.metric = row.metric + " / baseline";
+        r.value = std::abs(row.value) / denominator;
+        r.reference = baseline->case_name;
+        r.tolerance = ratio;
+        r.pass = r.value <= ratio;
+        compared.push_back(r);
+      }
+    }
+    result.rows = std::move(compared);
+  }
   return result;
 }
 

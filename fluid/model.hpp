@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string_view>
@@ -156,6 +157,11 @@ struct Model {
   // leaves a slip of several per cent; 10 only clips fluid closer than a tenth of a layer's depth.
   double noslip_beta_max = 10.0;
   double viscosity_eta2 = 0.001;   // eta^2 / h^2 of Eq. 3-11 (0.01 there; see morris_1997.hpp)
+  // The laminar term backward-Euler in time (viscosity/implicit_morris_1997.hpp): no viscous step
+  // limit. Krylov tolerance relative to the right-hand side, and the iteration cap (then a blow-up).
+  bool implicit_viscosity = false;
+  double implicit_tolerance = 1e-8;
+  int implicit_max_iterations = 2000;
 
   DensityModel density = DensityModel::continuity;
   DensityDiffusion diffusion = DensityDiffusion::none;
@@ -179,6 +185,7 @@ struct Model {
   double cfl_acoustic = 0.4;   // lambda_1, Eq. 4-4
   double cfl_force = 0.25;     // lambda_2, Eq. 4-4
   double cfl_viscous = 0.125;  // Morris et al. 1997: dt <= 0.125 h^2 / nu
+  double max_step = std::numeric_limits<double>::infinity();  // a user's cap on dt, s
 
   double support_radius() const { return kernel_support(kernel) * h; }
   // Gravity plus the driving force where it applies (everywhere unless an inlet slab is set).

@@ -74,7 +74,7 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
 
 template <class Shape, int D>
 RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
-                     double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
+                     double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool with_laminar) {
   const double h = model.h;
   const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
   const double delta_h_c0 = model.delta * h * model.c0;
@@ -84,7 +84,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const double inv_c0_squared = 1.0 / (model.c0 * model.c0);
   const Vec<D> drive = model.body_force.at(time);
   const bool artificial = model.viscosity == ViscosityModel::artificial;
-  const bool laminar = !artificial;
+  const bool laminar = !artificial && with_laminar;
   const bool sps = model.viscosity == ViscosityModel::laminar_sps;
   const bool xsph = model.xsph_epsilon != 0.0;
   const bool diagnose = model.shifting || model.concentration;
@@ -225,7 +225,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 
 template <int D>
 RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         RatesWorkspace& workspace, bool lagged_viscosity) {
+                         RatesWorkspace& workspace, bool lagged_viscosity, bool laminar) {
   const Field<Vec<D>>& viscous_velocity = lagged_viscosity ? p.velocity0 : p.velocity;
   return std::visit(
       [&](auto shape) {
@@ -236,12 +236,14 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
           boundary::adami_2012_wall_state(p, cells, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
                                           model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
-        return main_pass(p, cells, model, W, time, viscous_velocity, workspace);
+        return main_pass(p, cells, model, W, time, viscous_velocity, workspace, laminar);
       },
       model.kernel);
 }
 
-template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&, bool);
-template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&, bool);
+template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&, bool,
+                                     bool);
+template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&, bool,
+                                     bool);
 
 }  // namespace hemosph::fluid

@@ -30,8 +30,9 @@ struct RatesWorkspace {
 // [0, n_total). With DensityModel::summation the density (and pressure) is computed here first.
 // lagged_viscosity: the laminar and SPS terms use velocity0 (the previous step's velocity) instead
 // of the current one; the Verlet integrator needs it (see integrators/verlet.hpp).
+// laminar = false leaves the laminar (Morris) term out, for the implicit viscosity's first stage.
 template <int D>
 RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         RatesWorkspace& workspace, bool lagged_viscosity = false);
+                         RatesWorkspace& workspace, bool lagged_viscosity = false, bool laminar = true);
 
 }  // namespace hemosph::fluid

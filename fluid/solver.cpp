@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
@@ -36,6 +37,11 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
   p_.concentration_gradient.set_active(m_.shifting);
   p_.position_divergence.set_active(m_.shifting);
   p_.concentration.set_active(m_.shifting || m_.concentration);
+  p_.viscous_acceleration.set_active(m_.implicit_viscosity);
+  if (m_.implicit_viscosity && m_.integrator != IntegratorKind::symplectic)
+    throw std::invalid_argument("implicit viscosity needs the symplectic integrator");
+  if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::artificial)
+    throw std::invalid_argument("implicit viscosity needs a laminar viscosity model");
 }
 
 template <int D>
@@ -55,6 +61,8 @@ void Solver<D>::initialize() {
     }
   }
   cells_.configure(lo - Vec<D>::Constant(radius), hi + Vec<D>::Constant(radius), radius);
+  if (m_.implicit_viscosity)
+    for (std::size_t i = 0; i < p_.n_real; ++i) p_.viscous_acceleration[i] = Vec<D>::Zero();
   fresh_ = false;
   evaluate(t_);
 }
@@ -112,10 +120,27 @@ void Solver<D>::evaluate(double t) {
   // Verlet's leapfrog steps take the viscous terms at the previous step's velocity (not at the
   // Euler steps, nor at the first step, which is one).
   const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
-  stats_ = compute_rates(p_, cells_, m_, t, workspace_, lagged);
+  // Implicit viscosity: the laminar term is the solve's (see advance()).
+  stats_ = compute_rates(p_, cells_, m_, t, workspace_, lagged, !m_.implicit_viscosity);
+  rates_t_ = t;
   pairs_total_ += stats_.pairs;
   seconds_.rates += seconds_since(t0);
   fresh_ = true;
+}
+
+template <int D>
+int Solver<D>::implicit_solve(double dt) {
+  const auto t0 = Clock::now();
+  const auto s = implicit_.solve(p_, m_.implicit_tolerance, m_.implicit_max_iterations);
+  seconds_.implicit += seconds_since(t0);
+  if (!s.converged) {
+    std::ostringstream msg;
+    msg << "implicit viscosity solve (half step of " << dt << " s) did not converge in "
+        << m_.implicit_max_iterations << " iterations: residual " << s.residual << " > tolerance "
+        << m_.implicit_tolerance << " (likely cause: a state already blowing up, or a tolerance below round-off)";
+    throw SimulationError(msg.str(), t_, step_);
+  }
+  return s.iterations;
 }
 
 template <int D>
@@ -140,7 +165,26 @@ template <int D>
 double Solver<D>::advance(double dt_max) {
   const double dt = std::min(limits().min(), dt_max);
   if (!(dt > 0.0)) throw SimulationError("time step collapsed to " + std::to_string(dt) + " s", t_, step_);
-  if (m_.integrator == IntegratorKind::symplectic) {
+  if (m_.integrator == IntegratorKind::symplectic && m_.implicit_viscosity) {
+    // Implicit midpoint (Crank-Nicolson) for the viscous term, with one operator L assembled on
+    // the state at x^n: the predictor solves v' = v^n + dt/2 (a^n + L v') backward-Euler, and the
+    // corrector takes v^{n+1} = v^n + dt (a' + L v') with that same L v' (viscous_acceleration).
+    // Second order and A-stable: |amplification| <= 1 for every mode. (Re-evaluating L at x'
+    // instead breaks that for the stiffest modes, which then grow by the operator's change.)
+    auto t0 = Clock::now();
+    implicit_.assemble(p_, cells_, m_, 0.5 * dt);
+    seconds_.implicit += seconds_since(t0);
+    t0 = Clock::now();
+    integrators::symplectic_predict(p_, m_, dt);
+    seconds_.integrate += seconds_since(t0);
+    last_iterations_ = implicit_solve(0.5 * dt);
+    total_iterations_ += static_cast<std::uint64_t>(last_iterations_);
+    implicit_.wall_reaction(p_);
+    evaluate(t_ + 0.5 * dt);
+    t0 = Clock::now();
+    integrators::symplectic_correct(p_, m_, dt, /*implicit_viscosity=*/true);
+    seconds_.integrate += seconds_since(t0);
+  } else if (m_.integrator == IntegratorKind::symplectic) {
     auto t0 = Clock::now();
     integrators::symplectic_predict(p_, m_, dt);
     seconds_.integrate += seconds_since(t0);

@@ -5,6 +5,7 @@
 // before a step and reads the forces on them after it.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "fluid/domain.hpp"
 #include "fluid/model.hpp"
@@ -12,6 +13,7 @@
 #include "fluid/particles.hpp"
 #include "fluid/rates.hpp"
 #include "fluid/time_step.hpp"
+#include "fluid/viscosity/implicit_morris_1997.hpp"
 
 namespace hemosph::fluid {
 
@@ -19,6 +21,7 @@ struct StageSeconds {
   double neighbours = 0.0;  // wrap, checks, sort, periodic images, cell list
   double rates = 0.0;       // density/forces
   double integrate = 0.0;   // predictor/corrector updates
+  double implicit = 0.0;    // implicit viscosity: assembly and Krylov solves
 };
 
 template <int D>
@@ -31,6 +34,9 @@ class Solver {
   const Model<D>& model() const { return m_; }
   const Domain<D>& domain() const { return d_; }
   double time() const { return t_; }
+  // Time of the state the last rates were evaluated at: after a symplectic step the midpoint
+  // t - dt/2, so the forces on walls and bodies (from those rates) belong to it.
+  double rates_time() const { return rates_t_; }
   std::uint64_t step_count() const { return step_; }
 
   // Call once after the particles are placed: sizes the cell grid, sets pressures, first rates.
@@ -48,6 +54,12 @@ class Solver {
     fresh_ = false;
   }
 
+  // Implicit viscosity: Krylov iterations of the last step's solve (the velocity component that
+  // needed most) and of all steps so far.
+  int last_step_iterations() const { return last_iterations_; }
+  std::uint64_t total_iterations() const { return total_iterations_; }
+  const viscosity::ImplicitMorris<D>& implicit_viscosity() const { return implicit_; }
+
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }
   const StageSeconds& stage_seconds() const { return seconds_; }
@@ -57,6 +69,7 @@ class Solver {
   void update_neighbours();
   void check_state() const;
   bool verlet_euler_step() const;  // is the next Verlet step one of the periodic Euler steps
+  int implicit_solve(double dt);  // with the operator assembled on the last evaluation
 
   Model<D> m_;
   Domain<D> d_;
@@ -65,10 +78,13 @@ class Solver {
   RatesStats stats_;
   RatesWorkspace workspace_;
   bool fresh_ = false;
-  double t_ = 0.0;
+  double t_ = 0.0, rates_t_ = 0.0;
   std::uint64_t step_ = 0;
   std::uint64_t pairs_total_ = 0, particle_steps_ = 0;
   StageSeconds seconds_;
+  viscosity::ImplicitMorris<D> implicit_;
+  int last_iterations_ = 0;
+  std::uint64_t total_iterations_ = 0;
 };
 
 }  // namespace hemosph::fluid

@@ -4,7 +4,8 @@
 //                 relative-velocity term is always counted, as in Monaghan & Kos 1999, so that
 //                 a flow with |u| not << c is still bounded; alpha = 0 without artificial viscosity)
 //   force         dt_f  = lambda_2 sqrt(h / max_i |f_i|)                          (Eq. 4-3)
-//   viscous       dt_nu = 0.125 h^2 / nu_max          (explicit laminar viscosity only; half
+//   viscous       dt_nu = 0.125 h^2 / nu_max          (explicit laminar viscosity only, none with
+//                 implicit viscosity; half
 //                 that with Verlet, whose leapfrog step spans 2 dt)
 //   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default; the acoustic and
 //   viscous limits are halved for the Verlet scheme, see below).
@@ -22,11 +23,12 @@ struct TimeStepLimits {
   double acoustic = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
   double viscous = std::numeric_limits<double>::infinity();
+  double cap = std::numeric_limits<double>::infinity();  // time.max_step
 
-  double min() const { return std::min({acoustic, force, viscous}); }
+  double min() const { return std::min({acoustic, force, viscous, cap}); }
   std::string dominant() const {
     const double m = min();
-    return m == acoustic ? "acoustic" : m == force ? "force" : "viscous";
+    return m == acoustic ? "acoustic" : m == force ? "force" : m == viscous ? "viscous" : "max_step";
   }
 };
 
@@ -40,11 +42,12 @@ TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, 
   // column blew up with Verlet at lambda_1 = 0.3 and 0.4, ran at 0.2; symplectic ran at 0.6).
   if (m.integrator == IntegratorKind::verlet) L.acoustic *= 0.5;
   if (max_force > 0.0) L.force = m.cfl_force * std::sqrt(m.h / max_force);
-  if (m.viscosity != ViscosityModel::artificial && nu_max > 0.0) {
+  if (m.viscosity != ViscosityModel::artificial && !m.implicit_viscosity && nu_max > 0.0) {
     L.viscous = m.cfl_viscous * m.h * m.h / nu_max;
     // Verlet advances the (lagged) viscous term over 2 dt: half the step for the same stability.
     if (m.integrator == IntegratorKind::verlet) L.viscous *= 0.5;
   }
+  L.cap = m.max_step;
   return L;
 }
 

@@ -137,6 +137,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(vector("body_force.amplitude", dim::acceleration, "m/s^2", "0", "Oscillating part."));
   s.push_back(positive(quantity("body_force.period", dim::time, "s", "0.8 s", "Period T (one heartbeat).")));
   s.push_back(quantity("body_force.phase", dim::none, "rad", "0", "Phase (rad, or deg with unit)."));
+  s.push_back(range(quantity("body_force.time_compression", dim::none, "", "1", "Run the pulse K times faster: the simulated period is period / K (time.end and output intervals are simulated time; probes add the physical time K t). For quasi-steady flow only: `hemosph check` prints the largest K for 1 % and 5 % error."), 1.0, 1e6));
+  s.push_back(positive(quantity("body_force.max_compressed_womersley", dim::none, "", "0.5", "Bound on the compressed Womersley number R sqrt(K omega / nu) (R: vessel radius or half the gap); a larger one is refused.")));
   s.push_back(optional(simple("body_force.waveform", ValueKind::text, "", "CSV file (relative to the case) of time (s) and acceleration (m/s^2) over one period, repeated with `period`, along `direction`; replaces mean and amplitude.")));
   s.push_back(vector("body_force.direction", dim::none, "", "[1, 0, 0]", "Unit direction of the tabulated waveform (normalised)."));
   s.push_back(choice("body_force.region", {"all", "inlet_slab"}, "all", "Where the driving force acts: on all fluid, or only in a slab across the x axis (the dissertation drives from the inlet, 4.1 item 4)."));
@@ -168,6 +170,9 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."), 1, 100000));
   s.push_back(range(quantity("methods.noslip_beta_max", dim::none, "", "10", "Cap of the no-slip factor beta = 1 + d_wall/d_fluid (Morris et al. 1997; their 1.5 clips the first wall layer and lets the fluid slip)."), 1.0, 100.0));
   s.push_back(range(quantity("methods.viscosity_eta2", dim::none, "", "0.001", "eta^2/h^2, the guard against r -> 0 in the laminar viscosity (Eq. 3-11 uses 0.01, which biases the viscosity low by 0.6-3.7 %)."), 0.0, 0.1));
+  s.push_back(simple("methods.implicit_viscosity", ValueKind::boolean, "false", "Take the laminar viscosity backward-Euler (Morris operator solved by CG, or BiCGSTAB with adami_2012 walls): no viscous step limit. Needs a laminar viscosity and the symplectic integrator."));
+  s.push_back(range(quantity("methods.implicit_tolerance", dim::none, "", "1e-8", "Relative residual at which the implicit viscosity solve stops."), 1e-14, 1e-2));
+  s.push_back(range(simple("methods.implicit_max_iterations", ValueKind::integer, "2000", "Krylov iterations allowed per solve; more stops the run with an error."), 1, 1000000));
   s.push_back(simple("methods.boundary_density_floor", ValueKind::boolean, "true", "Keep wall-particle density >= rho0 (no suction into walls)."));
 
   s.push_back(section("time", "Time span and step control."));
@@ -175,6 +180,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("time.cfl_acoustic", dim::none, "", "0.4", "lambda_1 of Eq. 4-4."), 1e-4, 1.0));
   s.push_back(range(quantity("time.cfl_force", dim::none, "", "0.25", "lambda_2 of Eq. 4-4."), 1e-4, 1.0));
   s.push_back(range(quantity("time.cfl_viscous", dim::none, "", "0.125", "Factor of the viscous limit dt <= c h^2/nu."), 1e-4, 1.0));
+  s.push_back(computed(positive(quantity("time.max_step", dim::time, "s", "", "Upper bound on the time step.")), "none: the stability limits alone"));
   s.push_back(non_negative(simple("time.max_steps", ValueKind::integer, "0", "Stop after this many steps (0: no limit).")));
 
   s.push_back(section("output", "What is written and how often."));
@@ -193,6 +199,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
+  s.push_back(optional(simple("validation.baseline", ValueKind::text, "", "Another validation case (relative to this file), run at this case's particle spacing, whose rows this case must match within baseline_ratio: e.g. an implicit-viscosity run against the explicit one at the same resolution.")));
+  s.push_back(range(quantity("validation.baseline_ratio", dim::none, "", "1.5", "Largest allowed ratio of this case's error to the baseline's, row by row (an error below a tenth of the row's tolerance always passes)."), 1.0, 100.0));
   s.push_back(simple("validation.full_only", ValueKind::boolean, "false", "Run only with `hemosph validate --full` (a case with no short variant)."));
   s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
   return s;

@@ -17,8 +17,10 @@ ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene) : pa
   const std::string per_depth = D == 2 ? "_per_m" : "";  // 2D quantities are per unit depth
   out_ << "# hemosph probes of case " << scene.run.name << "; 2D extensive quantities are per metre of depth\n";
   out_ << "time_s,step,dt_s,dt_limit,kinetic_energy_J" << per_depth;
+  if (scene.run.time_compression != 1.0) out_ << ",physical_time_s,cycle_phase_deg";
   for (int a = 0; a < D; ++a) out_ << ",momentum_" << ax[a] << "_kg_m_s" << per_depth;
   out_ << ",max_speed_m_s,density_min_kg_m3,density_max_kg_m3";
+  if (scene.solver->model().implicit_viscosity) out_ << ",krylov_iterations";
   for (const auto& b : scene.coupling.bodies())
     for (int a = 0; a < D; ++a) out_ << ",force_" << b.name << "_" << ax[a] << "_N" << per_depth;
   out_ << "\n";
@@ -40,8 +42,13 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
     rmax = std::max(rmax, p.density[i]);
   }
   out_ << fmt::format("{:.9g},{},{:.6g},{},{:.9g}", scene.solver->time(), scene.solver->step_count(), dt, dt_limit, ke);
+  if (const double K = scene.run.time_compression; K != 1.0) {
+    const double t_phys = K * scene.solver->time(), T = scene.run.physical_period;
+    out_ << fmt::format(",{:.9g},{:.6g}", t_phys, 360.0 * (t_phys / T - std::floor(t_phys / T)));
+  }
   for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", mom[a]);
   out_ << fmt::format(",{:.9g},{:.9g},{:.9g}", std::sqrt(vmax), rmin, rmax);
+  if (scene.solver->model().implicit_viscosity) out_ << "," << scene.solver->last_step_iterations();
   for (const auto& b : scene.coupling.bodies())
     for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", b.force[a]);
   out_ << "\n";

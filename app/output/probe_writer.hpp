@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // probes.csv: one row per probe interval with the run's integral quantities (kinetic energy,
-// momentum, extreme speed and density, the time step and its limiting term) and the force the fluid
+// momentum, extreme speed and density, the time step and its limiting term, the Krylov iterations
+// of the step with implicit viscosity) and the force the fluid
 // exerts on each body. Rows are flushed as written, so a stopped run keeps them.
 #pragma once
 #include <fstream>

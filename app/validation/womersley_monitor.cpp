@@ -4,7 +4,8 @@
 // at 24 equal steps, and the complex amplitude (first Fourier coefficient) of the centre-line
 // velocity, the flow rate and the wall shear stress is compared with the exact one
 // (app/validation/womersley): amplitude error (relative) and phase error (degrees). The velocity
-// profile error at every sample completes the table.
+// profile error at every sample completes the table. A time-compressed run (period T/K) is
+// compared with the exact flow at the physical alpha, phase for phase.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -42,7 +43,9 @@ class WomersleyMonitor final : public Monitor<D> {
     phase_ = m.body_force.phase;
     period_ = m.body_force.period;
     omega_ = 2.0 * std::numbers::pi / period_;
-    alpha_ = half_ * std::sqrt(omega_ / nu_);
+    // With time compression the run's period is T/K; it is compared at equal phase with the exact
+    // flow of the physical period T (alpha of T): the rows measure the compression's error too.
+    alpha_ = half_ * std::sqrt(omega_ / (s.run.time_compression * nu_));
     length_ = s.solver->domain().hi[0] - s.solver->domain().lo[0];
     tol_ = s.validation->tolerance;
     phase_tol_ = s.validation->phase_tolerance.value_or(2.0);
@@ -107,7 +110,8 @@ class WomersleyMonitor final : public Monitor<D> {
     if (wn > 0) wall_spread2_ += std::max(0.0, wsq / wn - (ws / wn) * (ws / wn));
     const double wall_area = pipe ? 2.0 * std::numbers::pi * half_ * length_ : 2.0 * length_;  // per depth in 2D
     if (centre_n > 0) centre_z_ = centre_exact / centre_n;
-    samples_.push_back({t, centre_n > 0 ? centre_sum / centre_n : std::nan(""), flux / length_, wall_force / wall_area});
+    samples_.push_back({t, centre_n > 0 ? centre_sum / centre_n : std::nan(""), flux / length_, wall_force / wall_area,
+                        s.solver->rates_time()});
     profile_error_ = std::max(profile_error_, std::sqrt(err2));
     profile_ref_ = std::max(profile_ref_, std::sqrt(ref2));
   }
@@ -122,9 +126,9 @@ class WomersleyMonitor final : public Monitor<D> {
     const double Q = pipe ? std::numbers::pi * A * std::pow(half_, 4) / (8.0 * mu) : 2.0 * A * std::pow(half_, 3) / (3.0 * mu);
     const double tau = pipe ? 0.5 * A * half_ : A * half_;
     // The measured samples' first Fourier coefficient: s(t) = Re{c e^{i omega t}} + mean.
-    auto coefficient = [&](auto pick) {
+    auto coefficient = [&](auto pick, bool force = false) {
       cd c = 0.0;
-      for (const auto& smp : samples_) c += pick(smp) * std::polar(1.0, -omega_ * smp.t);
+      for (const auto& smp : samples_) c += pick(smp) * std::polar(1.0, -omega_ * (force ? smp.t_force : smp.t));
       return 2.0 / static_cast<double>(samples_.size()) * c;
     };
     std::vector<MetricRow> rows;
@@ -140,7 +144,8 @@ class WomersleyMonitor final : public Monitor<D> {
     compare("centre-line velocity", coefficient([](const Sample& s) { return s.centre; }) / U,
             centre_z_ * forcing);
     compare("flow rate", coefficient([](const Sample& s) { return s.flux; }) / Q, womersley::flow_rate(geometry_, alpha_) * forcing);
-    compare("wall shear stress", coefficient([](const Sample& s) { return s.wss; }) / tau,
+    // The wall force comes from the last evaluation of the step (its midpoint): its own time.
+    compare("wall shear stress", coefficient([](const Sample& s) { return s.wss; }, true) / tau,
             womersley::wall_shear_stress(geometry_, alpha_) * forcing);
     const double e = profile_error_ / profile_ref_;
     rows.push_back({"velocity profile L2 error, worst of 24 phases", e, "Womersley profile", 2.0 * tol_, e <= 2.0 * tol_});
@@ -154,7 +159,7 @@ class WomersleyMonitor final : public Monitor<D> {
 
  private:
   struct Sample {
-    double t, centre, flux, wss;
+    double t, centre, flux, wss, t_force;  // t_force: the time the wall force belongs to
   };
   womersley::Geometry geometry_{};
   double centre_ = 0.0, half_ = 0, nu_ = 0, rho_ = 0, force_amp_ = 0, force_mean_ = 0, phase_ = 0, period_ = 0;

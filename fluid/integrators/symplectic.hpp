@@ -38,8 +38,11 @@ void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
   }
 }
 
+// implicit_viscosity: the acceleration lacks the laminar term, which viscous_acceleration holds
+// (the implicit solve's L v'); for boundary particles it is the viscous reaction, added to the
+// force they report.
 template <int D>
-void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt) {
+void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool implicit_viscosity = false) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
@@ -47,6 +50,7 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt) {
     const auto i = static_cast<std::size_t>(ii);
     if (p.is_fluid(i)) {
       const Vec<D> v_half = p.velocity[i];
+      if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
       p.velocity[i] = p.velocity0[i] + dt * p.acceleration[i];
       p.position[i] = p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
       if (m.shifting)
@@ -54,6 +58,7 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt) {
                                             dt, m.shifting_A, m.shifting_free_surface);
     } else {
       p.position[i] = p.position0[i] + dt * p.position_rate[i];
+      if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
     }
     if (continuity) {
       const double eps = -p.density_rate[i] / p.density[i] * dt;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "fluid/solver.hpp"
+#include "tests/fluid/jittered_lattice.hpp"
 
 using namespace hemosph::fluid;
 
@@ -34,41 +35,19 @@ std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind inte
   auto s = std::make_unique<Solver<D>>(m, d);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
-  const double V = std::pow(m.dp, D);
-  std::array<int, D> k{};
-  for (bool more = true; more;) {
-    Vec<D> x;
-    for (int a = 0; a < D; ++a) x[a] = (k[a] + 0.5 + 0.1 * g(rng)) * m.dp;
-    const auto i = s->particles().add(Kind::fluid, x, m.rho0 * V, m.rho0 * (1.0 + 0.002 * g(rng)), 1e-3 * (1.0 + 0.5 * g(rng) * g(rng)));
-    for (int a = 0; a < D; ++a) s->particles().velocity[i][a] = 0.1 * g(rng);
-    more = false;
-    for (int a = 0; a < D; ++a) {
-      if (++k[a] < n) {
-        more = true;
-        break;
-      }
-      k[a] = 0;
-    }
-  }
+  add_jittered_lattice(*s, n, 0.1, rng, [&](std::mt19937_64& r) { return 1e-3 * (1.0 + 0.5 * g(r) * g(r)); });
   s->initialize();
   return s;
 }
 
 template <int D>
-Vec<D> momentum(const ParticleSet<D>& p) {
-  Vec<D> P = Vec<D>::Zero();
-  for (std::size_t i = 0; i < p.n_real; ++i) P += p.mass[i] * p.velocity[i];
-  return P;
-}
-
-template <int D>
 void expect_momentum_conserved(ViscosityModel visc, IntegratorKind integ) {
   auto s = periodic_box<D>(visc, integ, 11);
-  const Vec<D> P0 = momentum(s->particles());
+  const Vec<D> P0 = total_momentum(s->particles());
   double scale = 0.0;  // sum |m v|: the size of the terms that cancel
   for (std::size_t i = 0; i < s->particles().n_real; ++i) scale += s->particles().mass[i] * s->particles().velocity[i].norm();
   for (int step = 0; step < 200; ++step) s->advance(1e9);
-  const Vec<D> P = momentum(s->particles());
+  const Vec<D> P = total_momentum(s->particles());
   // Each step adds round-off of order 1e-16 of the summed pair forces; 200 steps stay far below 1e-11.
   EXPECT_LT((P - P0).norm(), 1e-11 * scale) << "viscosity " << static_cast<int>(visc) << " integrator "
                                              << static_cast<int>(integ) << " " << D << "D";

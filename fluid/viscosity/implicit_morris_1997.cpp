@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+#include "fluid/viscosity/implicit_morris_1997.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include "fluid/kernels/kernel.hpp"
+#include "fluid/parallel.hpp"
+#include "fluid/viscosity/morris_1997.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace hemosph::fluid::viscosity {
+namespace {
+
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+// Rows [begin, end) of chunk t of T over n rows.
+std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int T) {
+  const std::size_t per = (n + static_cast<std::size_t>(T) - 1) / static_cast<std::size_t>(T);
+  const std::size_t b = std::min(n, per * static_cast<std::size_t>(t));
+  return {b, std::min(n, b + per)};
+}
+
+// One matrix row being gathered: values accumulate in a dense array over the columns (a particle
+// and its periodic image, or the fluid reached through several Adami walls, add up), and the
+// touched columns are emitted in ascending order.
+class RowAccumulator {
+ public:
+  explicit RowAccumulator(std::size_t columns) : value_(columns, 0.0), used_(columns, 0) {}
+  void add(int col, double v) {
+    const auto c = static_cast<std::size_t>(col);
+    if (!used_[c]) used_[c] = 1, cols_.push_back(col);
+    value_[c] += v;
+  }
+  template <class Out>
+  void emit(Out&& out) {
+    std::sort(cols_.begin(), cols_.end());
+    for (int col : cols_) {
+      const auto c = static_cast<std::size_t>(col);
+      out(col, value_[c]);
+      value_[c] = 0.0;
+      used_[c] = 0;
+    }
+    cols_.clear();
+  }
+
+ private:
+  std::vector<double> value_;
+  std::vector<std::uint8_t> used_;
+  std::vector<int> cols_;
+};
+
+}  // namespace
+
+template <int D>
+void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+  std::visit([&](auto shape) { assemble_with<decltype(shape)>(p, cells, m, dt); }, m.kernel);
+}
+
+template <int D>
+template <class Shape>
+void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+  const Kernel<Shape, D> W(m.h);
+  const double eta2 = m.viscosity_eta2 * m.h * m.h;
+  dt_ = dt;
+  adami_ = m.wall_model == WallModel::adami_2012;
+  const std::size_t n_real = p.n_real;
+  auto source = [&](std::uint32_t j) -> std::size_t { return j < n_real ? j : p.image_source[j - n_real]; };
+
+  row_of_.assign(n_real, -1);
+  wall_of_.assign(n_real, -1);
+  row_particle_.clear();
+  wall_particle_.clear();
+  for (std::size_t i = 0; i < n_real; ++i) {
+    if (p.is_fluid(i)) {
+      row_of_[i] = static_cast<int>(row_particle_.size());
+      row_particle_.push_back(static_cast<std::uint32_t>(i));
+    } else {
+      wall_of_[i] = static_cast<int>(wall_particle_.size());
+      wall_particle_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  const std::size_t n_rows = row_particle_.size(), n_walls = wall_particle_.size();
+  const int T = n_rows * 64 > kParallelParticleLoop ? thread_count() : 1;
+
+  // Pass 1, walls: the fluid each sees, with the Adami weights c_wf of the no-slip extrapolation
+  // and the coefficients g_wf = m_f k_wf (times beta on dynamic walls) of the reaction.
+  std::vector<std::vector<WallEntry>> wall_buf(static_cast<std::size_t>(T));
+  std::vector<std::int64_t> wall_count(n_walls, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
+  for (int t = 0; t < T; ++t) {
+    auto& buf = wall_buf[static_cast<std::size_t>(t)];
+    buf.clear();
+    const auto [b, e] = chunk(n_walls, t, T);
+    for (std::size_t k = b; k < e; ++k) {
+      const std::size_t w = wall_particle_[k];
+      const std::size_t first = buf.size();
+      const double inv_rho_w = 1.0 / p.density[w];
+      double sum_w = 0.0;
+      cells.for_each_neighbour(p.position[w], W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
+        if (!p.is_fluid(f)) return;
+        const double rr = std::sqrt(r2);
+        const double wf = W.value(rr);
+        const double r_dot_gradW = r.dot(W.gradient_factor(rr) * r);
+        double g = -p.mass[f] * morris_coefficient(p.viscosity[w], p.viscosity[f], inv_rho_w / p.density[f], r_dot_gradW,
+                                                   1.0 / (r2 + eta2));
+        if (!adami_) {  // r = x_w - x_f: the fluid's distance from the wall surface is -r . n - depth
+          const double d_fluid = -r.dot(p.wall_normal[w]) - p.wall_distance[w];
+          g *= morris_noslip_beta(d_fluid, p.wall_distance[w], m.noslip_beta_max);
+        }
+        sum_w += wf;
+        buf.push_back({row_of_[source(f)], wf, g});
+      });
+      for (std::size_t q = first; q < buf.size(); ++q) buf[q].c = sum_w > 0.0 ? buf[q].c / sum_w : 0.0;
+      wall_count[k] = static_cast<std::int64_t>(buf.size() - first);
+    }
+  }
+  wall_start_.assign(n_walls + 1, 0);
+  for (std::size_t k = 0; k < n_walls; ++k) wall_start_[k + 1] = wall_start_[k] + wall_count[k];
+  wall_entries_.resize(static_cast<std::size_t>(wall_start_[n_walls]));
+  for (int t = 0; t < T; ++t) {
+    const auto [b, e] = chunk(n_walls, t, T);
+    if (b < e)
+      std::copy(wall_buf[static_cast<std::size_t>(t)].begin(), wall_buf[static_cast<std::size_t>(t)].end(),
+                wall_entries_.begin() + wall_start_[b]);
+  }
+
+  // Pass 2, fluid rows: A_ii = m_i (1 + dt sum_j k_ij), A_ij = -dt m_i k_ij, Adami fill-in.
+  std::vector<std::vector<std::pair<int, double>>> row_buf(static_cast<std::size_t>(T));
+  std::vector<int> row_count(n_rows, 0);
+  wall_rhs_.setZero(static_cast<Eigen::Index>(n_rows), D);
+#pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
+  for (int t = 0; t < T; ++t) {
+    auto& buf = row_buf[static_cast<std::size_t>(t)];
+    buf.clear();
+    RowAccumulator row(n_rows);
+    const auto [b, e] = chunk(n_rows, t, T);
+    for (std::size_t q = b; q < e; ++q) {
+      const std::size_t i = row_particle_[q];
+      const double m_i = p.mass[i], inv_rho_i = 1.0 / p.density[i], mu_i = p.viscosity[i];
+      double diag = 0.0;
+      Vec<D> rhs = Vec<D>::Zero();
+      cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+        if (j == i) return;
+        const double rr = std::sqrt(r2);
+        const double r_dot_gradW = r.dot(W.gradient_factor(rr) * r);
+        const double k =
+            -p.mass[j] * morris_coefficient(mu_i, p.viscosity[j], inv_rho_i / p.density[j], r_dot_gradW, 1.0 / (r2 + eta2));
+        if (p.is_fluid(j)) {
+          diag += k;
+          row.add(row_of_[source(j)], -k);
+          return;
+        }
+        if (!adami_) {
+          const std::size_t w = source(j);
+          const double d_fluid = r.dot(p.wall_normal[j]) - p.wall_distance[j];
+          const double kb = k * morris_noslip_beta(d_fluid, p.wall_distance[w], m.noslip_beta_max);
+          diag += kb;
+          rhs += kb * p.velocity[j];
+          return;
+        }
+        // Adami: -k (v_i - 2 v_w + sum_f c_wf v_f)
+        diag += k;
+        rhs += (2.0 * k) * p.velocity[j];
+        const auto slot = static_cast<std::size_t>(wall_of_[source(j)]);
+        for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
+          const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
+          row.add(we.row, k * we.c);
+        }
+      });
+      row.add(static_cast<int>(q), 1.0 / dt + diag);
+      const std::size_t before = buf.size();
+      row.emit([&](int col, double v) { buf.emplace_back(col, dt * m_i * v); });
+      row_count[q] = static_cast<int>(buf.size() - before);
+      for (int a = 0; a < D; ++a) wall_rhs_(static_cast<Eigen::Index>(q), a) = dt * m_i * rhs[a];
+    }
+  }
+  A_.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(n_rows));
+  std::int64_t nnz = 0;
+  for (int c : row_count) nnz += c;
+  A_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = A_.outerIndexPtr();
+  outer[0] = 0;
+  for (std::size_t q = 0; q < n_rows; ++q) outer[q + 1] = outer[q] + row_count[q];
+  for (int t = 0; t < T; ++t) {
+    const auto [b, e] = chunk(n_rows, t, T);
+    if (b >= e) continue;
+    const auto& buf = row_buf[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < buf.size(); ++k) {
+      A_.innerIndexPtr()[outer[b] + static_cast<int>(k)] = buf[k].first;
+      A_.valuePtr()[outer[b] + static_cast<int>(k)] = buf[k].second;
+    }
+  }
+}
+
+template <int D>
+ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations) {
+  const auto n = static_cast<Eigen::Index>(row_particle_.size());
+  ImplicitSolveStats stats;
+  if (n == 0) return stats;
+  Eigen::Matrix<double, Eigen::Dynamic, D> b(n, D), x0(n, D);
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const std::size_t i = row_particle_[static_cast<std::size_t>(q)];
+    for (int a = 0; a < D; ++a) {
+      b(q, a) = p.mass[i] * p.velocity[i][a] + wall_rhs_(q, a);
+      x0(q, a) = p.velocity[i][a] + dt_ * p.viscous_acceleration[i][a];
+    }
+  }
+  // The tolerance is relative to the largest component's right-hand side, so that a component
+  // that is nearly zero (the cross-flow of a channel) is not chased down to round-off.
+  double b_max = 0.0;
+  for (int a = 0; a < D; ++a) b_max = std::max(b_max, b.col(a).norm());
+  Eigen::Matrix<double, Eigen::Dynamic, D> x(n, D);
+  auto run = [&](auto& solver) {
+    solver.compute(A_);
+    solver.setMaxIterations(max_iterations);
+    for (int a = 0; a < D; ++a) {
+      const double b_norm = b.col(a).norm();
+      if (b_norm == 0.0) {
+        x.col(a).setZero();
+        continue;
+      }
+      solver.setTolerance(tolerance * b_max / b_norm);
+      x.col(a) = solver.solveWithGuess(b.col(a), x0.col(a));
+      stats.iterations = std::max(stats.iterations, static_cast<int>(solver.iterations()));
+      stats.residual = std::max(stats.residual, solver.error() * b_norm / b_max);
+      if (solver.info() != Eigen::Success || !std::isfinite(solver.error())) stats.converged = false;
+    }
+  };
+  if (adami_) {
+    Eigen::BiCGSTAB<Matrix> solver;
+    run(solver);
+  } else {
+    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> solver;
+    run(solver);
+  }
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const std::size_t i = row_particle_[static_cast<std::size_t>(q)];
+    const Vec<D> v_new = x.row(q).transpose();
+    p.viscous_acceleration[i] = (v_new - p.velocity[i]) / dt_;
+    p.velocity[i] = v_new;
+  }
+  return stats;
+}
+
+template <int D>
+void ImplicitMorris<D>::wall_reaction(ParticleSet<D>& p) const {
+  const auto n_walls = static_cast<std::int64_t>(wall_particle_.size());
+#pragma omp parallel for schedule(static) if (n_walls > kParallelParticleLoop)
+  for (std::int64_t k = 0; k < n_walls; ++k) {
+    const std::size_t w = wall_particle_[static_cast<std::size_t>(k)];
+    const auto b = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k)]);
+    const auto e = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k) + 1]);
+    auto v_of = [&](std::size_t s) -> const Vec<D>& {
+      return p.velocity[row_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
+    };
+    Vec<D> v_wall = p.velocity[w];
+    if (adami_ && e > b) {  // the no-slip velocity the fluid saw: 2 v_w - sum_f c_wf v_f
+      Vec<D> mean = Vec<D>::Zero();
+      for (std::size_t s = b; s < e; ++s) mean += wall_entries_[s].c * v_of(s);
+      v_wall = 2.0 * v_wall - mean;
+    }
+    Vec<D> acc = Vec<D>::Zero();
+    for (std::size_t s = b; s < e; ++s) acc += wall_entries_[s].g * (v_of(s) - v_wall);
+    p.viscous_acceleration[w] = acc;
+  }
+}
+
+template class ImplicitMorris<2>;
+template class ImplicitMorris<3>;
+
+}  // namespace hemosph::fluid::viscosity

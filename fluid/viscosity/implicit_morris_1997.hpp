@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+// Implicit (backward-Euler) laminar viscosity: the operator of Morris, Fox & Zhu (1997),
+// dissertation Eq. 3-11, taken at the end of the (sub)step instead of its start,
+//   m_i v_i + dt sum_j m_i k_ij (v_i - v_j) = m_i v*_i,
+//   k_ij = -m_j (mu_i + mu_j) (r_ij . grad_i W_ij) / (rho_i rho_j (r_ij^2 + eta^2)) >= 0,
+// where v* is the velocity the other forces give. It removes the explicit viscous limit
+// dt <= 0.125 h^2 / nu, so that the step is bounded by the acoustic and force limits only, as in
+// Weiler et al. (2018), "A physically consistent implicit viscosity solver for SPH fluids"
+// (Comput. Graph. Forum 37(2)), who solve their own strain-rate discretisation by CG; the Morris
+// operator is kept here so that explicit and implicit runs discretise the same equations.
+//
+// m_i k_ij is symmetric in i and j, so over fluid pairs the matrix M + dt L is symmetric positive
+// definite and every column of L sums to zero (momentum is conserved). Walls:
+//   dynamic boundary particles carry their prescribed velocity, with the no-slip factor beta of
+//     Morris et al. (1997): diagonal and right-hand side only, the matrix stays SPD (Eigen's CG);
+//   Adami et al. (2012) walls carry v~_w = 2 v_w - sum_f c_wf v_f, c_wf = W_wf / sum_f W_wf, which
+//     is implicit in the fluid velocities: A_if += dt m_i k_iw c_wf. The matrix is then not
+//     symmetric but strictly diagonally dominant (sum_f c_wf = 1); Eigen's BiCGSTAB solves it.
+// The matrix is scalar (one row per fluid particle) and serves all D velocity components. Rows
+// are gathered per particle, each thread over a contiguous range, so the result does not depend
+// on the thread count. The solver uses it for an implicit midpoint (Crank-Nicolson) step, see
+// Solver::advance; bodies take their share of the viscous force through wall_reaction().
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid::viscosity {
+
+struct ImplicitSolveStats {
+  int iterations = 0;        // Krylov iterations of the component that needed most
+  double residual = 0.0;     // largest |A v - b| / max_d |b_d| over the components
+  bool converged = true;
+};
+
+template <int D>
+class ImplicitMorris {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+  // Builds A = M + dt L and the wall part of the right-hand side from the current evaluation:
+  // cells built on the current positions, density and images up to date.
+  void assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+
+  // Replaces the fluid velocities v* by the solution of A v = M v* + wall terms, warm-started from
+  // v* + dt a_visc with the viscous acceleration of the previous solve (p.viscous_acceleration),
+  // which it then updates.
+  ImplicitSolveStats solve(ParticleSet<D>& p, double tolerance, int max_iterations);
+
+  // Sets each boundary particle's viscous_acceleration to the force per unit of its mass that the
+  // fluid, at its current (solved) velocities, exerts on it through the operator: the reaction of
+  // the wall terms (momentum balance with the fluid to the solver's tolerance).
+  void wall_reaction(ParticleSet<D>& p) const;
+
+  const Matrix& matrix() const { return A_; }
+  const std::vector<std::uint32_t>& rows() const { return row_particle_; }  // particle of each row
+  bool symmetric() const { return !adami_; }
+
+ private:
+  struct WallEntry {
+    int row;          // fluid unknown
+    double c;         // Adami weight c_wf
+    double g;         // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
+  };
+  template <class Shape>
+  void assemble_with(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+
+  Matrix A_;
+  Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w
+  std::vector<std::uint32_t> row_particle_;
+  std::vector<int> row_of_;                            // fluid row of each real particle, -1 for walls
+  std::vector<std::uint32_t> wall_particle_;           // real boundary particles
+  std::vector<int> wall_of_;                           // wall slot of each real particle, -1 for fluid
+  std::vector<std::int64_t> wall_start_;               // CSR of the walls' fluid neighbours
+  std::vector<WallEntry> wall_entries_;
+  double dt_ = 0.0;
+  bool adami_ = false;
+};
+
+}  // namespace hemosph::fluid::viscosity
