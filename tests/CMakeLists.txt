@@ -25,7 +25,8 @@ set_tests_properties(broken_cases_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_
 
 hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp validation/test_womersley.cpp
-  validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp)
+  validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp
+  validation/test_time_compression.cpp)
 
 # The full-resolution validation table (minutes): ctest -L full, or build/hemosph validate --full.
 add_test(NAME validate_full COMMAND hemosph validate --full --out ${CMAKE_BINARY_DIR}/validate_full
