@@ -54,7 +54,10 @@ def run(hemosph, K, out_root):
            "--set", "body_force.max_compressed_womersley=1",
            "--set", f"time.end={2.0 * period:.9g} s",
            "--set", f"output.interval={period / 4.0:.9g} s"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    # Exit status 1 is a failed validation row: expected where the compression's error is large.
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if done.returncode not in (0, 1):
+        raise SystemExit(f"hemosph run failed (exit {done.returncode}): {' '.join(cmd)}")
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     rows = {r["metric"]: r["value"] for r in summary["validation"]["rows"]}

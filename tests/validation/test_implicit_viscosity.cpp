@@ -156,6 +156,11 @@ TEST(ImplicitViscosity, WallOperators) {
 // Every row within its tolerance and within 1.5x of the explicit run's error at the same
 // resolution (the "/ baseline" rows); values printed.
 TEST(ImplicitViscosity, Poiseuille10xQuickCasePasses) { expect_quick_case_passes("poiseuille_2d_implicit_10x", 16); }
+// No-slip with the improved wall model: Adami walls (BiCGSTAB) against the explicit run with
+// dynamic boundary walls, the project's reference.
+TEST(ImplicitViscosity, PoiseuilleAdamiWalls10xQuickCasePasses) {
+  expect_quick_case_passes("poiseuille_2d_implicit_10x", 16, {"methods.wall_model=adami_2012"});
+}
 TEST(ImplicitViscosity, Poiseuille100xQuickCasePasses) { expect_quick_case_passes("poiseuille_2d_implicit_100x", 16); }
 TEST(ImplicitViscosity, WomersleyAlpha3At10xQuickCasePasses) { expect_quick_case_passes("womersley_channel_implicit_10x", 16); }
 TEST(ImplicitViscosity, WomersleyAlpha05At100xQuickCasePasses) {
