@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The hemosph command: run, check, validate, schema. Exit status: 0 success; 1 a validation row
 // failed; 2 bad input (case file, options); 3 the run stopped early (blow-up, step limit); 4 an
-// output could not be written.
+// output could not be written (or a checkpoint could not be read); 5 interrupted by SIGINT/SIGTERM
+// (checkpoint written: continue with --restart).
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -20,7 +21,7 @@
 
 namespace {
 
-constexpr int kValidationFailed = 1, kBadInput = 2, kStopped = 3, kOutputError = 4;
+constexpr int kValidationFailed = 1, kBadInput = 2, kStopped = 3, kOutputError = 4, kInterrupted = 5;
 
 std::string default_validation_folder() {
   if (std::filesystem::is_directory("cases/validation")) return "cases/validation";
@@ -36,13 +37,15 @@ int main(int argc, char** argv) {
   int threads = 0;
   cli.add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
-  std::string case_file, out_dir;
+  std::string case_file, out_dir, restart;
   std::vector<std::string> sets;
   auto* run = cli.add_subcommand("run", "Run a case");
   run->add_option("case", case_file, "Case file (YAML)")->required();
   run->add_option("--out", out_dir, "Output folder (default: runs/<case name>)");
   run->add_option("--set", sets, "Override a key: --set key.path=value (repeatable)")->expected(1)->take_all();
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--restart", restart,
+                  "Continue from a checkpoint (DIR/checkpoint.h5 of this case's run; its folder is the default --out)");
 
   auto* check = cli.add_subcommand("check", "Validate a case and estimate its cost without running it");
   check->add_option("case", case_file, "Case file (YAML)")->required();
@@ -87,8 +90,14 @@ int main(int argc, char** argv) {
       auto scene = build_scene<D>(reader);
       RunOptions opt;
       opt.case_file = case_file;
-      opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name : out_dir;
+      opt.out_dir = !out_dir.empty()   ? out_dir
+                    : !restart.empty() ? std::filesystem::path(restart).parent_path().string()
+                                       : "runs/" + scene->run.name;
+      if (opt.out_dir.empty()) opt.out_dir = ".";
+      opt.restart = restart;
+      opt.handle_signals = true;
       const RunOutcome o = run_scene<D>(*scene, opt);
+      if (o.interrupted) return kInterrupted;
       if (!o.completed) return kStopped;
       if (!o.metrics.empty() && !o.validation_passed()) return kValidationFailed;
       return 0;

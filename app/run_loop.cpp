@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "app/output/checkpoint.hpp"
 #include "app/output/probe_writer.hpp"
 #include "app/output/snapshot_writer.hpp"
 #include "app/output/vessel_probe.hpp"
@@ -23,6 +26,32 @@ namespace hemosph::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// SIGINT/SIGTERM: the first asks the run to stop after its current step (checkpoint and outputs
+// written); a second one terminates at once with the default action. Files are never left torn:
+// checkpoints are renamed into place, CSV rows and HDF5 frames are flushed as they are written.
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) {
+  if (g_signal.exchange(sig) != 0) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
+struct SignalScope {
+  bool active;
+  void (*old_int)(int) = nullptr, (*old_term)(int) = nullptr;
+  explicit SignalScope(bool on) : active(on) {
+    if (!active) return;
+    g_signal = 0;
+    old_int = std::signal(SIGINT, on_stop_signal);
+    old_term = std::signal(SIGTERM, on_stop_signal);
+  }
+  ~SignalScope() {
+    if (!active) return;
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
 
 std::string hms(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
@@ -111,17 +140,35 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   RunOutcome out;
   const auto wall0 = Clock::now();
   auto monitor = make_monitor(s);
+  auto& solver = *s.solver;
+  // A restart restores the particles, the clock and the loop's schedule, then continues the files.
+  std::optional<LoopState> resumed;
+  typename fluid::Solver<D>::Grid grid;
+  if (!opt.restart.empty()) {
+    if (monitor)
+      throw std::runtime_error("validation cases cannot be restarted (their monitors accumulate over the whole run); "
+                               "run the case again");
+    resumed = read_checkpoint(opt.restart, s, grid);
+    log << fmt::format("note: continuing from {} at t = {:.6g} s, step {}\n", opt.restart, solver.time(), solver.step_count());
+  }
+  // The files keep what the stopped run had written on its schedule up to the checkpoint; a forced
+  // last sample of a run that stopped (written after its checkpoint) is dropped.
+  auto cut = [&](double LoopState::*when) { return resumed ? std::optional<double>((*resumed).*when) : std::nullopt; };
   std::unique_ptr<SnapshotWriter> snapshots;
-  if (s.run.snapshots) snapshots = std::make_unique<SnapshotWriter>(opt.out_dir);
-  ProbeWriter<D> probes((fs::path(opt.out_dir) / "probes.csv").string(), s);
+  if (s.run.snapshots) snapshots = std::make_unique<SnapshotWriter>(opt.out_dir, cut(&LoopState::last_frame));
+  ProbeWriter<D> probes((fs::path(opt.out_dir) / "probes.csv").string(), s, cut(&LoopState::last_probe));
   std::unique_ptr<VesselProbe<D>> vessel;
-  if (s.vessel) vessel = std::make_unique<VesselProbe<D>>(opt.out_dir, s, s.run.axial_bins, s.run.reference_pressure);
+  if (s.vessel)
+    vessel = std::make_unique<VesselProbe<D>>(opt.out_dir, s, s.run.axial_bins, s.run.reference_pressure,
+                                              cut(&LoopState::last_probe), cut(&LoopState::last_profile));
+  if (vessel && resumed) vessel->restore({resumed->peak_pressure, resumed->peak_x, resumed->peak_t}, resumed->last_flow_rate);
   for (const auto& note : s.notes) log << "note: " << note << "\n";
 
-  auto& solver = *s.solver;
   s.coupling.publish(solver.particles());
-  solver.initialize();
+  solver.initialize(resumed ? std::optional(grid) : std::nullopt);
   s.coupling.collect(solver.particles());
+  const std::uint64_t particle_steps0 = solver.particle_updates();
+  const SignalScope signals(opt.handle_signals);
 
   const double T = s.run.end_time;
   const double eps = 1e-9 * std::min(s.run.probe_interval, T);
@@ -132,6 +179,20 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   std::string last_limit = "-";
   double last_probe = -1.0, last_frame = -1.0, last_profile = -1.0;
   long k_profile = 0;
+  if (resumed) {
+    k_out = resumed->k_out, k_probe = resumed->k_probe, k_profile = resumed->k_profile;
+    next_extra = resumed->next_extra;
+    last_dt = resumed->last_dt, last_probe = resumed->last_probe, last_frame = resumed->last_frame;
+    last_profile = resumed->last_profile;
+  }
+  auto checkpoint = [&]() {
+    LoopState L{k_out, k_probe, k_profile, next_extra, last_dt, last_probe, last_frame, last_profile};
+    if (vessel) L.peak_pressure = vessel->peak().pressure, L.peak_x = vessel->peak().x, L.peak_t = vessel->peak().t,
+                L.last_flow_rate = vessel->mean_flow_rate();
+    write_checkpoint(opt.out_dir, s, L);
+  };
+  auto last_checkpoint = Clock::now();
+  const std::uint64_t step_at_start = solver.step_count();
   auto sample_all = [&](bool force) {
     const double t = solver.time();
     bool probe_due = (force && t != last_probe) || t >= (static_cast<double>(k_probe) * s.run.probe_interval) - eps;
@@ -162,7 +223,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   auto progress = [&](bool final_line) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
     const double t = solver.time();
-    const double rate = wall > 0 ? static_cast<double>(solver.particle_updates()) / wall : 0.0;
+    const double rate = wall > 0 ? static_cast<double>(solver.particle_updates() - particle_steps0) / wall : 0.0;
     const double eta = t > 0 ? wall * (T - t) / t : std::nan("");
     const std::string krylov =
         solver.model().implicit_viscosity ? fmt::format("  {} {} it/step", solver.implicit_viscosity().symmetric() ? "CG" : "BiCGSTAB",
@@ -175,7 +236,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   };
 
   try {
-    sample_all(true);
+    if (!resumed) sample_all(true);
     while (solver.time() < T - eps) {
       double t_next = std::min(T, static_cast<double>(k_probe) * s.run.probe_interval);
       t_next = std::min(t_next, static_cast<double>(k_out) * s.run.output_interval);
@@ -199,9 +260,25 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
         out.error = fmt::format("stopped after time.max_steps = {} steps at t = {:.6g} s", s.run.max_steps, solver.time());
         break;
       }
+      if (const int sig = g_signal.load(); sig != 0) {
+        out.interrupted = true;
+        out.error = fmt::format("interrupted by signal {} at t = {:.6g} s, step {}; continue with --restart {}", sig,
+                                solver.time(), solver.step_count(), (fs::path(opt.out_dir) / "checkpoint.h5").string());
+        break;
+      }
+      const auto steps_done = solver.step_count() - step_at_start;
+      if ((s.run.checkpoint_steps > 0 && steps_done % static_cast<std::uint64_t>(s.run.checkpoint_steps) == 0) ||
+          (s.run.checkpoint_wall_seconds > 0.0 &&
+           std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > s.run.checkpoint_wall_seconds)) {
+        checkpoint();
+        last_checkpoint = Clock::now();
+      }
     }
     if (out.error.empty()) out.completed = true;
-    sample_all(true);
+    // The state the run ends in, before its forced last sample: a later --restart (with a larger
+    // time.end, or after an interruption) continues the schedule as if never stopped.
+    checkpoint();
+    if (!out.interrupted) sample_all(true);
   } catch (const fluid::SimulationError& e) {
     out.error = fmt::format("run stopped at t = {:.6g} s, step {}: {}", e.time, e.step, e.what());
   }
@@ -210,13 +287,14 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   out.steps = solver.step_count();
   out.simulated_time = solver.time();
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
-  out.particle_steps_per_second = static_cast<double>(solver.particle_updates()) / std::max(out.wall_seconds, 1e-9);
+  out.particle_steps_per_second =
+      static_cast<double>(solver.particle_updates() - particle_steps0) / std::max(out.wall_seconds, 1e-9);
   if (monitor && out.completed) out.metrics = monitor->results();
 
   nlohmann::json j;
   j["case"] = s.run.name;
   j["case_file"] = opt.case_file;
-  j["status"] = out.completed ? "completed" : "stopped";
+  j["status"] = out.completed ? "completed" : out.interrupted ? "interrupted" : "stopped";
   if (!out.error.empty()) j["error"] = out.error;
   j["parameters"] = parameters_json(s);
   j["notes"] = s.notes;
@@ -261,7 +339,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   log << fmt::format(
       "\n{} {} {} steps to t = {:.6g} s in {} wall ({:.3g} particle-steps/s, {} particles: {} fluid, {} boundary, "
       "{} threads). Output in {}: {}probes.csv, summary.json.{}\n",
-      s.run.name, out.completed ? "completed" : "STOPPED after", out.steps, out.simulated_time, hms(out.wall_seconds),
+      s.run.name, out.completed ? "completed" : out.interrupted ? "INTERRUPTED after" : "STOPPED after", out.steps, out.simulated_time, hms(out.wall_seconds),
       out.particle_steps_per_second, n, s.fluid_count, s.boundary_count, omp_get_max_threads(), opt.out_dir,
       snapshots ? fmt::format("snapshots.xdmf/.h5 ({} frames), ", snapshots->frames()) : "",
       out.error.empty() ? "" : "\n" + out.error);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `hemosph run`: drives a scene to its end time, landing exactly on output, probe and validation
 // times; shows progress on stderr; writes snapshots, probes and summary.json; stops cleanly with a
-// located message when the run blows up (frames and probes already written stay readable).
+// located message when the run blows up (frames and probes already written stay readable). Writes
+// checkpoints (output/checkpoint.hpp) on a step or wall-time schedule, at the end and when
+// interrupted, and continues from one (RunOptions::restart) appending to the same files.
 #pragma once
 #include <ostream>
 #include <string>
@@ -17,10 +19,13 @@ struct RunOptions {
   std::string case_file;
   bool progress = true;   // progress lines on the log stream
   std::ostream* log = nullptr;  // default std::cerr
+  std::string restart;          // a checkpoint to continue from (its run's own output folder)
+  bool handle_signals = false;  // SIGINT/SIGTERM: finish the step, checkpoint, stop (the CLI sets it)
 };
 
 struct RunOutcome {
   bool completed = false;
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM, checkpoint written
   std::string error;  // why the run stopped early
   std::uint64_t steps = 0;
   double simulated_time = 0.0;

@@ -64,6 +64,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   if (S.run.probe_interval > S.run.output_interval)
     r.fail("output.probe_interval", "must not be longer than output.interval");
   S.run.snapshots = r.boolean("output.snapshots");
+  S.run.checkpoint_steps = r.integer("output.checkpoint_steps");
+  S.run.checkpoint_wall_seconds = r.quantity("output.checkpoint_wall_time");
   S.run.max_steps = r.integer("time.max_steps");
   S.run.density_band = r.quantity("checks.density_band");
 
@@ -149,8 +151,10 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     if (alpha * std::sqrt(K) > bound)
       r.fail("body_force.time_compression",
              fmt::format("= {:g} raises the Womersley number from {:.3g} to {:.3g}, above body_force.max_compressed_womersley "
-                         "= {:g}: the flow would no longer be quasi-steady; the largest factor allowed is {:.4g}",
-                         K, alpha, alpha * std::sqrt(K), bound, (bound / alpha) * (bound / alpha)));
+                         "= {:g}: the flow would no longer be quasi-steady; {}",
+                         K, alpha, alpha * std::sqrt(K), bound,
+                         alpha < bound ? fmt::format("the largest factor allowed is {:.4g}", (bound / alpha) * (bound / alpha))
+                                       : std::string("this flow is not quasi-steady even uncompressed: no compression is allowed")));
     m.body_force.period /= K;
     for (double& t : m.body_force.table_time) t /= K;
     S.run.time_compression = K;

@@ -21,6 +21,8 @@ struct RunSettings {
   double output_interval = 0.0;
   double probe_interval = 0.0;
   bool snapshots = true;
+  long checkpoint_steps = 0;           // 0: by wall time only
+  double checkpoint_wall_seconds = 1800.0;
   long max_steps = 0;
   double density_band = 0.2;
   int axial_bins = 4;                        // vessel probes

@@ -67,7 +67,7 @@ class ParticleSet {
   // Sub-particle-scale stress (laminar_sps only).
   Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};
   // Implicit viscosity only: the viscous acceleration of the last solve, the next solve's warm start.
-  Field<Vec<D>> viscous_acceleration{"viscous_acceleration", "m/s^2", kSorted};
+  Field<Vec<D>> viscous_acceleration{"viscous_acceleration", "m/s^2", kSorted | kCheckpoint};
 
   FieldRegistry registry;
   std::size_t n_real = 0;

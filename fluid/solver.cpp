@@ -45,23 +45,29 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
 }
 
 template <int D>
-void Solver<D>::initialize() {
+void Solver<D>::initialize(const std::optional<Grid>& grid) {
   // Cell grid over the domain and every particle (walls sit outside the domain), one support
-  // radius wider for periodic images and for motion on open sides.
+  // radius wider for periodic images and for motion on open sides. A restart takes the grid of the
+  // run it continues: the cell order, and with it every sum, is then the same.
   const double radius = m_.support_radius();
-  Vec<D> lo = d_.lo, hi = d_.hi;
-  for (std::size_t i = 0; i < p_.n_real; ++i) {
-    lo = lo.cwiseMin(p_.position[i]);
-    hi = hi.cwiseMax(p_.position[i]);
-  }
-  for (int a = 0; a < D; ++a) {
-    if (d_.periodic[a]) {
-      lo[a] = d_.lo[a];
-      hi[a] = d_.hi[a];
+  if (grid) {
+    grid_ = *grid;
+  } else {
+    Vec<D> lo = d_.lo, hi = d_.hi;
+    for (std::size_t i = 0; i < p_.n_real; ++i) {
+      lo = lo.cwiseMin(p_.position[i]);
+      hi = hi.cwiseMax(p_.position[i]);
     }
+    for (int a = 0; a < D; ++a) {
+      if (d_.periodic[a]) {
+        lo[a] = d_.lo[a];
+        hi[a] = d_.hi[a];
+      }
+    }
+    grid_ = {lo - Vec<D>::Constant(radius), hi + Vec<D>::Constant(radius)};
   }
-  cells_.configure(lo - Vec<D>::Constant(radius), hi + Vec<D>::Constant(radius), radius);
-  if (m_.implicit_viscosity)
+  cells_.configure(grid_.lo, grid_.hi, radius);
+  if (m_.implicit_viscosity && !grid)
     for (std::size_t i = 0; i < p_.n_real; ++i) p_.viscous_acceleration[i] = Vec<D>::Zero();
   fresh_ = false;
   evaluate(t_);

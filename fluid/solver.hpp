@@ -5,6 +5,7 @@
 // before a step and reads the forces on them after it.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "fluid/domain.hpp"
@@ -39,8 +40,23 @@ class Solver {
   double rates_time() const { return rates_t_; }
   std::uint64_t step_count() const { return step_; }
 
-  // Call once after the particles are placed: sizes the cell grid, sets pressures, first rates.
-  void initialize();
+  // Call once after the particles are placed: sizes the cell grid (over the particles, or as given
+  // by a checkpoint), sets pressures, first rates.
+  struct Grid {
+    Vec<D> lo, hi;
+  };
+  void initialize(const std::optional<Grid>& grid = std::nullopt);
+  const Grid& grid() const { return grid_; }
+  // Continue from a checkpoint: the clock and counters of the run that wrote it (call before
+  // initialize, after the particle fields are restored).
+  void restore_clock(double time, std::uint64_t step, std::uint64_t particle_steps, std::uint64_t pairs,
+                     std::uint64_t krylov_iterations) {
+    t_ = time;
+    step_ = step;
+    particle_steps_ = particle_steps;
+    pairs_total_ = pairs;
+    total_iterations_ = krylov_iterations;
+  }
   // Limits of the next step, from the rates of the current state.
   TimeStepLimits limits();
   // Advances one step of min(limits().min(), dt_max) and returns it. Throws SimulationError on blow-up.
@@ -83,6 +99,7 @@ class Solver {
   std::uint64_t pairs_total_ = 0, particle_steps_ = 0;
   StageSeconds seconds_;
   viscosity::ImplicitMorris<D> implicit_;
+  Grid grid_;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;
 };

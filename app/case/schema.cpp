@@ -187,6 +187,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(positive(quantity("output.interval", dim::time, "s", "", "Snapshot interval.")), "time.end / 20"));
   s.push_back(computed(positive(quantity("output.probe_interval", dim::time, "s", "", "Probe (CSV) interval.")), "output.interval / 10"));
   s.push_back(simple("output.snapshots", ValueKind::boolean, "true", "Write HDF5/XDMF snapshots."));
+  s.push_back(non_negative(simple("output.checkpoint_steps", ValueKind::integer, "0", "Write checkpoint.h5 every this many steps (0: by wall time only). One is always written at the end and on SIGINT/SIGTERM.")));
+  s.push_back(non_negative(quantity("output.checkpoint_wall_time", dim::time, "s", "30 min", "Write checkpoint.h5 every this much wall-clock time (0: off).")));
   s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "", "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."), 1, 10000), "vessel.length / (2 dp), at least 4"));
   s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/output/probe_writer.hpp"
 
+#include "app/output/csv_resume.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,7 +13,13 @@
 namespace hemosph::app {
 
 template <int D>
-ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene) : path_(path), out_(path) {
+ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene, std::optional<double> resume_time)
+    : path_(path) {
+  if (resume_time) {
+    reopen_csv_after(out_, path, *resume_time);
+    return;
+  }
+  out_.open(path);
   if (!out_) throw std::runtime_error("cannot write " + path);
   const char* ax = "xyz";
   const std::string per_depth = D == 2 ? "_per_m" : "";  // 2D quantities are per unit depth

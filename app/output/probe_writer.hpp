@@ -5,6 +5,7 @@
 // exerts on each body. Rows are flushed as written, so a stopped run keeps them.
 #pragma once
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "app/scene.hpp"
@@ -14,7 +15,8 @@ namespace hemosph::app {
 template <int D>
 class ProbeWriter {
  public:
-  ProbeWriter(const std::string& path, const Scene<D>& scene);
+  // resume_time: continue the file of a stopped run from a checkpoint at that time.
+  ProbeWriter(const std::string& path, const Scene<D>& scene, std::optional<double> resume_time = std::nullopt);
   void write(const Scene<D>& scene, double dt, const std::string& dt_limit);
   const std::string& path() const { return path_; }
 

@@ -4,6 +4,10 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include "app/output/hdf5_handles.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -11,28 +15,13 @@
 namespace hemosph::app {
 namespace {
 
-struct H5Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~H5Handle() {
-    if (id >= 0) close(id);
-  }
-};
-
-void check(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
-}
+using h5::check;
+using H5Handle = h5::Handle;
 
 template <class T>
 void write_dataset(hid_t group, const std::string& name, hid_t type, const std::vector<T>& data, std::size_t rows,
                    int cols) {
-  const hsize_t dims[2] = {rows, static_cast<hsize_t>(cols)};
-  H5Handle space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
-  check(space.id, "create dataspace for " + name);
-  H5Handle set{H5Dcreate2(group, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
-  check(set.id, "create dataset " + name);
-  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-    throw std::runtime_error("HDF5: cannot write dataset " + name);
+  h5::write_dataset(group, name, type, data.data(), rows, cols);
 }
 
 // One integer field, rows permuted to id order.
@@ -44,18 +33,17 @@ void write_integers(hid_t group, const fluid::FieldBase& f, const std::vector<st
   write_dataset(group, f.name(), type, data, row.size(), 1);
 }
 
-void write_attribute(hid_t obj, const char* name, hid_t type, const void* value) {
-  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-  H5Handle attr{H5Acreate2(obj, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-  check(attr.id, std::string("create attribute ") + name);
-  H5Awrite(attr.id, type, value);
-}
+using h5::write_attribute;
 
 }  // namespace
 
-SnapshotWriter::SnapshotWriter(const std::string& directory)
+SnapshotWriter::SnapshotWriter(const std::string& directory, std::optional<double> resume_time)
     : h5_((std::filesystem::path(directory) / "snapshots.h5").string()),
       xdmf_((std::filesystem::path(directory) / "snapshots.xdmf").string()) {
+  if (resume_time) {
+    resume(*resume_time);
+    return;
+  }
   H5Handle file{H5Fcreate(h5_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
   check(file.id, "create " + h5_);
   H5Handle frames{H5Gcreate2(file.id, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
@@ -110,6 +98,52 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
   }
   if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
   frames_.push_back(std::move(frame));
+  write_xdmf();
+}
+
+void SnapshotWriter::resume(double time) {
+  h5::Handle file{H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) throw std::runtime_error("cannot continue " + h5_ + ": missing or unreadable (restart into the run's own folder)");
+  h5::Handle frames{H5Gopen2(file.id, "frames", H5P_DEFAULT), H5Gclose};
+  check(frames.id, "open /frames in " + h5_);
+  hsize_t count = 0;
+  H5Gget_num_objs(frames.id, &count);
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < count; ++k) {
+    char name[64] = {0};
+    H5Gget_objname_by_idx(frames.id, k, name, sizeof name);
+    names.emplace_back(name);
+  }
+  std::sort(names.begin(), names.end());  // zero-padded: in frame order
+  const double eps = 1e-12 * std::max(1.0, std::abs(time));
+  for (const auto& name : names) {
+    h5::Handle group{H5Gopen2(frames.id, name.c_str(), H5P_DEFAULT), H5Gclose};
+    double t = 0.0;
+    if (group.id < 0 || !h5::read_attribute(group.id, "time", H5T_NATIVE_DOUBLE, &t) || t > time + eps) {
+      H5Ldelete(frames.id, name.c_str(), H5P_DEFAULT);  // written after the checkpoint (or incomplete)
+      continue;
+    }
+    Frame frame{"/frames/" + name, t, 0, {}};
+    hsize_t n_sets = 0;
+    H5Gget_num_objs(group.id, &n_sets);
+    for (hsize_t k = 0; k < n_sets; ++k) {
+      char set_name[128] = {0};
+      H5Gget_objname_by_idx(group.id, k, set_name, sizeof set_name);
+      h5::Handle set{H5Dopen2(group.id, set_name, H5P_DEFAULT), H5Dclose};
+      h5::Handle space{H5Dget_space(set.id), H5Sclose};
+      hsize_t dims[2] = {0, 1};
+      const int rank = H5Sget_simple_extent_dims(space.id, dims, nullptr);
+      h5::Handle type{H5Dget_type(set.id), H5Tclose};
+      const bool is_float = H5Tget_class(type.id) == H5T_FLOAT;
+      const std::size_t size = H5Tget_size(type.id);
+      const bool is_signed = !is_float && H5Tget_sign(type.id) == H5T_SGN_2;
+      frame.count = dims[0];
+      frame.fields.push_back({set_name, is_float ? "Float" : size == 1 ? "UChar" : is_signed ? "Int" : "UInt",
+                              static_cast<int>(size), rank == 2 ? static_cast<int>(dims[1]) : 1});
+    }
+    frames_.push_back(std::move(frame));
+  }
+  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
   write_xdmf();
 }
 

@@ -6,6 +6,7 @@
 // XDMF is replaced atomically, so a run that dies keeps every frame it finished.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,9 @@ namespace hemosph::app {
 
 class SnapshotWriter {
  public:
-  // Creates (truncates) DIR/snapshots.h5 and DIR/snapshots.xdmf.
-  explicit SnapshotWriter(const std::string& directory);
+  // Creates (truncates) DIR/snapshots.h5 and DIR/snapshots.xdmf; with resume_time, continues the
+  // file of a stopped run instead: its frames after that time are deleted, the rest kept.
+  explicit SnapshotWriter(const std::string& directory, std::optional<double> resume_time = std::nullopt);
   template <int D>
   void write(const fluid::ParticleSet<D>& particles, double time, std::uint64_t step);
   std::size_t frames() const { return frames_.size(); }
@@ -38,6 +40,7 @@ class SnapshotWriter {
     std::vector<FieldInfo> fields;
   };
   void write_xdmf() const;
+  void resume(double time);
 
   std::string h5_, xdmf_;
   std::vector<Frame> frames_;

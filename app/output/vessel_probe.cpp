@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/output/vessel_probe.hpp"
 
+#include "app/output/csv_resume.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,7 +14,8 @@
 namespace hemosph::app {
 
 template <int D>
-VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins, std::optional<double> reference)
+VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins, std::optional<double> reference,
+                            std::optional<double> resume_series, std::optional<double> resume_profile)
     : bins_(bins), reference_(reference) {
   const auto& v = *s.vessel;
   length_ = v.length;
@@ -29,6 +32,11 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
     down_bin_ = bin_of(0.75 * length_);
   }
   namespace fs = std::filesystem;
+  if (resume_series) {
+    reopen_csv_after(series_, (fs::path(dir) / "vessel.csv").string(), *resume_series);
+    reopen_csv_after(profile_, (fs::path(dir) / "wall_profile.csv").string(), resume_profile.value_or(*resume_series));
+    return;
+  }
   series_.open(fs::path(dir) / "vessel.csv");
   profile_.open(fs::path(dir) / "wall_profile.csv");
   if (!series_ || !profile_) throw std::runtime_error("cannot write vessel.csv / wall_profile.csv in " + dir);

@@ -26,7 +26,9 @@ namespace hemosph::app {
 template <int D>
 class VesselProbe {
  public:
-  VesselProbe(const std::string& directory, const Scene<D>& scene, int bins, std::optional<double> reference_pressure);
+  // resume_*: continue the files of a stopped run, keeping their rows up to these times.
+  VesselProbe(const std::string& directory, const Scene<D>& scene, int bins, std::optional<double> reference_pressure,
+              std::optional<double> resume_series = std::nullopt, std::optional<double> resume_profile = std::nullopt);
   void write_series(const Scene<D>& scene);
   void write_profile(const Scene<D>& scene);
 
@@ -35,6 +37,10 @@ class VesselProbe {
   };
   const Peak& peak() const { return peak_; }
   double mean_flow_rate() const { return last_flow_rate_; }
+  void restore(const Peak& peak, double last_flow_rate) {
+    peak_ = peak;
+    last_flow_rate_ = last_flow_rate;
+  }
 
   struct Bins {
     std::vector<double> x, area, p_sum, p_peak, n_first, normal, shear, fluid_p, fluid_n, flux;

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+#include "app/output/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "app/output/hdf5_handles.hpp"
+
+namespace hemosph::app {
+namespace {
+
+constexpr int kVersion = 1;
+
+hid_t hdf5_type(fluid::ElementType t) {
+  switch (t) {
+    case fluid::ElementType::f64: return H5T_NATIVE_DOUBLE;
+    case fluid::ElementType::u8: return H5T_NATIVE_UINT8;
+    case fluid::ElementType::u32: return H5T_NATIVE_UINT32;
+    case fluid::ElementType::i32: return H5T_NATIVE_INT32;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
+void fsync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot fsync " + path);
+  }
+  ::close(fd);
+}
+
+template <class T>
+void attr(hid_t obj, const char* name, hid_t type, const T& value) {
+  h5::write_attribute(obj, name, type, &value);
+}
+
+template <class T>
+T read_attr(hid_t obj, const char* name, hid_t type, const std::string& file) {
+  T value{};
+  if (!h5::read_attribute(obj, name, type, &value))
+    throw std::runtime_error(fmt::format("{}: not a complete hemosph checkpoint (attribute '{}' missing)", file, name));
+  return value;
+}
+
+}  // namespace
+
+template <int D>
+void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState& loop) {
+  namespace fs = std::filesystem;
+  const std::string path = (fs::path(dir) / "checkpoint.h5").string();
+  const std::string tmp = path + ".tmp", prev = (fs::path(dir) / "checkpoint.prev.h5").string();
+  const auto& solver = *s.solver;
+  const auto& p = solver.particles();
+  {
+    h5::Handle file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+    h5::check(file.id, "create " + tmp);
+    const hid_t root = file.id;
+    attr(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, kVersion);
+    attr(root, "dimension", H5T_NATIVE_INT, D);
+    const unsigned long long n = p.n_real, step = solver.step_count(), ps = solver.particle_updates(),
+                             pairs = solver.pair_interactions(), its = solver.total_iterations();
+    attr(root, "particles", H5T_NATIVE_ULLONG, n);
+    attr(root, "time", H5T_NATIVE_DOUBLE, solver.time());
+    attr(root, "step", H5T_NATIVE_ULLONG, step);
+    attr(root, "particle_steps", H5T_NATIVE_ULLONG, ps);
+    attr(root, "pair_interactions", H5T_NATIVE_ULLONG, pairs);
+    attr(root, "krylov_iterations", H5T_NATIVE_ULLONG, its);
+    attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
+    const long long k_out = loop.k_out, k_probe = loop.k_probe, k_profile = loop.k_profile;
+    const unsigned long long next_extra = loop.next_extra;
+    attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
+    attr(root, "k_probe", H5T_NATIVE_LLONG, k_probe);
+    attr(root, "k_profile", H5T_NATIVE_LLONG, k_profile);
+    attr(root, "next_extra", H5T_NATIVE_ULLONG, next_extra);
+    attr(root, "last_dt", H5T_NATIVE_DOUBLE, loop.last_dt);
+    attr(root, "last_probe", H5T_NATIVE_DOUBLE, loop.last_probe);
+    attr(root, "last_frame", H5T_NATIVE_DOUBLE, loop.last_frame);
+    attr(root, "last_profile", H5T_NATIVE_DOUBLE, loop.last_profile);
+    attr(root, "peak_pressure", H5T_NATIVE_DOUBLE, loop.peak_pressure);
+    attr(root, "peak_x", H5T_NATIVE_DOUBLE, loop.peak_x);
+    attr(root, "peak_t", H5T_NATIVE_DOUBLE, loop.peak_t);
+    attr(root, "last_flow_rate", H5T_NATIVE_DOUBLE, loop.last_flow_rate);
+    h5::write_dataset(root, "grid_lo", H5T_NATIVE_DOUBLE, solver.grid().lo.data(), D, 1);
+    h5::write_dataset(root, "grid_hi", H5T_NATIVE_DOUBLE, solver.grid().hi.data(), D, 1);
+    const std::vector<char> name(s.run.name.begin(), s.run.name.end());
+    h5::write_dataset(root, "case_name", H5T_NATIVE_CHAR, name.data(), name.size(), 1);
+    h5::Handle fields{H5Gcreate2(root, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    h5::check(fields.id, "create group /fields in " + tmp);
+    for (const fluid::FieldBase* f : p.registry.fields()) {
+      if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
+      h5::write_dataset(fields.id, f->name(), hdf5_type(f->element_type()), f->raw(), n, f->components());
+    }
+    if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + tmp);
+  }
+  fsync_file(tmp);
+  std::error_code ec;
+  if (fs::exists(path)) fs::rename(path, prev, ec);
+  fs::rename(tmp, path);
+}
+
+template <int D>
+LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::Solver<D>::Grid& grid) {
+  if (!std::filesystem::exists(file)) throw std::runtime_error(file + ": checkpoint not found");
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not the library's stack dumps
+  struct Restore {
+    H5E_auto2_t f;
+    void* d;
+    ~Restore() { H5Eset_auto2(H5E_DEFAULT, f, d); }
+  } restore{old_func, old_data};
+
+  h5::Handle h{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (h.id < 0) throw std::runtime_error(file + ": not an HDF5 file, or truncated (cannot open it)");
+  const hid_t root = h.id;
+  int version = 0;
+  if (!h5::read_attribute(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, &version))
+    throw std::runtime_error(file + ": an HDF5 file but not a hemosph checkpoint");
+  if (version != kVersion)
+    throw std::runtime_error(fmt::format("{}: checkpoint version {} (this hemosph reads {})", file, version, kVersion));
+  const int dim = read_attr<int>(root, "dimension", H5T_NATIVE_INT, file);
+  if (dim != D) throw std::runtime_error(fmt::format("{}: a {}D checkpoint for a {}D case", file, dim, D));
+  auto& solver = *s.solver;
+  auto& p = solver.particles();
+  const auto n = read_attr<unsigned long long>(root, "particles", H5T_NATIVE_ULLONG, file);
+  if (n != p.n_real)
+    throw std::runtime_error(fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
+                                         "other parameters",
+                                         file, n, p.n_real));
+  {
+    h5::Handle set{H5Dopen2(root, "case_name", H5P_DEFAULT), H5Dclose};
+    if (set.id < 0) throw std::runtime_error(file + ": not a complete hemosph checkpoint (case_name missing)");
+    h5::Handle space{H5Dget_space(set.id), H5Sclose};
+    std::vector<char> name(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id)));
+    H5Dread(set.id, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, name.data());
+    const std::string case_name(name.begin(), name.end());
+    if (case_name != s.run.name)
+      throw std::runtime_error(fmt::format("{}: a checkpoint of case '{}', not of '{}'", file, case_name, s.run.name));
+  }
+  auto read_vector = [&](const char* name, fluid::Vec<D>& v) {
+    h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
+    if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      throw std::runtime_error(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
+  };
+  read_vector("grid_lo", grid.lo);
+  read_vector("grid_hi", grid.hi);
+  h5::Handle fields{H5Gopen2(root, "fields", H5P_DEFAULT), H5Gclose};
+  if (fields.id < 0) throw std::runtime_error(file + ": not a complete hemosph checkpoint (/fields missing)");
+  for (fluid::FieldBase* f : p.registry.fields()) {
+    if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
+    h5::Handle set{H5Dopen2(fields.id, f->name().c_str(), H5P_DEFAULT), H5Dclose};
+    if (set.id < 0)
+      throw std::runtime_error(fmt::format("{}: field '{}' missing (a checkpoint of other methods?)", file, f->name()));
+    h5::Handle space{H5Dget_space(set.id), H5Sclose};
+    const auto points = static_cast<unsigned long long>(H5Sget_simple_extent_npoints(space.id));
+    if (points != n * static_cast<unsigned long long>(f->components()))
+      throw std::runtime_error(fmt::format("{}: field '{}' has {} values, expected {}", file, f->name(), points,
+                                           n * static_cast<unsigned long long>(f->components())));
+    if (H5Dread(set.id, hdf5_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
+      throw std::runtime_error(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
+  }
+  solver.restore_clock(read_attr<double>(root, "time", H5T_NATIVE_DOUBLE, file),
+                       read_attr<unsigned long long>(root, "step", H5T_NATIVE_ULLONG, file),
+                       read_attr<unsigned long long>(root, "particle_steps", H5T_NATIVE_ULLONG, file),
+                       read_attr<unsigned long long>(root, "pair_interactions", H5T_NATIVE_ULLONG, file),
+                       read_attr<unsigned long long>(root, "krylov_iterations", H5T_NATIVE_ULLONG, file));
+  solver.set_forcing_scale(read_attr<double>(root, "forcing_scale", H5T_NATIVE_DOUBLE, file));
+  LoopState L;
+  L.k_out = read_attr<long long>(root, "k_out", H5T_NATIVE_LLONG, file);
+  L.k_probe = read_attr<long long>(root, "k_probe", H5T_NATIVE_LLONG, file);
+  L.k_profile = read_attr<long long>(root, "k_profile", H5T_NATIVE_LLONG, file);
+  L.next_extra = read_attr<unsigned long long>(root, "next_extra", H5T_NATIVE_ULLONG, file);
+  L.last_dt = read_attr<double>(root, "last_dt", H5T_NATIVE_DOUBLE, file);
+  L.last_probe = read_attr<double>(root, "last_probe", H5T_NATIVE_DOUBLE, file);
+  L.last_frame = read_attr<double>(root, "last_frame", H5T_NATIVE_DOUBLE, file);
+  L.last_profile = read_attr<double>(root, "last_profile", H5T_NATIVE_DOUBLE, file);
+  L.peak_pressure = read_attr<double>(root, "peak_pressure", H5T_NATIVE_DOUBLE, file);
+  L.peak_x = read_attr<double>(root, "peak_x", H5T_NATIVE_DOUBLE, file);
+  L.peak_t = read_attr<double>(root, "peak_t", H5T_NATIVE_DOUBLE, file);
+  L.last_flow_rate = read_attr<double>(root, "last_flow_rate", H5T_NATIVE_DOUBLE, file);
+  return L;
+}
+
+template void write_checkpoint<2>(const std::string&, const Scene<2>&, const LoopState&);
+template void write_checkpoint<3>(const std::string&, const Scene<3>&, const LoopState&);
+template LoopState read_checkpoint<2>(const std::string&, Scene<2>&, fluid::Solver<2>::Grid&);
+template LoopState read_checkpoint<3>(const std::string&, Scene<3>&, fluid::Solver<3>::Grid&);
+
+}  // namespace hemosph::app

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Checkpoints: everything a run needs to continue exactly where it was (DESIGN.md section 7).
+// One HDF5 file holds every registered particle field flagged kCheckpoint (rows in the solver's
+// current order, raw values), the solver's clock and counters, its cell grid (so the restarted
+// run sums in the same order and continues bit for bit), the flow-rate controller's force scale,
+// the run loop's output counters and the vessel probe's running peak. Written atomically: a
+// temporary file is written, flushed and fsync'ed, the previous checkpoint is kept as
+// checkpoint.prev.h5 and the new one renamed over checkpoint.h5, so a kill at any moment leaves
+// at least one complete checkpoint.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "app/scene.hpp"
+
+namespace hemosph::app {
+
+// The run loop's position in its output schedule.
+struct LoopState {
+  std::int64_t k_out = 0, k_probe = 0, k_profile = 0;
+  std::uint64_t next_extra = 0;
+  double last_dt = 0.0, last_probe = -1.0, last_frame = -1.0, last_profile = -1.0;
+  double peak_pressure = -1e300, peak_x = 0.0, peak_t = 0.0, last_flow_rate = 0.0;  // vessel probe
+};
+
+// DIR/checkpoint.h5 (the previous one kept as DIR/checkpoint.prev.h5).
+template <int D>
+void write_checkpoint(const std::string& dir, const Scene<D>& scene, const LoopState& loop);
+
+// Restores the particle fields, the solver's clock and the force scale into a scene built from
+// the same case, and returns the loop state and the solver grid through the arguments. Throws
+// std::runtime_error naming the file and what does not match (not a checkpoint, truncated, another
+// case, another particle count).
+template <int D>
+LoopState read_checkpoint(const std::string& file, Scene<D>& scene, typename fluid::Solver<D>::Grid& grid);
+
+}  // namespace hemosph::app

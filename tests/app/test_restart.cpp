@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// Checkpoint and restart: a run to 2T, and a run to T continued from its checkpoint to 2T, end in
+// the same state bit for bit (same thread count: the checkpoint carries the cell grid, so every sum
+// runs in the same order) and write the same probe rows, for a 2D cavity with a sliding lid, the
+// same with implicit viscosity, and the quick 75 % stenosis (vessel probes, flow-rate controller).
+// Broken checkpoints are refused with a message naming the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/case/reader.hpp"
+#include "app/output/checkpoint.hpp"
+#include "app/run_loop.hpp"
+#include "app/scene.hpp"
+
+using namespace hemosph::app;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const auto d = fs::temp_directory_path() / "hemosph_test_restart" /
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct Final {
+  std::vector<double> state;  // position, velocity, density in id order
+  std::string probes;         // probes.csv without its comment line
+};
+
+template <int D>
+Final run(const std::string& case_file, std::vector<std::string> sets, double end, const fs::path& dir,
+          const std::string& restart = "") {
+  sets.push_back("time.end=" + std::to_string(end) + " s");
+  const CaseReader r(case_file, sets);
+  auto scene = build_scene<D>(r);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.progress = false;
+  opt.restart = restart;
+  std::ostringstream log;
+  opt.log = &log;
+  const auto o = run_scene<D>(*scene, opt);
+  EXPECT_TRUE(o.completed) << o.error;
+  Final f;
+  const auto& p = scene->solver->particles();
+  std::vector<std::size_t> row(p.n_real);
+  for (std::size_t i = 0; i < p.n_real; ++i) row[p.id[i]] = i;
+  for (std::size_t k = 0; k < p.n_real; ++k) {
+    const std::size_t i = row[k];
+    for (int a = 0; a < D; ++a) f.state.push_back(p.position[i][a]);
+    for (int a = 0; a < D; ++a) f.state.push_back(p.velocity[i][a]);
+    f.state.push_back(p.density[i]);
+  }
+  std::ifstream in(dir / "probes.csv");
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') f.probes += line + "\n";
+  return f;
+}
+
+template <int D>
+void expect_restart_is_exact(const std::string& case_file, const std::vector<std::string>& sets, double T) {
+  const Final straight = run<D>(case_file, sets, 2.0 * T, scratch("straight"));
+  const fs::path dir = scratch("restarted");
+  (void)run<D>(case_file, sets, T, dir);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.h5"));
+  const Final restarted = run<D>(case_file, sets, 2.0 * T, dir, (dir / "checkpoint.h5").string());
+  ASSERT_EQ(straight.state.size(), restarted.state.size());
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < straight.state.size(); ++k) differ += straight.state[k] != restarted.state[k];
+  EXPECT_EQ(differ, 0u) << "values differing after the restart";
+  EXPECT_EQ(straight.probes, restarted.probes);
+}
+
+const std::string kCases = HEMOSPH_SOURCE_DIR "/cases/";
+
+}  // namespace
+
+TEST(Restart, CavityContinuesBitForBit) {
+  expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
+                             {"particles.spacing=40 um", "output.interval=1 ms", "output.probe_interval=0.25 ms"}, 4e-3);
+}
+
+TEST(Restart, ImplicitViscosityContinuesBitForBit) {
+  expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
+                             {"particles.spacing=40 um", "methods.implicit_viscosity=true", "output.interval=1 ms",
+                              "output.probe_interval=0.25 ms"},
+                             4e-3);
+}
+
+TEST(Restart, StenosisContinuesBitForBit) {
+  expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_quick.yaml",
+                             {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
+}
+
+TEST(Restart, BrokenCheckpointsAreRefused) {
+  const fs::path dir = scratch("broken");
+  const std::string case_file = kCases + "examples/lid_driven_cavity_2d.yaml";
+  (void)run<2>(case_file, {"particles.spacing=40 um", "output.interval=0.5 ms"}, 1e-3, dir);
+  (void)run<2>(case_file, {"particles.spacing=40 um", "output.interval=0.5 ms"}, 2e-3, dir, (dir / "checkpoint.h5").string());
+  auto message = [&](const fs::path& file) {
+    const CaseReader r(case_file, {"particles.spacing=40 um"});
+    auto scene = build_scene<2>(r);
+    typename hemosph::fluid::Solver<2>::Grid grid;
+    try {
+      read_checkpoint(file.string(), *scene, grid);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // Truncated: half of a valid checkpoint.
+  const auto size = fs::file_size(dir / "checkpoint.h5");
+  fs::copy_file(dir / "checkpoint.h5", dir / "truncated.h5");
+  fs::resize_file(dir / "truncated.h5", size / 2);
+  EXPECT_NE(message(dir / "truncated.h5").find("truncated.h5"), std::string::npos) << message(dir / "truncated.h5");
+  EXPECT_EQ(message(dir / "truncated.h5").find("accepted"), std::string::npos);
+  // Foreign: an HDF5 file that is not a checkpoint (the snapshots), and a text file.
+  EXPECT_NE(message(dir / "snapshots.h5").find("not a hemosph checkpoint"), std::string::npos) << message(dir / "snapshots.h5");
+  EXPECT_NE(message(dir / "probes.csv").find("not an HDF5 file"), std::string::npos) << message(dir / "probes.csv");
+  EXPECT_NE(message(dir / "missing.h5").find("not found"), std::string::npos);
+  // Another case: other particle count.
+  {
+    const CaseReader r(case_file, {"particles.spacing=50 um"});
+    auto scene = build_scene<2>(r);
+    typename hemosph::fluid::Solver<2>::Grid grid;
+    EXPECT_THROW(read_checkpoint((dir / "checkpoint.h5").string(), *scene, grid), std::runtime_error);
+  }
+  // The previous checkpoint is kept beside the newest.
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.prev.h5"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
+}
