@@ -192,6 +192,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     write_checkpoint(opt.out_dir, s, L);
   };
   auto last_checkpoint = Clock::now();
+  double first_limit = 0.0;  // the stability limit of the first step, for checks.dt_floor
   const std::uint64_t step_at_start = solver.step_count();
   auto sample_all = [&](bool force) {
     const double t = solver.time();
@@ -244,6 +245,14 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       const auto lim = solver.limits();
       const double remaining = t_next - solver.time();
       const double limit = lim.min();
+      if (first_limit == 0.0) first_limit = limit;
+      if (limit < s.run.dt_floor * first_limit)
+        throw fluid::SimulationError(
+            fmt::format("the time step collapsed: the {} limit is {:.3g} s, below checks.dt_floor = {:g} of the first step's "
+                        "{:.3g} s (likely cause: an instability growing velocities or accelerations without bound; the "
+                        "state written last is the last good one)",
+                        lim.dominant(), limit, s.run.dt_floor, first_limit),
+            solver.time(), solver.step_count());
       // Land exactly on t_next in as few equal steps as the limit allows (no sliver of a step).
       const double dt_max = remaining / std::max(1.0, std::ceil(remaining / limit - 1e-9));
       last_dt = solver.advance(dt_max);

@@ -68,6 +68,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.run.checkpoint_wall_seconds = r.quantity("output.checkpoint_wall_time");
   S.run.max_steps = r.integer("time.max_steps");
   S.run.density_band = r.quantity("checks.density_band");
+  S.run.dt_floor = r.quantity("checks.dt_floor");
 
   // Resolution, then the geometry it is built at.
   m.dp = r.quantity("particles.spacing");

@@ -25,6 +25,7 @@ struct RunSettings {
   double checkpoint_wall_seconds = 1800.0;
   long max_steps = 0;
   double density_band = 0.2;
+  double dt_floor = 1e-4;  // of the first step's limit
   int axial_bins = 4;                        // vessel probes
   // Flow-rate target (vessels): flow rate at the mean forcing, and the controller's time constant.
   std::optional<double> target_flow_rate;

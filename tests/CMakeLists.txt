@@ -17,7 +17,7 @@ hemosph_test(test_fluid fluid
   fluid/test_forcing_shifting.cpp)
 
 hemosph_test(test_app app
-  app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp app/test_restart.cpp)
+  app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp app/test_restart.cpp app/test_blow_up.cpp)
 
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
@@ -25,6 +25,8 @@ set_tests_properties(broken_cases_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_
 add_test(NAME stop_and_restart_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/stop_and_restart_cli.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(stop_and_restart_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+add_test(NAME kill_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_loop.sh $<TARGET_FILE:hemosph> ${PROJECT_SOURCE_DIR} 30)
+set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 1800)
 
 hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp validation/test_womersley.cpp

@@ -166,6 +166,10 @@ void CaseReader::apply_set(const std::string& assignment) {
       if (last) {
         node[tokens[t].key] = value;
       } else {
+        // A section the file does not have is created: --set checks.dt_floor=... on a case
+        // without a checks section.
+        if (!node[tokens[t].key].IsDefined() || node[tokens[t].key].IsNull())
+          node[tokens[t].key] = YAML::Node(YAML::NodeType::Map);
         YAML::Node next = node[tokens[t].key];
         node.reset(next);
       }

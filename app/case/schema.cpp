@@ -192,6 +192,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "", "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."), 1, 10000), "vessel.length / (2 dp), at least 4"));
   s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
+  s.push_back(range(quantity("checks.dt_floor", dim::none, "", "1e-4", "Stop if the stability limit of the step falls below this fraction of its value at the start (an instability feeding on itself)."), 0.0, 1.0));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
   s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication"}, "", "Which check."));

@@ -89,6 +89,10 @@ TEST(CaseErrors, SetOverridesAreValidatedAndLocated) {
   const CaseReader r = CaseReader::from_string(text, "inline.yaml", {"particles.spacing=25 um", "walls[1].velocity=[1 mm/s, 0]"});
   EXPECT_DOUBLE_EQ(r.quantity("particles.spacing"), 25e-6);
   EXPECT_DOUBLE_EQ(r.vector("walls[1].velocity")[0], 1e-3);
+  // A key of a section the file lacks: the section is created (the case has no checks or methods).
+  const CaseReader r2 = CaseReader::from_string(text, "inline.yaml", {"checks.density_band=0.3", "methods.implicit_viscosity=true"});
+  EXPECT_DOUBLE_EQ(r2.quantity("checks.density_band"), 0.3);
+  EXPECT_TRUE(r2.boolean("methods.implicit_viscosity"));
 }
 
 TEST(CaseErrors, DefaultsComeFromTheSchema) {
