@@ -9,9 +9,8 @@
 # Cost: the explicit viscous limit, 0.125 h^2/nu, sets dt = 0.7 us at dp = 2.5 um, so one 0.8 s
 # period would take 1.2 million steps (about a day on 2 cores; `hemosph check` prints it). The
 # flow is quasi-steady (Womersley number 0.05: it follows the forcing within 0.3 ms), so this case
-# runs a window of the period starting at peak forcing (phase 90 deg); the low-Reynolds
-# time-stepping work (implicit viscosity, time compression) is what makes the whole period
-# affordable. Wall pressure is reported as absolute pressure with the outlet at 30 mmHg.
+# runs a window of the period starting at peak forcing (phase 90 deg); a whole period runs with
+# time compression (docs/time_compression.md). Wall pressure is reported as absolute pressure with the outlet at 30 mmHg.
 name: stenosis_25_quick
 dimension: 3
 vessel:
