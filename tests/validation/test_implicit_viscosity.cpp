@@ -166,3 +166,6 @@ TEST(ImplicitViscosity, WomersleyAlpha3At10xQuickCasePasses) { expect_quick_case
 TEST(ImplicitViscosity, WomersleyAlpha05At100xQuickCasePasses) {
   expect_quick_case_passes("womersley_channel_lowalpha_implicit_100x", 16);
 }
+TEST(ImplicitViscosity, WomersleyAlpha05At10xQuickCasePasses) {
+  expect_quick_case_passes("womersley_channel_lowalpha_implicit_100x", 16, {"time.max_step=0.3979 ms"});
+}
