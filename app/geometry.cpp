@@ -26,6 +26,17 @@ void require_whole(const CaseReader& r, const std::string& key, const char* what
                           what, length, n, length / std::max(1.0, std::round(n))));
 }
 
+// Refuses a spacing that would make more particles than particles.max_count before any is made
+// (a mistyped unit would otherwise exhaust the memory).
+void require_affordable(const CaseReader& r, double estimate) {
+  const double cap = static_cast<double>(r.integer("particles.max_count"));
+  if (estimate > cap)
+    r.fail("particles.spacing",
+           fmt::format("makes about {:.3g} particles, more than particles.max_count = {:.3g} (about {:.3g} GB of memory at "
+                       "~700 bytes each); coarsen the spacing, or raise particles.max_count if you mean it",
+                       estimate, cap, estimate * 700.0 / 1e9));
+}
+
 template <int D>
 Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int layers) {
   Geometry<D> g;
@@ -40,6 +51,9 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
   if (dp > 0.5 * (domain.hi - domain.lo).minCoeff())
     r.fail("particles.spacing", fmt::format("{:g} m is more than half the smallest domain extent ({:g} m)", dp,
                                             (domain.hi - domain.lo).minCoeff()));
+  double estimate = 1.0;
+  for (int a = 0; a < D; ++a) estimate *= (domain.hi[a] - domain.lo[a]) / dp + 2.0 * layers;
+  require_affordable(r, estimate);
 
   std::vector<bodies::BoxFace> faces;
   std::set<std::string> sides;
@@ -105,6 +119,8 @@ Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int 
   require_whole(r, "vessel.length", "the vessel length", v.length, dp);
   if (v.length < support) r.fail("vessel.length", fmt::format("is shorter than the kernel support {:g} m", support));
   if (v.radius < 2.0 * dp) r.fail("vessel.radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+  const double across = v.radius / dp + layers;
+  require_affordable(r, (v.length / dp) * (D == 2 ? 2.0 * across : 3.14159 * across * across));
   if (r.has("vessel.stenosis")) {
     int given = 0;
     for (const char* k : {"vessel.stenosis.area_reduction", "vessel.stenosis.diameter_reduction", "vessel.stenosis.s0"})

@@ -28,6 +28,16 @@ set_tests_properties(stop_and_restart_cli PROPERTIES LABELS app ENVIRONMENT OMP_
 add_test(NAME kill_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_loop.sh $<TARGET_FILE:hemosph> ${PROJECT_SOURCE_DIR} 30)
 set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 1800)
 
+hemosph_test(test_hostile_input app fuzz/test_hostile_input.cpp)
+
+# The libFuzzer binary of the same targets (scripts/fuzz.sh configures a clang build with it).
+if(HEMOSPH_FUZZ)
+  add_executable(fuzz_case_loader fuzz/libfuzzer_case_loader.cpp)
+  target_link_libraries(fuzz_case_loader PRIVATE hemosph_app)
+  target_compile_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+endif()
+
 hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp validation/test_womersley.cpp
   validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp

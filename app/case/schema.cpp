@@ -110,6 +110,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(section("particles", "Resolution and kernel."));
   s.push_back(positive(quantity("particles.spacing", dim::length, "m", "", "Initial particle spacing dp.")));
   s.push_back(range(quantity("particles.smoothing_ratio", dim::none, "", "1.3", "Smoothing length over spacing, h/dp."), 0.5, 5.0));
+  s.push_back(range(simple("particles.max_count", ValueKind::integer, "20000000", "Refuse a case whose spacing would make more particles than this (a guard against a mistyped unit exhausting the memory)."), 1, 2000000000));
   s.push_back(choice("particles.kernel", fluid::kernel_names(), "wendland_c2", "Smoothing kernel (Eq. 2-19..2-24, Wendland C2)."));
   s.push_back(computed(range(simple("particles.wall_layers", ValueKind::integer, "", "Layers of boundary particles behind each wall."), 1, 20),
                        "ceil(kernel support / dp), enough to cover the support"));
