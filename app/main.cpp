@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
       opt.handle_signals = true;
       const RunOutcome o = run_scene<D>(*scene, opt);
       if (o.interrupted) return kInterrupted;
+      if (o.output_failed) return kOutputError;
       if (!o.completed) return kStopped;
       if (!o.metrics.empty() && !o.validation_passed()) return kValidationFailed;
       return 0;

@@ -290,6 +290,12 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     if (!out.interrupted) sample_all(true);
   } catch (const fluid::SimulationError& e) {
     out.error = fmt::format("run stopped at t = {:.6g} s, step {}: {}", e.time, e.step, e.what());
+  } catch (const std::exception& e) {
+    // An output that could not be written (disk full, a file gone): stop, say which, keep the rest.
+    out.output_failed = true;
+    out.error = fmt::format("run stopped at t = {:.6g} s, step {}: an output could not be written: {}; everything "
+                            "written before stays",
+                            solver.time(), solver.step_count(), e.what());
   }
   if (opt.progress) progress(true);
 
@@ -340,8 +346,12 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     std::ofstream o(path + ".tmp");
     o << j.dump(2) << "\n";
     o.close();
-    if (!o) throw std::runtime_error("cannot write " + path);
-    fs::rename(path + ".tmp", path);
+    std::error_code ec;
+    if (o) fs::rename(path + ".tmp", path, ec);
+    if (!o || ec) {
+      out.output_failed = true;
+      out.error += (out.error.empty() ? "" : "; ") + std::string("summary.json could not be written");
+    }
   }
 
   // One-paragraph summary.

@@ -26,6 +26,7 @@ struct RunOptions {
 struct RunOutcome {
   bool completed = false;
   bool interrupted = false;  // stopped by SIGINT/SIGTERM, checkpoint written
+  bool output_failed = false;  // an output file could not be written (the run stopped, or the summary)
   std::string error;  // why the run stopped early
   std::uint64_t steps = 0;
   double simulated_time = 0.0;

@@ -96,3 +96,26 @@ TEST(BlowUp, CollapsingStepLimitStops) {
   EXPECT_NE(o.error.find("acoustic limit"), std::string::npos) << o.error;
   expect_kept(scratch(), o.error);
 }
+
+TEST(BlowUp, AnOutputThatCannotBeWrittenStopsTheRunAndSaysWhich) {
+  // probes.csv on a full disk: /dev/full takes the open and fails every write.
+  const fs::path dir = scratch();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/full", dir / "probes.csv");
+  auto scene = build_scene<2>(CaseReader(kCavity, {"particles.spacing=40 um", "time.end=2 ms", "output.interval=1 ms"}));
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.progress = false;
+  std::ostringstream log;
+  opt.log = &log;
+  const auto o = run_scene<2>(*scene, opt);
+  EXPECT_FALSE(o.completed);
+  EXPECT_TRUE(o.output_failed);
+  EXPECT_NE(o.error.find("probes.csv"), std::string::npos) << o.error;
+  EXPECT_NE(o.error.find("could not be written"), std::string::npos) << o.error;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "stopped");
+  EXPECT_TRUE(fs::exists(dir / "snapshots.h5"));
+}
