@@ -75,6 +75,29 @@ void check_density_band(const Scene<D>& s) {
   }
 }
 
+// Fluid beyond a vessel's wall surface (more than half a spacing past R(x)): it has penetrated the
+// wall particles, which the domain check (the box around the vessel) would only see much later.
+template <int D>
+void check_inside_vessel(const Scene<D>& s) {
+  if (!s.vessel) return;
+  const auto& p = s.solver->particles();
+  const auto& v = *s.vessel;
+  const double tol = 0.5 * s.solver->model().dp;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (!p.is_fluid(i)) continue;
+    const double r = D == 2 ? std::abs(p.position[i][1]) : p.position[i].tail(D - 1).norm();
+    const double R = v.R(p.position[i][0]);
+    if (r <= R + tol) continue;
+    std::string where;
+    for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", p.position[i][a]);
+    throw fluid::SimulationError(
+        fmt::format("fluid particle id {} at ({}) m penetrated the vessel wall: {:.4g} m from the axis, where the wall "
+                    "surface is at {:.4g} m (likely cause: a time step or sound speed too small for the flow)",
+                    p.id[i], where, r, R),
+        s.solver->time(), s.solver->step_count(), p.id[i]);
+  }
+}
+
 // Integral feedback of the flow-rate target: the force scale follows
 // d ln(scale)/dt = (Q* f(t)/mean f - Q) / (Q* tau), tau the viscous time R0^2/nu of the vessel,
 // from t = tau on: during the start-up from rest the flow lags the force, and integrating that lag
@@ -260,6 +283,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       s.coupling.collect(solver.particles());
       if (s.run.target_flow_rate) steer_flow_rate(s, last_dt);
       check_density_band(s);
+      check_inside_vessel(s);
       sample_all(false);
       if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() > (tty ? 0.5 : 10.0)) {
         progress(false);

@@ -27,6 +27,9 @@ add_test(NAME stop_and_restart_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/stop_
 set_tests_properties(stop_and_restart_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
 add_test(NAME kill_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_loop.sh $<TARGET_FILE:hemosph> ${PROJECT_SOURCE_DIR} 30)
 set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 1800)
+# The sanitizer build and a short libFuzzer run (builds build-fuzz/ with clang): ctest -L sanitize.
+add_test(NAME sanitize_and_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
+set_tests_properties(sanitize_and_fuzz PROPERTIES LABELS "full;sanitize" TIMEOUT 3600)
 
 hemosph_test(test_hostile_input app fuzz/test_hostile_input.cpp)
 

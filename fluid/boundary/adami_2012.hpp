@@ -8,6 +8,7 @@
 // true wall velocity (no penetration). Unlike plain dynamic boundary particles, the wall pressure
 // then follows the fluid's instead of building up from the wall's own compression.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 
 #include "fluid/eos/eos.hpp"
@@ -24,6 +25,7 @@ template <class Shape, int D>
 void adami_2012_wall_state(ParticleSet<D>& p, const CellList<D>& cells, const Kernel<Shape, D>& W, const Eos& eos,
                            double rho0, double background_pressure, const Vec<D>& body) {
   const auto n = static_cast<std::int64_t>(p.n_real);
+  const double p_floor = eos_pressure(eos, 0.5 * rho0);
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto w = static_cast<std::size_t>(ii);
@@ -39,7 +41,10 @@ void adami_2012_wall_state(ParticleSet<D>& p, const CellList<D>& cells, const Ke
       sum_v += wf * p.velocity[f];
     });
     if (sum_w > 0.0) {
-      const double pw = (sum_p + body.dot(sum_rho_r)) / sum_w;
+      // Floored at the pressure of half the rest density: below it the EOS has no inverse (Tait at
+      // -B), and a wall that far in tension means a sound speed far too low for the flow, which
+      // the density band then reports as such.
+      const double pw = std::max((sum_p + body.dot(sum_rho_r)) / sum_w, p_floor);
       p.pressure[w] = pw;
       p.density[w] = eos_density(eos, pw);
       p.noslip_velocity[w] = 2.0 * p.velocity[w] - sum_v / sum_w;

@@ -119,3 +119,26 @@ TEST(BlowUp, AnOutputThatCannotBeWrittenStopsTheRunAndSaysWhich) {
   EXPECT_EQ(j["status"], "stopped");
   EXPECT_TRUE(fs::exists(dir / "snapshots.h5"));
 }
+
+TEST(BlowUp, FluidThroughAVesselWallIsLocated) {
+  // One fluid particle of the quick 75 % stenosis put among the wall particles, 1.5 spacings
+  // outside the wall surface of the straight part: the first step reports it.
+  const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_quick.yaml",
+                     {"time.end=0.1 ms", "output.interval=0.05 ms"});
+  auto scene = build_scene<3>(r);
+  auto& p = scene->solver->particles();
+  const double dp = scene->solver->model().dp, R0 = scene->vessel->radius;
+  std::size_t moved = 0;
+  while (!p.is_fluid(moved)) ++moved;
+  p.position[moved] = hemosph::fluid::Vec<3>(0.5 * dp, R0 + 1.5 * dp, 0.0);
+  RunOptions opt;
+  opt.out_dir = scratch().string();
+  opt.progress = false;
+  std::ostringstream log;
+  opt.log = &log;
+  const auto o = run_scene<3>(*scene, opt);
+  ASSERT_FALSE(o.completed);
+  EXPECT_NE(o.error.find("penetrated the vessel wall"), std::string::npos) << o.error;
+  EXPECT_NE(o.error.find("fluid particle id " + std::to_string(moved)), std::string::npos) << o.error;
+  EXPECT_NE(o.error.find("step 1"), std::string::npos) << o.error;
+}
