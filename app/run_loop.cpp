@@ -59,14 +59,21 @@ std::string hms(double seconds) {
   return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60) : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
+// "x, y[, z]" of a position, for the located messages of the checks below.
+template <int D>
+std::string position_text(const fluid::Vec<D>& x) {
+  std::string out;
+  for (int a = 0; a < D; ++a) out += fmt::format("{}{:.6g}", a ? ", " : "", x[a]);
+  return out;
+}
+
 template <int D>
 void check_density_band(const Scene<D>& s) {
   const auto& p = s.solver->particles();
   const double rho0 = s.solver->model().rho0, band = s.run.density_band;
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (std::abs(p.density[i] / rho0 - 1.0) <= band) continue;
-    std::string where;
-    for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", p.position[i][a]);
+    const std::string where = position_text(p.position[i]);
     throw fluid::SimulationError(
         fmt::format("density {:.6g} kg/m^3 of {} particle id {} at ({}) m is outside rho0 (1 +- {:g}) (checks.density_band); "
                     "likely cause: sound speed too low for the flow (Mach number too high) or an unstable time step",
@@ -88,8 +95,7 @@ void check_inside_vessel(const Scene<D>& s) {
     const double r = D == 2 ? std::abs(p.position[i][1]) : p.position[i].tail(D - 1).norm();
     const double R = v.R(p.position[i][0]);
     if (r <= R + tol) continue;
-    std::string where;
-    for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", p.position[i][a]);
+    const std::string where = position_text(p.position[i]);
     throw fluid::SimulationError(
         fmt::format("fluid particle id {} at ({}) m penetrated the vessel wall: {:.4g} m from the axis, where the wall "
                     "surface is at {:.4g} m (likely cause: a time step or sound speed too small for the flow)",
