@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/case/reader.hpp"
+#include "app/cells/stretch_experiment.hpp"
 #include "app/check.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
@@ -23,9 +24,9 @@ namespace {
 
 constexpr int kValidationFailed = 1, kBadInput = 2, kStopped = 3, kOutputError = 4, kInterrupted = 5;
 
-std::string default_validation_folder() {
-  if (std::filesystem::is_directory("cases/validation")) return "cases/validation";
-  return std::string(HEMOSPH_SOURCE_DIR) + "/cases/validation";
+std::vector<std::string> default_validation_folders() {
+  const std::string root = std::filesystem::is_directory("cases/validation") ? "." : HEMOSPH_SOURCE_DIR;
+  return {root + "/cases/validation", root + "/cases/cells"};
 }
 
 }  // namespace
@@ -53,10 +54,10 @@ int main(int argc, char** argv) {
   check->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
   bool full = false;
-  std::string folder;
+  std::vector<std::string> folders;
   auto* validate = cli.add_subcommand("validate", "Run the validation cases and print the table");
   validate->add_flag("--full", full, "Full-resolution variants (long); default: the quick variants");
-  validate->add_option("--cases", folder, "Folder of validation cases (default: cases/validation)");
+  validate->add_option("--cases", folders, "Folder of validation cases, repeatable (default: cases/validation and cases/cells)");
   validate->add_option("--out", out_dir, "Output folder (default: runs/validate)");
   validate->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
@@ -77,15 +78,25 @@ int main(int argc, char** argv) {
     }
     if (*check) {
       const CaseReader reader(case_file, sets);
+      if (reader.has("stretch")) return check_stretch_experiment(reader, std::cout);
       check_case(reader, std::cout);
       return 0;
     }
     if (*validate) {
-      const bool ok = validate_folder(folder.empty() ? default_validation_folder() : folder, full,
+      const bool ok = validate_folder(folders.empty() ? default_validation_folders() : folders, full,
                                       out_dir.empty() ? "runs/validate" : out_dir, std::cout);
       return ok ? 0 : kValidationFailed;
     }
     const CaseReader reader(case_file, sets);
+    if (reader.has("stretch")) {
+      const std::string name = reader.optional_text("name").value_or(std::filesystem::path(case_file).stem().string());
+      const RunOutcome o = run_stretch_experiment(reader, out_dir.empty() ? "runs/" + name : out_dir, std::cout);
+      if (!o.completed) {
+        std::cerr << "error: " << o.error << "\n";
+        return kStopped;
+      }
+      return !o.metrics.empty() && !o.validation_passed() ? kValidationFailed : 0;
+    }
     return with_dimension(reader.dimension(), [&]<int D>() {
       auto scene = build_scene<D>(reader);
       RunOptions opt;

@@ -152,7 +152,7 @@ nlohmann::json parameters_json(const Scene<D>& s) {
 bool RunOutcome::validation_passed() const {
   if (!completed || metrics.empty()) return false;
   for (const auto& m : metrics)
-    if (!m.pass) return false;
+    if (!m.pass && !m.informational) return false;
   return true;
 }
 

@@ -9,7 +9,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
+
 #include "app/case/reader.hpp"
+#include "app/cells/stretch_experiment.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
 
@@ -31,6 +35,16 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   const CaseReader reader(case_file, sets);
   std::ostringstream log;
+  if (reader.has("stretch")) {
+    result.case_name = reader.optional_text("name").value_or(std::filesystem::path(case_file).stem().string()) +
+                       (full ? "" : " (quick)");
+    const RunOutcome o = run_stretch_experiment(reader, (std::filesystem::path(out_dir) / result.case_name).string(), log);
+    result.rows = o.metrics;
+    result.wall_seconds = o.wall_seconds;
+    if (!o.completed) result.error = o.error;
+    else if (o.metrics.empty()) result.error = "the case has no validation block";
+    return result;
+  }
   std::optional<ValidationResult> baseline;
   if (auto b = reader.optional_text("validation.baseline")) {
     const auto path = (std::filesystem::path(reader.directory()) / *b).lexically_normal().string();
@@ -82,14 +96,30 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   return result;
 }
 
-bool validate_folder(const std::string& folder, bool full, const std::string& out_dir, std::ostream& out) {
+bool validate_folder(const std::vector<std::string>& folders, bool full, const std::string& out_dir, std::ostream& out) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  for (const auto& folder : folders) {
+    if (!fs::is_directory(folder)) {
+      out << "no such folder: " << folder << "\n";
+      return false;
+    }
+    std::vector<std::string> here;
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".yaml") here.push_back(e.path().string());
+    std::sort(here.begin(), here.end());
+    // Folders of ordinary cases (cases/cells) hold some validation cases: those with the block.
+    for (const auto& f : here) {
+      bool validation = true;
+      try {
+        validation = static_cast<bool>(YAML::LoadFile(f)["validation"]);
+      } catch (const std::exception&) {
+      }  // unreadable: let the case report its own error
+      if (validation) files.push_back(f);
+    }
+  }
   if (files.empty()) {
-    out << "no cases (*.yaml) in " << folder << "\n";
+    out << "no validation cases (*.yaml with a validation block) in " << fmt::format("{}", fmt::join(folders, ", ")) << "\n";
     return false;
   }
   bool all = true;
@@ -116,9 +146,9 @@ bool validate_folder(const std::string& folder, bool full, const std::string& ou
     for (std::size_t k = 0; k < r.rows.size(); ++k) {
       const auto& m = r.rows[k];
       out << fmt::format("{:<28} {:<58} {:>10.4g} {:<40} {:>9.3g} {:<5} {:>8}\n", k == 0 ? r.case_name : "", m.metric,
-                         m.value, m.reference, m.tolerance, m.pass ? "pass" : "FAIL",
+                         m.value, m.reference, m.tolerance, m.informational ? "info" : m.pass ? "pass" : "FAIL",
                          k == 0 ? fmt::format("{:.1f}", r.wall_seconds) : "");
-      all = all && m.pass;
+      all = all && (m.pass || m.informational);
     }
   }
   out << (all ? "all validation rows pass\n" : "VALIDATION FAILED\n");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `hemosph validate`: runs every case of a folder (cases/validation by default) and prints the
+// `hemosph validate`: runs every validation case of the given folders (cases/validation and cases/cells by default) and prints the
 // table case | metric | value | reference | tolerance | pass | wall time. Without --full each case
 // runs its `validation.quick` variant (coarser, shorter), the one the test suite also runs.
 #pragma once
@@ -23,7 +23,7 @@ struct ValidationResult {
 ValidationResult run_validation_case(const std::string& case_file, bool full, const std::string& out_dir,
                                      const std::vector<std::string>& extra_sets = {});
 
-// Runs all cases of the folder; prints the table; returns true when every row passes.
-bool validate_folder(const std::string& folder, bool full, const std::string& out_dir, std::ostream& out);
+// Runs all validation cases of the folders; prints the table; returns true when every row passes.
+bool validate_folder(const std::vector<std::string>& folders, bool full, const std::string& out_dir, std::ostream& out);
 
 }  // namespace hemosph::app

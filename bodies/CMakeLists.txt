@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: MIT
-# What the fluid touches: walls (dynamic boundary particles), later soft cells (Bullet) and porous
+# What the fluid touches: walls (dynamic boundary particles), soft cells (Bullet) and porous
 # matrices. Bullet (double precision) is linked here and nowhere else.
-add_library(hemosph_bodies INTERFACE)
-target_include_directories(hemosph_bodies INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(hemosph_bodies INTERFACE Eigen3::Eigen PkgConfig::BULLET)
+add_library(hemosph_bodies STATIC
+  cells/membrane_mesh.cpp cells/evans_fung_1972.cpp cells/wlc_pow_spring.cpp cells/dihedral_bending.cpp
+  cells/area_conservation.cpp cells/volume_conservation.cpp cells/bullet_membrane_forces.cpp
+  cells/red_blood_cell.cpp cells/optical_tweezers.cpp)
+target_include_directories(hemosph_bodies PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hemosph_bodies PUBLIC Eigen3::Eigen PkgConfig::BULLET)
+# Bullet's own templates (btAlignedObjectArray, instantiated in our files) trip GCC 12's
+# -Wmaybe-uninitialized; the warning is in Bullet's code, not ours.
+target_compile_options(hemosph_bodies PRIVATE -Wno-maybe-uninitialized)

@@ -237,11 +237,31 @@ void CaseReader::validate() {
   dimension_ = static_cast<int>(*dv);
   validate_map(root_, "");
 
+  // A stretching experiment is one cell and no fluid: the fluid's sections are not required, and
+  // are an error if given (they would be ignored).
+  const bool cell_experiment = lookup("stretch").IsDefined();
+  static const char* const kFluidSections[] = {"domain", "vessel", "walls", "particles", "fluid", "body_force", "methods"};
+  if (cell_experiment) {
+    if (dimension_ != 3) fail("dimension", "a stretching experiment (`stretch`) is 3D: set dimension: 3");
+    for (const char* f : kFluidSections)
+      if (lookup(f).IsDefined())
+        fail(f, std::string("a stretching experiment (`stretch`) has no fluid: remove `") + f +
+                    "` (or `stretch`, for a flow case)");
+  }
+  auto fluid_key = [&](const std::string& path) {
+    const std::string top = path.substr(0, path.find_first_of(".["));
+    for (const char* f : kFluidSections)
+      if (top == f) return true;
+    return top == "time";
+  };
+
   // Required keys, wherever their section exists (or is itself implied by a required key).
   for (const auto& k : case_schema()) {
     const bool required = k.default_value.empty() && k.computed_default.empty() && !k.optional &&
                           k.kind != ValueKind::section && k.kind != ValueKind::list;
     if (!required) continue;
+    if (cell_experiment && fluid_key(k.path)) continue;
+    if (!cell_experiment && k.path.rfind("stretch.", 0) == 0) continue;
     const std::string parent = parent_of(k.path);
     const std::string leaf = k.path.substr(parent.empty() ? 0 : parent.size() + 1);
     if (parent.size() > 2 && parent.substr(parent.size() - 2) == "[]") {

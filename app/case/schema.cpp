@@ -195,9 +195,36 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
   s.push_back(range(quantity("checks.dt_floor", dim::none, "", "1e-4", "Stop if the stability limit of the step falls below this fraction of its value at the start (an instability feeding on itself)."), 0.0, 1.0));
 
+  // Red blood cells (bodies/cells; docs/cells.md): the membrane model, and the cell-only
+  // optical-tweezers experiment.
+  constexpr Dimension kStiffness{{0, 1, -2, 0, 0}}, kEnergy{{2, 1, -2, 0, 0}}, kSurfaceViscosity{{0, 1, -1, 0, 0}},
+      kRate{{0, 0, -1, 0, 0}};
+  s.push_back(optional(section("cell", "A red blood cell: Evans-Fung resting shape as a Bullet soft body with the membrane model of Fedosov et al. (2010). All moduli physical.")));
+  s.push_back(range(simple("cell.vertices", ValueKind::integer, "500", "Membrane mesh resolution: the geodesic mesh with the nearest vertex count is used (252, 492, 1002, 1962, ...)."), 42, 20000));
+  s.push_back(range(quantity("cell.shear_modulus", kStiffness, "N/m", "5.5 uN/m", "In-plane shear modulus mu0 of the spectrin network (measured 5-10 uN/m); sets the WLC-POW spring constants."), 1e-7, 1e-3));
+  s.push_back(range(quantity("cell.max_extension", dim::none, "", "2.2", "Maximum extension lmax / l0 of the worm-like-chain springs (strain hardening sets in as l -> lmax)."), 1.05, 10.0));
+  s.push_back(range(quantity("cell.power_exponent", dim::none, "", "2", "Exponent m of the POW repulsion that makes each spring force-free at its rest length."), 1.01, 6.0));
+  s.push_back(range(quantity("cell.bending_modulus", kEnergy, "J", "2e-19 J", "Helfrich bending modulus kappa (dihedral bending, kb = 2 kappa / sqrt(3))."), 0.0, 1e-16));
+  s.push_back(range(quantity("cell.area_modulus_global", kStiffness, "N/m", "5 mN/m", "Global area-conservation modulus ka (penalty on the total area)."), 0.0, 10.0));
+  s.push_back(range(quantity("cell.area_modulus_local", kStiffness, "N/m", "0.1 mN/m", "Local area-conservation modulus kd (penalty per triangle)."), 0.0, 10.0));
+  s.push_back(range(quantity("cell.volume_modulus", dim::pressure, "Pa", "5 kPa", "Volume-conservation modulus kv (a pressure per relative volume change)."), 0.0, 1e8));
+  s.push_back(range(quantity("cell.membrane_viscosity", kSurfaceViscosity, "N*s/m", "0 N*s/m", "Membrane (surface) viscosity eta_m, edge dashpots gamma = 4 eta_m / sqrt(3); measured about 0.5-1.5e-6 N s/m. 0 = off."), 0.0, 1e-3));
+  s.push_back(positive(quantity("cell.mass", dim::mass, "kg", "100 pg", "Mass of the cell with the cytoplasm it carries, shared over the nodes by area.")));
+  s.push_back(computed(positive(quantity("cell.time_step", dim::time, "s", "", "Membrane time step.")), "half the explicit stability limit of the membrane at rest"));
+
+  s.push_back(optional(section("stretch", "Optical-tweezers stretching of one cell (Mills et al. 2004): no fluid. Equal and opposite forces on the nodes of a contact patch at each end of the rim, quasi-static equilibrium at each force level (dynamic relaxation).")));
+  s.push_back(simple("stretch.forces", ValueKind::text, "", "CSV file (relative to the case) whose first column `force_pN` lists the force levels (force on each bead), e.g. the measured data set."));
+  s.push_back(positive(quantity("stretch.contact_diameter", dim::length, "m", "2 um", "Diameter of the bead contact patch: nodes within half of it from the rim's end point carry the force.")));
+  s.push_back(positive(quantity("stretch.drag_rate", kRate, "s^-1", "2e5 s^-1", "Dynamic-relaxation drag c (force -c m v on every node): a numerical device; the equilibria do not depend on it.")));
+  s.push_back(positive(quantity("stretch.tolerance", dim::length, "m", "0.1 nm", "Equilibrium reached when both diameters change by less than this over 50 us of relaxation.")));
+  s.push_back(positive(quantity("stretch.max_relaxation", dim::time, "s", "50 ms", "Relaxation time allowed per force level; a level that has not settled by then is reported unconverged.")));
+  s.push_back(simple("stretch.release", ValueKind::boolean, "false", "After the last level: remove the load and follow the shape recovery (needs cell.membrane_viscosity > 0); reports the recovery time constant."));
+  s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
+
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
+  s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));

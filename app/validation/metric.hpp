@@ -11,6 +11,8 @@ struct MetricRow {
   std::string reference;  // what it is compared with
   double tolerance = 0.0;
   bool pass = false;
+  // A figure the table reports without a pass criterion (shown as `info`; never fails a run).
+  bool informational = false;
 };
 
 }  // namespace hemosph::app

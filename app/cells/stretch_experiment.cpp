@@ -1,0 +1,315 @@
+// SPDX-License-Identifier: MIT
+#include "app/cells/stretch_experiment.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/cells/cell_model.hpp"
+#include "app/output/cell_surface_writer.hpp"
+#include "app/validation/reference_csv.hpp"
+#include "bodies/cells/membrane_units.hpp"
+#include "bodies/cells/optical_tweezers.hpp"
+
+namespace hemosph::app {
+namespace {
+
+namespace cu = bodies::cell_units;
+
+struct Band {
+  double force = 0.0;
+  double da_mean = 0.0, da_lo = 0.0, da_hi = 0.0, dt_mean = 0.0, dt_lo = 0.0, dt_hi = 0.0;
+};
+
+// Set A columns: force, DA mean, lo, hi, DT mean, lo, hi. Set B: force, DT mean, DA mean, DT lo,
+// hi, DA lo, hi (../shared/validation/README and the files' headers).
+std::vector<Band> read_bands(const std::string& path, bool set_b) {
+  std::vector<Band> out;
+  for (const auto& row : read_reference_csv(path)) {
+    if (row.size() < 7) throw std::runtime_error(path + ": expected 7 columns");
+    std::vector<double> v;
+    for (const auto& c : row) v.push_back(std::stod(c));
+    Band b;
+    b.force = v[0];
+    if (!set_b) {
+      b.da_mean = v[1], b.da_lo = v[2], b.da_hi = v[3], b.dt_mean = v[4], b.dt_lo = v[5], b.dt_hi = v[6];
+    } else {
+      b.dt_mean = v[1], b.da_mean = v[2], b.dt_lo = v[3], b.dt_hi = v[4], b.da_lo = v[5], b.da_hi = v[6];
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+const Band& nearest(const std::vector<Band>& bands, double force) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < bands.size(); ++k)
+    if (std::abs(bands[k].force - force) < std::abs(bands[best].force - force)) best = k;
+  return bands[best];
+}
+
+std::vector<Eigen::Vector3d> in_metres(const bodies::Positions& x) {
+  std::vector<Eigen::Vector3d> out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) out[i] = x[i] / cu::length;
+  return out;
+}
+
+std::string resolve_file(const CaseReader& r, const std::string& key) {
+  const auto p = (std::filesystem::path(r.directory()) / r.text(key)).lexically_normal().string();
+  if (!std::filesystem::exists(p)) r.fail(key, "file not found: " + p);
+  return p;
+}
+
+std::vector<double> read_force_levels(const CaseReader& r) {
+  std::vector<double> forces;  // pN
+  const std::string path = resolve_file(r, "stretch.forces");
+  for (const auto& row : read_reference_csv(path)) {
+    try {
+      forces.push_back(std::stod(row.at(0)));
+    } catch (const std::exception&) {
+      r.fail("stretch.forces", path + ": the first column must be forces in pN");
+    }
+    if (!(forces.back() >= 0.0)) r.fail("stretch.forces", path + ": forces must be >= 0 pN");
+  }
+  if (forces.empty()) r.fail("stretch.forces", path + ": no force levels");
+  return forces;
+}
+
+}  // namespace
+
+int check_stretch_experiment(const CaseReader& r, std::ostream& out) {
+  const std::vector<double> forces = read_force_levels(r);
+  bodies::MembraneModel model = read_membrane_model(r);
+  const bodies::MembraneMesh mesh = read_cell_mesh(r);
+  if (r.boolean("stretch.release") && !(model.membrane_viscosity > 0.0))
+    r.fail("stretch.release", "the recovery needs cell.membrane_viscosity > 0 (about 1e-6 N*s/m for a red cell)");
+  if (r.has("validation")) {
+    resolve_file(r, "validation.reference");
+    resolve_file(r, "validation.reference_b");
+  }
+  model.membrane_viscosity = 0.0;
+  bodies::RedBloodCell cell(mesh, model);
+  const double dt = r.optional_quantity("cell.time_step") ? *r.optional_quantity("cell.time_step") * cu::time
+                                                          : cell.stable_time_step();
+  cell.set_relaxation_drag(r.quantity("stretch.drag_rate") / cu::time);
+  const int n = 200;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < n; ++k) cell.step(dt);
+  const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
+  // Measured: each level settles in 0.4-3 ms of relaxation at the default drag (docs/cells.md).
+  const double relax = 2000.0;
+  const double estimate = forces.size() * relax / dt * per_step + (r.boolean("stretch.release") ? 20000 * 3 * per_step : 0.0);
+  out << fmt::format("case {} ({}): optical-tweezers stretching, no fluid\n", r.optional_text("name").value_or("rbc_stretch"), r.file());
+  out << fmt::format("cell: {} vertices, {} triangles, area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
+                     mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(), mesh.edge_lengths().min,
+                     mesh.edge_lengths().max);
+  out << fmt::format("membrane step {:.3f} us (explicit limit {:.3f} us), {:.3f} ms per step (1 thread)\n", dt,
+                     2.0 * cell.stable_time_step(), per_step * 1e3);
+  out << fmt::format("{} force levels, about {:.0f} us of relaxation each: estimated run time {:.0f} s\n", forces.size(),
+                     relax, estimate);
+  return 0;
+}
+
+RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_dir, std::ostream& log) {
+  const auto t_start = std::chrono::steady_clock::now();
+  RunOutcome o;
+  auto resolve = [&](const std::string& key) { return resolve_file(r, key); };
+  const std::vector<double> forces = read_force_levels(r);
+  const bodies::MembraneModel model = read_membrane_model(r);
+  const bodies::MembraneMesh mesh = read_cell_mesh(r);
+  const bool release = r.boolean("stretch.release");
+  if (release && !(model.membrane_viscosity > 0.0))
+    r.fail("stretch.release", "the recovery needs cell.membrane_viscosity > 0 (about 1e-6 N*s/m for a red cell)");
+
+  bodies::MembraneModel stretch_model = model;
+  stretch_model.membrane_viscosity = 0.0;  // equilibria do not depend on it; it would only slow the relaxation
+  bodies::RedBloodCell cell(mesh, stretch_model);
+  bodies::TweezersSettings ts;
+  ts.contact_diameter = r.quantity("stretch.contact_diameter") * cu::length;
+  ts.drag_rate = r.quantity("stretch.drag_rate") / cu::time;
+  ts.tolerance = r.quantity("stretch.tolerance") * cu::length;
+  ts.max_time = r.quantity("stretch.max_relaxation") * cu::time;
+  if (auto dt = r.optional_quantity("cell.time_step")) ts.time_step = *dt * cu::time;
+  bodies::OpticalTweezers tweezers(cell, ts);
+
+  std::filesystem::create_directories(out_dir);
+  CellSurfaceWriter surfaces(out_dir, mesh.triangles, std::vector<int>(mesh.vertices.size(), 0));
+  log << fmt::format("rbc stretch: {} vertices, {} triangles, rest area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
+                     mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(),
+                     mesh.edge_lengths().min, mesh.edge_lengths().max);
+  log << fmt::format("  mu0 {:.3g} uN/m, kappa {:.3g} J, ka {:.3g} mN/m, kd {:.3g} mN/m, kv {:.3g} kPa; {} nodes per bead patch, dt {:.3f} us\n",
+                     model.shear_modulus * 1e6, model.bending_modulus, model.area_modulus_global * 1e3,
+                     model.area_modulus_local * 1e3, model.volume_modulus * 1e-3, tweezers.patch_nodes(),
+                     tweezers.time_step());
+
+  std::ofstream csv(std::filesystem::path(out_dir) / "stretch.csv");
+  csv << "# Optical-tweezers stretching: equilibrium diameters per force level (force on each bead)\n"
+         "force_pN,DA_um,DT_um,deformation_index,area_ratio,volume_ratio,max_strain,relaxation_us,converged\n";
+  std::vector<bodies::StretchPoint> points;
+  double simulated = 0.0;
+  for (double f : forces) {
+    const bodies::StretchPoint p = tweezers.equilibrate(f * 1e-12 * cu::force);
+    simulated += p.relaxation_time / cu::time;
+    points.push_back(p);
+    const auto& s = p.shape;
+    csv << fmt::format("{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{}\n", f, s.axial, s.transverse,
+                       s.deformation_index, s.area_ratio, s.volume_ratio, s.max_strain, p.relaxation_time,
+                       p.converged ? 1 : 0);
+    csv.flush();
+    surfaces.write(simulated, in_metres(cell.positions()));
+    log << fmt::format("  F = {:6.1f} pN: D_A {:6.3f} um, D_T {:6.3f} um, area {:+.3f} %, volume {:+.3f} %, max strain {:.2f}, {:.0f} us{}\n",
+                       f, s.axial, s.transverse, 100 * (s.area_ratio - 1), 100 * (s.volume_ratio - 1), s.max_strain,
+                       p.relaxation_time, p.converged ? "" : " NOT CONVERGED");
+    if (!std::isfinite(s.axial)) {
+      o.error = fmt::format("the cell blew up at F = {} pN (non-finite node positions): reduce cell.time_step", f);
+      break;
+    }
+  }
+
+  // Release: the load comes off and the membrane viscosity alone damps the recovery. The motion
+  // is overdamped (inertial time m/gamma << eta_m/mu0), so node masses are scaled up to allow a
+  // step about 20000 times shorter than the recovery window; the check below keeps that valid.
+  double recovery_time = 0.0;
+  double inertial_ratio = 0.0;
+  if (release && o.error.empty()) {
+    for (auto& v : cell.load()) v.setZero();
+    cell.set_relaxation_drag(0.0);
+    cell.set_velocities(bodies::Positions(cell.nodes(), Eigen::Vector3d::Zero()));
+    cell.set_membrane_viscosity(model.membrane_viscosity);
+    const double window = r.quantity("stretch.release_time") * cu::time;
+    const double dt0 = cell.stable_time_step();
+    const double dt = window / 20000.0;
+    const double scale = std::max(1.0, (dt / dt0) * (dt / dt0));
+    cell.scale_mass(scale);
+    const double gamma = cell.dashpot_coefficient();
+    const double t_visc = model.membrane_viscosity / model.shear_modulus * cu::time;  // eta_m / mu0, us
+    inertial_ratio = cell.node_mass(0) / gamma / t_visc;
+    log << fmt::format("  release: eta_m {:.3g} N s/m, mass x {:.3g}, dt {:.2f} us; inertial time m/gamma = {:.3g} of eta_m/mu0\n",
+                       model.membrane_viscosity, scale, dt, inertial_ratio);
+    std::ofstream rc(std::filesystem::path(out_dir) / "recovery.csv");
+    rc << "# Shape recovery after release; y = (lambda - lambda_inf)/(lambda + lambda_inf), lambda = D_A/D_T\n"
+          "time_s,DA_um,DT_um,y\n";
+    const bodies::CellMeasures rest = [&] {
+      bodies::RedBloodCell fresh(mesh, stretch_model);
+      return fresh.measure();
+    }();
+    const double lam_inf = rest.axial / rest.transverse;
+    auto y_of = [&](const bodies::CellMeasures& m) {
+      const double lam = m.axial / m.transverse;
+      return (lam - lam_inf) / (lam + lam_inf);
+    };
+    const double y0 = y_of(cell.measure());
+    // Least-squares slope of ln y against t over y > 0.05 y0 (Hochmuth, Worthy & Evans 1979).
+    double st = 0, sy = 0, stt = 0, sty = 0;
+    int n = 0;
+    const int every = 200;
+    for (int k = 1; k <= 20000; ++k) {
+      cell.step(dt);
+      if (k % every) continue;
+      const auto m = cell.measure();
+      const double t = k * dt / cu::time, y = y_of(m);
+      rc << fmt::format("{:.6g},{:.6f},{:.6f},{:.6g}\n", t, m.axial, m.transverse, y);
+      if (k % (every * 10) == 0) surfaces.write(simulated + t, in_metres(cell.positions()));
+      if (y > 0.05 * y0 && y > 0) {
+        const double ly = std::log(y / y0);
+        st += t, sy += ly, stt += t * t, sty += t * ly;
+        ++n;
+      }
+      if (!std::isfinite(m.axial)) {
+        o.error = "the cell blew up during the recovery (non-finite positions)";
+        break;
+      }
+    }
+    simulated += window / cu::time;
+    if (n >= 3) recovery_time = -1.0 / ((n * sty - st * sy) / (n * stt - st * st));
+    log << fmt::format("  recovery time constant t_c = {:.3f} s (eta_m / mu0 = {:.3f} s)\n", recovery_time,
+                       model.membrane_viscosity / model.shear_modulus);
+  }
+
+  o.simulated_time = simulated;
+  o.completed = o.error.empty();
+  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  // Validation rows.
+  if (r.has("validation") && o.completed) {
+    if (r.choice("validation.type") != "rbc_stretch")
+      r.fail("validation.type", "a stretching experiment validates as rbc_stretch");
+    const auto set_a = read_bands(resolve("validation.reference"), false);
+    const auto set_b = read_bands(resolve("validation.reference_b"), true);
+    double sa = 0, st = 0, sd_a = 0, sd_t = 0;
+    int n = 0;
+    double area_dev = 0, volume_dev = 0;
+    bool all_converged = true;
+    for (const auto& p : points) {
+      const Band& a = nearest(set_a, p.force * 1e12 / cu::force);
+      const Band& b = nearest(set_b, p.force * 1e12 / cu::force);
+      const double fp = p.force * 1e12 / cu::force;
+      const double da_lo = std::min(a.da_lo, b.da_lo), da_hi = std::max(a.da_hi, b.da_hi);
+      const double dt_lo = std::min(a.dt_lo, b.dt_lo), dt_hi = std::max(a.dt_hi, b.dt_hi);
+      o.metrics.push_back({fmt::format("D_A at {:.1f} pN (um)", fp), p.shape.axial,
+                           fmt::format("Mills 2004 A|B band {:.2f}-{:.2f}", da_lo, da_hi), 0.5 * (da_hi - da_lo),
+                           p.shape.axial >= da_lo && p.shape.axial <= da_hi});
+      o.metrics.push_back({fmt::format("D_T at {:.1f} pN (um)", fp), p.shape.transverse,
+                           fmt::format("Mills 2004 A|B band {:.2f}-{:.2f}", dt_lo, dt_hi), 0.5 * (dt_hi - dt_lo),
+                           p.shape.transverse >= dt_lo && p.shape.transverse <= dt_hi});
+      sa += std::pow(p.shape.axial - a.da_mean, 2);
+      st += std::pow(p.shape.transverse - a.dt_mean, 2);
+      sd_a += 0.5 * (a.da_hi - a.da_lo);
+      sd_t += 0.5 * (a.dt_hi - a.dt_lo);
+      ++n;
+      area_dev = std::max(area_dev, std::abs(p.shape.area_ratio - 1.0));
+      volume_dev = std::max(volume_dev, std::abs(p.shape.volume_ratio - 1.0));
+      all_converged = all_converged && p.converged;
+    }
+    // RMS deviation from the set A means, reported next to the mean experimental standard deviation
+    // (no pass criterion: the issue's criterion is the A|B band of every level above; set A and B
+    // differ by up to 1 um themselves).
+    const double rms_a = std::sqrt(sa / n), rms_t = std::sqrt(st / n);
+    MetricRow ra{"RMS D_A - set A mean (um)", rms_a, fmt::format("reported; set A mean SD {:.2f}", sd_a / n), sd_a / n, true};
+    MetricRow rt{"RMS D_T - set A mean (um)", rms_t, fmt::format("reported; set A mean SD {:.2f}", sd_t / n), sd_t / n, true};
+    ra.informational = rt.informational = true;
+    o.metrics.push_back(ra);
+    o.metrics.push_back(rt);
+    o.metrics.push_back({"max |area / rest - 1|", area_dev, "issue: within 1 %", 0.01, area_dev <= 0.01});
+    o.metrics.push_back({"max |volume / rest - 1|", volume_dev, "issue: within 2 %", 0.02, volume_dev <= 0.02});
+    const double mu = model.shear_modulus * 1e6;
+    o.metrics.push_back({"shear modulus mu0 (uN/m)", mu, "physical 5-10 uN/m", 10.0, mu >= 5.0 && mu <= 10.0});
+    o.metrics.push_back({"levels converged (fraction)", all_converged ? 1.0 : 0.0, "all", 1.0, all_converged});
+    if (release) {
+      o.metrics.push_back({"recovery time t_c (s)", recovery_time, "0.1-0.3 s (Hochmuth 1979; Mills 2004)", 0.3,
+                           recovery_time >= 0.1 && recovery_time <= 0.3});
+      o.metrics.push_back({"inertial / viscous time (mass scaling)", inertial_ratio, "quasi-static: < 1e-3", 1e-3,
+                           inertial_ratio < 1e-3});
+    }
+  }
+
+  for (const auto& m : o.metrics)
+    log << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference,
+                       m.informational ? "info" : m.pass ? "pass" : "FAIL");
+  log << fmt::format("  {:.1f} s wall; stretch.csv, cells.xdmf, summary.json in {}\n", o.wall_seconds, out_dir);
+
+  nlohmann::json j;
+  j["case"] = r.file();
+  j["experiment"] = "rbc_stretch";
+  j["vertices"] = mesh.vertices.size();
+  j["shear_modulus_N_per_m"] = model.shear_modulus;
+  j["bending_modulus_J"] = model.bending_modulus;
+  j["time_step_us"] = tweezers.time_step();
+  j["patch_nodes"] = tweezers.patch_nodes();
+  j["wall_seconds"] = o.wall_seconds;
+  j["completed"] = o.completed;
+  if (!o.error.empty()) j["error"] = o.error;
+  if (release) j["recovery_time_s"] = recovery_time;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& m : o.metrics)
+    rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance}, {"pass", m.pass}, {"informational", m.informational}});
+  j["validation"] = rows;
+  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << j.dump(2) << "\n";
+  return o;
+}
+
+}  // namespace hemosph::app

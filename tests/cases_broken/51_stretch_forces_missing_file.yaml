@@ -1,0 +1,4 @@
+# expect: file not found
+dimension: 3
+stretch:
+  forces: no_such_forces.csv
