@@ -32,7 +32,8 @@ add_test(NAME sanitize_and_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30
 set_tests_properties(sanitize_and_fuzz PROPERTIES LABELS "full;sanitize" TIMEOUT 3600)
 
 # Red blood cells (bodies/cells): membrane forces, the Bullet cell, stretching.
-hemosph_test(test_cells cells bodies/test_membrane_terms.cpp bodies/test_red_blood_cell.cpp bodies/test_rbc_stretch_case.cpp)
+hemosph_test(test_cells cells bodies/test_membrane_terms.cpp bodies/test_red_blood_cell.cpp bodies/test_rbc_stretch_case.cpp
+  bodies/test_cell_population.cpp)
 
 hemosph_test(test_hostile_input app fuzz/test_hostile_input.cpp)
 

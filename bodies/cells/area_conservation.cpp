@@ -20,7 +20,7 @@ double AreaConservation::area(const Positions& x) const {
   return a;
 }
 
-double AreaConservation::add_forces(const Positions& x, Positions& f) const {
+double AreaConservation::add_forces(const Positions& x, Positions& f, bool want_energy) const {
   const double a = area(x);
   const double global = ka_ * (a - a0_) / a0_;  // dU_global / dA
   double u = 0.5 * ka_ * (a - a0_) * (a - a0_) / a0_;
@@ -28,7 +28,7 @@ double AreaConservation::add_forces(const Positions& x, Positions& f) const {
     const auto& t = triangles_[j];
     const Eigen::Vector3d n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
     const double aj = 0.5 * n.norm();
-    u += 0.5 * kd_ * (aj - a0j_[j]) * (aj - a0j_[j]) / a0j_[j];
+    if (want_energy) u += 0.5 * kd_ * (aj - a0j_[j]) * (aj - a0j_[j]) / a0j_[j];
     const double c = global + kd_ * (aj - a0j_[j]) / a0j_[j];  // dU / dA_j
     // dA_j / dx_a = 0.5 nhat x (x_c - x_b) for the corner a of (a, b, c) counter-clockwise.
     const Eigen::Vector3d nh = n / n.norm();

@@ -17,7 +17,7 @@ class AreaConservation final : public MembraneTerm {
  public:
   AreaConservation(const MembraneMesh& rest, double global_modulus, double local_modulus);
   std::string name() const override { return "area_conservation"; }
-  double add_forces(const Positions& x, Positions& f) const override;
+  double add_forces(const Positions& x, Positions& f, bool want_energy = true) const override;
   double area(const Positions& x) const;
   double rest_area() const { return a0_; }
 

@@ -9,21 +9,21 @@ Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
-double MembraneElasticity::evaluate(Positions& f) const {
+double MembraneElasticity::evaluate(Positions& f, bool want_energy) const {
   const btSoftBody& b = *m_softBodies[0];
   const int n = b.m_nodes.size();
   x_.resize(n);
   for (int i = 0; i < n; ++i) x_[i] = eig(b.m_nodes[i].m_x);
   f.assign(n, Eigen::Vector3d::Zero());
   double u = 0.0;
-  for (const auto& t : terms_) u += t->add_forces(x_, f);
+  for (const auto& t : terms_) u += t->add_forces(x_, f, want_energy);
   return u;
 }
 
 const Positions& MembraneElasticity::positions() const { return x_; }
 
 void MembraneElasticity::addScaledExplicitForce(btScalar scale, TVStack& force) {
-  evaluate(f_);
+  evaluate(f_, false);
   const btSoftBody& b = body();
   for (int i = 0; i < b.m_nodes.size(); ++i) force[b.m_nodes[i].index] += scale * bt(f_[i]);
 }

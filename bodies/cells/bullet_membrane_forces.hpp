@@ -57,8 +57,8 @@ class MembraneElasticity final : public SingleBodyForce {
   btDeformableLagrangianForceType getForceType() override {
     return static_cast<btDeformableLagrangianForceType>(kMembraneElasticityForce);
   }
-  // Forces of every term at the body's current positions (and the total energy).
-  double evaluate(Positions& f) const;
+  // Forces of every term at the body's current positions (and the total energy if wanted).
+  double evaluate(Positions& f, bool want_energy = true) const;
   const Positions& positions() const;  // gathered in the last evaluation
 
  private:

@@ -19,14 +19,14 @@ class DihedralBending final : public MembraneTerm {
   // bending_modulus kappa in nN um (1e-15 J).
   DihedralBending(const MembraneMesh& rest, double bending_modulus);
   std::string name() const override { return "dihedral_bending"; }
-  double add_forces(const Positions& x, Positions& f) const override;
+  double add_forces(const Positions& x, Positions& f, bool want_energy = true) const override;
   // Signed dihedral angle a-b-c-d of a hinge.
   static double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                       const Eigen::Vector3d& d);
 
  private:
   std::vector<std::array<int, 4>> hinges_;
-  std::vector<double> theta0_;
+  std::vector<double> cos0_, sin0_;  // of the rest angles
   double kb_;
 };
 

@@ -17,8 +17,9 @@ class MembraneTerm {
  public:
   virtual ~MembraneTerm() = default;
   virtual std::string name() const = 0;
-  // Adds this term's forces to f (same size as x) and returns its energy.
-  virtual double add_forces(const Positions& x, Positions& f) const = 0;
+  // Adds this term's forces to f (same size as x) and returns its energy (0 unless want_energy:
+  // the time step needs only the forces).
+  virtual double add_forces(const Positions& x, Positions& f, bool want_energy = true) const = 0;
 };
 
 }  // namespace hemosph::bodies

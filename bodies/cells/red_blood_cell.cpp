@@ -80,8 +80,9 @@ RedBloodCell::RedBloodCell(const MembraneMesh& rest, const MembraneModel& model,
     m[i] = model.mass * u::mass * area_share[i] / total_area;
   }
   body_ = new btSoftBody(&world_->getWorldInfo(), n, x.data(), m.data());
-  for (const auto& t : rest_.triangles) body_->appendFace(t[0], t[1], t[2]);
-  for (const auto& e : rest_.edges) body_->appendLink(e[0], e[1]);
+  // No Bullet faces or links: the membrane terms carry their own topology, contact is ours
+  // (cell_contact.hpp), and Bullet would otherwise refit face trees and normals every step for
+  // nothing (about a third of a cell's step, bench/cells.cpp).
   body_->m_cfg.collisions = 0;  // cell contact is a repulsion between cells (cell_contact.hpp)
   body_->m_cfg.drag = 0;        // no absolute-velocity damping (it would slow a convected cell)
   body_->m_cfg.kDP = 0;

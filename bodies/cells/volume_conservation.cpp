@@ -18,7 +18,7 @@ double VolumeConservation::volume(const Positions& x) const {
   return v / 6.0;
 }
 
-double VolumeConservation::add_forces(const Positions& x, Positions& f) const {
+double VolumeConservation::add_forces(const Positions& x, Positions& f, bool want_energy) const {
   const double v = volume(x);
   const double p = kv_ * (v - v0_) / v0_;  // dU/dV: minus the pressure
   // dV/dx_a = (x_b x x_c) / 6 summed over a's triangles; written with differences so that the
@@ -27,7 +27,7 @@ double VolumeConservation::add_forces(const Positions& x, Positions& f) const {
     const Eigen::Vector3d n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]) / 6.0;
     for (int k = 0; k < 3; ++k) f[t[k]] -= p * n;
   }
-  return 0.5 * kv_ * (v - v0_) * (v - v0_) / v0_;
+  return want_energy ? 0.5 * kv_ * (v - v0_) * (v - v0_) / v0_ : 0.0;
 }
 
 }  // namespace hemosph::bodies

@@ -16,7 +16,7 @@ class VolumeConservation final : public MembraneTerm {
  public:
   VolumeConservation(const MembraneMesh& rest, double modulus);
   std::string name() const override { return "volume_conservation"; }
-  double add_forces(const Positions& x, Positions& f) const override;
+  double add_forces(const Positions& x, Positions& f, bool want_energy = true) const override;
   double volume(const Positions& x) const;
   double rest_volume() const { return v0_; }
 

@@ -5,6 +5,16 @@
 #include <stdexcept>
 
 namespace hemosph::bodies {
+namespace {
+
+// l^m, exact and fast for the usual integer exponents.
+inline double power(double l, double m) {
+  if (m == 2.0) return l * l;
+  if (m == 3.0) return l * l * l;
+  return std::pow(l, m);
+}
+
+}  // namespace
 
 WlcPowSpring::WlcPowSpring(const MembraneMesh& rest, double shear_modulus, double x0, double exponent)
     : edges_(rest.edges), m_(exponent) {
@@ -28,18 +38,20 @@ double WlcPowSpring::tension(std::size_t e, double l) const {
   const Spring& s = springs_[e];
   const double x = std::min(l / s.lm, 0.99);  // beyond 0.99 lm the force is the (huge) value there
   const double wlc = s.a * (1.0 / (4.0 * (1.0 - x) * (1.0 - x)) - 0.25 + x);
-  return wlc - s.kp / std::pow(l, m_);
+  return wlc - s.kp / power(l, m_);
 }
 
-double WlcPowSpring::add_forces(const Positions& x, Positions& f) const {
+double WlcPowSpring::add_forces(const Positions& x, Positions& f, bool want_energy) const {
   double u = 0.0;
   for (std::size_t k = 0; k < edges_.size(); ++k) {
     const auto [i, j] = edges_[k];
     const Eigen::Vector3d r = x[j] - x[i];
     const double l = r.norm();
     const Spring& s = springs_[k];
-    const double xr = std::min(l / s.lm, 0.99);
-    u += s.a * s.lm / 4.0 * (3.0 * xr * xr - 2.0 * xr * xr * xr) / (1.0 - xr) + s.kp / ((m_ - 1.0) * std::pow(l, m_ - 1.0));
+    if (want_energy) {
+      const double xr = std::min(l / s.lm, 0.99);
+      u += s.a * s.lm / 4.0 * (3.0 * xr * xr - 2.0 * xr * xr * xr) / (1.0 - xr) + s.kp / ((m_ - 1.0) * power(l, m_ - 1.0));
+    }
     const Eigen::Vector3d fi = (tension(k, l) / l) * r;  // pulls i toward j when stretched
     f[i] += fi;
     f[j] -= fi;

@@ -21,7 +21,7 @@ class WlcPowSpring final : public MembraneTerm {
   // shear_modulus in nN/um; x0 = l0/lm in (0, 1); exponent m > 1.
   WlcPowSpring(const MembraneMesh& rest, double shear_modulus, double x0, double exponent);
   std::string name() const override { return "wlc_pow_spring"; }
-  double add_forces(const Positions& x, Positions& f) const override;
+  double add_forces(const Positions& x, Positions& f, bool want_energy = true) const override;
   // Force along the link (positive = pulling the ends together) and stiffness of spring `e` at length l.
   double tension(std::size_t e, double l) const;
   double max_strain(const Positions& x) const;  // max over edges of l / l0 - 1

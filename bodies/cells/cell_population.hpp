@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// Many red blood cells: placement in a vessel lumen at a target haematocrit without overlap
+// (random sequential addition with uniformly random orientations, seeded), and the population's
+// step: contact forces (cell_contact.hpp) from all cells' nodes, then every cell's Bullet world
+// advanced on its own, in parallel over OpenMP threads. Deterministic: each cell's step depends on
+// its own state and the contact forces, which are summed in a fixed order.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bodies/cells/cell_contact.hpp"
+#include "bodies/cells/membrane_mesh.hpp"
+#include "bodies/cells/red_blood_cell.hpp"
+
+namespace hemosph::bodies {
+
+struct CellPlacement {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // um
+};
+
+// A cylinder along x from x0 to x0 + length, radius R (um).
+struct Lumen {
+  double x0 = 0.0, length = 0.0, radius = 0.0;
+  double volume() const;
+};
+
+struct PlacementResult {
+  std::vector<CellPlacement> cells;
+  int wanted = 0;          // cells for the target haematocrit
+  double haematocrit = 0.0;  // achieved: cells * cell volume / lumen volume
+  std::string error;       // non-empty when fewer than `wanted` could be placed
+};
+
+// Places round(Ht V_lumen / V_cell) cells, every node at least `gap` (um) from other cells' nodes
+// and from the wall. Gives up after `attempts` tries per cell.
+PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed,
+                            double gap, int attempts = 2000);
+
+class CellPopulation {
+ public:
+  CellPopulation(const MembraneMesh& rest, const MembraneModel& model, const std::vector<CellPlacement>& placements,
+                 const CellContact& contact);
+  // One step of every cell (contact forces evaluated at the start), `substeps` Bullet sub-steps.
+  void step(double dt, int substeps = 1);
+  std::size_t size() const { return cells_.size(); }
+  RedBloodCell& cell(std::size_t i) { return *cells_[i]; }
+  const RedBloodCell& cell(std::size_t i) const { return *cells_[i]; }
+  // External forces per node of cell i (nN; the fluid writes them), added to the contact forces.
+  Positions& external_load(std::size_t i) { return external_[i]; }
+  Positions positions() const;                  // all nodes, cell after cell
+  const std::vector<int>& cell_of_node() const { return cell_of_; }
+  std::vector<std::array<int, 3>> triangles() const;  // of all cells, indexing positions()
+  std::size_t contact_pairs() const { return contact_pairs_; }
+  double stable_time_step() const;  // the smallest cell limit, and the contact spring's
+  const CellContact& contact() const { return contact_; }
+  // Wall-clock seconds spent so far in the stages of step(): gathering nodes and bounding boxes,
+  // the contact search and forces, and the cells' Bullet steps.
+  struct StageSeconds {
+    double gather = 0.0, contact = 0.0, cells = 0.0;
+  };
+  const StageSeconds& stage_seconds() const { return stages_; }
+
+ private:
+  std::vector<std::unique_ptr<RedBloodCell>> cells_;
+  std::vector<Positions> external_;
+  std::vector<int> cell_of_;
+  CellContact contact_;
+  Positions x_, f_, candidates_, cf_;
+  std::vector<std::size_t> offsets_;
+  std::vector<Eigen::Vector3d> lo_, hi_;
+  std::vector<char> near_;
+  std::size_t contact_pairs_ = 0;
+  StageSeconds stages_;
+};
+
+}  // namespace hemosph::bodies
