@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "app/cells/cell_model.hpp"
+#include "app/output/cell_probe_writer.hpp"
 #include "app/output/cell_surface_writer.hpp"
 #include "app/validation/reference_csv.hpp"
 #include "bodies/cells/membrane_units.hpp"
@@ -138,6 +139,7 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
 
   std::filesystem::create_directories(out_dir);
   CellSurfaceWriter surfaces(out_dir, mesh.triangles, std::vector<int>(mesh.vertices.size(), 0));
+  CellProbeWriter probes(out_dir);
   log << fmt::format("rbc stretch: {} vertices, {} triangles, rest area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
                      mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(),
                      mesh.edge_lengths().min, mesh.edge_lengths().max);
@@ -161,6 +163,7 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
                        p.converged ? 1 : 0);
     csv.flush();
     surfaces.write(simulated, in_metres(cell.positions()));
+    probes.write(simulated, 0, s);
     log << fmt::format("  F = {:6.1f} pN: D_A {:6.3f} um, D_T {:6.3f} um, area {:+.3f} %, volume {:+.3f} %, max strain {:.2f}, {:.0f} us{}\n",
                        f, s.axial, s.transverse, 100 * (s.area_ratio - 1), 100 * (s.volume_ratio - 1), s.max_strain,
                        p.relaxation_time, p.converged ? "" : " NOT CONVERGED");
@@ -213,7 +216,10 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
       const auto m = cell.measure();
       const double t = k * dt / cu::time, y = y_of(m);
       rc << fmt::format("{:.6g},{:.6f},{:.6f},{:.6g}\n", t, m.axial, m.transverse, y);
-      if (k % (every * 10) == 0) surfaces.write(simulated + t, in_metres(cell.positions()));
+      if (k % (every * 10) == 0) {
+        surfaces.write(simulated + t, in_metres(cell.positions()));
+        probes.write(simulated + t, 0, m);
+      }
       if (y > 0.05 * y0 && y > 0) {
         const double ly = std::log(y / y0);
         st += t, sy += ly, stt += t * t, sty += t * ly;
