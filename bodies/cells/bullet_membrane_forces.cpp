@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bodies/cells/bullet_membrane_forces.hpp"
 
+#include <algorithm>
+
 namespace hemosph::bodies {
 namespace {
 
@@ -66,7 +68,8 @@ void MembraneDashpots::addScaledExplicitForce(btScalar scale, TVStack& force) {
   for (int i = 0; i < n; ++i) z_[i] = mass_[i] > 0 ? Eigen::Vector3d(r_[i] / mass_[i]) : Eigen::Vector3d::Zero();
   p_ = z_;
   double rz = dot(r_, z_);
-  const double stop = 1e-20 * dot(b_, b_);
+  // 1e-10 of the right side, or round-off of impulses (pg um/us) at rest, whichever is larger.
+  const double stop = std::max(1e-20 * dot(b_, b_), 1e-28 * n);
   iterations_ = 0;
   while (dot(r_, r_) > stop && iterations_ < 1000) {
     apply_jacobian(p_, ap_);

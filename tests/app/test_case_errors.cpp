@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/case/reader.hpp"
+#include "app/cells/stretch_experiment.hpp"
 #include "app/scene.hpp"
 
 using namespace hemosph::app;
@@ -20,6 +21,11 @@ namespace {
 
 void load(const std::string& file) {
   const CaseReader r(file);
+  if (r.has("stretch")) {  // a cell-only experiment: what `hemosph check` does with it
+    std::ostringstream sink;
+    check_stretch_experiment(r, sink);
+    return;
+  }
   with_dimension(r.dimension(), [&]<int D>() { (void)build_scene<D>(r); });
 }
 
