@@ -37,6 +37,70 @@ void require_affordable(const CaseReader& r, double estimate) {
                        estimate, cap, estimate * 700.0 / 1e9));
 }
 
+// Obstacles (discs or spheres) of boundary particles on the fluid lattice: lattice points inside an
+// obstacle and within `layers` spacings of its surface become its particles, with the outward
+// normal and their depth; the fluid keeps the points outside every obstacle. Distances use the
+// nearest periodic image.
+template <int D>
+void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
+  struct Obstacle {
+    fluid::Vec<D> c;
+    double R;
+  };
+  std::vector<Obstacle> obstacles;
+  const auto& dom = g.domain;
+  auto offset = [dom](fluid::Vec<D> d) {
+    for (int a = 0; a < D; ++a)
+      if (dom.periodic[static_cast<std::size_t>(a)]) {
+        const double L = dom.hi[a] - dom.lo[a];
+        d[a] -= L * std::round(d[a] / L);
+      }
+    return d;
+  };
+  for (std::size_t k = 0; k < r.list_size("obstacles"); ++k) {
+    const std::string base = fmt::format("obstacles[{}]", k);
+    Obstacle o{to_vec<D>(r.vector(base + ".center")), r.quantity(base + ".radius")};
+    for (int a = 0; a < D; ++a)
+      if (o.c[a] < dom.lo[a] || o.c[a] > dom.hi[a]) r.fail(base + ".center", "lies outside the domain");
+    if (o.R < 2.0 * dp) r.fail(base + ".radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+    for (int a = 0; a < D; ++a)
+      if (!dom.periodic[static_cast<std::size_t>(a)] && (o.c[a] - o.R < dom.lo[a] || o.c[a] + o.R > dom.hi[a]))
+        r.fail(base + ".radius", fmt::format("reaches outside the domain along the non-periodic axis {}", axis_name(a)));
+    for (const auto& other : obstacles)
+      if (offset(o.c - other.c).norm() < o.R + other.R + 2.0 * dp)
+        r.fail(base + ".center", "overlaps (or nearly touches) an earlier obstacle: keep at least 2 spacings between them");
+    bodies::Wall<D> wall;
+    wall.name = r.optional_text(base + ".name").value_or(fmt::format("obstacle_{}", k));
+    std::array<long, D> n{};
+    for (int a = 0; a < D; ++a) n[a] = std::lround((dom.hi[a] - dom.lo[a]) / dp);
+    std::array<long, D> idx{};
+    for (;;) {
+      fluid::Vec<D> x;
+      for (int a = 0; a < D; ++a) x[a] = g.lattice_origin[a] + (static_cast<double>(idx[a]) + 0.5) * dp;
+      const fluid::Vec<D> d = offset(x - o.c);
+      const double dist = d.norm();
+      if (dist < o.R && o.R - dist < layers * dp && dist > 0.0) wall.particles.push_back({x, d / dist, o.R - dist});
+      int a = 0;
+      for (; a < D; ++a) {
+        if (++idx[a] < n[a]) break;
+        idx[a] = 0;
+      }
+      if (a == D) break;
+    }
+    obstacles.push_back(o);
+    g.walls.push_back(std::move(wall));
+  }
+  if (obstacles.empty()) return;
+  auto previous = g.holds_fluid;
+  g.holds_fluid = [previous, obstacles, offset](const fluid::Vec<D>& x) {
+    for (const auto& o : obstacles)
+      if (offset(x - o.c).norm() < o.R) return false;
+    return previous(x);
+  };
+  g.solid_volume = 0.0;
+  for (const auto& o : obstacles) g.solid_volume += D == 2 ? M_PI * o.R * o.R : 4.0 / 3.0 * M_PI * o.R * o.R * o.R;
+}
+
 template <int D>
 Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int layers) {
   Geometry<D> g;
@@ -101,12 +165,13 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
       r.fail("fluid.region.max", fmt::format("must exceed fluid.region.min along {}", axis_name(a)));
   }
   g.lattice_origin = domain.lo;
+  add_obstacles<D>(r, g, dp, layers);
   return g;
 }
 
 template <int D>
 Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int layers) {
-  for (const char* other : {"domain", "walls", "fluid.region"})
+  for (const char* other : {"domain", "walls", "fluid.region", "obstacles"})
     if (r.has(other))
       r.fail(other, "contradicts `vessel`: the vessel defines the domain, its wall and where the fluid is");
   Geometry<D> g;

@@ -30,6 +30,7 @@ struct Geometry {
   double gap = std::numeric_limits<double>::infinity();  // distance between opposite walls
   Conduit conduit = Conduit::none;
   std::optional<bodies::VesselProfile> vessel;
+  double solid_volume = 0.0;  // of the obstacles (area in 2D)
 
   // Peak speed of the steady flow a body force F drives through the conduit (lubrication
   // estimate through a stenosis), or nullopt without one.

@@ -365,9 +365,13 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   if (p.n_real == 0) r.fail("particles.spacing", "no fluid particle fits in the fluid region at this spacing");
   S.fluid_count = p.n_real;
 
+  S.solid_volume = geo.solid_volume;
   for (auto& w : geo.walls) {
     const std::size_t first = p.n_real;
-    S.coupling.add_wall(w, p, m.rho0, mu, volume);
+    const int body = S.coupling.add_wall(w, p, m.rho0, mu, volume);
+    // The obstacles are the last walls of the geometry (geometry.cpp adds them after the faces).
+    const std::size_t index = static_cast<std::size_t>(&w - geo.walls.data());
+    if (index + r.list_size("obstacles") >= geo.walls.size()) S.obstacle_bodies.push_back(body);
     for (std::size_t i = first; i < p.n_real; ++i) p.density[i] = start_density(p.position[i], true);
   }
   S.boundary_count = p.n_real - S.fluid_count;

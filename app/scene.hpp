@@ -69,6 +69,8 @@ struct Scene {
   Conduit conduit = Conduit::none;              // what the walls make: a channel, a pipe, or neither
   double conduit_gap = 0.0;                      // channel width or pipe diameter
   std::optional<bodies::VesselProfile> vessel;  // for vessel cases
+  double solid_volume = 0.0;                     // of the obstacles (area in 2D)
+  std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
 };
 
 template <int D>

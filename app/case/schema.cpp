@@ -147,6 +147,10 @@ std::vector<KeySpec> build_schema() {
   s.push_back(quantity("body_force.slab_start", dim::length, "m", "0", "Start of the inlet slab along x."));
   s.push_back(optional(positive(quantity("body_force.slab_thickness", dim::length, "m", "", "Thickness of the inlet slab along x (required with region: inlet_slab)."))));
 
+  s.push_back(simple("obstacles", ValueKind::list, "[]", "Fixed solid bodies inside the domain (with `domain`): discs (2D) or spheres (3D) of boundary particles on the fluid lattice, e.g. one cylinder per periodic cell for flow through an array. Periodic images are taken: an obstacle may straddle a periodic boundary."));
+  s.push_back(vector("obstacles[].center", dim::length, "m", "", "Centre."));
+  s.push_back(positive(quantity("obstacles[].radius", dim::length, "m", "", "Radius.")));
+  s.push_back(computed(simple("obstacles[].name", ValueKind::text, "", "Name in probes and summaries."), "obstacle_N"));
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
   s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
@@ -222,7 +226,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

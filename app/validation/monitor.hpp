@@ -34,5 +34,7 @@ template <int D>
 std::unique_ptr<Monitor<D>> make_womersley_monitor(const Scene<D>& scene);  // womersley_monitor.cpp
 template <int D>
 std::unique_ptr<Monitor<D>> make_stenosis_monitor(const Scene<D>& scene);  // stenosis_monitor.cpp
+template <int D>
+std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene);  // cylinder_array_monitor.cpp
 
 }  // namespace hemosph::app

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "app/validation/monitor.hpp"
+#include "app/validation/reference_csv.hpp"
+
+namespace hemosph::app {
+namespace {
+
+// Stokes flow through a periodic array of obstacles (one per periodic cell) driven by a body force
+// g on the fluid, against Sangani & Acrivos (1982, Int. J. Multiphase Flow 8:193, Table 1) for a
+// square array of cylinders: the dimensionless drag F/(mu U) with F = rho g L^2 (the drag per unit
+// length of the equivalent pressure-driven problem, G = rho g) and U the superficial velocity,
+// flux / L, i.e. the cell average of u over fluid and solid. Equivalently the Darcy permeability
+// K = mu U / (rho g) = L^2 / (F/(mu U)). Over the last fifth of the run (steady state) it averages
+//   - U = sum_fluid V_i u_i / V_cell along g, V_i = m_i / rho_i,
+//   - the force on the obstacles along g against the body force on the fluid (steady: equal),
+// and reports the table value at the case's solid fraction phi = V_solid / V_cell (interpolated
+// linearly in phi and log F/(mu U) between the tabulated fractions).
+template <int D>
+class CylinderArray final : public Monitor<D> {
+ public:
+  explicit CylinderArray(const Scene<D>& s) {
+    const auto& m = s.solver->model();
+    const fluid::Vec<D> f = m.body_force.scale * m.body_force.mean;
+    g_ = f.norm();
+    if (g_ == 0.0) throw std::runtime_error("validation: cylinder_array needs a steady body force (body_force.mean)");
+    dir_ = f / g_;
+    if (s.obstacle_bodies.empty()) throw std::runtime_error("validation: cylinder_array needs `obstacles`");
+    const auto& dom = s.solver->domain();
+    cell_ = 1.0;
+    for (int a = 0; a < D; ++a) {
+      if (!dom.periodic[static_cast<std::size_t>(a)])
+        throw std::runtime_error("validation: cylinder_array needs a domain periodic along every axis");
+      cell_ *= dom.hi[a] - dom.lo[a];
+    }
+    L2_ = std::pow(cell_, 2.0 / D);
+    phi_ = s.solid_volume / cell_;
+    mu_ = m.rho0 * s.scales.kinematic_viscosity;
+    rho_ = m.rho0;
+    bodies_ = s.obstacle_bodies;
+    tol_ = s.validation->tolerance;
+    force_tol_ = s.validation->force_tolerance.value_or(tol_);
+    end_ = s.run.end_time;
+    if (s.validation->reference.empty()) throw std::runtime_error("validation: cylinder_array needs validation.reference");
+    std::vector<std::pair<double, double>> table;
+    for (const auto& row : read_reference_csv(s.validation->reference)) table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
+    if (phi_ < table.front().first || phi_ > table.back().first)
+      throw std::runtime_error(fmt::format("validation: solid fraction {:.4g} outside the table ({:g}-{:g})", phi_,
+                                           table.front().first, table.back().first));
+    for (std::size_t k = 0; k + 1 < table.size(); ++k)
+      if (phi_ <= table[k + 1].first) {
+        const double w = (phi_ - table[k].first) / (table[k + 1].first - table[k].first);
+        reference_ = std::exp((1 - w) * std::log(table[k].second) + w * std::log(table[k + 1].second));
+        break;
+      }
+  }
+
+  void sample(double t, Scene<D>& s) override {
+    if (t < 0.8 * end_ || t == last_) return;
+    last_ = t;
+    const auto& p = s.solver->particles();
+    double flux = 0.0, fluid_force = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.is_fluid(i)) {
+        flux += p.mass[i] / p.density[i] * p.velocity[i].dot(dir_);
+        fluid_force += p.mass[i] * g_;
+      }
+    double obstacle = 0.0;
+    for (int b : bodies_) obstacle += s.coupling.bodies()[static_cast<std::size_t>(b)].force.dot(dir_);
+    u_sum_ += flux / cell_;
+    balance_sum_ += obstacle / fluid_force;
+    ++n_;
+  }
+
+  std::vector<MetricRow> results() const override {
+    if (n_ == 0) return {{"superficial velocity", std::nan(""), "no samples in the last fifth of the run", tol_, false}};
+    const double U = u_sum_ / n_;
+    const double drag = rho_ * g_ * L2_ / (mu_ * U);
+    const double e = std::abs(drag / reference_ - 1.0);
+    const double balance = std::abs(balance_sum_ / n_ - 1.0);
+    std::vector<MetricRow> rows;
+    rows.push_back({fmt::format("drag F/(mu U) error, phi = {:.3f} (F/(mu U) = {:.4g})", phi_, drag), e,
+                    fmt::format("Sangani & Acrivos 1982: {:.4g}", reference_), tol_, e <= tol_});
+    MetricRow k{fmt::format("Darcy permeability K/L^2 = mu U/(rho g L^2)"), mu_ * U / (rho_ * g_ * L2_),
+                fmt::format("SA82: {:.4g}", 1.0 / reference_), 0.0, true};
+    k.informational = true;
+    rows.push_back(k);
+    rows.push_back({"obstacle force vs body force on the fluid (steady)", balance, "1 (force balance)", force_tol_,
+                    balance <= force_tol_});
+    return rows;
+  }
+
+ private:
+  fluid::Vec<D> dir_;
+  double g_ = 0, cell_ = 0, L2_ = 0, phi_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, force_tol_ = 0, end_ = 0, last_ = -1;
+  double reference_ = 0, u_sum_ = 0, balance_sum_ = 0;
+  int n_ = 0;
+  std::vector<int> bodies_;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene) {
+  return std::make_unique<CylinderArray<D>>(scene);
+}
+
+template std::unique_ptr<Monitor<2>> make_cylinder_array_monitor<2>(const Scene<2>&);
+template std::unique_ptr<Monitor<3>> make_cylinder_array_monitor<3>(const Scene<3>&);
+
+}  // namespace hemosph::app
