@@ -3,7 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <map>
+#include <random>
 #include <set>
 
 #include "app/case/vectors.hpp"
@@ -40,65 +43,210 @@ void require_affordable(const CaseReader& r, double estimate) {
 // Obstacles (discs or spheres) of boundary particles on the fluid lattice: lattice points inside an
 // obstacle and within `layers` spacings of its surface become its particles, with the outward
 // normal and their depth; the fluid keeps the points outside every obstacle. Distances use the
-// nearest periodic image.
+// nearest periodic image. Each listed obstacle is a body of its own; the grains of a porous matrix
+// are one body together.
+template <int D>
+struct Grain {
+  fluid::Vec<D> c;
+  double R;
+  int wall;  // index into the geometry's walls
+};
+
+template <int D>
+fluid::Vec<D> periodic_offset(const fluid::Domain<D>& dom, fluid::Vec<D> d) {
+  for (int a = 0; a < D; ++a)
+    if (dom.periodic[static_cast<std::size_t>(a)]) {
+      const double L = dom.hi[a] - dom.lo[a];
+      d[a] -= L * std::round(d[a] / L);
+    }
+  return d;
+}
+
+// Random or jittered-lattice grains of one radius in a box, at a target solid fraction, every two
+// grains at least `gap` apart surface to surface (the pore throats stay resolved: a throat of a
+// spacing or two would be sealed by the boundary particles' kernel).
+template <int D>
+std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const fluid::Domain<D>& dom, double R, double gap,
+                                                 double solid_fraction, const fluid::Vec<D>& lo, const fluid::Vec<D>& hi) {
+  double box = 1.0;
+  for (int a = 0; a < D; ++a) box *= hi[a] - lo[a];
+  const double grain = D == 2 ? M_PI * R * R : 4.0 / 3.0 * M_PI * R * R * R;
+  const long want = std::lround(solid_fraction * box / grain);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(r.integer("porous_matrix.seed")));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<fluid::Vec<D>> c;
+  auto fits = [&](const fluid::Vec<D>& x) {
+    for (int a = 0; a < D; ++a)
+      if (!dom.periodic[static_cast<std::size_t>(a)] && (x[a] - R - gap < dom.lo[a] || x[a] + R + gap > dom.hi[a]))
+        return false;
+    for (const auto& y : c)
+      if (periodic_offset<D>(dom, x - y).norm() < 2.0 * R + gap) return false;
+    return true;
+  };
+  const std::string layout = r.choice("porous_matrix.layout");
+  if (layout == "random") {
+    // Random sequential addition.
+    for (long k = 0, tries = 0; k < want; ++tries) {
+      if (tries > 2000 * want)
+        r.fail("porous_matrix.porosity",
+               fmt::format("random placement stopped at {} of {} grains (solid fraction {:.3f} of {:.3f}): random "
+                           "addition with a {:.3g} m gap jams below this; use layout: jittered_lattice, a larger "
+                           "porosity or a smaller gap",
+                           k, want, static_cast<double>(k) * grain / box, solid_fraction, gap));
+      fluid::Vec<D> x;
+      for (int a = 0; a < D; ++a) x[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
+      if (fits(x)) c.push_back(x), ++k;
+    }
+    return c;
+  }
+  // Lattice of `want` sites (square/cubic), each grain displaced at random within what the gap
+  // allows (jittered_lattice) or not (lattice).
+  std::array<long, D> n{};
+  const double pitch = std::pow(box / static_cast<double>(want), 1.0 / D);
+  long sites = 1;
+  for (int a = 0; a < D; ++a) {
+    n[a] = std::max(1L, std::lround((hi[a] - lo[a]) / pitch));
+    sites *= n[a];
+  }
+  double spacing = 1e300;
+  for (int a = 0; a < D; ++a) spacing = std::min(spacing, (hi[a] - lo[a]) / n[a]);
+  if (spacing < 2.0 * R + gap)
+    r.fail("porous_matrix.porosity", fmt::format("needs a lattice pitch of {:.3g} m, under the grain diameter plus gap "
+                                                 "{:.3g} m: raise the porosity or shrink the grains",
+                                                 spacing, 2.0 * R + gap));
+  const double jitter = layout == "jittered_lattice" ? 0.5 * (spacing - 2.0 * R - gap) / std::sqrt(double(D)) : 0.0;
+  std::array<long, D> k{};
+  for (;;) {
+    fluid::Vec<D> x;
+    for (int a = 0; a < D; ++a)
+      x[a] = lo[a] + (static_cast<double>(k[a]) + 0.5) * (hi[a] - lo[a]) / n[a] + jitter * (2.0 * u(rng) - 1.0);
+    c.push_back(x);
+    int a = 0;
+    for (; a < D; ++a) {
+      if (++k[a] < n[a]) break;
+      k[a] = 0;
+    }
+    if (a == D) break;
+  }
+  (void)sites;
+  return c;
+}
+
 template <int D>
 void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
-  struct Obstacle {
-    fluid::Vec<D> c;
-    double R;
-  };
-  std::vector<Obstacle> obstacles;
+  std::vector<Grain<D>> grains;
   const auto& dom = g.domain;
-  auto offset = [dom](fluid::Vec<D> d) {
-    for (int a = 0; a < D; ++a)
-      if (dom.periodic[static_cast<std::size_t>(a)]) {
-        const double L = dom.hi[a] - dom.lo[a];
-        d[a] -= L * std::round(d[a] / L);
-      }
-    return d;
-  };
+  auto offset = [dom](const fluid::Vec<D>& d) { return periodic_offset<D>(dom, d); };
   for (std::size_t k = 0; k < r.list_size("obstacles"); ++k) {
     const std::string base = fmt::format("obstacles[{}]", k);
-    Obstacle o{to_vec<D>(r.vector(base + ".center")), r.quantity(base + ".radius")};
+    Grain<D> o{to_vec<D>(r.vector(base + ".center")), r.quantity(base + ".radius"), static_cast<int>(g.walls.size())};
     for (int a = 0; a < D; ++a)
       if (o.c[a] < dom.lo[a] || o.c[a] > dom.hi[a]) r.fail(base + ".center", "lies outside the domain");
     if (o.R < 2.0 * dp) r.fail(base + ".radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
     for (int a = 0; a < D; ++a)
       if (!dom.periodic[static_cast<std::size_t>(a)] && (o.c[a] - o.R < dom.lo[a] || o.c[a] + o.R > dom.hi[a]))
         r.fail(base + ".radius", fmt::format("reaches outside the domain along the non-periodic axis {}", axis_name(a)));
-    for (const auto& other : obstacles)
+    for (const auto& other : grains)
       if (offset(o.c - other.c).norm() < o.R + other.R + 2.0 * dp)
         r.fail(base + ".center", "overlaps (or nearly touches) an earlier obstacle: keep at least 2 spacings between them");
     bodies::Wall<D> wall;
     wall.name = r.optional_text(base + ".name").value_or(fmt::format("obstacle_{}", k));
-    std::array<long, D> n{};
-    for (int a = 0; a < D; ++a) n[a] = std::lround((dom.hi[a] - dom.lo[a]) / dp);
-    std::array<long, D> idx{};
+    g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
+    g.walls.push_back(std::move(wall));
+    grains.push_back(o);
+  }
+  if (r.has("porous_matrix")) {
+    const double R = r.quantity("porous_matrix.grain_radius");
+    if (R < 2.0 * dp) r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+    const double gap = r.optional_quantity("porous_matrix.gap").value_or(4.0 * dp);
+    if (gap < 2.0 * dp)
+      r.fail("porous_matrix.gap", fmt::format("({:g} m) is under 2 particle spacings: the boundary particles would seal "
+                                              "the pore throats",
+                                              gap));
+    const fluid::Vec<D> lo = r.has("porous_matrix.region.min") ? to_vec<D>(r.vector("porous_matrix.region.min")) : dom.lo;
+    const fluid::Vec<D> hi = r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
+    const double phi = r.quantity("porous_matrix.porosity");
+    const int wall = static_cast<int>(g.walls.size());
+    for (const auto& c : porous_matrix_centres<D>(r, dom, R, gap, 1.0 - phi, lo, hi)) {
+      for (const auto& other : grains)
+        if (offset(c - other.c).norm() < R + other.R + 2.0 * dp)
+          r.fail("porous_matrix", "a grain overlaps a listed obstacle: keep obstacles out of the matrix region");
+      grains.push_back({c, R, wall});
+    }
+    bodies::Wall<D> w;
+    w.name = "porous_matrix";
+    g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
+    g.walls.push_back(std::move(w));
+    g.matrix_grains = grains.size() - r.list_size("obstacles");
+  }
+  if (grains.empty()) return;
+  // Lattice points -> particles of the grain they lie in (within `layers` spacings of its surface).
+  std::array<long, D> n{};
+  for (int a = 0; a < D; ++a) n[a] = std::lround((dom.hi[a] - dom.lo[a]) / dp);
+  const double reach = [&] {
+    double m = 0.0;
+    for (const auto& o : grains) m = std::max(m, o.R);
+    return m;
+  }();
+  // Grains binned on a coarse grid so each lattice point looks at a few.
+  const double bin = 2.0 * reach;
+  std::map<std::array<long, D>, std::vector<int>> bins;
+  // Everything the fluid test (g.holds_fluid, called after this function returns) uses is
+  // captured by value.
+  auto bin_of = [bin, lo = dom.lo](const fluid::Vec<D>& x) {
+    std::array<long, D> b{};
+    for (int a = 0; a < D; ++a) b[a] = static_cast<long>(std::floor((x[a] - lo[a]) / bin));
+    return b;
+  };
+  std::array<long, D> nb{};
+  for (int a = 0; a < D; ++a) nb[a] = std::max(1L, static_cast<long>(std::ceil((dom.hi[a] - dom.lo[a]) / bin)));
+  for (std::size_t k = 0; k < grains.size(); ++k) bins[bin_of(grains[k].c)].push_back(static_cast<int>(k));
+  auto grain_at = [bin_of, nb, bins, grains, dom](const fluid::Vec<D>& x) -> int {
+    const auto b = bin_of(x);
+    std::array<long, D> d{};
+    for (int a = 0; a < D; ++a) d[a] = -1;
     for (;;) {
-      fluid::Vec<D> x;
-      for (int a = 0; a < D; ++a) x[a] = g.lattice_origin[a] + (static_cast<double>(idx[a]) + 0.5) * dp;
-      const fluid::Vec<D> d = offset(x - o.c);
-      const double dist = d.norm();
-      if (dist < o.R && o.R - dist < layers * dp && dist > 0.0) wall.particles.push_back({x, d / dist, o.R - dist});
+      std::array<long, D> q{};
+      for (int a = 0; a < D; ++a) {
+        q[a] = b[a] + d[a];
+        if (dom.periodic[static_cast<std::size_t>(a)]) q[a] = ((q[a] % nb[a]) + nb[a]) % nb[a];
+      }
+      const auto it = bins.find(q);
+      if (it != bins.end())
+        for (int k : it->second)
+          if (periodic_offset<D>(dom, x - grains[static_cast<std::size_t>(k)].c).norm() < grains[static_cast<std::size_t>(k)].R)
+            return k;
       int a = 0;
       for (; a < D; ++a) {
-        if (++idx[a] < n[a]) break;
-        idx[a] = 0;
+        if (++d[a] <= 1) break;
+        d[a] = -1;
       }
-      if (a == D) break;
+      if (a == D) return -1;
     }
-    obstacles.push_back(o);
-    g.walls.push_back(std::move(wall));
-  }
-  if (obstacles.empty()) return;
-  auto previous = g.holds_fluid;
-  g.holds_fluid = [previous, obstacles, offset](const fluid::Vec<D>& x) {
-    for (const auto& o : obstacles)
-      if (offset(x - o.c).norm() < o.R) return false;
-    return previous(x);
   };
+  std::array<long, D> idx{};
+  for (;;) {
+    fluid::Vec<D> x;
+    for (int a = 0; a < D; ++a) x[a] = g.lattice_origin[a] + (static_cast<double>(idx[a]) + 0.5) * dp;
+    const int k = grain_at(x);
+    if (k >= 0) {
+      const auto& o = grains[static_cast<std::size_t>(k)];
+      const fluid::Vec<D> d = offset(x - o.c);
+      const double dist = d.norm();
+      if (o.R - dist < layers * dp && dist > 0.0)
+        g.walls[static_cast<std::size_t>(o.wall)].particles.push_back({x, d / dist, o.R - dist});
+    }
+    int a = 0;
+    for (; a < D; ++a) {
+      if (++idx[a] < n[a]) break;
+      idx[a] = 0;
+    }
+    if (a == D) break;
+  }
+  auto previous = g.holds_fluid;
+  g.holds_fluid = [previous, grain_at](const fluid::Vec<D>& x) { return grain_at(x) < 0 && previous(x); };
   g.solid_volume = 0.0;
-  for (const auto& o : obstacles) g.solid_volume += D == 2 ? M_PI * o.R * o.R : 4.0 / 3.0 * M_PI * o.R * o.R * o.R;
+  for (const auto& o : grains) g.solid_volume += D == 2 ? M_PI * o.R * o.R : 4.0 / 3.0 * M_PI * o.R * o.R * o.R;
 }
 
 template <int D>

@@ -26,7 +26,7 @@ constexpr int kValidationFailed = 1, kBadInput = 2, kStopped = 3, kOutputError =
 
 std::vector<std::string> default_validation_folders() {
   const std::string root = std::filesystem::is_directory("cases/validation") ? "." : HEMOSPH_SOURCE_DIR;
-  return {root + "/cases/validation", root + "/cases/cells"};
+  return {root + "/cases/validation", root + "/cases/cells", root + "/cases/porous"};
 }
 
 }  // namespace
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> folders;
   auto* validate = cli.add_subcommand("validate", "Run the validation cases and print the table");
   validate->add_flag("--full", full, "Full-resolution variants (long); default: the quick variants");
-  validate->add_option("--cases", folders, "Folder of validation cases, repeatable (default: cases/validation and cases/cells)");
+  validate->add_option("--cases", folders, "Folder of validation cases, repeatable (default: cases/validation, cases/cells, cases/porous)");
   validate->add_option("--out", out_dir, "Output folder (default: runs/validate)");
   validate->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 

@@ -397,7 +397,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
                        vessel->peak().pressure, vessel->peak().x, vessel->peak().t);
   for (const auto& m : out.metrics)
     log << fmt::format("  {}: {:.4g} (tolerance {:g}) vs {} -> {}\n", m.metric, m.value, m.tolerance, m.reference,
-                       m.pass ? "pass" : "FAIL");
+                       m.informational ? "info" : m.pass ? "pass" : "FAIL");
   return out;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/scene.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -366,12 +368,20 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.fluid_count = p.n_real;
 
   S.solid_volume = geo.solid_volume;
+  if (r.has("porous_matrix")) S.grain_radius = r.quantity("porous_matrix.grain_radius");
+  if (geo.matrix_grains > 0)
+    S.notes.push_back(fmt::format("porous matrix: {} grains, solid fraction {:.4f} of the domain", geo.matrix_grains,
+                                  geo.solid_volume / [&] {
+                                    double v = 1.0;
+                                    for (int a = 0; a < D; ++a) v *= geo.domain.hi[a] - geo.domain.lo[a];
+                                    return v;
+                                  }()));
   for (auto& w : geo.walls) {
     const std::size_t first = p.n_real;
     const int body = S.coupling.add_wall(w, p, m.rho0, mu, volume);
-    // The obstacles are the last walls of the geometry (geometry.cpp adds them after the faces).
-    const std::size_t index = static_cast<std::size_t>(&w - geo.walls.data());
-    if (index + r.list_size("obstacles") >= geo.walls.size()) S.obstacle_bodies.push_back(body);
+    const int index = static_cast<int>(&w - geo.walls.data());
+    if (std::find(geo.obstacle_walls.begin(), geo.obstacle_walls.end(), index) != geo.obstacle_walls.end())
+      S.obstacle_bodies.push_back(body);
     for (std::size_t i = first; i < p.n_real; ++i) p.density[i] = start_density(p.position[i], true);
   }
   S.boundary_count = p.n_real - S.fluid_count;

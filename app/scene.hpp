@@ -71,6 +71,7 @@ struct Scene {
   std::optional<bodies::VesselProfile> vessel;  // for vessel cases
   double solid_volume = 0.0;                     // of the obstacles (area in 2D)
   std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
+  double grain_radius = 0.0;                     // of the porous matrix, 0 without one
 };
 
 template <int D>

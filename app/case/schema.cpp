@@ -151,6 +151,15 @@ std::vector<KeySpec> build_schema() {
   s.push_back(vector("obstacles[].center", dim::length, "m", "", "Centre."));
   s.push_back(positive(quantity("obstacles[].radius", dim::length, "m", "", "Radius.")));
   s.push_back(computed(simple("obstacles[].name", ValueKind::text, "", "Name in probes and summaries."), "obstacle_N"));
+  s.push_back(optional(section("porous_matrix", "A fixed porous matrix (with `domain`): grains (discs in 2D, spheres in 3D) of boundary particles at a target porosity, placed at random (seeded) or on a jittered lattice, with a resolved gap between grains so that the fluid passes (one body, `porous_matrix`).")));
+  s.push_back(range(quantity("porous_matrix.porosity", dim::none, "", "0.5", "Target porosity: fluid volume fraction of the matrix region (the grains take the rest)."), 0.05, 0.99));
+  s.push_back(positive(quantity("porous_matrix.grain_radius", dim::length, "m", "", "Grain radius (at least 2 particle spacings).")));
+  s.push_back(computed(positive(quantity("porous_matrix.gap", dim::length, "m", "", "Smallest surface-to-surface gap between grains (at least 2 spacings; a throat of a spacing or two is sealed by the boundary particles' kernel).")), "4 particle spacings"));
+  s.push_back(choice("porous_matrix.layout", {"random", "jittered_lattice", "lattice"}, "jittered_lattice", "random: random sequential addition (jams at low porosity with resolved gaps); jittered_lattice: a square/cubic lattice with every grain displaced at random within the gap; lattice: no displacement."));
+  s.push_back(simple("porous_matrix.seed", ValueKind::integer, "1", "Random seed of the placement (same seed, same matrix)."));
+  s.push_back(optional(section("porous_matrix.region", "Box holding the matrix; default: the whole domain.")));
+  s.push_back(vector("porous_matrix.region.min", dim::length, "m", "", "Lower corner."));
+  s.push_back(vector("porous_matrix.region.max", dim::length, "m", "", "Upper corner."));
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
   s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
@@ -226,7 +235,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

@@ -21,10 +21,16 @@ namespace {
 //   - the force on the obstacles along g against the body force on the fluid (steady: equal),
 // and reports the table value at the case's solid fraction phi = V_solid / V_cell (interpolated
 // linearly in phi and log F/(mu U) between the tabulated fractions).
+//
+// darcy_permeability (a porous matrix of grains of radius a): the same measurement, with the
+// permeability K/d^2 (d = 2a) against Kozeny-Carman eps^3 / (180 (1 - eps)^2) at the matrix's
+// porosity (reference/porous_kozeny_carman_ergun.csv, interpolated). Kozeny-Carman describes packed
+// spheres, not this matrix, so the ratio is reported, not held to a tolerance; what is held: the
+// pores are open (K above a tenth of Kozeny-Carman; sealed throats give ~0) and the force balance.
 template <int D>
 class CylinderArray final : public Monitor<D> {
  public:
-  explicit CylinderArray(const Scene<D>& s) {
+  CylinderArray(const Scene<D>& s, bool darcy) : darcy_(darcy) {
     const auto& m = s.solver->model();
     const fluid::Vec<D> f = m.body_force.scale * m.body_force.mean;
     g_ = f.norm();
@@ -49,15 +55,19 @@ class CylinderArray final : public Monitor<D> {
     if (s.validation->reference.empty()) throw std::runtime_error("validation: cylinder_array needs validation.reference");
     std::vector<std::pair<double, double>> table;
     for (const auto& row : read_reference_csv(s.validation->reference)) table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
-    if (phi_ < table.front().first || phi_ > table.back().first)
-      throw std::runtime_error(fmt::format("validation: solid fraction {:.4g} outside the table ({:g}-{:g})", phi_,
-                                           table.front().first, table.back().first));
+    const double key = darcy_ ? 1.0 - phi_ : phi_;  // porosity or solid fraction
+    if (key < table.front().first || key > table.back().first)
+      throw std::runtime_error(fmt::format("validation: {} {:.4g} outside the table ({:g}-{:g})",
+                                           darcy_ ? "porosity" : "solid fraction", key, table.front().first,
+                                           table.back().first));
     for (std::size_t k = 0; k + 1 < table.size(); ++k)
-      if (phi_ <= table[k + 1].first) {
-        const double w = (phi_ - table[k].first) / (table[k + 1].first - table[k].first);
+      if (key <= table[k + 1].first) {
+        const double w = (key - table[k].first) / (table[k + 1].first - table[k].first);
         reference_ = std::exp((1 - w) * std::log(table[k].second) + w * std::log(table[k + 1].second));
         break;
       }
+    grain_diameter_ = 2.0 * s.grain_radius;
+    if (darcy_ && !(grain_diameter_ > 0.0)) throw std::runtime_error("validation: darcy_permeability needs `porous_matrix`");
   }
 
   void sample(double t, Scene<D>& s) override {
@@ -80,9 +90,25 @@ class CylinderArray final : public Monitor<D> {
   std::vector<MetricRow> results() const override {
     if (n_ == 0) return {{"superficial velocity", std::nan(""), "no samples in the last fifth of the run", tol_, false}};
     const double U = u_sum_ / n_;
+    const double balance = std::abs(balance_sum_ / n_ - 1.0);
+    if (darcy_) {
+      const double K = mu_ * U / (rho_ * g_), kd2 = K / (grain_diameter_ * grain_diameter_);
+      std::vector<MetricRow> rows;
+      MetricRow k{fmt::format("permeability K = {:.4g} m^2, K/d^2 at porosity {:.3f}", K, 1.0 - phi_), kd2,
+                  fmt::format("Kozeny-Carman (sphere packs): {:.4g}", reference_), 0.0, true};
+      k.informational = true;
+      rows.push_back(k);
+      MetricRow ratio{"K / Kozeny-Carman", kd2 / reference_, "reported (another medium)", 0.0, true};
+      ratio.informational = true;
+      rows.push_back(ratio);
+      rows.push_back({"pores open: K / Kozeny-Carman", kd2 / reference_, "> 0.1 (sealed throats give ~0)", 0.1,
+                      kd2 / reference_ > 0.1});
+      rows.push_back({"matrix force vs body force on the fluid (steady)", balance, "1 (force balance)", force_tol_,
+                      balance <= force_tol_});
+      return rows;
+    }
     const double drag = rho_ * g_ * L2_ / (mu_ * U);
     const double e = std::abs(drag / reference_ - 1.0);
-    const double balance = std::abs(balance_sum_ / n_ - 1.0);
     std::vector<MetricRow> rows;
     rows.push_back({fmt::format("drag F/(mu U) error, phi = {:.3f} (F/(mu U) = {:.4g})", phi_, drag), e,
                     fmt::format("Sangani & Acrivos 1982: {:.4g}", reference_), tol_, e <= tol_});
@@ -98,7 +124,8 @@ class CylinderArray final : public Monitor<D> {
  private:
   fluid::Vec<D> dir_;
   double g_ = 0, cell_ = 0, L2_ = 0, phi_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, force_tol_ = 0, end_ = 0, last_ = -1;
-  double reference_ = 0, u_sum_ = 0, balance_sum_ = 0;
+  double reference_ = 0, u_sum_ = 0, balance_sum_ = 0, grain_diameter_ = 0;
+  bool darcy_ = false;
   int n_ = 0;
   std::vector<int> bodies_;
 };
@@ -106,11 +133,11 @@ class CylinderArray final : public Monitor<D> {
 }  // namespace
 
 template <int D>
-std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene) {
-  return std::make_unique<CylinderArray<D>>(scene);
+std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene, bool darcy) {
+  return std::make_unique<CylinderArray<D>>(scene, darcy);
 }
 
-template std::unique_ptr<Monitor<2>> make_cylinder_array_monitor<2>(const Scene<2>&);
-template std::unique_ptr<Monitor<3>> make_cylinder_array_monitor<3>(const Scene<3>&);
+template std::unique_ptr<Monitor<2>> make_cylinder_array_monitor<2>(const Scene<2>&, bool);
+template std::unique_ptr<Monitor<3>> make_cylinder_array_monitor<3>(const Scene<3>&, bool);
 
 }  // namespace hemosph::app

@@ -14,7 +14,8 @@ std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene) {
   if (type == "hydrostatic") return make_hydrostatic_monitor(scene);
   if (type == "womersley") return make_womersley_monitor(scene);
   if (type == "stenosis_lubrication") return make_stenosis_monitor(scene);
-  if (type == "cylinder_array") return make_cylinder_array_monitor(scene);
+  if (type == "cylinder_array") return make_cylinder_array_monitor(scene, false);
+  if (type == "darcy_permeability") return make_cylinder_array_monitor(scene, true);
   throw std::runtime_error("unknown validation type " + type);
 }
 

@@ -35,6 +35,6 @@ std::unique_ptr<Monitor<D>> make_womersley_monitor(const Scene<D>& scene);  // w
 template <int D>
 std::unique_ptr<Monitor<D>> make_stenosis_monitor(const Scene<D>& scene);  // stenosis_monitor.cpp
 template <int D>
-std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene);  // cylinder_array_monitor.cpp
+std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene, bool darcy);  // cylinder_array_monitor.cpp
 
 }  // namespace hemosph::app

@@ -7,6 +7,8 @@
 
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
+#include <filesystem>
+
 #include "quick_case.hpp"
 
 TEST(CylinderArray, DragWithinFivePercentAtSolidFractions01To06) {
@@ -45,4 +47,41 @@ TEST(CylinderArray, ObstacleParticlesSealNothingAndFluidStaysOut) {
     EXPECT_GT(p.wall_normal[i].dot(p.position[i] - c), 0.0);
   }
   EXPECT_GT(markers, 50u);
+}
+
+TEST(PorousMatrix, PermeabilityOfTheQuickMatrixWithOpenPores) {
+  // cases/porous/darcy_matrix_2d.yaml, quick (4 x 4 grains): the flow passes the matrix (K of the
+  // order of Kozeny-Carman, not the ~0 of sealed throats) and the steady force balance holds.
+  const auto r = hemosph::app::run_validation_case(
+      HEMOSPH_SOURCE_DIR "/cases/porous/darcy_matrix_2d.yaml", false,
+      (std::filesystem::temp_directory_path() / "hemosph_test_validation" / "porous_matrix").string());
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.rows.size(), 4u);
+  for (const auto& row : r.rows) {
+    std::printf("  %-70s %.4g\n", row.metric.c_str(), row.value);
+    EXPECT_TRUE(row.pass || row.informational) << row.metric;
+  }
+  // Between the square array at the same porosity (K/d^2 = 0.00295 from Sangani & Acrivos) and
+  // twice it: jitter opens some throats and narrows others.
+  EXPECT_GT(r.rows[0].value, 0.8 * 0.00295);
+  EXPECT_LT(r.rows[0].value, 2.0 * 0.00295);
+}
+
+TEST(PorousMatrix, SameSeedSameMatrixAndSealingGapsRefused) {
+  auto grains = [](const std::vector<std::string>& sets) {
+    const hemosph::app::CaseReader r(HEMOSPH_SOURCE_DIR "/cases/porous/darcy_matrix_2d.yaml", sets);
+    auto s = hemosph::app::build_scene<2>(r);
+    std::vector<Eigen::Vector2d> x;
+    const auto& p = s->solver->particles();
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.body[i] == s->obstacle_bodies.at(0)) x.push_back(p.position[i]);
+    return x;
+  };
+  const auto a = grains({}), b = grains({}), c = grains({"porous_matrix.seed=2"});
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ((a[i] - b[i]).norm(), 0.0);
+  bool differ = a.size() != c.size();
+  for (std::size_t i = 0; !differ && i < a.size(); ++i) differ = (a[i] - c[i]).norm() > 0.0;
+  EXPECT_TRUE(differ);
+  EXPECT_THROW(grains({"porous_matrix.gap=15um"}), hemosph::app::CaseError);  // 1.5 spacings would seal
 }
