@@ -367,7 +367,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& m : out.metrics)
       rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance},
-                      {"pass", m.pass}});
+                      {"pass", m.pass}, {"informational", m.informational}});
     j["validation"] = {{"type", s.validation->type}, {"reference_file", s.validation->reference}, {"rows", rows},
                        {"pass", out.validation_passed()}};
   }
