@@ -299,6 +299,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.shifting_A = r.quantity("methods.shifting_coefficient");
   m.shifting_free_surface = r.boolean("methods.shifting_free_surface");
   m.concentration = geo.vessel.has_value();  // the vessel probes report voids
+  m.solute = r.has("solute");
+  m.solute_diffusivity = m.solute ? r.quantity("solute.diffusivity") : 0.0;
   m.lj_strength = r.optional_quantity("methods.lj_strength").value_or(m.c0 * m.c0 / 40.0);
   m.repulsive_coefficient = r.quantity("methods.repulsive_coefficient");
   m.lj_p1 = r.quantity("methods.lj_p1");
@@ -366,6 +368,27 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   }
   if (p.n_real == 0) r.fail("particles.spacing", "no fluid particle fits in the fluid region at this spacing");
   S.fluid_count = p.n_real;
+  if (m.solute) {
+    const bool box = r.has("solute.region");
+    const fluid::Vec<D> lo = box ? to_vec<D>(r.vector("solute.region.min")) : fluid::Vec<D>::Zero();
+    const fluid::Vec<D> hi = box ? to_vec<D>(r.vector("solute.region.max")) : fluid::Vec<D>::Zero();
+    if (box)
+      for (int a = 0; a < D; ++a)
+        if (!(hi[a] > lo[a])) r.fail("solute.region.max", fmt::format("must exceed solute.region.min along {}", axis_name(a)));
+    const double inside = r.quantity("solute.initial"), outside = r.quantity("solute.background");
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      bool in = true;
+      for (int a = 0; a < D && box; ++a) in = in && p.position[i][a] >= lo[a] && p.position[i][a] <= hi[a];
+      p.solute[i] = in ? inside : outside;
+    }
+    typename Scene<D>::SoluteStart st;
+    st.box = box;
+    st.lo.assign(lo.data(), lo.data() + D);
+    st.hi.assign(hi.data(), hi.data() + D);
+    st.inside = inside;
+    st.outside = outside;
+    S.solute = st;
+  }
 
   S.solid_volume = geo.solid_volume;
   if (r.has("porous_matrix")) S.grain_radius = r.quantity("porous_matrix.grain_radius");

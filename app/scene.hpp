@@ -72,6 +72,12 @@ struct Scene {
   double solid_volume = 0.0;                     // of the obstacles (area in 2D)
   std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
   double grain_radius = 0.0;                     // of the porous matrix, 0 without one
+  struct SoluteStart {
+    bool box = false;
+    std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)
+    double inside = 0.0, outside = 0.0;          // mol/m^3
+  };
+  std::optional<SoluteStart> solute;
 };
 
 template <int D>

@@ -171,6 +171,8 @@ struct Model {
   double shifting_A = 2.0;
   bool shifting_free_surface = true;
   bool concentration = false;          // compute C_i = sum_j V_j W_ij (diagnostics: voids)
+  bool solute = false;                 // carry a solute concentration (fluid/solute_diffusion.hpp)
+  double solute_diffusivity = 0.0;     // its molecular diffusivity D, m^2/s
   bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
   WallModel wall_model = WallModel::dynamic;
   double lj_strength = 0.0;            // D of the Lennard-Jones walls, m^2/s^2

@@ -20,7 +20,8 @@ class ParticleSet {
     for (FieldBase* f : std::initializer_list<FieldBase*>{
              &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
              &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
-             &concentration_gradient, &position_divergence, &concentration, &sps_stress, &viscous_acceleration})
+             &concentration_gradient, &position_divergence, &concentration, &sps_stress, &viscous_acceleration, &solute,
+             &solute_rate, &solute0})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);
@@ -28,6 +29,9 @@ class ParticleSet {
     concentration_gradient.set_active(false);
     position_divergence.set_active(false);
     concentration.set_active(false);
+    solute.set_active(false);
+    solute_rate.set_active(false);
+    solute0.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -68,6 +72,11 @@ class ParticleSet {
   Field<Mat<D>> sps_stress{"sps_stress", "Pa", kImaged};
   // Implicit viscosity only: the viscous acceleration of the last solve, the next solve's warm start.
   Field<Vec<D>> viscous_acceleration{"viscous_acceleration", "m/s^2", kSorted | kCheckpoint};
+  // A solute carried by the fluid particles (a drug: fluid/solute_diffusion.hpp), its rate of the
+  // last evaluation and its value at the start of the step.
+  Field<double> solute{"solute", "mol/m^3", kState};
+  Field<double> solute_rate{"solute_rate", "mol/(m^3*s)", kSorted};
+  Field<double> solute0{"solute_start", "mol/m^3", kSorted | kCheckpoint};
 
   FieldRegistry registry;
   std::size_t n_real = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/rates.hpp"
+#include "fluid/solute_diffusion.hpp"
 #include "fluid/parallel.hpp"
 
 #include <cmath>
@@ -89,6 +90,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool xsph = model.xsph_epsilon != 0.0;
   const bool diagnose = model.shifting || model.concentration;
   const bool continuity = model.density == DensityModel::continuity;
+  const bool solute = model.solute;
   // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
   // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
   const bool kernel_walls = model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
@@ -118,7 +120,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     const double p_over_rho2_i = p_rho2[i], inv_rho_i = inv_rho[i];
     Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero(), grad_c = Vec<D>::Zero();
     double divergence = 0.0, conc = fi ? p.mass[i] * inv_rho_i * W.value(0.0) : 0.0;
-    double drho = 0.0, mu_max_i = 0.0;
+    double drho = 0.0, mu_max_i = 0.0, dsolute = 0.0;
+    const double c_i = solute ? p.solute[i] : 0.0;
     std::uint64_t pairs_i = 0;
 
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
@@ -191,6 +194,10 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       }
       if (sps && fi && fj)
         acc += m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
+      if (solute && fi && fj) {
+        const double inv_r2_visc = eta2 == eta2_monaghan ? inv_r2_eta2 : 1.0 / (r2 + eta2);
+        dsolute += solute::laplacian_term(m_j * inv_rho[j], c_i, p.solute[j], r_dot_gradW, inv_r2_visc);
+      }
       if (xsph && fi && fj) xsph_sum -= xsph_weight(model.xsph_epsilon, m_j, rho_i, p.density[j], W.value(rr)) * vij;
       if (diagnose && fi) {  // Eq. 4-11, 4-15 and the kernel sum, walls included
         const double V_j = m_j * inv_rho[j];
@@ -212,6 +219,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     }  // a wall's position_rate is its body's: the owner sets it
     p.acceleration[i] = acc;
     p.density_rate[i] = continuity ? drho : 0.0;
+    if (solute) p.solute_rate[i] = fi ? model.solute_diffusivity * dsolute : 0.0;
     if (model.shifting) {
       p.concentration_gradient[i] = grad_c;
       p.position_divergence[i] = fi ? divergence : static_cast<double>(D);

@@ -38,6 +38,9 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
   p_.position_divergence.set_active(m_.shifting);
   p_.concentration.set_active(m_.shifting || m_.concentration);
   p_.viscous_acceleration.set_active(m_.implicit_viscosity);
+  p_.solute.set_active(m_.solute);
+  p_.solute_rate.set_active(m_.solute);
+  p_.solute0.set_active(m_.solute);
   if (m_.implicit_viscosity && m_.integrator != IntegratorKind::symplectic)
     throw std::invalid_argument("implicit viscosity needs the symplectic integrator");
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::artificial)

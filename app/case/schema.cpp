@@ -133,6 +133,15 @@ std::vector<KeySpec> build_schema() {
   s.push_back(simple("fluid.hydrostatic_start", ValueKind::boolean, "true", "Start with the hydrostatic density of the fluid column under gravity."));
 
   s.push_back(vector("gravity", dim::acceleration, "m/s^2", "0", "Gravity (conservative; balanced by hydrostatic pressure)."));
+  constexpr Dimension kMolar{{-3, 0, 0, 1, 0}};
+  s.push_back(optional(section("solute", "A solute (a drug) carried by the fluid particles, with molecular diffusion dC/dt = D lap C (Cleary & Monaghan 1999); walls exchange none. Written to the snapshots as `solute`.")));
+  s.push_back(non_negative(quantity("solute.diffusivity", dim::kinematic_viscosity, "m^2/s", "0 m^2/s", "Molecular diffusivity D (lidocaine in skin: 1.38e-8 m^2/s, dissertation Table 3-1).")));
+  s.push_back(non_negative(quantity("solute.initial", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration inside solute.region (42.67 mol/m^3 at the needle, Table 3-1).")));
+  s.push_back(non_negative(quantity("solute.background", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration elsewhere.")));
+  s.push_back(optional(section("solute.region", "Box of the initial concentration; default: all fluid.")));
+  s.push_back(vector("solute.region.min", dim::length, "m", "", "Lower corner."));
+  s.push_back(vector("solute.region.max", dim::length, "m", "", "Upper corner."));
+
   s.push_back(section("body_force", "Driving body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase)."));
   s.push_back(vector("body_force.mean", dim::acceleration, "m/s^2", "0", "Mean part (a pressure gradient over density)."));
   s.push_back(vector("body_force.amplitude", dim::acceleration, "m/s^2", "0", "Oscillating part."));
@@ -235,7 +244,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

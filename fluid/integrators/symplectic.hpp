@@ -7,6 +7,7 @@
 //              rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -dt D'/rho'
 // (xdot - v is the XSPH correction, Eq. 3-8). Walls keep their prescribed velocity and move by their
 // position_rate; their density follows continuity (dynamic boundary, section 4.5.2), floored at rho0.
+// A solute (fluid/solute_diffusion.hpp) advances by the midpoint rule with the same two evaluations.
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -28,6 +29,10 @@ void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
     p.position0[i] = p.position[i];
     p.velocity0[i] = p.velocity[i];
     p.density0[i] = p.density[i];
+    if (m.solute) {
+      p.solute0[i] = p.solute[i];
+      p.solute[i] += 0.5 * dt * p.solute_rate[i];
+    }
     p.position[i] += 0.5 * dt * p.position_rate[i];
     if (p.is_fluid(i)) p.velocity[i] += 0.5 * dt * p.acceleration[i];
     if (continuity) {
@@ -60,6 +65,7 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
       p.position[i] = p.position0[i] + dt * p.position_rate[i];
       if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
     }
+    if (m.solute) p.solute[i] = p.solute0[i] + dt * p.solute_rate[i];  // midpoint rule
     if (continuity) {
       const double eps = -p.density_rate[i] / p.density[i] * dt;
       double rho = p.density0[i] * (2.0 - eps) / (2.0 + eps);

@@ -43,6 +43,8 @@ void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
       if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
       p.density[i] = rho;
     }
+    // A solute diffuses: forward Euler every step (leapfrog is unstable for diffusion, see above).
+    if (m.solute) p.solute[i] += dt * p.solute_rate[i];
     p.velocity0[i] = v_n;
     p.density0[i] = rho_n;
   }
