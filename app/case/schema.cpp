@@ -244,7 +244,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

@@ -27,10 +27,16 @@ namespace {
 // porosity (reference/porous_kozeny_carman_ergun.csv, interpolated). Kozeny-Carman describes packed
 // spheres, not this matrix, so the ratio is reported, not held to a tolerance; what is held: the
 // pores are open (K above a tenth of Kozeny-Carman; sealed throats give ~0) and the force balance.
+//
+// sphere_array (3D, one sphere of radius a per periodic cube): the drag coefficient
+// F/(6 pi mu a U) with F = rho g L^3, against Hasimoto (1959) as extended by Sangani & Acrivos
+// (1982, Int. J. Multiphase Flow 8:343, Eq. 4.8 for the simple cubic array):
+//   1 / (1 - 1.7601 c^(1/3) + c - 1.5593 c^2 + 3.9799 c^(7/3) - 3.0734 c^(8/3)),  c = solid fraction,
+// accurate to better than 1 % for c <= 0.2 (their Table 2).
 template <int D>
 class CylinderArray final : public Monitor<D> {
  public:
-  CylinderArray(const Scene<D>& s, bool darcy) : darcy_(darcy) {
+  CylinderArray(const Scene<D>& s, bool darcy, bool spheres = false) : darcy_(darcy), spheres_(spheres) {
     const auto& m = s.solver->model();
     const fluid::Vec<D> f = m.body_force.scale * m.body_force.mean;
     g_ = f.norm();
@@ -52,6 +58,16 @@ class CylinderArray final : public Monitor<D> {
     tol_ = s.validation->tolerance;
     force_tol_ = s.validation->force_tolerance.value_or(tol_);
     end_ = s.run.end_time;
+    if (spheres_) {
+      if (D != 3 || s.obstacle_bodies.size() != 1)
+        throw std::runtime_error("validation: sphere_array needs a 3D periodic cell with one obstacle");
+      radius_ = std::cbrt(3.0 * s.solid_volume / (4.0 * std::numbers::pi));
+      const double c = phi_;
+      reference_ = 1.0 / (1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c + 3.9799 * std::pow(c, 7.0 / 3.0) -
+                          3.0734 * std::pow(c, 8.0 / 3.0));
+      if (c > 0.2) throw std::runtime_error("validation: sphere_array: the dilute expansion holds for solid fractions <= 0.2");
+      return;
+    }
     if (s.validation->reference.empty()) throw std::runtime_error("validation: cylinder_array needs validation.reference");
     std::vector<std::pair<double, double>> table;
     for (const auto& row : read_reference_csv(s.validation->reference)) table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
@@ -107,6 +123,14 @@ class CylinderArray final : public Monitor<D> {
                       balance <= force_tol_});
       return rows;
     }
+    if (spheres_) {
+      const double k = rho_ * g_ * cell_ / (6.0 * std::numbers::pi * mu_ * radius_ * U);
+      const double e = std::abs(k / reference_ - 1.0);
+      return {{fmt::format("drag F/(6 pi mu a U) error, phi = {:.3f} (measured {:.4g})", phi_, k), e,
+               fmt::format("Hasimoto 1959 / Sangani & Acrivos 1982: {:.4g}", reference_), tol_, e <= tol_},
+              {"obstacle force vs body force on the fluid (steady)", balance, "1 (force balance)", force_tol_,
+               balance <= force_tol_}};
+    }
     const double drag = rho_ * g_ * L2_ / (mu_ * U);
     const double e = std::abs(drag / reference_ - 1.0);
     std::vector<MetricRow> rows;
@@ -125,7 +149,8 @@ class CylinderArray final : public Monitor<D> {
   fluid::Vec<D> dir_;
   double g_ = 0, cell_ = 0, L2_ = 0, phi_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, force_tol_ = 0, end_ = 0, last_ = -1;
   double reference_ = 0, u_sum_ = 0, balance_sum_ = 0, grain_diameter_ = 0;
-  bool darcy_ = false;
+  bool darcy_ = false, spheres_ = false;
+  double radius_ = 0.0;
   int n_ = 0;
   std::vector<int> bodies_;
 };
@@ -136,6 +161,14 @@ template <int D>
 std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene, bool darcy) {
   return std::make_unique<CylinderArray<D>>(scene, darcy);
 }
+
+template <int D>
+std::unique_ptr<Monitor<D>> make_sphere_array_monitor(const Scene<D>& scene) {
+  return std::make_unique<CylinderArray<D>>(scene, false, true);
+}
+
+template std::unique_ptr<Monitor<2>> make_sphere_array_monitor<2>(const Scene<2>&);
+template std::unique_ptr<Monitor<3>> make_sphere_array_monitor<3>(const Scene<3>&);
 
 template std::unique_ptr<Monitor<2>> make_cylinder_array_monitor<2>(const Scene<2>&, bool);
 template std::unique_ptr<Monitor<3>> make_cylinder_array_monitor<3>(const Scene<3>&, bool);

@@ -37,6 +37,8 @@ std::unique_ptr<Monitor<D>> make_stenosis_monitor(const Scene<D>& scene);  // st
 template <int D>
 std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene, bool darcy);  // cylinder_array_monitor.cpp
 template <int D>
+std::unique_ptr<Monitor<D>> make_sphere_array_monitor(const Scene<D>& scene);  // cylinder_array_monitor.cpp
+template <int D>
 std::unique_ptr<Monitor<D>> make_diffusion_erfc_monitor(const Scene<D>& scene);  // diffusion_erfc_monitor.cpp
 
 }  // namespace hemosph::app

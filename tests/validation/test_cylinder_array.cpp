@@ -19,6 +19,12 @@ TEST(CylinderArray, DragWithinFivePercentAtSolidFractions01To06) {
   }
 }
 
+TEST(SphereArray, PeriodicStokesDragWithinFivePercent) {
+  // One sphere per periodic cube at solid fraction 0.05 (a = 3.7 spacings in the quick variant):
+  // Hasimoto's periodic-array drag factor 2.50 (measured 2.513, 0.6 %).
+  expect_quick_case_passes("sphere_array_hasimoto_3d", 2);
+}
+
 TEST(CylinderArray, MorrisLatticeAtReynoldsOne) { expect_quick_case_passes("cylinder_lattice_morris1997_2d", 3); }
 
 TEST(CylinderArray, ObstacleParticlesSealNothingAndFluidStaysOut) {
