@@ -2,7 +2,8 @@
 // Checkpoint and restart: a run to 2T, and a run to T continued from its checkpoint to 2T, end in
 // the same state bit for bit (same thread count: the checkpoint carries the cell grid, so every sum
 // runs in the same order) and write the same probe rows, for a 2D cavity with a sliding lid, the
-// same with implicit viscosity, and the quick 75 % stenosis (vessel probes, flow-rate controller).
+// same with implicit viscosity, the quick 75 % stenosis (vessel probes, flow-rate controller) and a
+// porous matrix carrying a diffusing solute.
 // Broken checkpoints are refused with a message naming the file.
 #include <gtest/gtest.h>
 
@@ -56,6 +57,7 @@ Final run(const std::string& case_file, std::vector<std::string> sets, double en
     for (int a = 0; a < D; ++a) f.state.push_back(p.position[i][a]);
     for (int a = 0; a < D; ++a) f.state.push_back(p.velocity[i][a]);
     f.state.push_back(p.density[i]);
+    if (p.solute.active()) f.state.push_back(p.solute[i]);
   }
   std::ifstream in(dir / "probes.csv");
   for (std::string line; std::getline(in, line);)
@@ -96,6 +98,24 @@ TEST(Restart, ImplicitViscosityContinuesBitForBit) {
 TEST(Restart, StenosisContinuesBitForBit) {
   expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_quick.yaml",
                              {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
+}
+
+TEST(Restart, PorousMatrixWithSoluteContinuesBitForBit) {
+  // Obstacle grains (one body) and a diffusing solute: the solute is part of the checkpointed state.
+  const fs::path dir = fs::temp_directory_path() / "hemosph_test_restart" / "porous_case";
+  fs::create_directories(dir);
+  const fs::path file = dir / "porous_solute.yaml";
+  std::ofstream(file) << R"(dimension: 2
+domain: {min: [0 mm, 0 mm], max: [0.8 mm, 0.8 mm], periodic: [x, y]}
+porous_matrix: {porosity: 0.5, grain_radius: 80 um, gap: 30 um, seed: 3}
+particles: {spacing: 10 um, smoothing_ratio: 1.0, kernel: quintic}
+fluid: {density: 1000 kg/m^3, kinematic_viscosity: 1.0e-6 m^2/s}
+body_force: {mean: [1.0e-4 m/s^2, 0]}
+solute: {diffusivity: 1e-8 m^2/s, initial: 42.67 mol/m^3, region: {min: [0 mm, 0 mm], max: [0.4 mm, 0.8 mm]}}
+output: {interval: 0.2 ms, probe_interval: 0.1 ms}
+time: {end: 1 ms}
+)";
+  expect_restart_is_exact<2>(file.string(), {}, 1e-3);
 }
 
 TEST(Restart, BrokenCheckpointsAreRefused) {
