@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <csignal>
 #include <cmath>
 #include <filesystem>
@@ -81,6 +82,63 @@ void check_density_band(const Scene<D>& s) {
         s.solver->time(), s.solver->step_count(), p.id[i]);
   }
 }
+
+// Geometric growth of the top fluid speed, step after step: the signature of a numerical
+// instability (an explicit viscous step beyond its limit grows a checkerboard mode by a fixed factor
+// each step). A physical flow changes by a small fraction per step (the force limit bounds a dt).
+// Names the fastest particle and, when a time-step factor is above its measured stable value
+// (docs/stability.md), that factor.
+template <int D>
+struct GrowthWatch {
+  double last = 0.0;
+  int streak = 0;
+  std::deque<double> window;  // top speeds of the last 10 steps (from step 2)
+  void check(const Scene<D>& s) {
+    const auto& p = s.solver->particles();
+    double vmax = 0.0;
+    std::size_t imax = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.is_fluid(i) && p.velocity[i].squaredNorm() > vmax) vmax = p.velocity[i].squaredNorm(), imax = i;
+    vmax = std::sqrt(vmax);
+    // From rest a flow grows like t or t^2 (a steady or a ramping force), a ratio ((n+1)/n)^2 per
+    // step at step n: growth counts only beyond both that (cubed, for margin) and growth_factor.
+    const double n = static_cast<double>(s.solver->step_count());
+    const bool counting = n >= 2;
+    const double allowed = counting ? std::max(s.run.growth_factor, std::pow(n / (n - 1.0), 3)) : 0.0;
+    const bool growing = counting && last > 0.0 && vmax > allowed * last;
+    streak = growing ? streak + 1 : 0;
+    last = vmax;
+    // Also a jump by 100x within 10 steps, however irregular (an instability whose growth slows the
+    // time step through the artificial-viscosity term of the acoustic limit).
+    bool jump = false;
+    if (counting) {  // from rest even a t^2 start gains only 36x from step 2 to 12
+      window.push_back(vmax);
+      if (window.size() > 10) window.pop_front();
+      const double low = *std::min_element(window.begin(), window.end());
+      jump = window.size() == 10 && low > 0.0 && vmax > 100.0 * low;
+    }
+    if (streak < s.run.growth_steps && !jump) return;
+    const auto& m = s.solver->model();
+    std::string why = "likely cause: a time step beyond the stability limit of the scheme";
+    const auto stable = fluid::measured_stable_factors(m.integrator);
+    if (!m.implicit_viscosity && m.viscosity != fluid::ViscosityModel::artificial && m.cfl_viscous > stable.viscous)
+      why = fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme with "
+                        "explicit viscosity (docs/stability.md)",
+                        m.cfl_viscous, stable.viscous, m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic");
+    else if (m.cfl_acoustic > stable.acoustic)
+      why = fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
+                        "(docs/stability.md)",
+                        m.cfl_acoustic, stable.acoustic, m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic");
+    throw fluid::SimulationError(
+        fmt::format("numerical instability: the fastest fluid particle (id {} at ({}) m, {:.3g} m/s) {}; {}", p.id[imax],
+                    position_text(p.position[imax]), vmax,
+                    jump ? std::string("is 100x faster than the fastest particle 10 steps ago")
+                         : fmt::format("sped up by more than {:g}x in each of the last {} steps (checks.growth_factor)",
+                                       s.run.growth_factor, streak),
+                    why),
+        s.solver->time(), s.solver->step_count(), p.id[imax]);
+  }
+};
 
 // Fluid beyond a vessel's wall surface (more than half a spacing past R(x)): it has penetrated the
 // wall particles, which the domain check (the box around the vessel) would only see much later.
@@ -267,6 +325,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
 
   try {
     if (!resumed) sample_all(true);
+    GrowthWatch<D> growth;
     while (solver.time() < T - eps) {
       double t_next = std::min(T, static_cast<double>(k_probe) * s.run.probe_interval);
       t_next = std::min(t_next, static_cast<double>(k_out) * s.run.output_interval);
@@ -290,6 +349,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       if (s.run.target_flow_rate) steer_flow_rate(s, last_dt);
       check_density_band(s);
       check_inside_vessel(s);
+      growth.check(s);
       sample_all(false);
       if (opt.progress && std::chrono::duration<double>(Clock::now() - last_print).count() > (tty ? 0.5 : 10.0)) {
         progress(false);

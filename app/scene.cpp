@@ -71,6 +71,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.run.max_steps = r.integer("time.max_steps");
   S.run.density_band = r.quantity("checks.density_band");
   S.run.dt_floor = r.quantity("checks.dt_floor");
+  S.run.growth_factor = r.quantity("checks.growth_factor");
+  S.run.growth_steps = static_cast<int>(r.integer("checks.growth_steps"));
 
   // Resolution, then the geometry it is built at.
   m.dp = r.quantity("particles.spacing");

@@ -26,6 +26,8 @@ struct RunSettings {
   long max_steps = 0;
   double density_band = 0.2;
   double dt_floor = 1e-4;  // of the first step's limit
+  double growth_factor = 1.3;  // per-step growth of the top speed that, sustained, stops the run
+  int growth_steps = 6;
   int axial_bins = 4;                        // vessel probes
   // Flow-rate target (vessels): flow rate at the mean forcing, and the controller's time constant.
   std::optional<double> target_flow_rate;

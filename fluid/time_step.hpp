@@ -32,6 +32,17 @@ struct TimeStepLimits {
   }
 };
 
+// The largest time-step factors measured stable (tools/stability_map.py, docs/stability.md): the
+// symplectic scheme ran at every acoustic factor up to the schema's 1.0 (hydrostatic column) and
+// at cfl_viscous 0.5, not 0.6 (start-up Poiseuille, explicit viscosity); Verlet at cfl_acoustic 0.4
+// (not 0.6) and cfl_viscous 0.5 (not 0.6), its own halving of both limits included.
+struct StableFactors {
+  double acoustic, viscous;
+};
+inline StableFactors measured_stable_factors(IntegratorKind k) {
+  return k == IntegratorKind::verlet ? StableFactors{0.4, 0.5} : StableFactors{1.0, 0.5};
+}
+
 template <int D>
 TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, double max_force, double nu_max) {
   TimeStepLimits L;

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, coupling (default suite);
+# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, stability, coupling (default suite);
 # full (long validations, excluded by scripts/test.sh).
 include(GoogleTest)
 
@@ -30,6 +30,9 @@ set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREAD
 # The sanitizer build and a short libFuzzer run (builds build-fuzz/ with clang): ctest -L sanitize.
 add_test(NAME sanitize_and_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 30)
 set_tests_properties(sanitize_and_fuzz PROPERTIES LABELS "full;sanitize" TIMEOUT 3600)
+
+# Stability where methods fail: a quick subset in the default suite (label stability).
+hemosph_test(test_stability stability stability/test_stability.cpp)
 
 # Red blood cells (bodies/cells): membrane forces, the Bullet cell, stretching.
 hemosph_test(test_cells cells bodies/test_membrane_terms.cpp bodies/test_red_blood_cell.cpp bodies/test_rbc_stretch_case.cpp

@@ -215,6 +215,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "", "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."), 1, 10000), "vessel.length / (2 dp), at least 4"));
   s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
   s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
+  s.push_back(range(quantity("checks.growth_factor", dim::none, "", "1.3", "Stop if the fastest fluid particle speeds up by more than this factor (and faster than a start from rest, ((n)/(n-1))^3 at step n) in each of checks.growth_steps consecutive steps, or 100x within 10 steps: the geometric growth of a numerical instability, caught before it reaches NaN. A physical flow changes by a small fraction per step."), 1.01, 100.0));
+  s.push_back(range(simple("checks.growth_steps", ValueKind::integer, "6", "Consecutive steps of growth that stop the run."), 2, 1000));
   s.push_back(range(quantity("checks.dt_floor", dim::none, "", "1e-4", "Stop if the stability limit of the step falls below this fraction of its value at the start (an instability feeding on itself)."), 0.0, 1.0));
 
   // Red blood cells (bodies/cells; docs/cells.md): the membrane model, and the cell-only

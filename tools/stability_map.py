@@ -1,0 +1,111 @@
+# SPDX-License-Identifier: MIT
+"""Stability map: where each time integrator and viscosity treatment fails. Runs
+  - start-up Poiseuille (cases/validation/poiseuille_2d.yaml at L/20, sound speed lowered to
+    2.5e-4 m/s so that the viscous limit sets the step) over time.cfl_viscous, symplectic and Verlet,
+    explicit viscosity; and with implicit viscosity over the step as a multiple of the explicit
+    viscous limit (time.max_step);
+  - the hydrostatic column (cases/validation/hydrostatic_2d.yaml at H/40) over time.cfl_acoustic;
+and classifies each run: stable (completed, rows pass), inaccurate (completed, a row failed by
+less than 10x its tolerance), stopped (the run's own checks stopped it, with the reason) or wrong
+(completed with a row 10x or more off: an instability nobody caught).
+Writes docs/stability.csv and the chart docs/stability.png.
+
+Needs Debian's python3-matplotlib (/usr/bin/python3) and a built hemosph:
+  /usr/bin/python3 tools/stability_map.py -o docs/stability.png      (about 3 min on 2 cores)
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def run(case, sets, out):
+    cmd = ["build/hemosph", "run", case, "--out", out]
+    for s in sets:
+        cmd += ["--set", s]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    summary = os.path.join(out, "summary.json")
+    rows = []
+    if os.path.exists(summary):
+        with open(summary) as f:
+            rows = json.load(f).get("validation", {}).get("rows", [])
+    if p.returncode == 3:
+        err = [l for l in p.stderr.splitlines() + p.stdout.splitlines() if "run stopped" in l or "stopped" in l]
+        reason = err[-1] if err else "stopped"
+        kind = "instability" if "numerical instability" in reason else "density" if "density" in reason else "other"
+        return "stopped", kind
+    if p.returncode in (0, 1):
+        ok = all(r.get("pass") or r.get("informational") for r in rows)
+        if ok:
+            return "stable", ""
+        # A failed row within 10x its tolerance is accuracy (e.g. time resolution), not a blow-up.
+        worst = max((r["value"] / r["tolerance"]) for r in rows if r.get("tolerance", 0) > 0 and not r.get("pass"))
+        return ("inaccurate" if worst < 10 else "wrong"), f"worst row {worst:.3g} x tolerance"
+    return "error", p.stderr.strip().splitlines()[-1] if p.stderr.strip() else str(p.returncode)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("-o", "--output", default="docs/stability.png")
+    ap.add_argument("--runs", default="runs/stability_map")
+    args = ap.parse_args()
+    pois = ["particles.spacing=50um", "fluid.sound_speed=2.5e-4m/s", "time.end=0.3s"]
+    hydro = ["particles.spacing=10mm", "time.end=1s"]
+    table = []
+    for integ in ("symplectic", "verlet"):
+        for c in (0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0):
+            out = os.path.join(args.runs, f"visc_{integ}_{c}")
+            res, why = run("cases/validation/poiseuille_2d.yaml", pois + [f"methods.integrator={integ}", f"time.cfl_viscous={c}"], out)
+            table.append(("explicit viscosity, cfl_viscous", integ, c, res, why))
+            print(table[-1], flush=True)
+        for c in (0.2, 0.4, 0.6, 0.8, 1.0):
+            out = os.path.join(args.runs, f"acou_{integ}_{c}")
+            res, why = run("cases/validation/hydrostatic_2d.yaml", hydro + [f"methods.integrator={integ}", f"time.cfl_acoustic={c}"], out)
+            table.append(("acoustic, cfl_acoustic", integ, c, res, why))
+            print(table[-1], flush=True)
+    # Implicit viscosity: the step as a multiple k of the explicit viscous limit 0.125 h^2/nu.
+    dt_visc = 0.125 * (50e-6) ** 2 / 1e-6
+    for k in (1, 10, 100, 1000):
+        out = os.path.join(args.runs, f"implicit_{k}")
+        res, why = run("cases/validation/poiseuille_2d.yaml",
+                       pois + ["methods.implicit_viscosity=true", f"time.max_step={k * dt_visc} s", "time.cfl_acoustic=1.0"], out)
+        table.append(("implicit viscosity, dt / explicit viscous limit", "symplectic", k, res, why))
+        print(table[-1], flush=True)
+
+    csv_path = os.path.splitext(args.output)[0] + ".csv"
+    with open(csv_path, "w", newline="") as f:
+        f.write("# Stability map (tools/stability_map.py): outcome of each run; stopped = the run's checks stopped it\n")
+        w = csv.writer(f)
+        w.writerow(["sweep", "integrator", "factor", "outcome", "stopped_by"])
+        w.writerows(table)
+
+    colours = {"stable": "tab:green", "inaccurate": "tab:olive", "stopped": "tab:orange", "wrong": "tab:red", "error": "k"}
+    sweeps = sorted({(t[0], t[1]) for t in table})
+    fig, ax = plt.subplots(figsize=(9, 3.6))
+    for y, (sweep, integ) in enumerate(sweeps):
+        for t in table:
+            if (t[0], t[1]) != (sweep, integ):
+                continue
+            ax.scatter(t[2], y, s=140, color=colours[t[3]], marker="o" if t[3] == "stable" else "X")
+    ax.set_yticks(range(len(sweeps)))
+    ax.set_yticklabels([f"{s} ({i})" for s, i in sweeps], fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("time-step factor (or multiple of the explicit viscous limit)")
+    for k, c in colours.items():
+        ax.scatter([], [], color=c, label=k, marker="o" if k == "stable" else "X")
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("stable (o) / stopped by the run's checks or wrong (x)")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=120)
+    print(f"wrote {args.output} and {csv_path}")
+
+
+if __name__ == "__main__":
+    main()
