@@ -108,6 +108,17 @@ std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const flui
     n[a] = std::max(1L, std::lround((hi[a] - lo[a]) / pitch));
     sites *= n[a];
   }
+  // The lattice holds a whole number of grains per axis: the solid fraction it reaches can differ
+  // from the target; more than 0.01 off is refused with the radius that would fit.
+  const double reached = static_cast<double>(sites) * grain / box;
+  if (std::abs(reached - solid_fraction) > 0.01) {
+    const double fit = D == 2 ? std::sqrt(solid_fraction * box / (static_cast<double>(sites) * M_PI))
+                              : std::cbrt(3.0 * solid_fraction * box / (4.0 * M_PI * static_cast<double>(sites)));
+    r.fail("porous_matrix.grain_radius",
+           fmt::format("a {} lattice of {} grains of this radius gives porosity {:.3f}, not {:.3f}: use grain_radius "
+                       "{:.4g} m (or a region that holds a whole number of lattice cells)",
+                       D == 2 ? "square" : "cubic", sites, 1.0 - reached, 1.0 - solid_fraction, fit));
+  }
   double spacing = 1e300;
   for (int a = 0; a < D; ++a) spacing = std::min(spacing, (hi[a] - lo[a]) / n[a]);
   if (spacing < 2.0 * R + gap)
@@ -128,7 +139,6 @@ std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const flui
     }
     if (a == D) break;
   }
-  (void)sites;
   return c;
 }
 
