@@ -142,6 +142,21 @@ std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const flui
   return c;
 }
 
+}  // namespace
+
+template <int D>
+std::optional<Needle<D>> read_needle(const CaseReader& r) {
+  if (!r.has("solute.needle")) return std::nullopt;
+  if (r.has("solute.region")) r.fail("solute.needle", "give either solute.region or solute.needle, not both");
+  Needle<D> n;
+  n.tip = to_vec<D>(r.vector("solute.needle.tip"));
+  n.length = r.quantity("solute.needle.length");
+  n.base_radius = 0.5 * r.quantity("solute.needle.base_diameter");
+  return n;
+}
+
+namespace {
+
 template <int D>
 void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
   std::vector<Grain<D>> grains;
@@ -177,12 +192,19 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
     const fluid::Vec<D> hi = r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
     const double phi = r.quantity("porous_matrix.porosity");
     const int wall = static_cast<int>(g.walls.size());
+    const auto needle = read_needle<D>(r);
+    std::size_t in_needle = 0;
     for (const auto& c : porous_matrix_centres<D>(r, dom, R, gap, 1.0 - phi, lo, hi)) {
+      if (needle && needle->contains(c, R + dp)) {  // the needle displaced the tissue
+        ++in_needle;
+        continue;
+      }
       for (const auto& other : grains)
         if (offset(c - other.c).norm() < R + other.R + 2.0 * dp)
           r.fail("porous_matrix", "a grain overlaps a listed obstacle: keep obstacles out of the matrix region");
       grains.push_back({c, R, wall});
     }
+    (void)in_needle;
     bodies::Wall<D> w;
     w.name = "porous_matrix";
     g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
@@ -413,6 +435,8 @@ Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wa
 template struct Geometry<2>;
 template struct Geometry<3>;
 template Geometry<2> read_geometry<2>(const CaseReader&, double, double, int);
+template std::optional<Needle<2>> read_needle<2>(const CaseReader&);
+template std::optional<Needle<3>> read_needle<3>(const CaseReader&);
 template Geometry<3> read_geometry<3>(const CaseReader&, double, double, int);
 
 }  // namespace hemosph::app

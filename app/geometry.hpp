@@ -39,6 +39,23 @@ struct Geometry {
   std::optional<double> peak_speed(double force, double nu) const;
 };
 
+// The microneedle of solute.needle: tip, length and base diameter, axis along +y (2D) / +z (3D).
+template <int D>
+struct Needle {
+  fluid::Vec<D> tip;
+  double length = 0.0, base_radius = 0.0;
+  // Inside the cone (triangle) grown by `margin` sideways and along the axis.
+  bool contains(const fluid::Vec<D>& x, double margin = 0.0) const {
+    const double s = x[D - 1] - tip[D - 1];
+    if (s < -margin || s > length + margin) return false;
+    fluid::Vec<D> lateral = x - tip;
+    lateral[D - 1] = 0.0;
+    return lateral.norm() <= base_radius * std::max(0.0, s) / length + margin;
+  }
+};
+template <int D>
+std::optional<Needle<D>> read_needle(const CaseReader& r);
+
 template <int D>
 Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wall_layers);
 

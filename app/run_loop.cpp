@@ -19,6 +19,7 @@
 #include "app/output/checkpoint.hpp"
 #include "app/output/probe_writer.hpp"
 #include "app/output/snapshot_writer.hpp"
+#include "app/output/drug_crossing_probe.hpp"
 #include "app/output/vessel_probe.hpp"
 #include "app/validation/monitor.hpp"
 #include "fluid/simulation_error.hpp"
@@ -249,6 +250,9 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     vessel = std::make_unique<VesselProbe<D>>(opt.out_dir, s, s.run.axial_bins, s.run.reference_pressure,
                                               cut(&LoopState::last_probe), cut(&LoopState::last_profile));
   if (vessel && resumed) vessel->restore({resumed->peak_pressure, resumed->peak_x, resumed->peak_t}, resumed->last_flow_rate);
+  std::unique_ptr<DrugCrossingProbe<D>> crossing;
+  if (s.solute && s.solute->depth_plane)
+    crossing = std::make_unique<DrugCrossingProbe<D>>(opt.out_dir, s, cut(&LoopState::last_probe));
   for (const auto& note : s.notes) log << "note: " << note << "\n";
 
   s.coupling.publish(solver.particles());
@@ -287,6 +291,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     if (probe_due) {
       probes.write(s, last_dt, last_limit);
       if (vessel) vessel->write_series(s);
+      if (crossing) crossing->write(s);
       last_probe = t;
       while (static_cast<double>(k_probe) * s.run.probe_interval <= t + eps) ++k_probe;
     }
@@ -422,6 +427,13 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     j["vessel"] = {{"peak_wall_pressure_Pa", pk.pressure}, {"peak_wall_pressure_x_m", pk.x}, {"peak_wall_pressure_t_s", pk.t},
                    {"flow_rate_last", vessel->mean_flow_rate()},
                    {"pressure_reference", s.run.reference_pressure ? "outlet bin" : "relative (WCSPH)"}};
+  }
+  if (crossing) {
+    j["drug_crossing"] = {{"depth_plane_m", *s.solute->depth_plane},
+                          {"drug_particles", s.solute->drug_count},
+                          {"below_at_end", crossing->last_below()},
+                          {"fraction_below_at_end", crossing->last_fraction()}};
+    if (auto t = crossing->effective_reached()) j["drug_crossing"]["effective_concentration_reached_s"] = *t;
   }
   if (monitor) {
     nlohmann::json rows = nlohmann::json::array();

@@ -372,24 +372,42 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.fluid_count = p.n_real;
   if (m.solute) {
     const bool box = r.has("solute.region");
+    const auto needle = read_needle<D>(r);
     const fluid::Vec<D> lo = box ? to_vec<D>(r.vector("solute.region.min")) : fluid::Vec<D>::Zero();
     const fluid::Vec<D> hi = box ? to_vec<D>(r.vector("solute.region.max")) : fluid::Vec<D>::Zero();
     if (box)
       for (int a = 0; a < D; ++a)
         if (!(hi[a] > lo[a])) r.fail("solute.region.max", fmt::format("must exceed solute.region.min along {}", axis_name(a)));
     const double inside = r.quantity("solute.initial"), outside = r.quantity("solute.background");
+    std::vector<char> drug(p.n_real, 0);
+    std::size_t drugs = 0;
     for (std::size_t i = 0; i < p.n_real; ++i) {
       bool in = true;
       for (int a = 0; a < D && box; ++a) in = in && p.position[i][a] >= lo[a] && p.position[i][a] <= hi[a];
+      if (needle) in = needle->contains(p.position[i]);
       p.solute[i] = in ? inside : outside;
+      if (needle && in) drug[p.id[i]] = 1, ++drugs;
     }
+    if (needle && drugs == 0)
+      r.fail("solute.needle", "holds no fluid particle at this spacing (is the needle inside the domain?)");
     typename Scene<D>::SoluteStart st;
     st.box = box;
     st.lo.assign(lo.data(), lo.data() + D);
     st.hi.assign(hi.data(), hi.data() + D);
     st.inside = inside;
     st.outside = outside;
+    st.drug = std::move(drug);
+    st.drug_count = drugs;
+    st.depth_plane = r.optional_quantity("solute.depth_plane");
+    st.dose = r.optional_quantity("solute.dose");
+    st.effective = r.optional_quantity("solute.effective_concentration");
+    if (st.depth_plane && !needle)
+      r.fail("solute.depth_plane", "counts drug particles, which start in solute.needle: give the needle");
+    if (st.depth_plane && needle && *st.depth_plane >= needle->tip[D - 1])
+      r.fail("solute.depth_plane", "must lie below the needle's tip");
     S.solute = st;
+    if (needle)
+      S.notes.push_back(fmt::format("needle: {} drug particles at {:g} mol/m^3", drugs, inside));
   }
 
   S.solid_volume = geo.solid_volume;

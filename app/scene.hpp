@@ -78,6 +78,9 @@ struct Scene {
     bool box = false;
     std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)
     double inside = 0.0, outside = 0.0;          // mol/m^3
+    std::vector<char> drug;                      // by particle id: started in the needle
+    std::size_t drug_count = 0;
+    std::optional<double> depth_plane, dose, effective;  // m, mol, mol/m^3
   };
   std::optional<SoluteStart> solute;
 };

@@ -138,9 +138,16 @@ std::vector<KeySpec> build_schema() {
   s.push_back(non_negative(quantity("solute.diffusivity", dim::kinematic_viscosity, "m^2/s", "0 m^2/s", "Molecular diffusivity D (lidocaine in skin: 1.38e-8 m^2/s, dissertation Table 3-1).")));
   s.push_back(non_negative(quantity("solute.initial", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration inside solute.region (42.67 mol/m^3 at the needle, Table 3-1).")));
   s.push_back(non_negative(quantity("solute.background", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration elsewhere.")));
-  s.push_back(optional(section("solute.region", "Box of the initial concentration; default: all fluid.")));
+  s.push_back(optional(section("solute.region", "Box of the initial concentration; default: all fluid (or the needle).")));
   s.push_back(vector("solute.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("solute.region.max", dim::length, "m", "", "Upper corner."));
+  s.push_back(optional(section("solute.needle", "A microneedle holding the drug (instead of solute.region): a cone (3D) or triangle (2D) with its tip at `tip` and its base `length` above it along +y (2D) or +z (3D). The fluid particles inside start at solute.initial and are the drug particles counted by solute.depth_plane; porous-matrix grains are kept out of it (the needle displaced the tissue).")));
+  s.push_back(vector("solute.needle.tip", dim::length, "m", "", "Position of the tip."));
+  s.push_back(positive(quantity("solute.needle.length", dim::length, "m", "600 um", "Needle length (600 um in the dissertation, 3.2.1).")));
+  s.push_back(positive(quantity("solute.needle.base_diameter", dim::length, "m", "400 um", "Diameter (2D: width) of the base.")));
+  s.push_back(optional(quantity("solute.depth_plane", dim::length, "m", "", "Height (y in 2D, z in 3D) of a plane below the needle, e.g. the dermis-fat interface 2 mm under the skin surface: drug_crossing.csv counts the drug particles below it at every probe.")));
+  s.push_back(optional(positive(quantity("solute.dose", Dimension{{0, 0, 0, 1, 0}}, "mol", "", "Drug in the needle (1.072e-9 mol in the study): shared by the drug particles, it turns the count below the plane into a concentration there."))));
+  s.push_back(optional(positive(quantity("solute.effective_concentration", kMolar, "mol/m^3", "", "Minimum effective concentration below the plane (0.004267 mol/m^3, Table 3-1): the summary reports when it is first reached."))));
 
   s.push_back(section("body_force", "Driving body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase)."));
   s.push_back(vector("body_force.mean", dim::acceleration, "m/s^2", "0", "Mean part (a pressure gradient over density)."));
