@@ -301,6 +301,13 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.shifting_A = r.quantity("methods.shifting_coefficient");
   m.shifting_free_surface = r.boolean("methods.shifting_free_surface");
   m.concentration = geo.vessel.has_value();  // the vessel probes report voids
+  if (r.has("porous_medium")) {
+    m.inverse_permeability = 1.0 / r.quantity("porous_medium.permeability");
+    if (r.has("porous_medium.region")) {
+      m.porous_lo = to_vec<D>(r.vector("porous_medium.region.min"));
+      m.porous_hi = to_vec<D>(r.vector("porous_medium.region.max"));
+    }
+  }
   m.solute = r.has("solute");
   m.solute_diffusivity = m.solute ? r.quantity("solute.diffusivity") : 0.0;
   m.lj_strength = r.optional_quantity("methods.lj_strength").value_or(m.c0 * m.c0 / 40.0);

@@ -172,6 +172,10 @@ struct Model {
   bool shifting_free_surface = true;
   bool concentration = false;          // compute C_i = sum_j V_j W_ij (diagnostics: voids)
   bool solute = false;                 // carry a solute concentration (fluid/solute_diffusion.hpp)
+  // Darcy-Brinkman porous medium (fluid/darcy_brinkman.hpp): drag -nu/K v on fluid inside the box.
+  double inverse_permeability = 0.0;   // 1/K, 1/m^2; 0 = none
+  Vec<D> porous_lo = Vec<D>::Constant(-std::numeric_limits<double>::infinity());
+  Vec<D> porous_hi = Vec<D>::Constant(std::numeric_limits<double>::infinity());
   double solute_diffusivity = 0.0;     // its molecular diffusivity D, m^2/s
   bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
   WallModel wall_model = WallModel::dynamic;

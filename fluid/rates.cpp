@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/rates.hpp"
 #include "fluid/solute_diffusion.hpp"
+#include "fluid/darcy_brinkman.hpp"
 #include "fluid/parallel.hpp"
 
 #include <cmath>
@@ -210,6 +211,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     pairs += pairs_i;
     if (fi) {
       acc += model.gravity;
+      if (model.inverse_permeability > 0.0 && in_box<D>(xi, model.porous_lo, model.porous_hi))
+        acc += darcy_drag<D>(vi, mu_i / rho_i, model.inverse_permeability);
       if (model.body_force.applies(xi)) acc += drive;
       max_acc = std::max(max_acc, acc.norm());
       max_mu = std::max(max_mu, mu_max_i);

@@ -60,6 +60,8 @@ TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, 
   }
   // A diffusing solute is explicit whatever the viscosity: the same limit with its diffusivity.
   if (m.solute && m.solute_diffusivity > 0.0) L.viscous = std::min(L.viscous, m.cfl_viscous * m.h * m.h / m.solute_diffusivity);
+  // Darcy drag, explicit: dt nu_max / K < 2, with a factor 4 of margin (it joins the viscous limit).
+  if (m.inverse_permeability > 0.0 && nu_max > 0.0) L.viscous = std::min(L.viscous, 0.5 / (nu_max * m.inverse_permeability));
   L.cap = m.max_step;
   return L;
 }

@@ -176,6 +176,11 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(section("porous_matrix.region", "Box holding the matrix; default: the whole domain.")));
   s.push_back(vector("porous_matrix.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("porous_matrix.region.max", dim::length, "m", "", "Upper corner."));
+  s.push_back(optional(section("porous_medium", "A porous medium as a continuum (Darcy-Brinkman): inside its region the fluid feels the Darcy drag -(mu/K) v, with the fluid's own viscous term as the Brinkman term. For media whose pores cannot be resolved; K of a resolved matrix comes from the darcy_permeability measurement.")));
+  s.push_back(positive(quantity("porous_medium.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "", "Darcy permeability K (skin: 1e-17 m^2, Table 3-1).")));
+  s.push_back(optional(section("porous_medium.region", "Box of the medium; default: all fluid.")));
+  s.push_back(vector("porous_medium.region.min", dim::length, "m", "", "Lower corner."));
+  s.push_back(vector("porous_medium.region.max", dim::length, "m", "", "Upper corner."));
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
   s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
@@ -253,7 +258,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Diffusion of a solute carried by the fluid particles (fluid/solute_diffusion.hpp) against the
+// Darcy-Brinkman medium (fluid/darcy_brinkman.hpp) against the exact channel profile, and
+// diffusion of a solute carried by the fluid particles (fluid/solute_diffusion.hpp) against the
 // exact periodic slab solution: the quick case within 1 % of the step, the amount conserved to
 // round-off, and second-order convergence of the largest error from 50 um to 25 um.
 #include <gtest/gtest.h>
@@ -18,4 +19,10 @@ TEST(SoluteDiffusion, SecondOrderInTheSpacing) {
   std::printf("  max error %.3g -> %.3g: order %.2f\n", coarse.rows[0].value, fine.rows[0].value, order);
   // Measured 2.0 (0.47 % -> 0.12 %); the Laplacian of Cleary & Monaghan on a lattice is second order.
   EXPECT_GT(order, 1.7);
+}
+
+TEST(DarcyBrinkman, ChannelProfileMatchesBrinkman) {
+  // Da = 0.01: Darcy plug with Brinkman wall layers of sqrt(K) = 50 um; measured 0.52 % (10 um),
+  // 1.8 % (20 um) of the Darcy speed at worst.
+  expect_quick_case_passes("brinkman_channel_2d", 2);
 }
