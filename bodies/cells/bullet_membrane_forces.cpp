@@ -70,8 +70,7 @@ void MembraneDashpots::addScaledExplicitForce(btScalar scale, TVStack& force) {
   double rz = dot(r_, z_);
   // 1e-10 of the right side, or round-off of impulses (pg um/us) at rest, whichever is larger.
   const double stop = std::max(1e-20 * dot(b_, b_), 1e-28 * n);
-  iterations_ = 0;
-  while (dot(r_, r_) > stop && iterations_ < 1000) {
+  for (int iteration = 0; dot(r_, r_) > stop && iteration < 1000; ++iteration) {
     apply_jacobian(p_, ap_);
     for (int i = 0; i < n; ++i) ap_[i] = mass_[i] * p_[i] - dt * ap_[i];
     const double alpha = rz / dot(p_, ap_);
@@ -83,7 +82,6 @@ void MembraneDashpots::addScaledExplicitForce(btScalar scale, TVStack& force) {
     const double rz_new = dot(r_, z_);
     for (int i = 0; i < n; ++i) p_[i] = z_[i] + (rz_new / rz) * p_[i];
     rz = rz_new;
-    ++iterations_;
   }
   for (int i = 0; i < n; ++i) force[b.m_nodes[i].index] = bt(mass_[i] * x_[i]);
 }

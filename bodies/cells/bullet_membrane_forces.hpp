@@ -84,13 +84,11 @@ class MembraneDashpots final : public SingleBodyForce {
   }
   double gamma() const { return gamma_; }
   void set_gamma(double gamma) { gamma_ = gamma; }
-  int last_iterations() const { return iterations_; }
 
  private:
   void apply_jacobian(const Positions& w, Positions& out) const;  // out = J w (dashpot forces)
   std::vector<std::array<int, 2>> edges_;
   double gamma_;
-  int iterations_ = 0;
   mutable Positions e_, v_, b_, x_, r_, z_, p_, ap_;
   std::vector<double> mass_;
 };

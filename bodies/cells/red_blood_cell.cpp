@@ -238,33 +238,25 @@ CellMeasures RedBloodCell::measure(const Eigen::Vector3d& axis, const Eigen::Vec
   m.centroid = Eigen::Vector3d::Zero();
   for (const auto& p : x) m.centroid += p;
   m.centroid /= static_cast<double>(x.size());
+  // Extent of the node cloud along a unit direction.
+  auto extent = [&](const Eigen::Vector3d& d) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& p : x) {
+      const double s = (p - m.centroid).dot(d);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    return hi - lo;
+  };
   const Eigen::Vector3d a = axis.normalized();
-  const Eigen::Vector3d t = normal.cross(a).normalized();
-  double amin = 1e300, amax = -1e300, tmin = 1e300, tmax = -1e300;
-  Eigen::Matrix3d gyration = Eigen::Matrix3d::Zero();
-  for (const auto& p : x) {
-    const Eigen::Vector3d r = p - m.centroid;
-    amin = std::min(amin, r.dot(a));
-    amax = std::max(amax, r.dot(a));
-    tmin = std::min(tmin, r.dot(t));
-    tmax = std::max(tmax, r.dot(t));
-    gyration += r * r.transpose();
-  }
-  m.axial = amax - amin;
-  m.transverse = tmax - tmin;
+  m.axial = extent(a);
+  m.transverse = extent(normal.cross(a).normalized());
   // Deformation index from the two longest principal axes of the node cloud: L along the first,
   // B along the second (extents), DI = (L - B) / (L + B); 0 for the resting disc.
+  Eigen::Matrix3d gyration = Eigen::Matrix3d::Zero();
+  for (const auto& p : x) gyration += (p - m.centroid) * (p - m.centroid).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(gyration);
-  const Eigen::Vector3d e1 = eig.eigenvectors().col(2), e2 = eig.eigenvectors().col(1);
-  double l1 = 1e300, u1 = -1e300, l2 = 1e300, u2 = -1e300;
-  for (const auto& p : x) {
-    const Eigen::Vector3d r = p - m.centroid;
-    l1 = std::min(l1, r.dot(e1));
-    u1 = std::max(u1, r.dot(e1));
-    l2 = std::min(l2, r.dot(e2));
-    u2 = std::max(u2, r.dot(e2));
-  }
-  const double L = u1 - l1, B = u2 - l2;
+  const double L = extent(eig.eigenvectors().col(2)), B = extent(eig.eigenvectors().col(1));
   m.deformation_index = (L - B) / (L + B);
   m.area_ratio = area_->area(x) / area_->rest_area();
   m.volume_ratio = volume_->volume(x) / volume_->rest_volume();

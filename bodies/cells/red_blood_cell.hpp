@@ -82,7 +82,6 @@ class RedBloodCell {
   CellMeasures measure(const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX(),
                        const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ()) const;
   const MembraneMesh& rest() const { return rest_; }
-  const MembraneMesh& topology() const { return rest_; }
   // Sum of all conservative node forces (nN) and the membrane energy (nN um) at the current shape.
   Positions membrane_forces(double* energy = nullptr) const;
 
