@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/run_loop.hpp"
 #include "app/scene.hpp"
 #include "app/validation/time_compression.hpp"
 #include "fluid/time_step.hpp"
@@ -48,16 +49,7 @@ int check_scene(const CaseReader& r, std::ostream& o) {
     ++warnings;
   };
 
-  {
-    const auto stable = fluid::measured_stable_factors(m.integrator);
-    const char* scheme = m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic";
-    if (m.cfl_acoustic > stable.acoustic)
-      warn(fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
-                       "(docs/stability.md)", m.cfl_acoustic, stable.acoustic, scheme));
-    if (!m.implicit_viscosity && m.viscosity != fluid::ViscosityModel::artificial && m.cfl_viscous > stable.viscous)
-      warn(fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme with "
-                       "explicit viscosity (docs/stability.md)", m.cfl_viscous, stable.viscous, scheme));
-  }
+  for (const auto& w : factors_above_stable(m)) warn(w);
   o << fmt::format("case {} ({}), {}D\n", S.run.name, r.file(), D);
   for (const auto& note : S.notes) o << "  note: " << note << "\n";
   const std::size_t n = S.fluid_count + S.boundary_count;

@@ -84,6 +84,26 @@ void check_density_band(const Scene<D>& s) {
   }
 }
 
+}  // namespace
+
+template <int D>
+std::vector<std::string> factors_above_stable(const fluid::Model<D>& m) {
+  const auto stable = fluid::measured_stable_factors(m.integrator);
+  const char* scheme = m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic";
+  std::vector<std::string> out;
+  if (!m.implicit_viscosity && m.viscosity != fluid::ViscosityModel::artificial && m.cfl_viscous > stable.viscous)
+    out.push_back(fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme "
+                              "with explicit viscosity (docs/stability.md)",
+                              m.cfl_viscous, stable.viscous, scheme));
+  if (m.cfl_acoustic > stable.acoustic)
+    out.push_back(fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
+                              "(docs/stability.md)",
+                              m.cfl_acoustic, stable.acoustic, scheme));
+  return out;
+}
+
+namespace {
+
 // Geometric growth of the top fluid speed, step after step: the signature of a numerical
 // instability (an explicit viscous step beyond its limit grows a checkerboard mode by a fixed factor
 // each step). A physical flow changes by a small fraction per step (the force limit bounds a dt).
@@ -119,17 +139,8 @@ struct GrowthWatch {
       jump = window.size() == 10 && low > 0.0 && vmax > 100.0 * low;
     }
     if (streak < s.run.growth_steps && !jump) return;
-    const auto& m = s.solver->model();
-    std::string why = "likely cause: a time step beyond the stability limit of the scheme";
-    const auto stable = fluid::measured_stable_factors(m.integrator);
-    if (!m.implicit_viscosity && m.viscosity != fluid::ViscosityModel::artificial && m.cfl_viscous > stable.viscous)
-      why = fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme with "
-                        "explicit viscosity (docs/stability.md)",
-                        m.cfl_viscous, stable.viscous, m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic");
-    else if (m.cfl_acoustic > stable.acoustic)
-      why = fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
-                        "(docs/stability.md)",
-                        m.cfl_acoustic, stable.acoustic, m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic");
+    const auto above = factors_above_stable(s.solver->model());
+    const std::string why = above.empty() ? "likely cause: a time step beyond the stability limit of the scheme" : above.front();
     throw fluid::SimulationError(
         fmt::format("numerical instability: the fastest fluid particle (id {} at ({}) m, {:.3g} m/s) {}; {}", p.id[imax],
                     position_text(p.position[imax]), vmax,
@@ -475,5 +486,7 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
 
 template RunOutcome run_scene<2>(Scene<2>&, const RunOptions&);
 template RunOutcome run_scene<3>(Scene<3>&, const RunOptions&);
+template std::vector<std::string> factors_above_stable<2>(const fluid::Model<2>&);
+template std::vector<std::string> factors_above_stable<3>(const fluid::Model<3>&);
 
 }  // namespace hemosph::app

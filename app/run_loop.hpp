@@ -39,4 +39,10 @@ struct RunOutcome {
 template <int D>
 RunOutcome run_scene(Scene<D>& scene, const RunOptions& options);
 
+// The time-step factors of the model above their measured stable values (docs/stability.md), one
+// sentence each naming the key, viscous first; empty when none is. `hemosph check` warns with
+// them, and the growth check gives the first as the cause of an instability.
+template <int D>
+std::vector<std::string> factors_above_stable(const fluid::Model<D>& m);
+
 }  // namespace hemosph::app
