@@ -1,34 +1,42 @@
 // SPDX-License-Identifier: MIT
-// A red blood cell (bodies/cells/red_blood_cell.hpp, a Bullet soft body) as a body of the layer,
-// 3D only. Its markers are the membrane vertices, one boundary particle each, with the outward
-// vertex normal and depth 0 (fluid may lie on both sides: the no-slip factor is 1, the plain
-// dynamic-boundary pair). The interior is left empty: the cell's node masses carry the cytoplasm
-// (MembraneModel::mass) and its volume conservation holds the shape; see docs/coupling.md for when a
-// cytoplasm-filled interior is needed instead.
+// Red blood cells (bodies/cells: Bullet soft bodies, a CellPopulation with its cell-cell and
+// cell-wall contact) as one body of the layer, 3D only. Its markers are the membrane vertices of
+// every cell, cell after cell, one boundary particle each, with the outward vertex normal and depth
+// 0 (fluid may lie on both sides: the no-slip factor is 1, the plain dynamic-boundary pair). The
+// interior is left empty: the node masses carry the cytoplasm (MembraneModel::mass) and volume
+// conservation holds the shape; docs/coupling.md says when a cytoplasm-filled interior is needed.
 //
 // Time: the fluid's force on each vertex (N) is a node load held over the fluid step, and the
-// membrane advances in n equal Bullet sub-steps, n = ceil(dt / stable membrane step) (the stable
-// step from RedBloodCell::stable_time_step, re-evaluated each fluid step as the shape changes). The
-// markers then take the vertex positions, and as velocity the sub-step average (x_end - x_start)/dt,
-// so over the next fluid step they move as the membrane did. Momentum: the membrane's internal
-// forces sum to zero, so the cell gains exactly dt times the summed load: what the fluid lost.
-// Units: the cell works in um, us, pg, nN (membrane_units.hpp); this class converts at the border.
+// membranes advance in n equal Bullet sub-steps, n = ceil(dt / stable membrane step) (the smallest
+// limit of the cells and the contact springs, re-evaluated each fluid step as the shapes change).
+// The markers then take the vertex positions, and as velocity the sub-step average
+// (x_end - x_start)/dt, so over the next fluid step they move as the membranes did. Momentum: the
+// membranes' internal forces and the cell-cell contact sum to zero, so the cells gain exactly dt
+// times the summed load (what the fluid lost) plus the wall contact.
+// Units: the cells work in um, us, pg, nN (membrane_units.hpp); this class converts at the border.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
-#include "bodies/cells/red_blood_cell.hpp"
+#include "bodies/cells/cell_population.hpp"
 #include "coupling/body.hpp"
 
 namespace hemosph::coupling {
 
 class CellMarkers final : public Body<3> {
  public:
-  CellMarkers(std::string name, std::unique_ptr<bodies::RedBloodCell> cell, double time_step_safety = 1.0)
-      : Body<3>(std::move(name)), cell_(std::move(cell)), safety_(time_step_safety) {
-    positions_ = cell_->positions();
-    average_velocity_ = cell_->velocities();
+  CellMarkers(std::string name, std::unique_ptr<bodies::CellPopulation> cells, double time_step_safety = 1.0)
+      : Body<3>(std::move(name)), cells_(std::move(cells)), safety_(time_step_safety) {
+    offsets_.assign(1, 0);
+    for (std::size_t c = 0; c < cells_->size(); ++c) offsets_.push_back(offsets_.back() + cells_->cell(c).nodes());
+    positions_ = cells_->positions();
+    average_velocity_.assign(positions_.size(), Eigen::Vector3d::Zero());
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      const auto v = cells_->cell(c).velocities();
+      std::copy(v.begin(), v.end(), average_velocity_.begin() + static_cast<long>(offsets_[c]));
+    }
     normals_.resize(positions_.size());
     update_normals();
   }
@@ -52,45 +60,94 @@ class CellMarkers final : public Body<3> {
   }
 
   void advance(double /*t*/, double dt) override {
-    auto& load = cell_->load();
-    for (std::size_t k = 0; k < load.size() && k < this->marker_forces_.size(); ++k)
-      load[k] = this->marker_forces_[k] / kNanonewton;
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      auto& load = cells_->external_load(c);
+      for (std::size_t i = 0; i < load.size(); ++i) {
+        const std::size_t k = offsets_[c] + i;
+        load[i] = k < this->marker_forces_.size() ? fluid::Vec<3>(this->marker_forces_[k] / kNanonewton)
+                                                  : fluid::Vec<3>::Zero();
+      }
+    }
     const double dt_us = dt / kMicrosecond;
-    const double stable = safety_ * cell_->stable_time_step();
+    const double stable = safety_ * cells_->stable_time_step();
     substeps_ = std::max(1, static_cast<int>(std::ceil(dt_us / stable - 1e-12)));
-    const auto start = cell_->positions();
-    cell_->step(dt_us, substeps_);
-    positions_ = cell_->positions();
+    const auto start = positions_;
+    cells_->step(dt_us, substeps_);
+    positions_ = cells_->positions();
     for (std::size_t k = 0; k < positions_.size(); ++k) average_velocity_[k] = (positions_[k] - start[k]) / dt_us;
     update_normals();
   }
 
   fluid::Vec<3> momentum() const override {
-    const auto v = cell_->velocities();
     fluid::Vec<3> p = fluid::Vec<3>::Zero();
-    for (std::size_t k = 0; k < v.size(); ++k) p += (cell_->node_mass(k) * kPicogram) * v[k];  // um/us = m/s
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      const auto& cell = cells_->cell(c);
+      const auto v = cell.velocities();
+      for (std::size_t k = 0; k < v.size(); ++k) p += (cell.node_mass(k) * kPicogram) * v[k];  // um/us = m/s
+    }
     return p;
   }
 
+  // Checkpoint: every node's position (um) and velocity (um/us), cell after cell.
+  std::vector<double> state() const override {
+    std::vector<double> s;
+    s.reserve(6 * positions_.size());
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      const auto x = cells_->cell(c).positions(), v = cells_->cell(c).velocities();
+      for (std::size_t k = 0; k < x.size(); ++k)
+        for (const auto* q : {&x[k], &v[k]}) s.insert(s.end(), q->data(), q->data() + 3);
+    }
+    return s;
+  }
+  void restore(const std::vector<double>& s) override {
+    if (s.size() != 6 * positions_.size())
+      throw std::runtime_error("checkpoint holds " + std::to_string(s.size() / 6) + " cell nodes, the case " +
+                               std::to_string(positions_.size()));
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      bodies::Positions x(cells_->cell(c).nodes()), v(x.size());
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        const double* q = s.data() + 6 * (offsets_[c] + k);
+        x[k] = Eigen::Vector3d(q[0], q[1], q[2]);
+        v[k] = Eigen::Vector3d(q[3], q[4], q[5]);
+      }
+      cells_->cell(c).set_positions(x);
+      cells_->cell(c).set_velocities(v);
+      std::copy(x.begin(), x.end(), positions_.begin() + static_cast<long>(offsets_[c]));
+      std::copy(v.begin(), v.end(), average_velocity_.begin() + static_cast<long>(offsets_[c]));
+    }
+    update_normals();
+  }
+
   int last_substeps() const { return substeps_; }
-  const bodies::RedBloodCell& cell() const { return *cell_; }
-  bodies::RedBloodCell& cell() { return *cell_; }
+  std::size_t count() const { return cells_->size(); }
+  const bodies::RedBloodCell& cell(std::size_t c = 0) const { return cells_->cell(c); }
+  bodies::RedBloodCell& cell(std::size_t c = 0) { return cells_->cell(c); }
+  const bodies::CellPopulation& cells() const { return *cells_; }
+  // The fluid's force on cell c (N): its markers' forces summed in marker order.
+  fluid::Vec<3> cell_force(std::size_t c) const {
+    fluid::Vec<3> f = fluid::Vec<3>::Zero();
+    for (std::size_t k = offsets_[c]; k < offsets_[c + 1] && k < this->marker_forces_.size(); ++k) f += this->marker_forces_[k];
+    return f;
+  }
 
  private:
   static constexpr double kMetre = 1e-6, kMicrosecond = 1e-6, kNanonewton = 1e-9, kPicogram = 1e-15;
 
-  // Area-weighted vertex normals of the current shape (outward triangles).
+  // Area-weighted vertex normals of the current shapes (outward triangles).
   void update_normals() {
     std::fill(normals_.begin(), normals_.end(), Eigen::Vector3d::Zero());
-    for (const auto& t : cell_->rest().triangles) {
-      const Eigen::Vector3d n = (positions_[t[1]] - positions_[t[0]]).cross(positions_[t[2]] - positions_[t[0]]);
-      for (int v : t) normals_[static_cast<std::size_t>(v)] += n;
-    }
+    for (std::size_t c = 0; c < cells_->size(); ++c)
+      for (const auto& t : cells_->cell(c).rest().triangles) {
+        const std::size_t o = offsets_[c];
+        const Eigen::Vector3d n = (positions_[o + t[1]] - positions_[o + t[0]]).cross(positions_[o + t[2]] - positions_[o + t[0]]);
+        for (int v : t) normals_[o + static_cast<std::size_t>(v)] += n;
+      }
     for (auto& n : normals_) n.normalize();
   }
 
-  std::unique_ptr<bodies::RedBloodCell> cell_;
+  std::unique_ptr<bodies::CellPopulation> cells_;
   double safety_;
+  std::vector<std::size_t> offsets_;
   bodies::Positions positions_, average_velocity_;
   std::vector<Eigen::Vector3d> normals_;
   int substeps_ = 0;

@@ -4,16 +4,25 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 namespace hemosph::bodies {
 namespace {
 
-// Spatial hash: a linked list per bucket, buckets = next power of two >= 2 N.
+// Spatial hash: a linked list per bucket, buckets = next power of two >= 2 N. Along a periodic x
+// the bins are the period split into nx >= 3 equal bins of at least the cell size, and bin indices
+// wrap, so the 27 bins around a node hold every node within one cell size of it (minimum image).
 struct SpatialHash {
-  double h;
+  double h, hx, period;
+  int nx = 0;
   std::uint64_t mask;
   std::vector<int> head, next;
-  SpatialHash(const Positions& x, double cell) : h(cell) {
+  SpatialHash(const Positions& x, double cell, double period_x = 0.0) : h(cell), hx(cell), period(period_x) {
+    if (period > 0.0) {
+      nx = static_cast<int>(std::floor(period / cell));
+      if (nx < 3) throw std::invalid_argument("CellContact: the periodic length must hold three contact ranges");
+      hx = period / nx;
+    }
     std::uint64_t b = 1;
     while (b < 2 * x.size()) b <<= 1;
     mask = b - 1;
@@ -26,14 +35,21 @@ struct SpatialHash {
     }
   }
   Eigen::Vector3i coord(const Eigen::Vector3d& p) const {
-    return {static_cast<int>(std::floor(p.x() / h)), static_cast<int>(std::floor(p.y() / h)),
+    return {static_cast<int>(std::floor(p.x() / hx)), static_cast<int>(std::floor(p.y() / h)),
             static_cast<int>(std::floor(p.z() / h))};
   }
-  std::uint64_t key(const Eigen::Vector3i& c) const {
+  std::uint64_t key(Eigen::Vector3i c) const {
+    if (nx > 0) c.x() = ((c.x() % nx) + nx) % nx;
     const std::uint64_t a = static_cast<std::uint64_t>(static_cast<std::int64_t>(c.x())) * 73856093ULL;
     const std::uint64_t b = static_cast<std::uint64_t>(static_cast<std::int64_t>(c.y())) * 19349663ULL;
     const std::uint64_t d = static_cast<std::uint64_t>(static_cast<std::int64_t>(c.z())) * 83492791ULL;
     return (a ^ b ^ d) & mask;
+  }
+  // The separation a - b, by the minimum image along a periodic x.
+  Eigen::Vector3d separation(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    Eigen::Vector3d r = a - b;
+    if (period > 0.0) r.x() -= period * std::round(r.x() / period);
+    return r;
   }
   // Calls fn(j) for every node j in the 27 cells around p (j may repeat bucket-mates of far cells:
   // callers check the distance).
@@ -51,7 +67,7 @@ struct SpatialHash {
 
 std::size_t CellContact::add_forces(const Positions& x, const std::vector<int>& cell_of, Positions& f) const {
   if (x.empty()) return 0;
-  const SpatialHash hash(x, rc_);
+  const SpatialHash hash(x, rc_, period_x_);
   // Gather form: each node sums the pushes of all its partners, in the fixed order of the hash's
   // lists, so the result does not depend on the thread count; the pair force of (i, j) and
   // (j, i) are computed from the same numbers with opposite sign, so the total still cancels. A
@@ -74,7 +90,7 @@ std::size_t CellContact::add_forces(const Positions& x, const std::vector<int>& 
           seen[nseen++] = k;
           for (int j = hash.head[k]; j >= 0; j = hash.next[j]) {
             if (cell_of[j] == cell_of[i]) continue;
-            const Eigen::Vector3d r = x[i] - x[j];
+            const Eigen::Vector3d r = hash.separation(x[i], x[j]);
             const double d2 = r.squaredNorm();
             if (d2 >= rc_ * rc_ || d2 == 0.0) continue;
             const double d = std::sqrt(d2);
@@ -90,11 +106,16 @@ std::size_t CellContact::add_forces(const Positions& x, const std::vector<int>& 
       const Eigen::Vector3d rel = x[i] - w.axis_point;
       const Eigen::Vector3d radial = rel - rel.dot(w.axis) * w.axis;
       const double r = radial.norm();
-      const double gap = w.radius - r;
+      const double gap = w.at(rel.dot(w.axis)) - r;
       if (gap < rc_ && r > 0.0) f[i] -= (k_ * (rc_ - gap) / r) * radial;  // pushes toward the axis
     }
   }
   return pairs;
+}
+
+void CellContact::set_periodic_x(double length) {
+  if (!(length >= 3.0 * rc_)) throw std::invalid_argument("CellContact: the periodic length must hold three contact ranges");
+  period_x_ = length;
 }
 
 double CellContact::min_separation(const Positions& x, const std::vector<int>& cell_of, double probe) {

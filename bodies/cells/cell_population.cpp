@@ -141,7 +141,8 @@ void CellPopulation::step(double dt, int substeps) {
           if ((x_[i].array() >= lo_[o].array()).all() && (x_[i].array() <= hi_[o].array()).all()) near_[i] = 1;
       }
     }
-  if (contact_.has_wall()) std::fill(near_.begin(), near_.end(), 1);  // every node may touch the wall
+  // Every node may touch the wall, or an image of another cell across a periodic boundary.
+  if (contact_.has_wall() || contact_.period_x() > 0.0) std::fill(near_.begin(), near_.end(), 1);
   std::vector<int> owner;
   for (std::size_t i = 0; i < x_.size(); ++i)
     if (near_[i]) {

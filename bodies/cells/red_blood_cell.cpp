@@ -152,6 +152,14 @@ void RedBloodCell::set_velocities(const Positions& v) {
   }
 }
 
+void RedBloodCell::set_positions(const Positions& x) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    auto& node = body_->m_nodes[static_cast<int>(i)];
+    node.m_x = btVector3(x[i].x(), x[i].y(), x[i].z());
+    node.m_q = node.m_x;
+  }
+}
+
 double RedBloodCell::node_mass(std::size_t i) const { return 1.0 / body_->m_nodes[static_cast<int>(i)].m_im; }
 
 Positions& RedBloodCell::load() { return load_->load(); }

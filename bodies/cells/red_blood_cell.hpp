@@ -65,6 +65,8 @@ class RedBloodCell {
   Positions positions() const;   // um
   Positions velocities() const;  // um/us
   void set_velocities(const Positions& v);
+  // Moves every node to x (um), e.g. from a checkpoint; velocities are left as they are.
+  void set_positions(const Positions& x);
   double node_mass(std::size_t i) const;  // pg
   Positions& load();             // external force per node, nN (persists until changed)
   // Dynamic relaxation for quasi-static problems: drag rate c (1/us), 0 = off.

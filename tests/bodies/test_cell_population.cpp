@@ -97,6 +97,62 @@ TEST(CellContact, PairForcesCancelAndRepel) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((f[i] - g[i]).norm(), 1e-14);
 }
 
+TEST(CellContact, PeriodicAlongXMatchesMinimumImageBruteForce) {
+  // Nodes in a periodic box of length 2.2 um along x (not a multiple of the range: the bins are
+  // stretched), positions anywhere in [-3, 5] (cells carry unwrapped coordinates): every pair within
+  // the range by the minimum image is found, with the brute-force force, and the forces still cancel.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-3.0, 5.0), u(0.0, 1.0);
+  const double L = 2.2;
+  hb::Positions x(300);
+  std::vector<int> cell_of(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = Eigen::Vector3d(ux(rng), u(rng), u(rng));
+    cell_of[i] = static_cast<int>(i % 3);
+  }
+  hb::CellContact contact(0.3, 0.1);
+  contact.set_periodic_x(L);
+  hb::Positions f(x.size(), Eigen::Vector3d::Zero());
+  const auto pairs = contact.add_forces(x, cell_of, f);
+  hb::Positions g(x.size(), Eigen::Vector3d::Zero());
+  std::size_t brute = 0, across = 0;
+  Eigen::Vector3d net = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    net += f[i];
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      Eigen::Vector3d r = x[i] - x[j];
+      const double shift = L * std::round(r.x() / L);
+      r.x() -= shift;
+      if (cell_of[i] == cell_of[j] || r.norm() >= 0.3) continue;
+      const Eigen::Vector3d fi = 0.1 * (0.3 - r.norm()) * r.normalized();
+      g[i] += fi;
+      g[j] -= fi;
+      ++brute;
+      if (shift != 0.0) ++across;
+    }
+  }
+  EXPECT_GT(across, 10u);  // the test does exercise pairs across images
+  EXPECT_EQ(pairs, brute);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((f[i] - g[i]).norm(), 1e-14);
+  EXPECT_LT(net.norm(), 1e-14);
+  EXPECT_THROW(contact.set_periodic_x(0.8), std::invalid_argument);  // under three ranges
+}
+
+TEST(CellContact, WallOfVaryingRadiusPushesTowardTheAxis) {
+  // A wall whose radius narrows along x (a throat): a node 0.1 um inside the local radius is pushed
+  // radially inward by k (rc - gap); one further inside than rc feels nothing.
+  hb::CellContact contact(0.3, 0.1);
+  hb::CylinderWall w;
+  w.radius_at = [](double s) { return 5.0 - 0.1 * s; };
+  contact.set_wall(w);
+  const hb::Positions x = {{10.0, 0.0, 3.9}, {0.0, 3.0, 0.0}};  // R(10) = 4: gap 0.1; R(0) = 5: gap 2
+  hb::Positions f(2, Eigen::Vector3d::Zero());
+  contact.add_forces(x, {0, 1}, f);
+  EXPECT_NEAR(f[0].z(), -0.1 * (0.3 - 0.1), 1e-14);
+  EXPECT_NEAR(f[0].x(), 0.0, 1e-15);
+  EXPECT_EQ(f[1].norm(), 0.0);
+}
+
 TEST(CellPopulation, TwoCellsPushedTogetherStayApartAndParallelIsSerial) {
   // Two cells stacked face to face (centres 3 um apart, rims 2.57 um thick), pressed together by
   // 50 pN each and settled by the relaxation drag: contact holds them apart (in contact, not

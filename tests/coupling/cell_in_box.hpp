@@ -64,7 +64,12 @@ inline std::unique_ptr<CellBox> make_cell_box(fluid::ViscosityModel visc, double
   const Eigen::Vector3d centre(6, 6, 6);  // um
   bodies::MembraneModel model;
   model.membrane_viscosity = 0.0;
-  auto rbc = std::make_unique<bodies::RedBloodCell>(bodies::make_evans_fung_mesh(frequency), model, tilt, centre);
+  // One cell: a population of one (its contact has no partner and no wall).
+  auto cells = std::make_unique<bodies::CellPopulation>(bodies::make_evans_fung_mesh(frequency), model,
+                                                        std::vector<bodies::CellPlacement>{{tilt, centre}},
+                                                        bodies::CellContact(0.3, 0.1));
+  const bodies::Positions vertices = cells->cell(0).positions();
+  const bodies::MembraneMesh& mesh = cells->cell(0).rest();
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   for (int i = 0; i < 24; ++i)
@@ -72,14 +77,14 @@ inline std::unique_ptr<CellBox> make_cell_box(fluid::ViscosityModel visc, double
       for (int k = 0; k < 24; ++k) {
         const Vec<3> x((i + 0.5) * m.dp, (j + 0.5) * m.dp, (k + 0.5) * m.dp);
         // Outside the membrane mesh and half a spacing clear of it.
-        if (winding_number(rbc->positions(), rbc->rest(), x / 1e-6) > 0.5) continue;
+        if (winding_number(vertices, mesh, x / 1e-6) > 0.5) continue;
         bool near = false;
-        for (const auto& v : rbc->positions()) near = near || (v - x / 1e-6).norm() < 0.5 * m.dp / 1e-6;
+        for (const auto& v : vertices) near = near || (v - x / 1e-6).norm() < 0.5 * m.dp / 1e-6;
         if (near) continue;
         const auto n = p.add(Kind::fluid, x, m.rho0 * m.dp * m.dp * m.dp, m.rho0, mu);
         for (int a = 0; a < 3; ++a) p.velocity[n][a] = 1e-3 * g(rng);
       }
-  auto body = std::make_unique<coupling::CellMarkers>("cell", std::move(rbc), safety);
+  auto body = std::make_unique<coupling::CellMarkers>("cell", std::move(cells), safety);
   out->cell = body.get();
   const auto seeds = body->seeds();
   out->layer.add_body(std::move(body), seeds, p, m.rho0, mu, m.dp * m.dp * m.dp);
