@@ -5,11 +5,12 @@ add_library(hemosph_app
   case/units.cpp case/schema.cpp case/reader.cpp
   geometry.cpp scene.cpp run_loop.cpp check.cpp validate.cpp
   output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp
-  cells/cell_model.cpp cells/stretch_experiment.cpp
+  cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp
   validation/morris_1997.cpp validation/womersley.cpp validation/monitor.cpp validation/time_compression.cpp
   validation/morris_1997_monitor.cpp validation/hydrostatic_monitor.cpp validation/womersley_monitor.cpp validation/stenosis_monitor.cpp
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp
-  validation/brinkman_channel_monitor.cpp validation/jeffery_monitor.cpp)
+  validation/brinkman_channel_monitor.cpp validation/jeffery_monitor.cpp
+  validation/rbc_capillary_monitor.cpp)
 target_include_directories(hemosph_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hemosph_app PUBLIC hemosph_coupling yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
                       PRIVATE HDF5::HDF5)

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "app/output/cell_flow_probe.hpp"
 #include "app/output/checkpoint.hpp"
 #include "app/output/probe_writer.hpp"
 #include "app/output/snapshot_writer.hpp"
@@ -281,6 +282,11 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
   std::unique_ptr<DrugCrossingProbe<D>> crossing;
   if (s.solute && s.solute->depth_plane)
     crossing = std::make_unique<DrugCrossingProbe<D>>(opt.out_dir, s, cut(&LoopState::last_probe));
+  std::unique_ptr<CellFlowProbe> cells;
+  if constexpr (D == 3)
+    if (s.cells_body >= 0)
+      cells = std::make_unique<CellFlowProbe>(opt.out_dir, s, s.run.snapshots, cut(&LoopState::last_probe),
+                                              solver.step_count());
   for (const auto& note : s.notes) log << "note: " << note << "\n";
 
   s.coupling.publish(solver.particles());
@@ -320,6 +326,8 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       probes.write(s, last_dt, last_limit);
       if (vessel) vessel->write_series(s);
       if (crossing) crossing->write(s);
+      if constexpr (D == 3)
+        if (cells) cells->write(s);
       last_probe = t;
       while (static_cast<double>(k_probe) * s.run.probe_interval <= t + eps) ++k_probe;
     }
@@ -330,6 +338,8 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
     // follow it; with output.snapshots: false a stalled k_out made the next output time 0).
     if ((force && t != last_frame) || t >= static_cast<double>(k_out) * s.run.output_interval - eps) {
       if (snapshots) snapshots->write(solver.particles(), t, solver.step_count());
+      if constexpr (D == 3)
+        if (cells) cells->write_surfaces(t);
       last_frame = t;
       while (static_cast<double>(k_out) * s.run.output_interval <= t + eps) ++k_out;
     }
@@ -465,6 +475,10 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
                           {"below_at_end", crossing->last_below()},
                           {"fraction_below_at_end", crossing->last_fraction()}};
     if (auto t = crossing->effective_reached()) j["drug_crossing"]["effective_concentration_reached_s"] = *t;
+  }
+  if (cells) {
+    j["cells"] = {{"count", s.cell_start_x.size()}, {"mean_deformation_index_at_end", cells->mean_deformation_index()}};
+    if (cells->has_throat()) j["cells"]["passed_throat"] = cells->passed_throat();
   }
   if (monitor) {
     nlohmann::json rows = nlohmann::json::array();

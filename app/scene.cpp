@@ -13,6 +13,8 @@
 #include <numbers>
 
 #include "app/case/vectors.hpp"
+#include "app/cells/cells_in_flow.hpp"
+#include "coupling/cell_markers.hpp"
 #include "app/geometry.hpp"
 #include "app/validation/lubrication.hpp"
 #include "coupling/rigid_body_markers.hpp"
@@ -146,15 +148,17 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     S.run.axial_bins = static_cast<int>(bins);
     S.run.reference_pressure = r.optional_quantity("vessel.reference_pressure");
   }
-  const double cells = ((domain.hi - domain.lo) / radius).prod();
-  if (cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", cells));
+  const double grid_cells = ((domain.hi - domain.lo) / radius).prod();
+  if (grid_cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", grid_cells));
   if (geo.vessel && geo.vessel->s0 > 0.0)
     S.notes.push_back(fmt::format("stenosis: s0 = {:.4g}, throat radius {:.4g} m of {:.4g} m, length {:.4g} m at x = {:.4g} m",
                                   geo.vessel->s0, geo.vessel->throat_radius(), geo.vessel->radius,
                                   geo.vessel->stenosis_length, geo.vessel->center));
 
-  // Fluid.
-  m.rho0 = r.quantity("fluid.density");
+  // Fluid. Inertia scaling (fluid.inertia_scale = s): density x s, driving accelerations / s.
+  const double s_inertia = r.quantity("fluid.inertia_scale");
+  S.inertia_scale = s_inertia;
+  m.rho0 = r.quantity("fluid.density") * s_inertia;
   std::string viscosity = r.optional_text("methods.viscosity").value_or("morris_1997");
   m.viscosity = *fluid::choice_by_name(fluid::kViscosityModels, viscosity);
   // Free bodies: torques need a viscosity that conserves angular momentum (docs/coupling.md).
@@ -172,11 +176,21 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     m.viscosity = fluid::ViscosityModel::monaghan_2005;
     viscosity = "monaghan_2005";
   }
+  // Cells rotate and tank-tread: the same default, but the Morris form stays allowed (a cell's net
+  // torque matters less than a rigid body's; the capillary shape is set by pressure and shear).
+  if (r.has("cells") && !r.has("methods.viscosity") && m.viscosity == fluid::ViscosityModel::morris_1997) {
+    S.notes.push_back("methods.viscosity = monaghan_2005 (central laminar form, angular momentum conserved): the case has cells");
+    m.viscosity = fluid::ViscosityModel::monaghan_2005;
+    viscosity = "monaghan_2005";
+  } else if (r.has("cells") && m.viscosity == fluid::ViscosityModel::morris_1997) {
+    S.notes.push_back("methods.viscosity = morris_1997 with cells: its pair force does not conserve angular momentum, which "
+                      "errs in the torques on rotating bodies (docs/coupling.md); monaghan_2005 does not");
+  }
   const auto nu_in = r.optional_quantity("fluid.kinematic_viscosity");
   const auto mu_in = r.optional_quantity("fluid.dynamic_viscosity");
   if (nu_in && mu_in)
     r.fail("fluid.dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
-  const double nu = nu_in ? *nu_in : mu_in ? *mu_in / m.rho0 : 0.0;
+  const double nu = nu_in ? *nu_in / s_inertia : mu_in ? *mu_in / m.rho0 : 0.0;
   if (m.viscosity != fluid::ViscosityModel::artificial) {
     if (!nu_in && !mu_in)
       r.fail("fluid", "methods.viscosity = " + viscosity + " needs fluid.kinematic_viscosity or fluid.dynamic_viscosity");
@@ -190,15 +204,16 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   if (m.viscosity == fluid::ViscosityModel::artificial && m.artificial_alpha == 0.0)
     r.fail("methods.artificial_alpha", "is zero with methods.viscosity = artificial: the flow would have no viscosity at all");
 
-  m.gravity = to_vec<D>(r.vector("gravity"));
-  m.body_force.mean = to_vec<D>(r.vector("body_force.mean"));
-  m.body_force.amplitude = to_vec<D>(r.vector("body_force.amplitude"));
+  m.gravity = to_vec<D>(r.vector("gravity")) / s_inertia;
+  m.body_force.mean = to_vec<D>(r.vector("body_force.mean")) / s_inertia;
+  m.body_force.amplitude = to_vec<D>(r.vector("body_force.amplitude")) / s_inertia;
   m.body_force.period = r.quantity("body_force.period");
   m.body_force.phase = r.quantity("body_force.phase");
   if (auto file = r.optional_text("body_force.waveform")) {
     if (m.body_force.mean.squaredNorm() > 0.0 || m.body_force.amplitude.squaredNorm() > 0.0)
       r.fail("body_force.waveform", "contradicts body_force.mean / amplitude: give either the waveform or them");
     read_waveform(r, (std::filesystem::path(r.directory()) / *file).string(), m.body_force);
+    for (double& v : m.body_force.table_value) v /= s_inertia;
     const auto dir = r.has("body_force.direction") ? to_vec<D>(r.vector("body_force.direction")) : fluid::Vec<D>::Unit(0);
     if (!(dir.norm() > 0.0)) r.fail("body_force.direction", "must not be the zero vector");
     m.body_force.direction = dir.normalized();
@@ -220,6 +235,22 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
                          K, alpha, alpha * std::sqrt(K), bound,
                          alpha < bound ? fmt::format("the largest factor allowed is {:.4g}", (bound / alpha) * (bound / alpha))
                                        : std::string("this flow is not quasi-steady even uncompressed: no compression is allowed")));
+    // Cells must follow the compressed pulse: their slowest response, the membrane's viscous
+    // relaxation eta_m / mu_s or the elastic response of the cell in the fluid mu D / mu_s
+    // (D = 7.8 um), at most a tenth of the compressed period.
+    if (r.has("cells")) {
+      const double mu_s = r.quantity("cell.shear_modulus");
+      const double t_viscous = r.quantity("cell.membrane_viscosity") / mu_s;
+      const double t_elastic = nu * m.rho0 * 7.8e-6 / mu_s;
+      const double t_cell = std::max(t_viscous, t_elastic);
+      if (K > m.body_force.period / (10.0 * t_cell))
+        r.fail("body_force.time_compression",
+               fmt::format("= {:g} runs the pulse with period {:.3g} s, under 10 times the cells' response time {:.3g} s ({}): "
+                           "the cells could not follow it; the largest factor is {:.4g}",
+                           K, m.body_force.period / K, t_cell,
+                           t_viscous >= t_elastic ? "membrane viscosity / shear modulus" : "plasma viscosity x cell diameter / shear modulus",
+                           m.body_force.period / (10.0 * t_cell)));
+    }
     m.body_force.period /= K;
     for (double& t : m.body_force.table_time) t /= K;
     S.run.time_compression = K;
@@ -292,7 +323,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
                                                          : "body force in a channel, F L^2/(8 nu)";
       if (m.body_force.periodic()) {
         const double omega = 2.0 * std::numbers::pi / m.body_force.period;
-        const double steady = m.body_force.tabulated() ? 0.0 : m.body_force.mean.norm();
+        // (The flow-rate controller's scale multiplies the mean as it does the peak.)
+        const double steady = m.body_force.tabulated() ? 0.0 : m.body_force.scale * m.body_force.mean.norm();
         const double u_inertial = *geo.peak_speed(steady, nu) + (f - steady) / omega;
         if (u_inertial < u) u = u_inertial, how = "body force, steady part + oscillating part F/omega";
       }
@@ -300,6 +332,20 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     } else {
       consider(std::sqrt(f * sc.length), "body force over the fluid extent, sqrt(F L)");
     }
+  }
+  if (s_inertia != 1.0) {
+    if (!(nu > 0.0)) r.fail("fluid.inertia_scale", "needs a physical viscosity (inertia scaling is for creeping flow)");
+    const double re = sc.velocity * sc.length / nu, bound = r.quantity("fluid.max_scaled_reynolds");
+    if (re > bound)
+      r.fail("fluid.inertia_scale",
+             fmt::format("= {:g} lifts the Reynolds number U L / nu to {:.3g} (physical {:.3g}; U = {:.3g} m/s from the {}, "
+                         "L = {:.3g} m), above fluid.max_scaled_reynolds = {:g}: the flow would no longer be creeping; "
+                         "the largest factor allowed is {:.4g}",
+                         s_inertia, re, re / s_inertia, sc.velocity, sc.velocity_source, sc.length, bound,
+                         bound / (re / s_inertia)));
+    S.notes.push_back(fmt::format("inertia scaling {:g}: density {:.4g} kg/m^3, driving accelerations / {:g}; Reynolds "
+                                  "{:.3g} (physical {:.3g})",
+                                  s_inertia, m.rho0, s_inertia, re, re / s_inertia));
   }
   if (auto c = r.optional_quantity("fluid.sound_speed")) {
     m.c0 = *c;
@@ -405,6 +451,27 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     if (r.choice("body_force.region") != "all")
       r.fail(base + ".motion", "free bodies take the driving force on their volume, defined for body_force.region: all only");
     m.track_boundary_force = true;
+  }
+
+  // Red blood cells (3D): placed before the fluid, whose lattice points they displace.
+  std::optional<CellsInFlow> cells;
+  if (r.has("cells")) {
+    if constexpr (D == 2) {
+      r.fail("cells", "red blood cells are 3D bodies (Bullet soft bodies): give dimension: 3");
+    } else {
+      if (m.implicit_viscosity)
+        r.fail("cells", "cells need explicit viscosity (methods.implicit_viscosity: false): the coupling ledger and the "
+                        "membrane loads are taken from the explicit pair terms");
+      if (r.choice("body_force.region") != "all")
+        r.fail("cells", "cells take the driving force on their volume, defined for body_force.region: all only");
+      cells.emplace(read_cells(r, geo, m.dp, s_inertia));
+      for (auto& note : cells->notes) S.notes.push_back(note);
+      m.track_boundary_force = true;
+      auto inner = geo.holds_fluid;
+      const CellsInFlow* c = &*cells;
+      geo.holds_fluid = [inner, c](const fluid::Vec<D>& x) { return inner(x) && !c->displaces(x); };
+      std::erase_if(geo.fluid_points, [c](const auto& fp) { return c->displaces(fp.position); });
+    }
   }
 
   // Particles: fluid lattice lo + (k + 1/2) dp inside the region, hydrostatic density if asked.
@@ -532,6 +599,18 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     if (std::find(geo.obstacle_walls.begin(), geo.obstacle_walls.end(), index) != geo.obstacle_walls.end())
       S.obstacle_bodies.push_back(body);
     for (std::size_t i = first; i < p.n_real; ++i) p.density[i] = start_density(p.position[i], true);
+  }
+  if constexpr (D == 3) {
+    if (cells) {
+      const fluid::Solver<D>* solver = S.solver.get();
+      const double rho0 = m.rho0;
+      // The pressure gradient the driving body force stands for, on each cell's volume.
+      auto drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
+      auto body = std::make_unique<coupling::CellMarkers>("cells", std::move(cells->population), cells->time_step_safety, drive);
+      const auto seeds = body->seeds();
+      for (std::size_t c = 0; c < body->count(); ++c) S.cell_start_x.push_back(body->cell(c).measure().centroid.x() * 1e-6);
+      S.cells_body = S.coupling.add_body(std::move(body), seeds, p, m.rho0, mu, volume);
+    }
   }
   S.boundary_count = p.n_real - S.fluid_count;
 

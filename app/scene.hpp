@@ -73,6 +73,9 @@ struct Scene {
   std::optional<bodies::VesselProfile> vessel;  // for vessel cases
   double solid_volume = 0.0;                     // of the obstacles (area in 2D)
   std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
+  int cells_body = -1;                           // coupling body index of the red blood cells (3D), -1 without
+  std::vector<double> cell_start_x;              // each cell's centroid x at placement (m)
+  double inertia_scale = 1.0;                    // fluid.inertia_scale
   double obstacle_radius = 0.0;                  // of the first listed obstacle, 0 without one
   double grain_radius = 0.0;                     // of the porous matrix, 0 without one
   struct SoluteStart {

@@ -12,11 +12,15 @@
 // The markers then take the vertex positions, and as velocity the sub-step average
 // (x_end - x_start)/dt, so over the next fluid step they move as the membranes did. Momentum: the
 // membranes' internal forces and the cell-cell contact sum to zero, so the cells gain exactly dt
-// times the summed load (what the fluid lost) plus the wall contact.
+// times the summed load (what the fluid lost) plus the wall contact and the drive.
+// Drive: a body force that drives the fluid stands for a pressure gradient G = rho f, which acts on
+// a cell's volume as on the fluid it displaces; the empty interior does not feel it through the
+// particles, so each cell takes G(t) V_cell, shared over its nodes by mass (as for rigid bodies).
 // Units: the cells work in um, us, pg, nN (membrane_units.hpp); this class converts at the border.
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -27,8 +31,10 @@ namespace hemosph::coupling {
 
 class CellMarkers final : public Body<3> {
  public:
-  CellMarkers(std::string name, std::unique_ptr<bodies::CellPopulation> cells, double time_step_safety = 1.0)
-      : Body<3>(std::move(name)), cells_(std::move(cells)), safety_(time_step_safety) {
+  // drive(t): the pressure gradient a driving body force stands for (N/m^3), or empty.
+  CellMarkers(std::string name, std::unique_ptr<bodies::CellPopulation> cells, double time_step_safety = 1.0,
+              std::function<fluid::Vec<3>(double)> drive = {})
+      : Body<3>(std::move(name)), cells_(std::move(cells)), safety_(time_step_safety), drive_(std::move(drive)) {
     offsets_.assign(1, 0);
     for (std::size_t c = 0; c < cells_->size(); ++c) offsets_.push_back(offsets_.back() + cells_->cell(c).nodes());
     positions_ = cells_->positions();
@@ -59,13 +65,20 @@ class CellMarkers final : public Body<3> {
     out.position_rate = out.velocity;
   }
 
-  void advance(double /*t*/, double dt) override {
+  void advance(double t, double dt) override {
+    const fluid::Vec<3> G = drive_ ? drive_(t) : fluid::Vec<3>::Zero();
     for (std::size_t c = 0; c < cells_->size(); ++c) {
+      auto& cell = cells_->cell(c);
       auto& load = cells_->external_load(c);
+      double mass = 0.0;
+      for (std::size_t i = 0; i < load.size(); ++i) mass += cell.node_mass(i);
+      // G V_cell (N) in nN, V from the rest volume (um^3 -> m^3): volume is conserved to < 1 %.
+      const fluid::Vec<3> drive = G * (cell.rest().volume() * 1e-18) / kNanonewton;
       for (std::size_t i = 0; i < load.size(); ++i) {
         const std::size_t k = offsets_[c] + i;
-        load[i] = k < this->marker_forces_.size() ? fluid::Vec<3>(this->marker_forces_[k] / kNanonewton)
-                                                  : fluid::Vec<3>::Zero();
+        load[i] = (k < this->marker_forces_.size() ? fluid::Vec<3>(this->marker_forces_[k] / kNanonewton)
+                                                   : fluid::Vec<3>::Zero()) +
+                  drive * (cell.node_mass(i) / mass);
       }
     }
     const double dt_us = dt / kMicrosecond;
@@ -88,32 +101,33 @@ class CellMarkers final : public Body<3> {
     return p;
   }
 
-  // Checkpoint: every node's position (um) and velocity (um/us), cell after cell.
+  // Checkpoint: every node's position (um), velocity and the markers' velocity over the last step
+  // (um/us), cell after cell: a restart continues bit for bit.
   std::vector<double> state() const override {
     std::vector<double> s;
-    s.reserve(6 * positions_.size());
+    s.reserve(9 * positions_.size());
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       const auto x = cells_->cell(c).positions(), v = cells_->cell(c).velocities();
       for (std::size_t k = 0; k < x.size(); ++k)
-        for (const auto* q : {&x[k], &v[k]}) s.insert(s.end(), q->data(), q->data() + 3);
+        for (const auto* q : {&x[k], &v[k], &average_velocity_[offsets_[c] + k]}) s.insert(s.end(), q->data(), q->data() + 3);
     }
     return s;
   }
   void restore(const std::vector<double>& s) override {
-    if (s.size() != 6 * positions_.size())
-      throw std::runtime_error("checkpoint holds " + std::to_string(s.size() / 6) + " cell nodes, the case " +
+    if (s.size() != 9 * positions_.size())
+      throw std::runtime_error("checkpoint holds " + std::to_string(s.size() / 9) + " cell nodes, the case " +
                                std::to_string(positions_.size()));
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       bodies::Positions x(cells_->cell(c).nodes()), v(x.size());
       for (std::size_t k = 0; k < x.size(); ++k) {
-        const double* q = s.data() + 6 * (offsets_[c] + k);
+        const double* q = s.data() + 9 * (offsets_[c] + k);
         x[k] = Eigen::Vector3d(q[0], q[1], q[2]);
         v[k] = Eigen::Vector3d(q[3], q[4], q[5]);
+        average_velocity_[offsets_[c] + k] = Eigen::Vector3d(q[6], q[7], q[8]);
       }
       cells_->cell(c).set_positions(x);
       cells_->cell(c).set_velocities(v);
       std::copy(x.begin(), x.end(), positions_.begin() + static_cast<long>(offsets_[c]));
-      std::copy(v.begin(), v.end(), average_velocity_.begin() + static_cast<long>(offsets_[c]));
     }
     update_normals();
   }
@@ -147,6 +161,7 @@ class CellMarkers final : public Body<3> {
 
   std::unique_ptr<bodies::CellPopulation> cells_;
   double safety_;
+  std::function<fluid::Vec<3>(double)> drive_;
   std::vector<std::size_t> offsets_;
   bodies::Positions positions_, average_velocity_;
   std::vector<Eigen::Vector3d> normals_;

@@ -18,7 +18,7 @@ hemosph_test(test_fluid fluid
 
 hemosph_test(test_app app
   app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp app/test_restart.cpp app/test_blow_up.cpp
-  app/test_drug_crossing.cpp)
+  app/test_drug_crossing.cpp app/test_inertia_scale.cpp)
 
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)

@@ -126,6 +126,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(choice("fluid.eos", {"tait", "linear"}, "tait", "Equation of state: Tait (Eq. 3-15) or linear (Eq. 3-17)."));
   s.push_back(range(quantity("fluid.gamma", dim::none, "", "7", "Tait exponent."), 1.0, 10.0));
   s.push_back(quantity("fluid.background_pressure", dim::pressure, "Pa", "0 Pa", "Added to the EOS pressure (reporting absolute pressure; Morris's p = c^2 rho is c0^2 rho0)."));
+  s.push_back(range(quantity("fluid.inertia_scale", dim::none, "", "1", "Inertia scaling s for creeping flows: the fluid's density and every cell's mass are multiplied by s and the body force and gravity (accelerations) divided by it, so viscous stresses, pressure gradients, cell mechanics and time stay physical while the Reynolds and Womersley numbers grow by s and sqrt(s); the explicit viscous step grows by s. Valid while the scaled Reynolds number stays below fluid.max_scaled_reynolds (the flow remains Stokes flow; docs/coupling.md)."), 1.0, 1e6));
+  s.push_back(range(quantity("fluid.max_scaled_reynolds", dim::none, "", "0.1", "Largest Reynolds number (by `hemosph check`'s flow scales) that fluid.inertia_scale may reach."), 1e-6, 10.0));
   s.push_back(section("fluid.region", "Box filled with fluid on the lattice; default: the whole domain."));
   s.push_back(computed(vector("fluid.region.min", dim::length, "m", "", "Lower corner of the fluid block."), "domain.min"));
   s.push_back(computed(vector("fluid.region.max", dim::length, "m", "", "Upper corner of the fluid block."), "domain.max"));
@@ -253,6 +255,16 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("cell.mass", dim::mass, "kg", "100 pg", "Mass of the cell with the cytoplasm it carries, shared over the nodes by area.")));
   s.push_back(computed(positive(quantity("cell.time_step", dim::time, "s", "", "Membrane time step.")), "half the explicit stability limit of the membrane at rest"));
 
+  s.push_back(optional(section("cells", "Red blood cells in the fluid (3D): each a Bullet soft body with the `cell` membrane model, two-way coupled to the fluid by the coupling layer (membrane vertices as moving boundary particles, the fluid's force on each vertex as its load; docs/coupling.md). Placed by hand (cells.at) or at a haematocrit in a vessel's lumen.")));
+  s.push_back(simple("cells.at", ValueKind::list, "[]", "Cells placed by hand: centre and the direction of the resting disc's symmetry axis."));
+  s.push_back(vector("cells.at[].center", dim::length, "m", "", "Centre of the cell."));
+  s.push_back(optional(vector("cells.at[].axis", dim::none, "", "", "Symmetry axis of the resting disc (default z), normalised.")));
+  s.push_back(optional(range(quantity("cells.haematocrit", dim::none, "", "", "Place cells at random (uniform orientations, seeded, no overlap) at this volume fraction of the vessel's narrowest cylinder (vessel cases); random addition jams near 0.2 in a lumen two cell diameters wide."), 1e-6, 0.6)));
+  s.push_back(simple("cells.seed", ValueKind::integer, "1", "Seed of the random placement."));
+  s.push_back(computed(positive(quantity("cells.gap", dim::length, "m", "", "Smallest distance at placement between nodes of different cells, and from the wall.")), "one particle spacing"));
+  s.push_back(positive(quantity("cells.contact_range", dim::length, "m", "0.3 um", "Range rc of the contact repulsion between nodes of different cells and against the vessel wall, U = k (rc - r)^2 / 2.")));
+  s.push_back(positive(quantity("cells.contact_stiffness", kStiffness, "N/m", "0.1 mN/m", "Stiffness k of the contact repulsion.")));
+  s.push_back(range(quantity("cells.time_step_safety", dim::none, "", "1", "Fraction of the membranes' stable explicit step used for the Bullet sub-steps inside each fluid step (their number is chosen from it every step)."), 1e-3, 1.0));
   s.push_back(optional(section("stretch", "Optical-tweezers stretching of one cell (Mills et al. 2004): no fluid. Equal and opposite forces on the nodes of a contact patch at each end of the rim, quasi-static equilibrium at each force level (dynamic relaxation).")));
   s.push_back(simple("stretch.forces", ValueKind::text, "", "CSV file (relative to the case) whose first column `force_pN` lists the force levels (force on each bead), e.g. the measured data set."));
   s.push_back(positive(quantity("stretch.contact_diameter", dim::length, "m", "2 um", "Diameter of the bead contact patch: nodes within half of it from the rim's end point carry the force.")));
@@ -263,7 +275,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel", "jeffery_rotation"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel", "jeffery_rotation", "rbc_capillary", "rbc_shear"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

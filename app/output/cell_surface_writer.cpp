@@ -11,9 +11,9 @@
 namespace hemosph::app {
 
 CellSurfaceWriter::CellSurfaceWriter(const std::string& directory, std::vector<std::array<int, 3>> triangles,
-                                     std::vector<int> cell_of_node)
-    : h5_((std::filesystem::path(directory) / "cells.h5").string()),
-      xdmf_((std::filesystem::path(directory) / "cells.xdmf").string()),
+                                     std::vector<int> cell_of_node, const std::string& stem)
+    : h5_((std::filesystem::path(directory) / (stem + ".h5")).string()),
+      xdmf_((std::filesystem::path(directory) / (stem + ".xdmf")).string()),
       triangles_(triangles.size()),
       nodes_(cell_of_node.size()) {
   std::filesystem::create_directories(directory);

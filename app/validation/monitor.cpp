@@ -20,6 +20,7 @@ std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene) {
   if (type == "sphere_array") return make_sphere_array_monitor(scene);
   if (type == "brinkman_channel") return make_brinkman_channel_monitor(scene);
   if (type == "jeffery_rotation") return make_jeffery_monitor(scene);
+  if (type == "rbc_capillary") return make_rbc_capillary_monitor(scene);
   throw std::runtime_error("unknown validation type " + type);
 }
 

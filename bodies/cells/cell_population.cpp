@@ -12,7 +12,16 @@
 
 namespace hemosph::bodies {
 
-double Lumen::volume() const { return std::numbers::pi * radius * radius * length; }
+double Lumen::volume() const {
+  if (!radius_at) return std::numbers::pi * radius * radius * length;
+  constexpr int n = 1000;
+  double v = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double r = radius_at(x0 + (k + 0.5) * length / n);
+    v += std::numbers::pi * r * r * length / n;
+  }
+  return v;
+}
 
 PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed,
                             double gap, int attempts) {
@@ -36,13 +45,14 @@ PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double
       const Eigen::Quaterniond q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized();
       const Eigen::Matrix3d R = q.toRotationMatrix();
       // Centre uniformly in the cross-section disc that can hold the cell's centre at all.
-      const double rr = (lumen.radius - gap) * std::sqrt(u(rng));
+      const double xc = lumen.x0 + u(rng) * lumen.length;
+      const double rr = std::max(0.0, lumen.at(xc) - gap) * std::sqrt(u(rng));
       const double th = 2.0 * std::numbers::pi * u(rng);
-      const Eigen::Vector3d centre(lumen.x0 + u(rng) * lumen.length, rr * std::cos(th), rr * std::sin(th));
+      const Eigen::Vector3d centre(xc, rr * std::cos(th), rr * std::sin(th));
       ok = true;
       for (std::size_t i = 0; i < x.size() && ok; ++i) {
         x[i] = R * rest.vertices[i] + centre;
-        if (std::hypot(x[i].y(), x[i].z()) > lumen.radius - gap) ok = false;
+        if (std::hypot(x[i].y(), x[i].z()) > lumen.at(x[i].x()) - gap) ok = false;
         if (x[i].x() < lumen.x0 || x[i].x() > lumen.x0 + lumen.length) ok = false;
       }
       for (std::size_t i = 0; i < x.size() && ok; ++i) {

@@ -5,6 +5,7 @@
 // advanced on its own, in parallel over OpenMP threads. Deterministic: each cell's step depends on
 // its own state and the contact forces, which are summed in a fixed order.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,10 +23,13 @@ struct CellPlacement {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // um
 };
 
-// A cylinder along x from x0 to x0 + length, radius R (um).
+// A lumen along x from x0 to x0 + length (um): a cylinder of radius R, or of the radius profile
+// radius_at(x) where given (a stenosis).
 struct Lumen {
   double x0 = 0.0, length = 0.0, radius = 0.0;
-  double volume() const;
+  std::function<double(double)> radius_at;
+  double at(double x) const { return radius_at ? radius_at(x) : radius; }
+  double volume() const;  // pi integral of R(x)^2 (midpoint rule, 1000 slices, where R varies)
 };
 
 struct PlacementResult {

@@ -2,7 +2,8 @@
 // Checkpoint and restart: a run to 2T, and a run to T continued from its checkpoint to 2T, end in
 // the same state bit for bit (same thread count: the checkpoint carries the cell grid, so every sum
 // runs in the same order) and write the same probe rows, for a 2D cavity with a sliding lid, the
-// same with implicit viscosity, the quick 75 % stenosis (vessel probes, flow-rate controller) and a
+// same with implicit viscosity, the quick 75 % stenosis (vessel probes, flow-rate controller), red
+// blood cells in the quick 75 % capillary stenosis, and a
 // porous matrix carrying a diffusing solute.
 // Broken checkpoints are refused with a message naming the file.
 #include <gtest/gtest.h>
@@ -97,6 +98,13 @@ TEST(Restart, ImplicitViscosityContinuesBitForBit) {
 
 TEST(Restart, StenosisContinuesBitForBit) {
   expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_quick.yaml",
+                             {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
+}
+
+TEST(Restart, CellsInAStenosisContinueBitForBit) {
+  // Three Bullet cells: the checkpoint carries every membrane node's position and velocity, and
+  // cells.csv continues; the markers (in the state compared) are the membrane vertices.
+  expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_cells_quick.yaml",
                              {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
 }
 

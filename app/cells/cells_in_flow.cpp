@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+#include "app/cells/cells_in_flow.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "app/case/vectors.hpp"
+#include "app/cells/cell_model.hpp"
+
+namespace hemosph::app {
+namespace {
+
+constexpr double kUm = 1e-6;
+
+// Generalised winding number of a closed triangle mesh about x: 1 inside, 0 outside.
+double winding_number(const bodies::Positions& v, const bodies::MembraneMesh& mesh, const Eigen::Vector3d& x) {
+  double omega = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = v[t[0]] - x, b = v[t[1]] - x, c = v[t[2]] - x;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    omega += 2.0 * std::atan2(num, den);
+  }
+  return omega / (4.0 * M_PI);
+}
+
+// The rotation that takes the resting disc's symmetry axis (z) onto `axis`.
+Eigen::Matrix3d orientation(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+}
+
+}  // namespace
+
+bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
+  for (std::size_t c = 0; c < vertices.size(); ++c) {
+    Eigen::Vector3d x = x_m / kUm;
+    if (period_x > 0.0) x.x() -= period_x * std::round((x.x() - 0.5 * (lo[c].x() + hi[c].x())) / period_x);
+    if ((x.array() < lo[c].array()).any() || (x.array() > hi[c].array()).any()) continue;
+    for (const auto& v : vertices[c])
+      if ((v - x).squaredNorm() < clearance * clearance) return true;
+    if (winding_number(vertices[c], population->cell(c).rest(), x) > 0.5) return true;
+  }
+  return false;
+}
+
+CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
+  CellsInFlow out;
+  if (!r.has("cell")) r.fail("cells", "needs the membrane model: give the `cell` section (its keys all have defaults: `cell: {}`)");
+  bodies::MembraneModel model = read_membrane_model(r);
+  model.mass *= inertia_scale;
+  const bodies::MembraneMesh mesh = read_cell_mesh(r);
+  const double gap = r.optional_quantity("cells.gap").value_or(dp) / kUm;
+  const auto& dom = geo.domain;
+  out.period_x = dom.periodic[0] ? (dom.hi[0] - dom.lo[0]) / kUm : 0.0;
+
+  // Where the lumen's wall is, seen by the cells (um): the vessel's radius profile.
+  std::optional<bodies::CylinderWall> wall;
+  if (geo.vessel) {
+    bodies::CylinderWall w;
+    w.radius = geo.vessel->radius / kUm;
+    const bodies::VesselProfile v = *geo.vessel;
+    if (v.s0 > 0.0) w.radius_at = [v](double s_um) { return v.R(s_um * kUm) / kUm; };
+    wall = w;
+  }
+
+  std::vector<bodies::CellPlacement> placements;
+  const std::size_t listed = r.list_size("cells.at");
+  const bool by_haematocrit = r.has("cells.haematocrit");
+  if (listed > 0 && by_haematocrit)
+    r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
+  if (listed == 0 && !by_haematocrit) r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
+  for (std::size_t k = 0; k < listed; ++k) {
+    const std::string base = fmt::format("cells.at[{}]", k);
+    bodies::CellPlacement pl;
+    const auto c = r.vector(base + ".center");
+    pl.centre = Eigen::Vector3d(c[0], c[1], c[2]) / kUm;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    if (auto a = r.optional_vector(base + ".axis")) axis = Eigen::Vector3d((*a)[0], (*a)[1], (*a)[2]);
+    if (!(axis.norm() > 0.0)) r.fail(base + ".axis", "must not be the zero vector");
+    pl.rotation = orientation(axis);
+    // Inside the fluid: clear of the vessel wall, inside the non-periodic sides of the domain.
+    for (const auto& v0 : mesh.vertices) {
+      const Eigen::Vector3d x = pl.rotation * v0 + pl.centre;
+      if (wall && std::hypot(x.y(), x.z()) > wall->at(x.x()) - gap)
+        r.fail(base + ".center", fmt::format("puts the cell within cells.gap = {:g} m of the vessel wall (or through it) at "
+                                             "x = {:.4g} m: move it toward the axis",
+                                             gap * kUm, x.x() * kUm));
+      for (int a = 0; a < 3; ++a)
+        if (!dom.periodic[static_cast<std::size_t>(a)] &&
+            (x[a] * kUm < dom.lo[a] + gap * kUm || x[a] * kUm > dom.hi[a] - gap * kUm))
+          r.fail(base + ".center", fmt::format("puts the cell outside the domain (or within cells.gap of its side) along {}",
+                                               "xyz"[a]));
+    }
+    placements.push_back(pl);
+  }
+  if (by_haematocrit) {
+    if (!geo.vessel)
+      r.fail("cells.haematocrit", "places cells in a vessel's lumen: it needs a `vessel` (give cells.at otherwise)");
+    bodies::Lumen lumen;
+    lumen.x0 = 0.0;
+    lumen.length = geo.vessel->length / kUm;
+    lumen.radius = geo.vessel->radius / kUm;
+    if (geo.vessel->s0 > 0.0) {
+      const bodies::VesselProfile v = *geo.vessel;
+      lumen.radius_at = [v](double x_um) { return v.R(x_um * kUm) / kUm; };
+    }
+    const double ht = r.quantity("cells.haematocrit");
+    const auto placed = bodies::place_cells(mesh, lumen, ht, static_cast<unsigned>(r.integer("cells.seed")), gap);
+    if (!placed.error.empty()) r.fail("cells.haematocrit", placed.error);
+    if (placed.cells.empty())
+      r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)", ht,
+                                              mesh.volume(), lumen.volume()));
+    placements = placed.cells;
+    out.notes.push_back(fmt::format("cells: {} placed at random (seed {}) in the lumen ({:.4g} um^3), haematocrit {:.3f} "
+                                    "({:.3f} asked)",
+                                    placements.size(), r.integer("cells.seed"), lumen.volume(), placed.haematocrit, ht));
+  }
+
+  bodies::CellContact contact(r.quantity("cells.contact_range") / kUm, r.quantity("cells.contact_stiffness") * 1e3);  // N/m -> nN/um
+  if (wall) contact.set_wall(*wall);
+  if (out.period_x > 0.0) contact.set_periodic_x(out.period_x);
+  out.population = std::make_unique<bodies::CellPopulation>(mesh, model, placements, contact);
+  out.time_step_safety = r.quantity("cells.time_step_safety");
+  out.clearance = 0.75 * dp / kUm;
+  for (std::size_t c = 0; c < out.population->size(); ++c) {
+    const auto x = out.population->cell(c).positions();
+    Eigen::Vector3d lo = x.front(), hi = x.front();
+    for (const auto& q : x) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    out.vertices.push_back(x);
+    out.lo.push_back(lo.array() - out.clearance);
+    out.hi.push_back(hi.array() + out.clearance);
+  }
+  double edge = 0.0;
+  for (const auto& t : mesh.triangles)
+    for (int e = 0; e < 3; ++e) edge = std::max(edge, (mesh.vertices[t[e]] - mesh.vertices[t[(e + 1) % 3]]).norm());
+  if (edge * kUm > 1.5 * dp)
+    r.fail("cell.vertices", fmt::format("gives membrane edges up to {:.3g} um, over 1.5 particle spacings ({:.3g} um): fluid "
+                                        "leaks between the markers (measured at 1.9 spacings, docs/coupling.md); use more "
+                                        "vertices or a coarser spacing",
+                                        edge, 1.5 * dp / kUm));
+  out.notes.push_back(fmt::format("cells: {} red blood cells of {} vertices (edges up to {:.3g} um, spacing {:.3g} um), mass {:.4g} pg{}",
+                                  out.population->size(), mesh.vertices.size(), edge, dp / kUm, model.mass / 1e-15,
+                                  inertia_scale != 1.0 ? fmt::format(" (x {:g}, fluid.inertia_scale)", inertia_scale) : ""));
+  return out;
+}
+
+}  // namespace hemosph::app
