@@ -10,7 +10,7 @@ add_library(hemosph_app
   validation/morris_1997_monitor.cpp validation/hydrostatic_monitor.cpp validation/womersley_monitor.cpp validation/stenosis_monitor.cpp
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp
   validation/brinkman_channel_monitor.cpp validation/jeffery_monitor.cpp
-  validation/rbc_capillary_monitor.cpp)
+  validation/rbc_capillary_monitor.cpp validation/rbc_shear_monitor.cpp)
 target_include_directories(hemosph_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hemosph_app PUBLIC hemosph_coupling yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
                       PRIVATE HDF5::HDF5)

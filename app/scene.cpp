@@ -239,7 +239,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     // relaxation eta_m / mu_s or the elastic response of the cell in the fluid mu D / mu_s
     // (D = 7.8 um), at most a tenth of the compressed period.
     if (r.has("cells")) {
-      const double mu_s = r.quantity("cell.shear_modulus");
+      const double mu_s = r.quantity("cell.shear_modulus") * r.quantity("cell.modulus_scale");
       const double t_viscous = r.quantity("cell.membrane_viscosity") / mu_s;
       const double t_elastic = nu * m.rho0 * 7.8e-6 / mu_s;
       const double t_cell = std::max(t_viscous, t_elastic);
@@ -466,6 +466,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
         r.fail("cells", "cells take the driving force on their volume, defined for body_force.region: all only");
       cells.emplace(read_cells(r, geo, m.dp, s_inertia));
       for (auto& note : cells->notes) S.notes.push_back(note);
+      S.cell_modulus_scale = r.quantity("cell.modulus_scale");
+      S.cell_shear_modulus = r.quantity("cell.shear_modulus") * S.cell_modulus_scale;
       m.track_boundary_force = true;
       auto inner = geo.holds_fluid;
       const CellsInFlow* c = &*cells;
@@ -626,6 +628,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");
     v.force_tolerance = r.optional_quantity("validation.force_tolerance");
     v.noise_tolerance = r.optional_quantity("validation.noise_tolerance");
+    if (auto regime = r.optional_text("validation.regime")) v.regime = *regime;
     if (auto ph = r.optional_quantity("validation.phase_tolerance")) v.phase_tolerance = *ph * 180.0 / std::numbers::pi;
     S.validation = v;
   }

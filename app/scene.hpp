@@ -56,6 +56,7 @@ struct ValidationSpec {
   std::optional<double> force_tolerance;
   std::optional<double> phase_tolerance;  // degrees
   std::optional<double> noise_tolerance;
+  std::string regime;  // rbc_shear: the expected regime, empty = report only
 };
 
 template <int D>
@@ -75,6 +76,8 @@ struct Scene {
   std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
   int cells_body = -1;                           // coupling body index of the red blood cells (3D), -1 without
   std::vector<double> cell_start_x;              // each cell's centroid x at placement (m)
+  double cell_shear_modulus = 0.0;               // of the cells' membranes as run (N/m, with cell.modulus_scale)
+  double cell_modulus_scale = 1.0;
   double inertia_scale = 1.0;                    // fluid.inertia_scale
   double obstacle_radius = 0.0;                  // of the first listed obstacle, 0 without one
   double grain_radius = 0.0;                     // of the porous matrix, 0 without one

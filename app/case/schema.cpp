@@ -252,6 +252,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(range(quantity("cell.area_modulus_local", kStiffness, "N/m", "0.1 mN/m", "Local area-conservation modulus kd (penalty per triangle)."), 0.0, 10.0));
   s.push_back(range(quantity("cell.volume_modulus", dim::pressure, "Pa", "5 kPa", "Volume-conservation modulus kv (a pressure per relative volume change)."), 0.0, 1e8));
   s.push_back(range(quantity("cell.membrane_viscosity", kSurfaceViscosity, "N*s/m", "0 N*s/m", "Membrane (surface) viscosity eta_m, edge dashpots gamma = 4 eta_m / sqrt(3); measured about 0.5-1.5e-6 N s/m. 0 = off."), 0.0, 1e-3));
+  s.push_back(range(quantity("cell.modulus_scale", dim::none, "", "1", "Capillary-number similarity k: every elastic modulus (shear, bending, area, volume) times k. In Stokes flow a cell's motion depends on the capillary number mu gamma a / mu_s and the strain gamma t: with the flow's rates times k as well (e.g. the shear rate), the run reproduces the cell at 1/k of those rates, k times faster (membrane viscosity and fluid viscosity unchanged). For the low-shear regime, whose physical periods are seconds; keep the Reynolds number small."), 1e-3, 1e6));
   s.push_back(positive(quantity("cell.mass", dim::mass, "kg", "100 pg", "Mass of the cell with the cytoplasm it carries, shared over the nodes by area.")));
   s.push_back(computed(positive(quantity("cell.time_step", dim::time, "s", "", "Membrane time step.")), "half the explicit stability limit of the membrane at rest"));
 
@@ -282,6 +283,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
+  s.push_back(optional(choice("validation.regime", {"tumbling", "tank-treading"}, "", "rbc_shear: the regime the cell must show (without it the regime is reported only).")));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
   s.push_back(optional(simple("validation.baseline", ValueKind::text, "", "Another validation case (relative to this file), run at this case's particle spacing, whose rows this case must match within baseline_ratio: e.g. an implicit-viscosity run against the explicit one at the same resolution.")));
   s.push_back(range(quantity("validation.baseline_ratio", dim::none, "", "1.5", "Largest allowed ratio of this case's error to the baseline's, row by row (an error below a tenth of the row's tolerance always passes)."), 1.0, 100.0));

@@ -16,6 +16,13 @@ bodies::MembraneModel read_membrane_model(const CaseReader& r) {
   m.volume_modulus = r.quantity("cell.volume_modulus");
   m.membrane_viscosity = r.quantity("cell.membrane_viscosity");
   m.mass = r.quantity("cell.mass");
+  // Capillary-number similarity: every elastic modulus times k (docs/coupling.md).
+  const double k = r.quantity("cell.modulus_scale");
+  m.shear_modulus *= k;
+  m.bending_modulus *= k;
+  m.area_modulus_global *= k;
+  m.area_modulus_local *= k;
+  m.volume_modulus *= k;
   return m;
 }
 

@@ -21,6 +21,7 @@ std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene) {
   if (type == "brinkman_channel") return make_brinkman_channel_monitor(scene);
   if (type == "jeffery_rotation") return make_jeffery_monitor(scene);
   if (type == "rbc_capillary") return make_rbc_capillary_monitor(scene);
+  if (type == "rbc_shear") return make_rbc_shear_monitor(scene, scene.validation->regime, scene.cell_modulus_scale);
   throw std::runtime_error("unknown validation type " + type);
 }
 

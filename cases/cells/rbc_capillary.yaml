@@ -30,7 +30,7 @@ body_force:
 methods:
   viscosity: morris_1997        # the cell does not rotate here; the central form's 12x shorter step buys nothing
 time:
-  end: 10 ms
+  end: 30 ms                    # the shape still creeps at 10 ms (axial extent +3 % in 3 ms); steady by ~20 ms
   cfl_viscous: 0.2              # measured: 0.2 stable, 0.3 unstable next to the membrane (docs/stability.md)
 cell:
   vertices: 500
@@ -46,9 +46,7 @@ output:
 validation:
   type: rbc_capillary
   tolerance: 0.02               # steady shape: axial extent within 2 % over the last 30 % of the run
-  quick:                        # tests: 0.8 um spacing (12 across the tube), 252-vertex cell, 6 ms
-    particles.spacing: 0.8 um
+  quick:                        # 0.8 um spacing (12 across the tube; at 1 um fluid is pressed through
+    particles.spacing: 0.8 um   # the 1-spacing gap between rim and wall), 252-vertex cell, ~4 min
     cell.vertices: 252
-    time.end: 6 ms
-    output.interval: 1 ms
     output.probe_interval: 0.1 ms

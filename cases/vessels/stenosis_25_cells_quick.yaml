@@ -53,7 +53,7 @@ methods:
   wall_model: dynamic
 time:
   end: 4 ms                         # a window of the compressed cycle (a fifth) from peak forcing
-  cfl_viscous: 0.2                  # measured: 0.2 stable next to membranes, 0.3 not (docs/stability.md)
+  cfl_viscous: 0.125                # 0.2 went unstable in the quick 75 % throat (3 spacings in radius) at 0.36 ms
 cell:
   vertices: 252
   shear_modulus: 5.5 uN/m

@@ -52,7 +52,7 @@ methods:
   wall_model: dynamic
 time:
   end: 20 ms                        # one compressed cycle = one heartbeat
-  cfl_viscous: 0.2                  # measured: 0.2 stable next to membranes, 0.3 not (docs/stability.md)
+  cfl_viscous: 0.125                # 0.2 went unstable in the quick 75 % throat (3 spacings in radius) at 0.36 ms
 cell:
   vertices: 500
   shear_modulus: 5.5 uN/m

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -131,4 +132,58 @@ TEST(Output, RunWithoutSnapshotsCompletes) {
   EXPECT_NEAR(o.simulated_time, 2e-3, 1e-12);
   EXPECT_FALSE(fs::exists(dir / "snapshots.h5"));
   EXPECT_TRUE(fs::exists(dir / "probes.csv"));
+}
+
+TEST(Output, CellFilesOfAStenosisWithCells) {
+  // The quick 75 % stenosis with three cells, 40 us: cells.csv has one row per cell and probe with
+  // finite values and the conserved area / volume; cell_traffic.csv counts every cell on one side
+  // of the throat; cells.xdmf references a frame per snapshot.
+  const fs::path dir = fs::temp_directory_path() / "hemosph_test_output_cells";
+  fs::remove_all(dir);
+  const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_cells_quick.yaml",
+                     {"time.end=40 us", "output.interval=20 us", "output.probe_interval=10 us"});
+  auto scene = build_scene<3>(r);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  std::ostringstream log;
+  opt.log = &log;
+  const RunOutcome o = run_scene<3>(*scene, opt);
+  ASSERT_TRUE(o.completed) << o.error;
+  auto rows = [](const fs::path& f) {
+    std::vector<std::vector<std::string>> out;
+    std::ifstream in(f);
+    bool header = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      if (!header) {
+        header = true;
+        continue;
+      }
+      std::vector<std::string> cols;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
+      out.push_back(cols);
+    }
+    return out;
+  };
+  const auto cells = rows(dir / "cells.csv");
+  ASSERT_EQ(cells.size(), 3u * 5u);  // probes at 0, 10, 20, 30, 40 us
+  for (const auto& c : cells) {
+    ASSERT_EQ(c.size(), 19u);
+    for (const auto& v : c) EXPECT_TRUE(std::isfinite(std::stod(v))) << v;
+    EXPECT_NEAR(std::stod(c[12]), 1.0, 0.01);  // area ratio: the membrane's constraint holds
+    EXPECT_NEAR(std::stod(c[13]), 1.0, 0.02);  // volume ratio
+  }
+  const auto traffic = rows(dir / "cell_traffic.csv");
+  ASSERT_EQ(traffic.size(), 5u);
+  for (const auto& t : traffic) {
+    EXPECT_EQ(std::stoi(t[1]) + std::stoi(t[2]), 3);  // every cell upstream or downstream
+    EXPECT_EQ(std::stoi(t[3]), 0);                    // none passed the throat in 40 us
+  }
+  std::ifstream x(dir / "cells.xdmf");
+  std::stringstream text;
+  text << x.rdbuf();
+  std::size_t frames = 0;
+  for (std::size_t at = 0; (at = text.str().find("<Time Value", at)) != std::string::npos; ++at) ++frames;
+  EXPECT_EQ(frames, 3u);  // 0, 20, 40 us
 }
