@@ -12,6 +12,8 @@
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
 #include "app/validation/time_compression.hpp"
+#include "coupling/cell_markers.hpp"
+#include "coupling/coupled_step.hpp"
 #include "fluid/time_step.hpp"
 
 namespace hemosph::app {
@@ -63,8 +65,17 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   const auto initial = solver.limits();
   const int calib_steps = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
   const auto t1 = std::chrono::steady_clock::now();
-  for (int k = 0; k < calib_steps; ++k) solver.advance(initial.min());
+  S.coupling.collect(solver.particles());
+  // The coupled step itself: the bodies' share (Bullet rigid bodies, cell membranes) is in the time.
+  for (int k = 0; k < calib_steps; ++k) coupling::coupled_step(solver, S.coupling, initial.min());
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps;
+  if constexpr (D == 3) {
+    if (S.cells_body >= 0) {
+      const auto& cells = dynamic_cast<const coupling::CellMarkers&>(*S.coupling.bodies()[static_cast<std::size_t>(S.cells_body)]);
+      o << fmt::format("cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
+                       cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
+    }
+  }
   const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
   o << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
                    human_bytes(bytes), bytes / static_cast<double>(n));

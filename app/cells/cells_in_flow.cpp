@@ -14,19 +14,6 @@ namespace {
 
 constexpr double kUm = 1e-6;
 
-// Generalised winding number of a closed triangle mesh about x: 1 inside, 0 outside.
-double winding_number(const bodies::Positions& v, const bodies::MembraneMesh& mesh, const Eigen::Vector3d& x) {
-  double omega = 0.0;
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d a = v[t[0]] - x, b = v[t[1]] - x, c = v[t[2]] - x;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    omega += 2.0 * std::atan2(num, den);
-  }
-  return omega / (4.0 * M_PI);
-}
-
 // The rotation that takes the resting disc's symmetry axis (z) onto `axis`.
 Eigen::Matrix3d orientation(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
@@ -41,7 +28,7 @@ bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
     if ((x.array() < lo[c].array()).any() || (x.array() > hi[c].array()).any()) continue;
     for (const auto& v : vertices[c])
       if ((v - x).squaredNorm() < clearance * clearance) return true;
-    if (winding_number(vertices[c], population->cell(c).rest(), x) > 0.5) return true;
+    if (bodies::winding_number(vertices[c], population->cell(c).rest(), x) > 0.5) return true;
   }
   return false;
 }

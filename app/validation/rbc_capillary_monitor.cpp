@@ -8,7 +8,9 @@
 //    2U. For comparison (reported, not held to a tolerance): the Fahraeus effect, H_T/H_D = U/V_cell,
 //    of the in-vitro fit of Pries et al. (1990), H_T/H_D = H_D + (1 - H_D)(1 + 1.7 exp(-0.415 D) -
 //    0.6 exp(-0.011 D)), D in um, gives V/U at this tube diameter and discharge haematocrit.
-//  - steady shape: the axial extent changed by less than the tolerance over the averaging window.
+//  - steady shape: the mean axial extent over the second half of the window differs from that over
+//    the first half by less than the tolerance (means, so that the particles' noise in the marker
+//    positions does not count as a drift); the range over the window is reported.
 //  - the shape class: parachute (centre on the axis within 0.1 R, the transverse extents along y
 //    and z equal within 5 %) or slipper (off the axis), and the deformation measures (info).
 //  - area within 1 %, volume within 2 % of the resting cell (the membrane's constraints).
@@ -62,9 +64,7 @@ class RbcCapillary final : public Monitor<3> {
       for (const auto& q : x) lo = std::min(lo, q.dot(d)), hi = std::max(hi, q.dot(d));
       return (hi - lo) * 1e-6;
     };
-    const double axial = m.axial * 1e-6;
-    if (n_ == 0) axial_first_ = axial;
-    axial_last_ = axial;
+    axial_.push_back(m.axial * 1e-6);
     ey_ = extent(Eigen::Vector3d::UnitY());
     ez_ = extent(Eigen::Vector3d::UnitZ());
     offset_ = std::max(offset_, std::hypot(m.centroid.y(), m.centroid.z()) * 1e-6);
@@ -90,15 +90,28 @@ class RbcCapillary final : public Monitor<3> {
                     1.0 / fahraeus, "in-vitro suspensions (a trend, not a bound)", 0.0, true};
     pries.informational = true;
     rows.push_back(pries);
-    const double drift = std::abs(axial_last_ / axial_first_ - 1.0);
-    rows.push_back({fmt::format("steady shape: axial extent {:.3g} -> {:.3g} um over the last 30 %", 1e6 * axial_first_,
-                                1e6 * axial_last_),
-                    drift, "relative change below the tolerance", tol_, drift <= tol_});
+    const std::size_t half = axial_.size() / 2;
+    double first = 0.0, second = 0.0, lo = 1e300, hi = 0.0;
+    for (std::size_t k = 0; k < axial_.size(); ++k) {
+      (k < half ? first : second) += axial_[k];
+      lo = std::min(lo, axial_[k]);
+      hi = std::max(hi, axial_[k]);
+    }
+    first /= static_cast<double>(half);
+    second /= static_cast<double>(axial_.size() - half);
+    const double drift = std::abs(second / first - 1.0);
+    rows.push_back({fmt::format("steady shape: mean axial extent {:.4g} -> {:.4g} um, first vs second half of the last 30 %",
+                                1e6 * first, 1e6 * second),
+                    drift, "relative drift below the tolerance", tol_, drift <= tol_});
+    MetricRow range{"axial extent fluctuation over the last 30 %, (max - min) / mean", (hi - lo) / (0.5 * (first + second)),
+                    "drift and noise of the shape", 0.0, true};
+    range.informational = true;
+    rows.push_back(range);
     const bool centred = offset_ <= 0.1 * radius_;
     const bool round = std::abs(ey_ / ez_ - 1.0) <= 0.05;
     MetricRow shape{fmt::format("shape: {} (centre off the axis {:.3g} R; extents y/z {:.3g}/{:.3g} um; axial {:.3g} um)",
                                 centred && round ? "parachute" : centred ? "centred, not axisymmetric" : "slipper (off the axis)",
-                                offset_ / radius_, 1e6 * ey_, 1e6 * ez_, 1e6 * axial_last_),
+                                offset_ / radius_, 1e6 * ey_, 1e6 * ez_, 1e6 * axial_.back()),
                     offset_ / radius_, "parachute or slipper (Secomb 1986; Fedosov et al. 2014)", 0.0, true};
     shape.informational = true;
     rows.push_back(shape);
@@ -113,7 +126,8 @@ class RbcCapillary final : public Monitor<3> {
  private:
   const coupling::CellMarkers* cells_ = nullptr;
   double radius_ = 0, length_ = 0, end_ = 0, tol_ = 0, re_ = 0, last_ = -1;
-  double u_cell_ = 0, u_bulk_ = 0, axial_first_ = 0, axial_last_ = 0, ey_ = 0, ez_ = 0, offset_ = 0, area_ = 0, volume_ = 0;
+  std::vector<double> axial_;
+  double u_cell_ = 0, u_bulk_ = 0, ey_ = 0, ez_ = 0, offset_ = 0, area_ = 0, volume_ = 0;
   int n_ = 0;
 };
 

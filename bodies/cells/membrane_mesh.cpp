@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -65,6 +66,18 @@ Eigen::Vector3d MembraneMesh::centroid() const {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const auto& v : vertices) c += v;
   return vertices.empty() ? c : Eigen::Vector3d(c / static_cast<double>(vertices.size()));
+}
+
+double winding_number(const std::vector<Eigen::Vector3d>& v, const MembraneMesh& mesh, const Eigen::Vector3d& x) {
+  double omega = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = v[t[0]] - x, b = v[t[1]] - x, c = v[t[2]] - x;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    omega += 2.0 * std::atan2(num, den);
+  }
+  return omega / (4.0 * M_PI);
 }
 
 }  // namespace hemosph::bodies

@@ -30,8 +30,8 @@ body_force:
 methods:
   viscosity: morris_1997        # the cell does not rotate here; the central form's 12x shorter step buys nothing
 time:
-  end: 30 ms                    # the shape still creeps at 10 ms (axial extent +3 % in 3 ms); steady by ~20 ms
-  cfl_viscous: 0.2              # measured: 0.2 stable, 0.3 unstable next to the membrane (docs/stability.md)
+  end: 30 ms                    # the shape still creeps at 10 ms (axial extent +3 % in 3 ms)
+  cfl_viscous: 0.125            # 0.2 ran 10 ms here, but let fluid into the wall at 14 ms at 0.8 um (docs/stability.md)
 cell:
   vertices: 500
   shear_modulus: 5.5 uN/m
@@ -45,8 +45,9 @@ output:
   probe_interval: 0.05 ms
 validation:
   type: rbc_capillary
-  tolerance: 0.02               # steady shape: axial extent within 2 % over the last 30 % of the run
+  tolerance: 0.02               # steady shape: the mean axial extent drifts < 2 % across the last 30 %
   quick:                        # 0.8 um spacing (12 across the tube; at 1 um fluid is pressed through
     particles.spacing: 0.8 um   # the 1-spacing gap between rim and wall), 252-vertex cell, ~4 min
     cell.vertices: 252
+    time.end: 30 ms             # the axial extent overshoots (5.15 um at 9.7 ms) and relaxes (4.92 at 14.7)
     output.probe_interval: 0.1 ms

@@ -11,9 +11,8 @@
 # The interior is empty (viscosity ratio 0, where real cytoplasm gives ~5): the tumbling-to-tank-
 # treading transition of a real cell lies at higher shear rates than this model's. Membrane
 # viscosity off. Cost: `hemosph check` (the Reynolds number of the wall speed over the gap bounds the
-# inertia scaling; about 1800 fluid steps per unit strain at this resolution); the quick variant
-# (0.8 um, 252 vertices) is what `hemosph validate --full` runs in minutes; neither is in the
-# default test suite.
+# inertia scaling; the central form's 3D viscous step): 7.2 h here, about 1 h at 0.8 um with
+# 252 vertices (the command under validation); neither is in the default test suite.
 name: rbc_shear
 dimension: 3
 domain:
@@ -53,7 +52,5 @@ output:
 validation:
   type: rbc_shear
   regime: tank-treading
-  full_only: true                   # minutes to hours: `hemosph validate --full`
-  quick:
-    particles.spacing: 0.8 um
-    cell.vertices: 252
+  full_only: true                   # hours: `hemosph validate --full`; coarser, about an hour:
+                                    # hemosph run cases/cells/rbc_shear.yaml --set particles.spacing=0.8um --set cell.vertices=252

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Scene of the cell coupling tests and the coupling benchmark: a 12 um periodic cube of plasma-like
 // fluid (dp = 0.5 um) with random velocities of 1 mm/s around one red blood cell at its centre,
-// tilted so no symmetry hides an error; and the generalised winding number of the membrane.
+// tilted so no symmetry hides an error.
 #pragma once
 #include <cmath>
 #include <memory>
@@ -17,18 +17,7 @@
 
 namespace hemosph::test {
 
-// Generalised winding number of the closed membrane about x (1 inside, 0 outside).
-inline double winding_number(const bodies::Positions& v, const bodies::MembraneMesh& mesh, const Eigen::Vector3d& x) {
-  double omega = 0.0;
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d a = v[t[0]] - x, b = v[t[1]] - x, c = v[t[2]] - x;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    omega += 2.0 * std::atan2(num, den);
-  }
-  return omega / (4.0 * M_PI);
-}
+
 
 struct CellBox {
   std::unique_ptr<fluid::Solver<3>> solver;
@@ -77,7 +66,7 @@ inline std::unique_ptr<CellBox> make_cell_box(fluid::ViscosityModel visc, double
       for (int k = 0; k < 24; ++k) {
         const Vec<3> x((i + 0.5) * m.dp, (j + 0.5) * m.dp, (k + 0.5) * m.dp);
         // Outside the membrane mesh and half a spacing clear of it.
-        if (winding_number(vertices, mesh, x / 1e-6) > 0.5) continue;
+        if (bodies::winding_number(vertices, mesh, x / 1e-6) > 0.5) continue;
         bool near = false;
         for (const auto& v : vertices) near = near || (v - x / 1e-6).norm() < 0.5 * m.dp / 1e-6;
         if (near) continue;

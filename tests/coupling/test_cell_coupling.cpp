@@ -11,7 +11,7 @@
 using namespace hemosph;
 using hemosph::test::coupled_step;
 using hemosph::test::make_cell_box;
-using hemosph::test::winding_number;
+using hemosph::bodies::winding_number;
 
 TEST(CellCoupling, ActionEqualsReactionOnTheMembrane) {
   for (auto visc : {fluid::ViscosityModel::morris_1997, fluid::ViscosityModel::monaghan_2005}) {
