@@ -14,14 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-
-def read(path):
-    with open(path) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    names = lines[0].strip().split(",")
-    data = np.array([[float(v) for v in line.split(",")] for line in lines[1:] if line.strip()])
-    return {n: data[:, k] for k, n in enumerate(names)}
+from run_csv import read  # noqa: E402
 
 
 def main():

@@ -14,6 +14,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/run_loop.hpp"
+#include "app/validation/reference_csv.hpp"
 #include "app/scene.hpp"
 
 using namespace hemosph::app;
@@ -149,23 +150,8 @@ TEST(Output, CellFilesOfAStenosisWithCells) {
   opt.log = &log;
   const RunOutcome o = run_scene<3>(*scene, opt);
   ASSERT_TRUE(o.completed) << o.error;
-  auto rows = [](const fs::path& f) {
-    std::vector<std::vector<std::string>> out;
-    std::ifstream in(f);
-    bool header = false;
-    for (std::string line; std::getline(in, line);) {
-      if (line.empty() || line[0] == '#') continue;
-      if (!header) {
-        header = true;
-        continue;
-      }
-      std::vector<std::string> cols;
-      std::stringstream ss(line);
-      for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
-      out.push_back(cols);
-    }
-    return out;
-  };
+  // The run's CSVs have the reference tables' layout: '#' comments, a header, data rows.
+  auto rows = [](const fs::path& f) { return read_reference_csv(f.string()); };
   const auto cells = rows(dir / "cells.csv");
   ASSERT_EQ(cells.size(), 3u * 5u);  // probes at 0, 10, 20, 30, 40 us
   for (const auto& c : cells) {
