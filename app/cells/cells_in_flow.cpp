@@ -75,6 +75,11 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
         r.fail(base + ".center", fmt::format("puts the cell within cells.gap = {:g} m of the vessel wall (or through it) at "
                                              "x = {:.4g} m: move it toward the axis",
                                              gap * kUm, x.x() * kUm));
+      for (int a = 1; a < 3; ++a)  // cells cross a periodic boundary along x only (contact by minimum image there)
+        if (dom.periodic[static_cast<std::size_t>(a)] && (x[a] * kUm < dom.lo[a] || x[a] * kUm > dom.hi[a]))
+          r.fail(base + ".center", fmt::format("puts the cell across the periodic boundary along {}: cells may straddle "
+                                               "a periodic boundary along x only; move it inside",
+                                               "xyz"[a]));
       for (int a = 0; a < 3; ++a)
         if (!dom.periodic[static_cast<std::size_t>(a)] &&
             (x[a] * kUm < dom.lo[a] + gap * kUm || x[a] * kUm > dom.hi[a] - gap * kUm))
