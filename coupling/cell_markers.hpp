@@ -137,6 +137,15 @@ class CellMarkers final : public Body<3> {
   const bodies::RedBloodCell& cell(std::size_t c = 0) const { return cells_->cell(c); }
   bodies::RedBloodCell& cell(std::size_t c = 0) { return cells_->cell(c); }
   const bodies::CellPopulation& cells() const { return *cells_; }
+  // Velocity of cell c (m/s): the mass-weighted mean of its nodes' velocities.
+  fluid::Vec<3> cell_velocity(std::size_t c) const {
+    const auto& cell = cells_->cell(c);
+    const auto v = cell.velocities();
+    fluid::Vec<3> mv = fluid::Vec<3>::Zero();
+    double mass = 0.0;
+    for (std::size_t k = 0; k < v.size(); ++k) mv += cell.node_mass(k) * v[k], mass += cell.node_mass(k);
+    return mv / mass;  // um/us = m/s
+  }
   // The fluid's force on cell c (N): its markers' forces summed in marker order.
   fluid::Vec<3> cell_force(std::size_t c) const {
     fluid::Vec<3> f = fluid::Vec<3>::Zero();

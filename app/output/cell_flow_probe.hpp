@@ -74,11 +74,7 @@ class CellFlowProbe {
     for (std::size_t c = 0; c < cells_.count(); ++c) {
       const auto& cell = cells_.cell(c);
       const bodies::CellMeasures m = cell.measure(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
-      const auto v = cell.velocities();
-      Eigen::Vector3d mv = Eigen::Vector3d::Zero();
-      double mass = 0.0;
-      for (std::size_t k = 0; k < v.size(); ++k) mv += cell.node_mass(k) * v[k], mass += cell.node_mass(k);
-      const Eigen::Vector3d u = mv / mass;  // um/us = m/s
+      const Eigen::Vector3d u = cells_.cell_velocity(c);
       const Eigen::Vector3d x = m.centroid * 1e-6;
       const Eigen::Vector3d f = cells_.cell_force(c);
       // Largest transverse extent: across x in the y and z directions and the diagonals.

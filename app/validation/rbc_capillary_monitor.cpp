@@ -45,10 +45,7 @@ class RbcCapillary final : public Monitor<3> {
     if (t < 0.7 * end_ || t == last_) return;
     last_ = t;
     const auto& cell = cells_->cell(0);
-    const auto v = cell.velocities();
-    double mass = 0.0, mv = 0.0;
-    for (std::size_t k = 0; k < v.size(); ++k) mass += cell.node_mass(k), mv += cell.node_mass(k) * v[k].x();
-    const double u_cell = mv / mass;
+    const double u_cell = cells_->cell_velocity(0).x();
     const auto& p = s.solver->particles();
     double flux = 0.0;
     for (std::size_t i = 0; i < p.n_real; ++i)
