@@ -5,7 +5,7 @@ add_library(hemosph_app
   case/units.cpp case/schema.cpp case/reader.cpp
   geometry.cpp scene.cpp run_loop.cpp check.cpp validate.cpp
   output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp
-  cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp
+  cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp porous/drug_walk.cpp
   validation/morris_1997.cpp validation/womersley.cpp validation/monitor.cpp validation/time_compression.cpp
   validation/morris_1997_monitor.cpp validation/hydrostatic_monitor.cpp validation/womersley_monitor.cpp validation/stenosis_monitor.cpp
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp

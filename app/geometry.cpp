@@ -144,14 +144,32 @@ std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const flui
 
 }  // namespace
 
+double matrix_grain_radius(const CaseReader& r) {
+  const auto target = r.optional_quantity("porous_matrix.target_permeability");
+  if (!target) {
+    if (!r.has("porous_matrix.grain_radius"))
+      r.fail("porous_matrix", "give porous_matrix.grain_radius, or porous_matrix.target_permeability to calibrate it");
+    if (r.has("porous_matrix.permeability_factor"))
+      r.fail("porous_matrix.permeability_factor", "is used only with porous_matrix.target_permeability");
+    return r.quantity("porous_matrix.grain_radius");
+  }
+  if (r.has("porous_matrix.grain_radius"))
+    r.fail("porous_matrix.grain_radius", "give either grain_radius or target_permeability (which sets the radius), not both");
+  const double eps = r.quantity("porous_matrix.porosity");
+  const double k = r.optional_quantity("porous_matrix.permeability_factor")
+                       .value_or(eps * eps * eps / (180.0 * (1.0 - eps) * (1.0 - eps)));  // Kozeny-Carman
+  return 0.5 * std::sqrt(*target / k);
+}
+
 template <int D>
-std::optional<Needle<D>> read_needle(const CaseReader& r) {
-  if (!r.has("solute.needle")) return std::nullopt;
-  if (r.has("solute.region")) r.fail("solute.needle", "give either solute.region or solute.needle, not both");
+std::optional<Needle<D>> read_needle(const CaseReader& r, const std::string& section) {
+  const std::string key = section + ".needle";
+  if (!r.has(key)) return std::nullopt;
+  if (r.has(section + ".region")) r.fail(key, "give either " + section + ".region or " + key + ", not both");
   Needle<D> n;
-  n.tip = to_vec<D>(r.vector("solute.needle.tip"));
-  n.length = r.quantity("solute.needle.length");
-  n.base_radius = 0.5 * r.quantity("solute.needle.base_diameter");
+  n.tip = to_vec<D>(r.vector(key + ".tip"));
+  n.length = r.quantity(key + ".length");
+  n.base_radius = 0.5 * r.quantity(key + ".base_diameter");
   return n;
 }
 
@@ -181,7 +199,7 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
     grains.push_back(o);
   }
   if (r.has("porous_matrix")) {
-    const double R = r.quantity("porous_matrix.grain_radius");
+    const double R = matrix_grain_radius(r);
     if (R < 2.0 * dp) r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
     const double gap = r.optional_quantity("porous_matrix.gap").value_or(4.0 * dp);
     if (gap < 2.0 * dp)
@@ -192,7 +210,7 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
     const fluid::Vec<D> hi = r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
     const double phi = r.quantity("porous_matrix.porosity");
     const int wall = static_cast<int>(g.walls.size());
-    const auto needle = read_needle<D>(r);
+    const auto needle = read_needle<D>(r, "solute");
     std::size_t in_needle = 0;
     for (const auto& c : porous_matrix_centres<D>(r, dom, R, gap, 1.0 - phi, lo, hi)) {
       if (needle && needle->contains(c, R + dp)) {  // the needle displaced the tissue
@@ -435,8 +453,8 @@ Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wa
 template struct Geometry<2>;
 template struct Geometry<3>;
 template Geometry<2> read_geometry<2>(const CaseReader&, double, double, int);
-template std::optional<Needle<2>> read_needle<2>(const CaseReader&);
-template std::optional<Needle<3>> read_needle<3>(const CaseReader&);
+template std::optional<Needle<2>> read_needle<2>(const CaseReader&, const std::string&);
+template std::optional<Needle<3>> read_needle<3>(const CaseReader&, const std::string&);
 template Geometry<3> read_geometry<3>(const CaseReader&, double, double, int);
 
 }  // namespace hemosph::app

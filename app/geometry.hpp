@@ -53,8 +53,14 @@ struct Needle {
     return lateral.norm() <= base_radius * std::max(0.0, s) / length + margin;
   }
 };
+// The porous matrix's grain radius: porous_matrix.grain_radius, or calibrated to
+// porous_matrix.target_permeability as d = sqrt(K / k), k = permeability_factor (default
+// Kozeny-Carman at the porosity).
+double matrix_grain_radius(const CaseReader& r);
+
+// The needle of `section` (solute or drug_particles): section.needle; refused with section.region.
 template <int D>
-std::optional<Needle<D>> read_needle(const CaseReader& r);
+std::optional<Needle<D>> read_needle(const CaseReader& r, const std::string& section);
 
 template <int D>
 Geometry<D> read_geometry(const CaseReader& r, double dp, double support, int wall_layers);

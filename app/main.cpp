@@ -12,6 +12,7 @@
 #include "app/case/reader.hpp"
 #include "app/cells/stretch_experiment.hpp"
 #include "app/check.hpp"
+#include "app/porous/drug_walk.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
 #include "app/validate.hpp"
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
     if (*check) {
       const CaseReader reader(case_file, sets);
       if (reader.has("stretch")) return check_stretch_experiment(reader, std::cout);
+      if (reader.has("drug_particles")) return check_drug_walk(reader, std::cout);
       check_case(reader, std::cout);
       return 0;
     }
@@ -88,9 +90,10 @@ int main(int argc, char** argv) {
       return ok ? 0 : kValidationFailed;
     }
     const CaseReader reader(case_file, sets);
-    if (reader.has("stretch")) {
+    if (reader.has("stretch") || reader.has("drug_particles")) {
       const std::string name = reader.optional_text("name").value_or(std::filesystem::path(case_file).stem().string());
-      const RunOutcome o = run_stretch_experiment(reader, out_dir.empty() ? "runs/" + name : out_dir, std::cout);
+      const std::string dir = out_dir.empty() ? "runs/" + name : out_dir;
+      const RunOutcome o = reader.has("stretch") ? run_stretch_experiment(reader, dir, std::cout) : run_drug_walk(reader, dir, std::cerr);
       if (!o.completed) {
         std::cerr << "error: " << o.error << "\n";
         return kStopped;

@@ -465,7 +465,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   S.fluid_count = p.n_real;
   if (m.solute) {
     const bool box = r.has("solute.region");
-    const auto needle = read_needle<D>(r);
+    const auto needle = read_needle<D>(r, "solute");
     const fluid::Vec<D> lo = box ? to_vec<D>(r.vector("solute.region.min")) : fluid::Vec<D>::Zero();
     const fluid::Vec<D> hi = box ? to_vec<D>(r.vector("solute.region.max")) : fluid::Vec<D>::Zero();
     if (box)
@@ -505,7 +505,14 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
 
   S.solid_volume = geo.solid_volume;
   if (r.list_size("obstacles") > 0) S.obstacle_radius = r.quantity("obstacles[0].radius");
-  if (r.has("porous_matrix")) S.grain_radius = r.quantity("porous_matrix.grain_radius");
+  if (r.has("porous_matrix")) {
+    S.grain_radius = matrix_grain_radius(r);
+    S.target_permeability = r.optional_quantity("porous_matrix.target_permeability");
+    if (S.target_permeability)
+      S.notes.push_back(fmt::format("porous matrix calibrated to K = {:.4g} m^2: grain radius {:.4g} m (K/d^2 = {:.4g})",
+                                    *S.target_permeability, S.grain_radius,
+                                    *S.target_permeability / (4.0 * S.grain_radius * S.grain_radius)));
+  }
   if (geo.matrix_grains > 0)
     S.notes.push_back(fmt::format("porous matrix: {} grains, solid fraction {:.4f} of the domain", geo.matrix_grains,
                                   geo.solid_volume / [&] {

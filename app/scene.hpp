@@ -81,6 +81,7 @@ struct Scene {
   double inertia_scale = 1.0;                    // fluid.inertia_scale
   double obstacle_radius = 0.0;                  // of the first listed obstacle, 0 without one
   double grain_radius = 0.0;                     // of the porous matrix, 0 without one
+  std::optional<double> target_permeability;     // porous_matrix.target_permeability (calibration)
   struct SoluteStart {
     bool box = false;
     std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)

@@ -14,6 +14,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/cells/stretch_experiment.hpp"
+#include "app/porous/drug_walk.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
 
@@ -35,10 +36,11 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   const CaseReader reader(case_file, sets);
   std::ostringstream log;
-  if (reader.has("stretch")) {
+  if (reader.has("stretch") || reader.has("drug_particles")) {
     result.case_name = reader.optional_text("name").value_or(std::filesystem::path(case_file).stem().string()) +
                        (full ? "" : " (quick)");
-    const RunOutcome o = run_stretch_experiment(reader, (std::filesystem::path(out_dir) / result.case_name).string(), log);
+    const std::string dir = (std::filesystem::path(out_dir) / result.case_name).string();
+    const RunOutcome o = reader.has("stretch") ? run_stretch_experiment(reader, dir, log) : run_drug_walk(reader, dir, log);
     result.rows = o.metrics;
     result.wall_seconds = o.wall_seconds;
     if (!o.completed) result.error = o.error;

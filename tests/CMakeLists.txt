@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, stability, coupling (default suite);
+# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, stability, coupling, porous (default suite);
 # full (long validations, excluded by scripts/test.sh).
 include(GoogleTest)
 
@@ -68,3 +68,7 @@ set_tests_properties(paraview_opens_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 
 # invariance, determinism, the added-mass limit.
 hemosph_test(test_coupling coupling coupling/test_coupling.cpp coupling/test_coupling_cases.cpp)
 hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp)
+
+# Drug particles in porous media (fluid/brownian_drug.hpp, bodies/porous/): the walk, the matrix,
+# the cases.
+hemosph_test(test_porous porous porous/test_brownian_drug.cpp porous/test_drug_walk_cases.cpp)

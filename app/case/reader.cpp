@@ -248,6 +248,18 @@ void CaseReader::validate() {
         fail(f, std::string("a stretching experiment (`stretch`) has no fluid: remove `") + f +
                     "` (or `stretch`, for a flow case)");
   }
+  // Drug particles random-walk without a fluid: only `domain` (their container), `time` and
+  // `output` of the flow sections apply.
+  const bool drug_walk = lookup("drug_particles").IsDefined();
+  if (drug_walk) {
+    static const char* const kNotWithDrug[] = {"vessel", "walls", "particles", "fluid", "body_force", "methods", "stretch",
+                                               "solute", "porous_matrix", "porous_medium", "obstacles", "cells", "cell"};
+    for (const char* f : kNotWithDrug)
+      if (lookup(f).IsDefined())
+        fail(f, std::string("drug particles (`drug_particles`) move without a fluid: remove `") + f +
+                    "` (the matrix is drug_particles.matrix; for drug carried by a fluid use `solute`)");
+    if (!lookup("domain").IsDefined()) fail("domain", "drug particles need `domain` (min, max): the box they move in");
+  }
   auto fluid_key = [&](const std::string& path) {
     const std::string top = path.substr(0, path.find_first_of(".["));
     for (const char* f : kFluidSections)
@@ -261,6 +273,7 @@ void CaseReader::validate() {
                           k.kind != ValueKind::section && k.kind != ValueKind::list;
     if (!required) continue;
     if (cell_experiment && fluid_key(k.path)) continue;
+    if (drug_walk && fluid_key(k.path) && k.path.rfind("domain.", 0) != 0 && k.path.rfind("time.", 0) != 0) continue;
     if (!cell_experiment && k.path.rfind("stretch.", 0) == 0) continue;
     const std::string parent = parent_of(k.path);
     const std::string leaf = k.path.substr(parent.empty() ? 0 : parent.size() + 1);

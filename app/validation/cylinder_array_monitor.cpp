@@ -84,6 +84,7 @@ class CylinderArray final : public Monitor<D> {
         break;
       }
     grain_diameter_ = 2.0 * s.grain_radius;
+    target_ = s.target_permeability;
     if (darcy_ && !(grain_diameter_ > 0.0)) throw std::runtime_error("validation: darcy_permeability needs `porous_matrix`");
   }
 
@@ -130,6 +131,12 @@ class CylinderArray final : public Monitor<D> {
                       kd2 / reference_ > 0.1});
       rows.push_back({"matrix force vs body force on the fluid (steady)", balance, "1 (force balance)", force_tol_,
                       balance <= force_tol_});
+      if (target_) {
+        // A calibrated matrix (porous_matrix.target_permeability): the measured K against the target.
+        const double e = std::abs(K / *target_ - 1.0);
+        rows.push_back({fmt::format("|K / target - 1| (target {:.4g} m^2)", *target_), e, "calibration: the target", tol_,
+                        e <= tol_});
+      }
       return rows;
     }
     if (spheres_) {
@@ -170,6 +177,7 @@ class CylinderArray final : public Monitor<D> {
   bool darcy_ = false, spheres_ = false, free_ = false;
   double body_speed_ = 0.0;
   double radius_ = 0.0;
+  std::optional<double> target_;
   int n_ = 0;
   std::vector<int> bodies_;
 };

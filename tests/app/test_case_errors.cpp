@@ -12,6 +12,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/cells/stretch_experiment.hpp"
+#include "app/porous/drug_walk.hpp"
 #include "app/scene.hpp"
 
 using namespace hemosph::app;
@@ -24,6 +25,11 @@ void load(const std::string& file) {
   if (r.has("stretch")) {  // a cell-only experiment: what `hemosph check` does with it
     std::ostringstream sink;
     check_stretch_experiment(r, sink);
+    return;
+  }
+  if (r.has("drug_particles")) {  // drug particles without a fluid: likewise
+    std::ostringstream sink;
+    check_drug_walk(r, sink);
     return;
   }
   with_dimension(r.dimension(), [&]<int D>() { (void)build_scene<D>(r); });

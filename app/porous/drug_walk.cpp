@@ -1,0 +1,530 @@
+// SPDX-License-Identifier: MIT
+#include "app/porous/drug_walk.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+
+#include "app/case/vectors.hpp"
+#include "app/geometry.hpp"
+#include "app/scene.hpp"
+#include "app/porous/drug_walk_reference.hpp"
+#include "app/validation/reference_csv.hpp"
+#include "bodies/porous/overlapping_grains.hpp"
+#include "fluid/brownian_drug.hpp"
+
+namespace hemosph::app {
+namespace {
+
+constexpr double kAvogadro = 6.02214076e23;  // 1/mol (SI 2019, exact)
+
+template <int D>
+struct Walk {
+  fluid::DrugContainer<D> box;
+  double diffusivity = 0.0, plane = 0.0, end = 0.0, probe = 0.0, interval = 0.0, dt = 0.0, step_length = 0.0;
+  fluid::Vec<D> drift = fluid::Vec<D>::Zero();
+  double force_drift = 0.0, molecules = 0.0;  // drift from drug_particles.force_per_particle
+  std::size_t count = 0;
+  int trials = 1;
+  std::uint64_t seed = 1, matrix_seed = 1;
+  std::optional<Needle<D>> needle;
+  fluid::Vec<D> region_lo, region_hi;
+  bool has_matrix = false;
+  double porosity = 1.0, grain_radius = 0.0;
+  std::optional<double> dose, effective;
+  double volume_below = 0.0;  // m^3 (2D: times drug_particles.thickness, or per metre)
+  bool per_metre = false;
+};
+
+template <int D>
+Walk<D> read_walk(const CaseReader& r) {
+  Walk<D> w;
+  w.box.lo = to_vec<D>(r.vector("domain.min"));
+  w.box.hi = to_vec<D>(r.vector("domain.max"));
+  for (int a = 0; a < D; ++a)
+    if (!(w.box.hi[a] > w.box.lo[a])) r.fail("domain.max", "must exceed domain.min on every axis");
+  for (int a : r.axes("domain.periodic")) w.box.periodic[static_cast<std::size_t>(a)] = true;
+  if (w.box.periodic[D - 1]) r.fail("domain.periodic", fmt::format("the depth axis ({}) cannot be periodic: the depth plane counts what crossed it", D == 2 ? "y" : "z"));
+  if (auto rc = r.optional_quantity("drug_particles.cylinder_radius")) {
+    if (D != 3) r.fail("drug_particles.cylinder_radius", "a cylindrical container is 3D");
+    w.box.cylinder_radius = *rc;
+    w.box.cylinder_axis = 0.5 * (w.box.lo + w.box.hi);
+    for (int a = 0; a < D - 1; ++a) {
+      if (w.box.periodic[static_cast<std::size_t>(a)]) r.fail("drug_particles.cylinder_radius", "the cylinder's lateral axes cannot be periodic");
+      if (*rc > 0.5 * (w.box.hi[a] - w.box.lo[a]) * (1.0 + 1e-12))
+        r.fail("drug_particles.cylinder_radius", "is larger than half the domain's width: the cylinder (about the domain's centre) must fit in it");
+    }
+  }
+  w.diffusivity = r.quantity("drug_particles.diffusivity");
+  w.count = static_cast<std::size_t>(r.integer("drug_particles.count"));
+  w.trials = static_cast<int>(r.integer("drug_particles.trials"));
+  w.seed = static_cast<std::uint64_t>(r.integer("drug_particles.seed"));
+  w.plane = r.quantity("drug_particles.depth_plane");
+  if (w.plane <= w.box.lo[D - 1] || w.plane >= w.box.hi[D - 1])
+    r.fail("drug_particles.depth_plane", fmt::format("must lie inside the domain's depth range ({:g} m, {:g} m)", w.box.lo[D - 1], w.box.hi[D - 1]));
+  w.needle = read_needle<D>(r, "drug_particles");
+  if (w.needle) {
+    const auto& n = *w.needle;
+    fluid::Vec<D> base = n.tip;
+    base[D - 1] += n.length;
+    for (int a = 0; a < D; ++a) {
+      const double reach = a == D - 1 ? 0.0 : n.base_radius;
+      if (n.tip[a] - reach < w.box.lo[a] || base[a] + reach > w.box.hi[a] * (1.0 + 1e-12) + 1e-300)
+        r.fail("drug_particles.needle.tip", "the needle (tip, length, base) reaches outside the domain");
+    }
+    if (w.box.cylinder_radius && n.base_radius > *w.box.cylinder_radius)
+      r.fail("drug_particles.needle.base_diameter", "the needle's base is wider than the cylinder");
+  } else if (r.has("drug_particles.region")) {
+    w.region_lo = to_vec<D>(r.vector("drug_particles.region.min"));
+    w.region_hi = to_vec<D>(r.vector("drug_particles.region.max"));
+    for (int a = 0; a < D; ++a)
+      if (!(w.region_hi[a] > w.region_lo[a]) || w.region_lo[a] < w.box.lo[a] || w.region_hi[a] > w.box.hi[a])
+        r.fail("drug_particles.region", "must be a box with max > min inside the domain");
+  } else {
+    r.fail("drug_particles", "give where the drug starts: drug_particles.needle (a microneedle) or drug_particles.region (a box)");
+  }
+  if (r.has("drug_particles.matrix")) {
+    w.has_matrix = true;
+    w.porosity = r.quantity("drug_particles.matrix.porosity");
+    w.grain_radius = r.quantity("drug_particles.matrix.grain_radius");
+    w.matrix_seed = static_cast<std::uint64_t>(r.integer("drug_particles.matrix.seed"));
+    // The pore space of overlapping grains percolates above porosity ~0.32 in 2D (~0.03 in 3D,
+    // Torquato 2002, ch. 9): below, the drug would be trapped in closed pores.
+    const double percolation = D == 2 ? 0.35 : 0.05;
+    if (w.porosity < percolation)
+      r.fail("drug_particles.matrix.porosity",
+             fmt::format("is below {:.2f}: the pores of overlapping {} no longer connect in {}D (percolation at ~{})",
+                         percolation, D == 2 ? "discs" : "spheres", D, D == 2 ? "0.32" : "0.03"));
+    for (int a = 0; a < D; ++a)
+      if (w.grain_radius * 4.0 > w.box.hi[a] - w.box.lo[a])
+        r.fail("drug_particles.matrix.grain_radius", "is over a quarter of the domain's width: the matrix would not be a medium");
+  }
+  w.dose = r.optional_quantity("drug_particles.dose");
+  w.effective = r.optional_quantity("drug_particles.effective_concentration");
+  if (w.effective && !w.dose)
+    r.fail("drug_particles.effective_concentration", "needs drug_particles.dose (the count becomes a concentration only through the dose)");
+  const double height = w.plane - w.box.lo[D - 1];
+  w.volume_below = height;
+  if (w.box.cylinder_radius) w.volume_below *= M_PI * *w.box.cylinder_radius * *w.box.cylinder_radius;
+  else
+    for (int a = 0; a < D - 1; ++a) w.volume_below *= w.box.hi[a] - w.box.lo[a];
+  if (auto t = r.optional_quantity("drug_particles.thickness")) {
+    if (D != 2) r.fail("drug_particles.thickness", "is the out-of-plane thickness of a 2D domain: remove it in 3D");
+    w.volume_below *= *t;
+  } else if (D == 2) {
+    w.per_metre = true;
+  }
+  // Drift: the interstitial flow (drift_velocity) and the force on each cluster (Einstein).
+  if (auto v = r.optional_vector("drug_particles.drift_velocity")) w.drift = to_vec<D>(*v);
+  const double force = r.quantity("drug_particles.force_per_particle");
+  if (force != 0.0) {
+    if (!w.dose) r.fail("drug_particles.force_per_particle", "needs drug_particles.dose: the molecules per particle set the drift a force gives");
+    if (!(w.diffusivity > 0.0)) r.fail("drug_particles.force_per_particle", "needs drug_particles.diffusivity > 0 (the mobility is D / k_B T)");
+    w.molecules = *w.dose * kAvogadro / static_cast<double>(w.count);
+    w.force_drift = fluid::drift_from_force(force, w.diffusivity, w.molecules, r.quantity("drug_particles.temperature"));
+    w.drift[D - 1] -= w.force_drift;  // downward
+  }
+  if (!(w.diffusivity > 0.0) && w.drift.norm() == 0.0)
+    r.fail("drug_particles.diffusivity", "is 0 and nothing drifts the particles: they would not move");
+  w.end = r.quantity("time.end");
+  w.interval = r.optional_quantity("output.interval").value_or(w.end / 20.0);
+  w.probe = r.optional_quantity("output.probe_interval").value_or(w.interval / 10.0);
+  if (w.interval > w.end * (1.0 + 1e-12)) r.fail("output.interval", "is longer than the run (time.end)");
+  if (w.probe > w.interval * (1.0 + 1e-12)) r.fail("output.probe_interval", "is longer than output.interval");
+  // The step: a step length (rms, per axis) small against the grains (mirroring at a curved
+  // surface is accurate to O(step / radius)) or against the domain without grains.
+  double smallest = 1e300;
+  for (int a = 0; a < D; ++a) smallest = std::min(smallest, w.box.hi[a] - w.box.lo[a]);
+  w.step_length = r.optional_quantity("drug_particles.step_length").value_or(w.has_matrix ? 0.1 * w.grain_radius : 0.01 * smallest);
+  if (w.has_matrix && w.step_length > 0.5 * w.grain_radius)
+    r.fail("drug_particles.step_length", fmt::format("is over half the grain radius ({:g} m): steps would jump through grains", 0.5 * w.grain_radius));
+  double dt = w.probe;
+  if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.diffusivity));
+  if (w.drift.norm() > 0.0) dt = std::min(dt, w.step_length / w.drift.norm());
+  w.dt = w.probe / std::ceil(w.probe / dt * (1.0 - 1e-12));
+  return w;
+}
+
+template <int D>
+bodies::OverlappingGrains<D> make_matrix(const Walk<D>& w, int trial) {
+  std::function<bool(const fluid::Vec<D>&)> keep_out;
+  if (w.needle) {
+    const Needle<D> n = *w.needle;
+    const double R = w.grain_radius;
+    keep_out = [n, R](const fluid::Vec<D>& c) { return n.contains(c, R); };  // the needle displaced the tissue
+  }
+  return bodies::OverlappingGrains<D>(w.box.lo, w.box.hi, w.box.periodic, w.porosity, w.grain_radius,
+                                      w.matrix_seed + static_cast<std::uint64_t>(trial), keep_out);
+}
+
+// Uniform random starts in the needle (or region), outside grains and the container.
+template <int D, class Grains>
+std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int trial, const fluid::BrownianDrug<D>& probe) {
+  fluid::Vec<D> lo = w.region_lo, hi = w.region_hi;
+  if (w.needle) {
+    lo = w.needle->tip, hi = w.needle->tip;
+    for (int a = 0; a < D - 1; ++a) lo[a] -= w.needle->base_radius, hi[a] += w.needle->base_radius;
+    hi[D - 1] += w.needle->length;
+  }
+  std::mt19937_64 rng(0x5eed0000ULL + w.seed + static_cast<std::uint64_t>(trial));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<fluid::Vec<D>> x;
+  for (std::size_t tries = 0; x.size() < w.count; ++tries) {
+    if (tries > 1000 * w.count + 100000)
+      throw std::runtime_error("could not place the drug particles: the start region is covered by grains");
+    fluid::Vec<D> y;
+    for (int a = 0; a < D; ++a) y[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
+    if (w.needle && !w.needle->contains(y)) continue;
+    if (grains.find(y) >= 0 || !probe.inside(y)) continue;
+    x.push_back(y);
+  }
+  return x;
+}
+
+struct TrialResult {
+  std::vector<double> below;     // per probe
+  std::vector<double> msd;       // mean squared displacement per probe (for drug_walk_matrix)
+  std::size_t inside_grains = 0; // particles found inside a grain at any probe
+  std::uint64_t blocked = 0, moves = 0;
+  double porosity = 1.0;
+  std::size_t grains = 0;
+};
+
+template <int D>
+class DrugWalkRun {
+ public:
+  DrugWalkRun(const CaseReader& r, const std::string& out_dir, std::ostream& log) : r_(r), w_(read_walk<D>(r)), out_(out_dir), log_(log) {}
+
+  RunOutcome run() {
+    RunOutcome o;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::filesystem::create_directories(out_);
+    const std::size_t probes = static_cast<std::size_t>(std::llround(w_.end / w_.probe));
+    const std::size_t per_probe = static_cast<std::size_t>(std::llround(w_.probe / w_.dt));
+    const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
+    log_ << fmt::format("drug particles: {} x {} trials, D = {:.3g} m^2/s, drift {:.3g} m/s{}, step {:.3g} s ({:.3g} m rms)\n",
+                        w_.count, w_.trials, w_.diffusivity, w_.drift.norm(),
+                        w_.force_drift > 0 ? fmt::format(" (force: {:.3g} m/s for {:.3g} molecules per particle)", w_.force_drift, w_.molecules) : "",
+                        w_.dt, std::sqrt(2.0 * w_.diffusivity * w_.dt));
+    std::ofstream snap((std::filesystem::path(out_) / "drug_particles.csv").string());
+    snap << "# trial 1: drug particle positions at every output time\ntime_s,particle";
+    for (int a = 0; a < D; ++a) snap << "," << "xyz"[a] << "_m";
+    snap << "\n";
+    for (int trial = 0; trial < w_.trials; ++trial) {
+      TrialResult tr;
+      if (w_.has_matrix) {
+        const auto grains = make_matrix<D>(w_, trial);
+        tr.grains = grains.centres().size();
+        tr.porosity = grains.sampled_porosity(200000, 77 + static_cast<std::uint64_t>(trial));
+        if (trial == 0) write_matrix(grains);
+        walk(grains, trial, tr, probes, per_probe, per_output, snap);
+      } else {
+        walk(fluid::NoGrains<D>{}, trial, tr, probes, per_probe, per_output, snap);
+      }
+      results_.push_back(std::move(tr));
+    }
+    write_crossing(probes);
+    o.steps = static_cast<std::uint64_t>(probes * per_probe) * static_cast<std::uint64_t>(w_.trials);
+    o.simulated_time = w_.end;
+    o.completed = true;
+    o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r_.has("validation")) validate(o, probes);
+    for (const auto& m : o.metrics)
+      log_ << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference, m.informational ? "info" : m.pass ? "pass" : "FAIL");
+    log_ << fmt::format("  {:.1f} s wall; drug_crossing.csv, drug_particles.csv, summary.json in {}\n", o.wall_seconds, out_);
+    write_summary(o, probes);
+    return o;
+  }
+
+ private:
+  template <class Grains>
+  void walk(const Grains& grains, int trial, TrialResult& tr, std::size_t probes, std::size_t per_probe,
+            std::size_t per_output, std::ofstream& snap) {
+    fluid::BrownianDrug<D> probe({}, w_.diffusivity, w_.drift, w_.box, 0);
+    auto x0 = starts<D>(w_, grains, trial, probe);
+    fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box, w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
+    auto record = [&](std::size_t p) {
+      const auto& x = drug.positions();
+      std::size_t below = 0, inside = 0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (x[i][D - 1] < w_.plane) ++below;
+        if (grains.find(x[i]) >= 0) ++inside;
+      }
+      tr.below.push_back(static_cast<double>(below));
+      tr.msd.push_back(drug.mean_squared_displacement());
+      tr.inside_grains = std::max(tr.inside_grains, inside);
+      if (trial == 0 && p % per_output == 0) {
+        const double t = static_cast<double>(p) * w_.probe;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          snap << fmt::format("{:.6g},{}", t, i);
+          for (int a = 0; a < D; ++a) snap << fmt::format(",{:.6g}", x[i][a]);
+          snap << "\n";
+        }
+      }
+    };
+    record(0);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last = t0;
+    for (std::size_t p = 1; p <= probes; ++p) {
+      for (std::size_t s = 0; s < per_probe; ++s) drug.advance(w_.dt, grains);
+      record(p);
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() > 10.0 || p == probes) {
+        last = now;
+        const double spent = std::chrono::duration<double>(now - t0).count();
+        log_ << fmt::format("  trial {}/{}: t = {:.4g} s of {:.4g} s, {:.0f} below the plane ({:.1f} s wall, {:.0f} s left)\n", trial + 1,
+                            w_.trials, static_cast<double>(p) * w_.probe, w_.end, tr.below.back(), spent,
+                            spent * static_cast<double>(probes - p) / static_cast<double>(p));
+        log_.flush();
+      }
+    }
+    tr.blocked = drug.blocked_moves();
+    tr.moves = drug.steps() * w_.count;
+  }
+
+  void write_matrix(const bodies::OverlappingGrains<D>& g) {
+    std::ofstream m((std::filesystem::path(out_) / "matrix.csv").string());
+    m << fmt::format("# trial 1: {} overlapping grains of radius {:.6g} m (target porosity {:g})\n", g.centres().size(), g.radius(), w_.porosity);
+    m << (D == 2 ? "x_m,y_m\n" : "x_m,y_m,z_m\n");
+    for (const auto& c : g.centres()) {
+      for (int a = 0; a < D; ++a) m << (a ? "," : "") << fmt::format("{:.6g}", c[a]);
+      m << "\n";
+    }
+  }
+
+  double mean_at(std::size_t p) const {
+    double s = 0.0;
+    for (const auto& t : results_) s += t.below[p];
+    return s / static_cast<double>(results_.size());
+  }
+  double sd_at(std::size_t p) const {
+    if (results_.size() < 2) return 0.0;
+    const double m = mean_at(p);
+    double s = 0.0;
+    for (const auto& t : results_) s += (t.below[p] - m) * (t.below[p] - m);
+    return std::sqrt(s / static_cast<double>(results_.size() - 1));
+  }
+  double concentration(double count) const { return count / static_cast<double>(w_.count) * *w_.dose / w_.volume_below; }
+
+  void write_crossing(std::size_t probes) {
+    std::ofstream c((std::filesystem::path(out_) / "drug_crossing.csv").string());
+    c << fmt::format("# drug particles below the plane {} = {:.6g} m; {} particles per trial, {} trials{}\n", D == 2 ? "y" : "z",
+                     w_.plane, w_.count, w_.trials,
+                     w_.dose ? fmt::format("; concentration = fraction x {:.4g} mol / {:.4g} m^3{}", *w_.dose, w_.volume_below,
+                                           w_.per_metre ? " (2D: per metre of thickness)" : "")
+                             : "");
+    c << "time_s";
+    for (int k = 0; k < w_.trials; ++k) c << ",below_trial_" << k + 1;
+    c << ",mean_below,sd_below,mean_fraction,sd_fraction" << (w_.dose ? ",mean_concentration_mol_m3,sd_concentration_mol_m3" : "") << "\n";
+    const double n = static_cast<double>(w_.count);
+    for (std::size_t p = 0; p <= probes; ++p) {
+      c << fmt::format("{:.6g}", static_cast<double>(p) * w_.probe);
+      for (const auto& t : results_) c << fmt::format(",{:.0f}", t.below[p]);
+      const double m = mean_at(p), s = sd_at(p);
+      c << fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g}", m, s, m / n, s / n);
+      if (w_.dose) c << fmt::format(",{:.6g},{:.6g}", concentration(m), concentration(s));
+      c << "\n";
+    }
+    if (!c) throw std::runtime_error("cannot write drug_crossing.csv in " + out_);
+  }
+
+  std::size_t probe_at(double t) const {
+    return static_cast<std::size_t>(std::llround(std::clamp(t, 0.0, w_.end) / w_.probe));
+  }
+
+  void validate(RunOutcome& o, std::size_t probes);
+
+  void write_summary(const RunOutcome& o, std::size_t probes) {
+    nlohmann::json j;
+    j["case"] = r_.file();
+    j["experiment"] = "drug_particles";
+    j["particles_per_trial"] = w_.count;
+    j["trials"] = w_.trials;
+    j["time_step_s"] = w_.dt;
+    j["drift_m_per_s"] = w_.drift.norm();
+    if (w_.force_drift > 0) j["drift_from_force_m_per_s"] = w_.force_drift, j["molecules_per_particle"] = w_.molecules;
+    j["depth_plane_m"] = w_.plane;
+    j["domain_min_m"] = std::vector<double>(w_.box.lo.data(), w_.box.lo.data() + D);
+    j["domain_max_m"] = std::vector<double>(w_.box.hi.data(), w_.box.hi.data() + D);
+    const double n = static_cast<double>(w_.count);
+    j["final_fraction_below_mean"] = mean_at(probes) / n;
+    j["final_fraction_below_sd"] = sd_at(probes) / n;
+    if (w_.dose) {
+      j["final_concentration_below_mol_m3"] = concentration(mean_at(probes));
+      j["concentration_per_fraction_mol_m3"] = concentration(static_cast<double>(w_.count));
+      if (w_.effective) {
+        j["effective_concentration_mol_m3"] = *w_.effective;
+        std::optional<double> reached;
+        for (std::size_t p = 0; p <= probes && !reached; ++p)
+          if (concentration(mean_at(p)) >= *w_.effective) reached = static_cast<double>(p) * w_.probe;
+        j["effective_concentration_reached_s"] = reached ? nlohmann::json(*reached) : nlohmann::json(nullptr);
+      }
+    }
+    if (w_.has_matrix) {
+      nlohmann::json por = nlohmann::json::array(), gr = nlohmann::json::array();
+      for (const auto& t : results_) por.push_back(t.porosity), gr.push_back(t.grains);
+      j["matrix_porosity_sampled"] = por;
+      j["matrix_grains"] = gr;
+    }
+    std::uint64_t blocked = 0, moves = 0;
+    for (const auto& t : results_) blocked += t.blocked, moves += t.moves;
+    j["blocked_move_fraction"] = moves ? static_cast<double>(blocked) / static_cast<double>(moves) : 0.0;
+    j["wall_seconds"] = o.wall_seconds;
+    j["completed"] = o.completed;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& m : o.metrics)
+      rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance}, {"pass", m.pass}, {"informational", m.informational}});
+    j["validation"] = rows;
+    std::ofstream(std::filesystem::path(out_) / "summary.json") << j.dump(2) << "\n";
+  }
+
+  const CaseReader& r_;
+  Walk<D> w_;
+  std::string out_;
+  std::ostream& log_;
+  std::vector<TrialResult> results_;
+};
+
+template <int D>
+void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
+  const std::string type = r_.choice("validation.type");
+  const double n_all = static_cast<double>(w_.count) * w_.trials;
+  if (type == "drug_walk_erfc") {
+    if (w_.has_matrix || w_.needle || w_.drift.norm() > 0.0)
+      r_.fail("validation.type", "drug_walk_erfc is a slab (drug_particles.region) diffusing without grains or drift");
+    // Every output time: the fraction below the plane against the exact solution; tolerance 4
+    // binomial standard deviations of the fraction of n_all independent particles (a false alarm
+    // about once in 16 000 rows).
+    const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
+    for (std::size_t p = per_output; p <= probes; p += per_output) {
+      const double t = static_cast<double>(p) * w_.probe;
+      const double exact = slab_fraction_below(w_.region_lo[D - 1], w_.region_hi[D - 1], w_.box.lo[D - 1], w_.box.hi[D - 1],
+                                               w_.plane, w_.diffusivity * t);
+      const double measured = mean_at(p) / static_cast<double>(w_.count);
+      const double sigma = std::sqrt(std::max(exact * (1.0 - exact), 1.0 / n_all) / n_all);
+      o.metrics.push_back({fmt::format("fraction below the plane at {:.3g} s", t), measured,
+                           fmt::format("exact {:.4f} (erfc + wall images)", exact), 4.0 * sigma,
+                           std::abs(measured - exact) <= 4.0 * sigma});
+    }
+    return;
+  }
+  if (type == "drug_walk_matrix") {
+    if (!w_.has_matrix) r_.fail("validation.type", "drug_walk_matrix needs drug_particles.matrix");
+    for (int a = 0; a < D; ++a)
+      if (!w_.box.periodic[static_cast<std::size_t>(a)] && a < D - 1)
+        r_.fail("domain.periodic", "drug_walk_matrix measures diffusion in an unbounded matrix: make the lateral axes periodic");
+    // The long-time slope of the mean squared displacement over the second half of the run,
+    // D_pore = d MSD / dt / (2 dim), times the porosity: the medium's effective diffusivity
+    // (Fick's flux per total area). Hashin & Shtrikman's (1962) upper bound (Maxwell's formula for
+    // insulating grains) holds for every isotropic medium at that porosity.
+    double msd_end = 0.0, msd_half = 0.0, eps = 0.0;
+    const std::size_t half = probes / 2;
+    for (const auto& t : results_) msd_end += t.msd[probes], msd_half += t.msd[half], eps += t.porosity;
+    msd_end /= results_.size(), msd_half /= results_.size(), eps /= results_.size();
+    const double span = static_cast<double>(probes - half) * w_.probe;
+    const double d_pore = (msd_end - msd_half) / (2.0 * D * span) / w_.diffusivity;
+    const double f = 1.0 - eps;
+    const double bound = D == 2 ? (1.0 - f) / (1.0 + f) : 2.0 * (1.0 - f) / (2.0 + f);
+    const double d_eff = eps * d_pore;
+    // Statistical error of the slope: the MSD of n_all particles has relative SD ~ sqrt(2 / (dim
+    // n_all)); the difference of two such estimates roughly doubles it. Three of them.
+    const double noise = 3.0 * 2.0 * std::sqrt(2.0 / (D * n_all)) * msd_end / (msd_end - msd_half) * d_eff;
+    o.metrics.push_back({"effective diffusivity D_e / D (porosity x pore value)", d_eff,
+                         fmt::format("Hashin-Shtrikman bound {:.4f} at porosity {:.3f}", bound, eps), noise,
+                         d_eff <= bound + noise && d_eff > 0.0});
+    MetricRow tort{"tortuosity factor D / D_pore", 1.0 / d_pore, "reported (pore-space diffusion slowed by the grains)", 0.0, true};
+    tort.informational = true;
+    o.metrics.push_back(tort);
+    std::size_t inside = 0;
+    for (const auto& t : results_) inside = std::max(inside, t.inside_grains);
+    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none", 0.0, inside == 0});
+    o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity, fmt::format("target {:.3f}", w_.porosity), 0.02,
+                         std::abs(eps - w_.porosity) <= 0.02});
+    return;
+  }
+  if (type == "microneedle") {
+    std::size_t inside = 0;
+    double eps = 0.0;
+    for (const auto& t : results_) inside = std::max(inside, t.inside_grains), eps += t.porosity;
+    eps /= results_.size();
+    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none", 0.0, inside == 0});
+    if (w_.has_matrix)
+      o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity, fmt::format("target {:.3f}", w_.porosity), 0.02,
+                           std::abs(eps - w_.porosity) <= 0.02});
+    // The study's figures (reported next to ours, no pass criterion: see docs/porous.md for why
+    // they differ).
+    if (r_.has("validation.reference")) {
+      const auto path = (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
+      if (!std::filesystem::exists(path)) r_.fail("validation.reference", "file not found: " + path);
+      for (const auto& row : read_reference_csv(path)) {
+        if (row.size() < 4) r_.fail("validation.reference", path + ": expected dimension,time_s,fraction_below,source");
+        if (std::stoi(row[0]) != D) continue;
+        const double t = std::stod(row[1]), study = std::stod(row[2]);
+        if (t > w_.end * (1.0 + 1e-9)) continue;
+        const std::size_t p = probe_at(t);
+        MetricRow m{fmt::format("fraction below the plane at {:.0f} s (mean of {})", t, w_.trials), mean_at(p) / w_.count,
+                    fmt::format("study {:.3f} ({}); ours sd {:.3f}", study, row[3], sd_at(p) / w_.count), 0.0, true};
+        m.informational = true;
+        o.metrics.push_back(m);
+      }
+    }
+    if (w_.dose && w_.effective) {
+      MetricRow m{"concentration below the plane at the end (mol/m^3)", concentration(mean_at(probes)),
+                  fmt::format("minimum effective {:.4g}", *w_.effective), 0.0, true};
+      m.informational = true;
+      o.metrics.push_back(m);
+    }
+    return;
+  }
+  r_.fail("validation.type", "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix or microneedle");
+}
+
+}  // namespace
+
+RunOutcome run_drug_walk(const CaseReader& reader, const std::string& out_dir, std::ostream& log) {
+  return with_dimension(reader.dimension(), [&]<int D>() { return DrugWalkRun<D>(reader, out_dir, log).run(); });
+}
+
+int check_drug_walk(const CaseReader& reader, std::ostream& out) {
+  return with_dimension(reader.dimension(), [&]<int D>() {
+    const Walk<D> w = read_walk<D>(reader);
+    std::size_t grains = 0;
+    double per_move = 0.0;
+    {
+      const auto start = std::chrono::steady_clock::now();
+      std::optional<bodies::OverlappingGrains<D>> g;
+      if (w.has_matrix) g.emplace(make_matrix<D>(w, 0)), grains = g->centres().size();
+      fluid::BrownianDrug<D> probe({}, w.diffusivity, w.drift, w.box, 0);
+      std::vector<fluid::Vec<D>> x = g ? starts<D>(w, *g, 0, probe) : starts<D>(w, fluid::NoGrains<D>{}, 0, probe);
+      fluid::BrownianDrug<D> drug(x, w.diffusivity, w.drift, w.box, 1);
+      const auto t1 = std::chrono::steady_clock::now();
+      int steps = 0;
+      while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 0.5 && steps < 100000) {
+        if (g) drug.advance(w.dt, *g);
+        else drug.advance(w.dt, fluid::NoGrains<D>{});
+        ++steps;
+      }
+      per_move = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / (steps * static_cast<double>(w.count));
+      out << fmt::format("setup {:.2f} s (matrix and starts of one trial)\n", std::chrono::duration<double>(t1 - start).count());
+    }
+    const double steps = w.end / w.dt;
+    out << fmt::format("drug particles: {} per trial, {} trials; {} grains of radius {:.3g} m per trial\n", w.count, w.trials, grains, w.grain_radius);
+    out << fmt::format("step {:.4g} s ({:.3g} m rms per axis; diffusion limit {:.3g} s{}): {:.0f} steps per trial\n", w.dt,
+                       std::sqrt(2.0 * w.diffusivity * w.dt), w.diffusivity > 0 ? w.step_length * w.step_length / (2.0 * w.diffusivity) : 0.0,
+                       w.drift.norm() > 0 ? fmt::format(", drift {:.3g} m/s limit {:.3g} s", w.drift.norm(), w.step_length / w.drift.norm()) : "",
+                       steps);
+    if (w.force_drift > 0)
+      out << fmt::format("force per particle -> drift {:.4g} m/s (Einstein: {:.4g} molecules per particle)\n", w.force_drift, w.molecules);
+    const double seconds = per_move * steps * static_cast<double>(w.count) * w.trials;
+    out << fmt::format("measured {:.3g} ns per particle step: estimated {:.0f} s ({:.1f} min) for the run\n", per_move * 1e9, seconds, seconds / 60.0);
+    return 0;
+  });
+}
+
+}  // namespace hemosph::app
