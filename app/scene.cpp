@@ -552,7 +552,7 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     v.type = r.choice("validation.type");
     if (auto ref = r.optional_text("validation.reference")) {
       v.reference = (std::filesystem::path(r.directory()) / *ref).lexically_normal().string();
-      if (!std::filesystem::exists(v.reference)) r.fail("validation.reference", "file not found: " + v.reference);
+      if (!file_exists(v.reference)) r.fail("validation.reference", "file not found: " + v.reference);
     }
     v.tolerance = r.quantity("validation.tolerance");
     v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");

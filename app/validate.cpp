@@ -50,7 +50,7 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   std::optional<ValidationResult> baseline;
   if (auto b = reader.optional_text("validation.baseline")) {
     const auto path = (std::filesystem::path(reader.directory()) / *b).lexically_normal().string();
-    if (!std::filesystem::exists(path)) reader.fail("validation.baseline", "file not found: " + path);
+    if (!file_exists(path)) reader.fail("validation.baseline", "file not found: " + path);
     // At the same resolution: the baseline takes this case's particle spacing.
     baseline = run_validation_case(path, full, out_dir,
                                    {fmt::format("particles.spacing={:.17g} m", reader.quantity("particles.spacing"))});

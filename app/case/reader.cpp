@@ -9,6 +9,12 @@
 #include <set>
 
 namespace hemosph::app {
+
+bool file_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
 namespace {
 
 struct Token {
@@ -102,7 +108,7 @@ std::optional<bool> parse_bool(const std::string& s) {
 
 CaseReader::CaseReader(const std::string& file, const std::vector<std::string>& sets)
     : CaseReader(file, [&] {
-        if (!std::filesystem::exists(file)) throw CaseError(file, "", "case file not found");
+        if (!file_exists(file)) throw CaseError(file, "", "case file not found");
         if (std::filesystem::is_directory(file)) throw CaseError(file, "", "is a directory, not a case file");
         try {
           return YAML::LoadFile(file);

@@ -15,6 +15,10 @@
 
 namespace hemosph::app {
 
+// Whether a file exists; never throws (a mutated or mistyped path, too long or unreadable, is
+// reported as not found by the caller's located message).
+bool file_exists(const std::string& path);
+
 class CaseReader {
  public:
   // `sets` are "key.path=value" overrides (the --set option), applied before validation.

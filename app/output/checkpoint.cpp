@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "app/case/reader.hpp"
 #include "app/output/hdf5_handles.hpp"
 
 namespace hemosph::app {
@@ -113,7 +114,7 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
 
 template <int D>
 LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::Solver<D>::Grid& grid) {
-  if (!std::filesystem::exists(file)) throw std::runtime_error(file + ": checkpoint not found");
+  if (!file_exists(file)) throw std::runtime_error(file + ": checkpoint not found");
   H5E_auto2_t old_func = nullptr;
   void* old_data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);

@@ -461,7 +461,7 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     // they differ).
     if (r_.has("validation.reference")) {
       const auto path = (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
-      if (!std::filesystem::exists(path)) r_.fail("validation.reference", "file not found: " + path);
+      if (!file_exists(path)) r_.fail("validation.reference", "file not found: " + path);
       for (const auto& row : read_reference_csv(path)) {
         if (row.size() < 4) r_.fail("validation.reference", path + ": expected dimension,time_s,fraction_below,source");
         if (std::stoi(row[0]) != D) continue;
