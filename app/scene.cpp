@@ -557,6 +557,8 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
     v.tolerance = r.quantity("validation.tolerance");
     v.transient_tolerance = r.optional_quantity("validation.transient_tolerance");
     v.force_tolerance = r.optional_quantity("validation.force_tolerance");
+    v.permeability = r.optional_quantity("validation.permeability");
+    v.darcy_tolerance = r.optional_quantity("validation.darcy_tolerance");
     v.noise_tolerance = r.optional_quantity("validation.noise_tolerance");
     if (auto regime = r.optional_text("validation.regime")) v.regime = *regime;
     if (auto ph = r.optional_quantity("validation.phase_tolerance")) v.phase_tolerance = *ph * 180.0 / std::numbers::pi;

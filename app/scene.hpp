@@ -57,6 +57,8 @@ struct ValidationSpec {
   std::optional<double> phase_tolerance;  // degrees
   std::optional<double> noise_tolerance;
   std::string regime;  // rbc_shear: the expected regime, empty = report only
+  std::optional<double> permeability;  // brinkman_channel with a resolved matrix: its measured K
+  std::optional<double> darcy_tolerance;  // ... and the tolerance of its core-against-Darcy row
 };
 
 template <int D>

@@ -5,6 +5,9 @@
     explicit viscosity; and with implicit viscosity over the step as a multiple of the explicit
     viscous limit (time.max_step);
   - the hydrostatic column (cases/validation/hydrostatic_2d.yaml at H/40) over time.cfl_acoustic;
+  - the 75 % stenosis (cases/validation/stenosis_lubrication_75_2d.yaml at R0/10) over
+    time.cfl_acoustic, with Fourtakas density diffusion, without it, and with shifting;
+  - the start-up Poiseuille over the kernel's h/dp, cubic spline against Wendland C2 (pairing);
 and classifies each run: stable (completed, rows pass), inaccurate (completed, a row failed by
 less than 10x its tolerance), stopped (the run's own checks stopped it, with the reason) or wrong
 (completed with a row 10x or more off: an instability nobody caught).
@@ -77,6 +80,27 @@ def main():
                        pois + ["methods.implicit_viscosity=true", f"time.max_step={k * dt_visc} s", "time.cfl_acoustic=1.0"], out)
         table.append(("implicit viscosity, dt / explicit viscous limit", "symplectic", k, res, why))
         print(table[-1], flush=True)
+    # The 75 % stenosis (2D channel, R0/10) over the acoustic factor: as shipped (Fourtakas density
+    # diffusion), without density diffusion, and with Lind's shifting added.
+    for label, sets in (("Fourtakas delta", []), ("no density diffusion", ["methods.density_diffusion=none"]),
+                        ("Fourtakas + shifting", ["methods.shifting=lind_2012"])):
+        for c in (0.2, 0.4, 0.6, 0.8, 1.0):
+            out = os.path.join(args.runs, f"stenosis_{label.replace(' ', '_')}_{c}")
+            res, why = run("cases/validation/stenosis_lubrication_75_2d.yaml",
+                           ["particles.spacing=2um", f"time.cfl_acoustic={c}"] + sets, out)
+            table.append((f"75 % stenosis, cfl_acoustic, {label}", "symplectic", c, res, why))
+            print(table[-1], flush=True)
+    # Pairing: the kernel's support in spacings (h/dp) on the start-up Poiseuille, cubic spline
+    # (whose Fourier transform turns negative: pairing at large h/dp, Dehnen & Aly 2012) against
+    # Wendland C2 (positive transform: no pairing).
+    for kernel in ("cubic_spline", "wendland_c2"):
+        for r in (1.0, 1.3, 1.6, 2.0, 2.4):
+            out = os.path.join(args.runs, f"pairing_{kernel}_{r}")
+            res, why = run("cases/validation/poiseuille_2d.yaml",
+                           ["particles.spacing=50um", "time.end=0.3s", f"particles.kernel={kernel}",
+                            f"particles.smoothing_ratio={r}"], out)
+            table.append((f"kernel h/dp, {kernel}", "symplectic", r, res, why))
+            print(table[-1], flush=True)
 
     csv_path = os.path.splitext(args.output)[0] + ".csv"
     with open(csv_path, "w", newline="") as f:
@@ -87,7 +111,7 @@ def main():
 
     colours = {"stable": "tab:green", "inaccurate": "tab:olive", "stopped": "tab:orange", "wrong": "tab:red", "error": "k"}
     sweeps = sorted({(t[0], t[1]) for t in table})
-    fig, ax = plt.subplots(figsize=(9, 3.6))
+    fig, ax = plt.subplots(figsize=(10, 6.0))
     for y, (sweep, integ) in enumerate(sweeps):
         for t in table:
             if (t[0], t[1]) != (sweep, integ):
@@ -96,7 +120,7 @@ def main():
     ax.set_yticks(range(len(sweeps)))
     ax.set_yticklabels([f"{s} ({i})" for s, i in sweeps], fontsize=8)
     ax.set_xscale("log")
-    ax.set_xlabel("time-step factor (or multiple of the explicit viscous limit)")
+    ax.set_xlabel("time-step factor (implicit: multiple of the explicit viscous limit; kernel rows: h/dp)")
     for k, c in colours.items():
         ax.scatter([], [], color=c, label=k, marker="o" if k == "stable" else "X")
     ax.legend(fontsize=8, loc="lower right")

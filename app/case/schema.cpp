@@ -308,6 +308,8 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
+  s.push_back(optional(positive(quantity("validation.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "", "brinkman_channel with a resolved matrix (obstacles) in the channel: the matrix's Darcy permeability as measured in a periodic cell of it (cylinder_array / darcy_permeability), the K of the Brinkman profile it is compared with."))));
+  s.push_back(optional(positive(quantity("validation.darcy_tolerance", dim::none, "", "", "brinkman_channel with a resolved matrix: tolerance of the row comparing the core cells with Darcy's law at validation.permeability; default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
