@@ -7,14 +7,15 @@
   - the hydrostatic column (cases/validation/hydrostatic_2d.yaml at H/40) over time.cfl_acoustic;
   - the 75 % stenosis (cases/validation/stenosis_lubrication_75_2d.yaml at R0/10) over
     time.cfl_acoustic, with Fourtakas density diffusion, without it, and with shifting;
-  - the start-up Poiseuille over the kernel's h/dp, cubic spline against Wendland C2 (pairing);
+  - the start-up Poiseuille over the kernel's h/dp, cubic spline against Wendland C2, and the
+    lid-driven cavity (cases/examples, Re 100) likewise with the nearest-neighbour distance (pairing);
 and classifies each run: stable (completed, rows pass), inaccurate (completed, a row failed by
 less than 10x its tolerance), stopped (the run's own checks stopped it, with the reason) or wrong
 (completed with a row 10x or more off: an instability nobody caught).
 Writes docs/stability.csv and the chart docs/stability.png.
 
 Needs Debian's python3-matplotlib (/usr/bin/python3) and a built hemosph:
-  /usr/bin/python3 tools/stability_map.py -o docs/stability.png      (about 3 min on 2 cores)
+  /usr/bin/python3 tools/stability_map.py -o docs/stability.png      (about 4 min on 2 cores)
 """
 import argparse
 import csv
@@ -51,6 +52,21 @@ def run(case, sets, out):
         worst = max((r["value"] / r["tolerance"]) for r in rows if r.get("tolerance", 0) > 0 and not r.get("pass"))
         return ("inaccurate" if worst < 10 else "wrong"), f"worst row {worst:.3g} x tolerance"
     return "error", p.stderr.strip().splitlines()[-1] if p.stderr.strip() else str(p.returncode)
+
+
+def nearest_neighbour_p1(out, dp):
+    """1st percentile of the fluid particles' nearest-neighbour distance / dp in the last frame."""
+    import h5py
+    import numpy as np
+    with h5py.File(os.path.join(out, "snapshots.h5"), "r") as f:
+        frame = f["frames"][sorted(f["frames"].keys())[-1]]
+        x = frame["position"][:][frame["kind"][:] == 0][:, :2]
+    best = np.full(len(x), np.inf)
+    for k in range(0, len(x), 512):  # blocks of rows of the distance matrix
+        d = np.linalg.norm(x[k:k + 512, None, :] - x[None, :, :], axis=2)
+        d[np.arange(d.shape[0]), np.arange(k, k + d.shape[0])] = np.inf
+        best[k:k + 512] = d.min(axis=1)
+    return float(np.percentile(best, 1)) / dp
 
 
 def main():
@@ -100,6 +116,18 @@ def main():
                            ["particles.spacing=50um", "time.end=0.3s", f"particles.kernel={kernel}",
                             f"particles.smoothing_ratio={r}"], out)
             table.append((f"kernel h/dp, {kernel}", "symplectic", r, res, why))
+            print(table[-1], flush=True)
+
+    # Pairing needs disorder: the lid-driven cavity (Re 100) stirs the lattice. Reported with the
+    # 1st percentile of the nearest-neighbour distance at the last frame (pairs: well under dp).
+    for kernel in ("cubic_spline", "wendland_c2"):
+        for r in (1.3, 2.0, 2.4):
+            out = os.path.join(args.runs, f"cavity_{kernel}_{r}")
+            res, why = run("cases/examples/lid_driven_cavity_2d.yaml",
+                           [f"particles.kernel={kernel}", f"particles.smoothing_ratio={r}"], out)
+            near = nearest_neighbour_p1(out, 20e-6)
+            why = (why + "; " if why else "") + f"nearest-neighbour p1 {near:.2f} dp"
+            table.append((f"lid cavity h/dp, {kernel}", "symplectic", r, res, why))
             print(table[-1], flush=True)
 
     csv_path = os.path.splitext(args.output)[0] + ".csv"
