@@ -346,6 +346,11 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   m.lj_p1 = r.quantity("methods.lj_p1");
   m.lj_p2 = r.quantity("methods.lj_p2");
   if (m.lj_p2 >= m.lj_p1) r.fail("methods.lj_p2", "must be below methods.lj_p1 (the repulsive exponent)");
+  m.lj_range = r.optional_quantity("methods.lj_range").value_or(m.dp);
+  if (m.lj_range > m.support_radius())
+    r.fail("methods.lj_range", fmt::format("({:g} m) exceeds the kernel support {:g} m: pairs beyond it are never "
+                                           "visited, so the force would be cut off there",
+                                           m.lj_range, m.support_radius()));
   m.cfl_acoustic = r.quantity("time.cfl_acoustic");
   m.cfl_force = r.quantity("time.cfl_force");
   m.cfl_viscous = r.quantity("time.cfl_viscous");

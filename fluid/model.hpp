@@ -184,6 +184,7 @@ struct Model {
   WallModel wall_model = WallModel::dynamic;
   double lj_strength = 0.0;            // D of the Lennard-Jones walls, m^2/s^2
   double lj_p1 = 12.0, lj_p2 = 4.0;
+  double lj_range = 0.0;               // r0 of Eq. 4-18 / Eq. 3-7 (the force acts inside it), m; default dp
   double repulsive_coefficient = 0.02;  // Monaghan's beta = 0.02 c0^2 / y
 
   Vec<D> gravity = Vec<D>::Zero();  // conservative part, balanced by hydrostatic pressure

@@ -172,7 +172,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
           const Vec<D> x_fw = fi ? r : Vec<D>(-r);
           const Vec<D> a_fluid =
               model.wall_model == WallModel::lennard_jones
-                  ? boundary::lennard_jones<D>(x_fw, r2, model.dp, model.lj_strength, model.lj_p1, model.lj_p2)
+                  ? boundary::lennard_jones<D>(x_fw, r2, model.lj_range > 0.0 ? model.lj_range : model.dp,
+                                               model.lj_strength, model.lj_p1, model.lj_p2)
                   : boundary::monaghan_repulsion<D>(x_fw, p.wall_normal[b], p.wall_distance[b], h, model.dp, model.c0,
                                                     model.repulsive_coefficient);
           if (fi) acc += a_fluid;

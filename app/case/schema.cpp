@@ -209,6 +209,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them)."));
   s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "", "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")), "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
   s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02", "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));
+  s.push_back(computed(positive(quantity("methods.lj_range", dim::length, "m", "", "r0 of the Lennard-Jones walls (Eq. 4-18; Eq. 3-7 for the porous matrix's points): the force acts on fluid closer than r0 to a first-layer wall particle. At most the kernel support.")), "particles.spacing"));
   s.push_back(range(quantity("methods.lj_p1", dim::none, "", "12", "Repulsive exponent p1 of Eq. 4-18."), 2.0, 24.0));
   s.push_back(range(quantity("methods.lj_p2", dim::none, "", "4", "Attractive exponent p2 of Eq. 4-18 (Eq. 3-7 uses 6)."), 1.0, 12.0));
   s.push_back(range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."), 1, 100000));

@@ -126,3 +126,19 @@ TEST(Docs, CaseReferenceMatchesTheSchema) {
   doc << in.rdbuf();
   EXPECT_EQ(doc.str(), schema_markdown()) << "run: build/hemosph schema > docs/cases.md";
 }
+
+TEST(CaseErrors, LennardJonesRangeIsReadAndBoundedByTheSupport) {
+  // r0 of Eq. 4-18 / 3-7 (methods.lj_range): default the spacing, read in SI, refused beyond the
+  // kernel's support (Wendland C2, h = 1.3 dp: support 2.6 dp), where no pair is ever visited.
+  const std::string text =
+      "dimension: 2\ndomain: {min: [0, 0], max: [1 mm, 1 mm], periodic: [x]}\nparticles: {spacing: 50 um}\n"
+      "fluid: {kinematic_viscosity: 1.0e-6 m^2/s, sound_speed: 1 cm/s}\nwalls: [{side: y_min}, {side: y_max}]\n"
+      "methods: {wall_model: lennard_jones}\ntime: {end: 0.1 s}\n";
+  auto model_of = [&](const std::vector<std::string>& sets) {
+    const CaseReader r = CaseReader::from_string(text, "inline.yaml", sets);
+    return build_scene<2>(r)->solver->model();
+  };
+  EXPECT_DOUBLE_EQ(model_of({}).lj_range, 50e-6);
+  EXPECT_DOUBLE_EQ(model_of({"methods.lj_range=75 um"}).lj_range, 75e-6);
+  EXPECT_THROW(model_of({"methods.lj_range=140 um"}), CaseError);
+}
