@@ -42,6 +42,12 @@ struct NoGrains {
   Vec<D> mirror(int, const Vec<D>& x) const { return x; }
 };
 
+// No flow (the drift alone).
+template <int D>
+struct NoFlow {
+  Vec<D> operator()(const Vec<D>&) const { return Vec<D>::Zero(); }
+};
+
 // Einstein drift of a cluster of `molecules` molecules pulled by `force` (N) at temperature T (K).
 inline double drift_from_force(double force, double diffusivity, double molecules, double temperature) {
   constexpr double boltzmann = 1.380649e-23;  // J/K (SI 2019, exact)
@@ -59,6 +65,13 @@ class BrownianDrug {
   const std::vector<Vec<D>>& positions() const { return x_; }
   std::uint64_t steps() const { return step_; }
   std::uint64_t blocked_moves() const { return blocked_; }
+  // Variance over the particles of the displacement along `axis` (unwrapped).
+  double displacement_variance(int axis) const {
+    double m = 0.0, q = 0.0;
+    for (const auto& d : travelled_) m += d[axis], q += d[axis] * d[axis];
+    const double n = static_cast<double>(travelled_.size());
+    return n > 1 ? (q - m * m / n) / (n - 1) : 0.0;
+  }
   // Mean squared displacement from the start, unwrapped across periodic sides.
   double mean_squared_displacement() const {
     double s = 0.0;
@@ -68,13 +81,19 @@ class BrownianDrug {
 
   template <class Grains>
   void advance(double dt, const Grains& grains) {
+    advance(dt, grains, NoFlow<D>{});
+  }
+  // With a flow u(x) (e.g. fluid/sampled_velocity.hpp) added to the drift, taken at the start of
+  // the step (Euler-Maruyama, first order in dt where u varies).
+  template <class Grains, class Flow>
+  void advance(double dt, const Grains& grains, const Flow& flow) {
     const double spread = std::sqrt(2.0 * diffusivity_ * dt);
     std::uint64_t blocked = 0;
     const long n = static_cast<long>(x_.size());
 #pragma omp parallel for schedule(static) reduction(+ : blocked)
     for (long i = 0; i < n; ++i) {
       const std::uint64_t key = mix(seed_ ^ mix(static_cast<std::uint64_t>(i) + 0x632be59bd9b4e019ULL)) + step_ * kPairs;
-      Vec<D> y = x_[static_cast<std::size_t>(i)] + drift_ * dt;
+      Vec<D> y = x_[static_cast<std::size_t>(i)] + (drift_ + flow(x_[static_cast<std::size_t>(i)])) * dt;
       for (int q = 0; q < kPairs; ++q) {
         const auto [z0, z1] = normal_pair(key + static_cast<std::uint64_t>(q));
         y[2 * q] += spread * z0;

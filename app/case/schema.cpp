@@ -287,6 +287,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("drug_particles.temperature", Dimension{{0, 0, 0, 0, 1}}, "K", "310 K", "Temperature of the Einstein mobility (body temperature).")));
   s.push_back(optional(vector("drug_particles.drift_velocity", dim::velocity, "m/s", "", "Uniform drift of the particles: the interstitial flow (Darcy flux / porosity), 0.1-2 um/s in the dermis (Swartz & Fleury 2007).")));
   s.push_back(optional(positive(quantity("drug_particles.cylinder_radius", dim::length, "m", "", "3D: a cylindrical container of this radius about the vertical axis through the domain's centre (the study's 2.5 mm), its wall reflecting like the box's."))));
+  s.push_back(optional(simple("drug_particles.flow", ValueKind::text, "", "A fluid case (relative to this file) run first to its end: its velocity, SPH-interpolated onto a grid at half its particle spacing and frozen, carries the drug particles (a steady flow: the same fluid solver moves the drug). Its domain must be this case's `domain`; no obstacles.")));
   s.push_back(optional(section("drug_particles.matrix", "The fixed porous matrix: overlapping grains (discs/spheres) at independent random centres (the Boolean model; porosity exp(-n v)), the particles reflected at their surfaces.")));
   s.push_back(range(quantity("drug_particles.matrix.porosity", dim::none, "", "0.5", "Target porosity (0.5 for the dermis, Table 3-1); at least 0.35 in 2D and 0.05 in 3D (the pore space must percolate)."), 0.05, 1.0));
   s.push_back(positive(quantity("drug_particles.matrix.grain_radius", dim::length, "m", "", "Grain radius: sets the pore size (and so the ensemble spread), not the effective diffusivity at a given porosity.")));
@@ -305,7 +306,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel", "jeffery_rotation", "rbc_capillary", "rbc_shear", "drug_walk_erfc", "drug_walk_matrix", "microneedle"}, "", "Which check."));
+  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel", "jeffery_rotation", "rbc_capillary", "rbc_shear", "drug_walk_erfc", "drug_walk_matrix", "taylor_dispersion", "microneedle"}, "", "Which check."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));

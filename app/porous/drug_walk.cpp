@@ -14,182 +14,25 @@
 #include "app/case/vectors.hpp"
 #include "app/geometry.hpp"
 #include "app/scene.hpp"
+#include "app/porous/drug_walk_case.hpp"
 #include "app/porous/drug_walk_reference.hpp"
 #include "app/validation/reference_csv.hpp"
 #include "bodies/porous/overlapping_grains.hpp"
 #include "fluid/brownian_drug.hpp"
+#include "fluid/sampled_velocity.hpp"
 
 namespace hemosph::app {
 namespace {
 
-constexpr double kAvogadro = 6.02214076e23;  // 1/mol (SI 2019, exact)
-
-template <int D>
-struct Walk {
-  fluid::DrugContainer<D> box;
-  double diffusivity = 0.0, plane = 0.0, end = 0.0, probe = 0.0, interval = 0.0, dt = 0.0, step_length = 0.0;
-  fluid::Vec<D> drift = fluid::Vec<D>::Zero();
-  double force_drift = 0.0, molecules = 0.0;  // drift from drug_particles.force_per_particle
-  std::size_t count = 0;
-  int trials = 1;
-  std::uint64_t seed = 1, matrix_seed = 1;
-  std::optional<Needle<D>> needle;
-  fluid::Vec<D> region_lo, region_hi;
-  bool has_matrix = false;
-  double porosity = 1.0, grain_radius = 0.0;
-  std::optional<double> dose, effective;
-  double volume_below = 0.0;  // m^3 (2D: times drug_particles.thickness, or per metre)
-  bool per_metre = false;
-};
-
-template <int D>
-Walk<D> read_walk(const CaseReader& r) {
-  Walk<D> w;
-  w.box.lo = to_vec<D>(r.vector("domain.min"));
-  w.box.hi = to_vec<D>(r.vector("domain.max"));
-  for (int a = 0; a < D; ++a)
-    if (!(w.box.hi[a] > w.box.lo[a])) r.fail("domain.max", "must exceed domain.min on every axis");
-  for (int a : r.axes("domain.periodic")) w.box.periodic[static_cast<std::size_t>(a)] = true;
-  if (w.box.periodic[D - 1]) r.fail("domain.periodic", fmt::format("the depth axis ({}) cannot be periodic: the depth plane counts what crossed it", D == 2 ? "y" : "z"));
-  if (auto rc = r.optional_quantity("drug_particles.cylinder_radius")) {
-    if (D != 3) r.fail("drug_particles.cylinder_radius", "a cylindrical container is 3D");
-    w.box.cylinder_radius = *rc;
-    w.box.cylinder_axis = 0.5 * (w.box.lo + w.box.hi);
-    for (int a = 0; a < D - 1; ++a) {
-      if (w.box.periodic[static_cast<std::size_t>(a)]) r.fail("drug_particles.cylinder_radius", "the cylinder's lateral axes cannot be periodic");
-      if (*rc > 0.5 * (w.box.hi[a] - w.box.lo[a]) * (1.0 + 1e-12))
-        r.fail("drug_particles.cylinder_radius", "is larger than half the domain's width: the cylinder (about the domain's centre) must fit in it");
-    }
-  }
-  w.diffusivity = r.quantity("drug_particles.diffusivity");
-  w.count = static_cast<std::size_t>(r.integer("drug_particles.count"));
-  w.trials = static_cast<int>(r.integer("drug_particles.trials"));
-  w.seed = static_cast<std::uint64_t>(r.integer("drug_particles.seed"));
-  w.plane = r.quantity("drug_particles.depth_plane");
-  if (w.plane <= w.box.lo[D - 1] || w.plane >= w.box.hi[D - 1])
-    r.fail("drug_particles.depth_plane", fmt::format("must lie inside the domain's depth range ({:g} m, {:g} m)", w.box.lo[D - 1], w.box.hi[D - 1]));
-  w.needle = read_needle<D>(r, "drug_particles");
-  if (w.needle) {
-    const auto& n = *w.needle;
-    fluid::Vec<D> base = n.tip;
-    base[D - 1] += n.length;
-    for (int a = 0; a < D; ++a) {
-      const double reach = a == D - 1 ? 0.0 : n.base_radius;
-      if (n.tip[a] - reach < w.box.lo[a] || base[a] + reach > w.box.hi[a] * (1.0 + 1e-12) + 1e-300)
-        r.fail("drug_particles.needle.tip", "the needle (tip, length, base) reaches outside the domain");
-    }
-    if (w.box.cylinder_radius && n.base_radius > *w.box.cylinder_radius)
-      r.fail("drug_particles.needle.base_diameter", "the needle's base is wider than the cylinder");
-  } else if (r.has("drug_particles.region")) {
-    w.region_lo = to_vec<D>(r.vector("drug_particles.region.min"));
-    w.region_hi = to_vec<D>(r.vector("drug_particles.region.max"));
-    for (int a = 0; a < D; ++a)
-      if (!(w.region_hi[a] > w.region_lo[a]) || w.region_lo[a] < w.box.lo[a] || w.region_hi[a] > w.box.hi[a])
-        r.fail("drug_particles.region", "must be a box with max > min inside the domain");
-  } else {
-    r.fail("drug_particles", "give where the drug starts: drug_particles.needle (a microneedle) or drug_particles.region (a box)");
-  }
-  if (r.has("drug_particles.matrix")) {
-    w.has_matrix = true;
-    w.porosity = r.quantity("drug_particles.matrix.porosity");
-    w.grain_radius = r.quantity("drug_particles.matrix.grain_radius");
-    w.matrix_seed = static_cast<std::uint64_t>(r.integer("drug_particles.matrix.seed"));
-    // The pore space of overlapping grains percolates above porosity ~0.32 in 2D (~0.03 in 3D,
-    // Torquato 2002, ch. 9): below, the drug would be trapped in closed pores.
-    const double percolation = D == 2 ? 0.35 : 0.05;
-    if (w.porosity < percolation)
-      r.fail("drug_particles.matrix.porosity",
-             fmt::format("is below {:.2f}: the pores of overlapping {} no longer connect in {}D (percolation at ~{})",
-                         percolation, D == 2 ? "discs" : "spheres", D, D == 2 ? "0.32" : "0.03"));
-    for (int a = 0; a < D; ++a)
-      if (w.grain_radius * 4.0 > w.box.hi[a] - w.box.lo[a])
-        r.fail("drug_particles.matrix.grain_radius", "is over a quarter of the domain's width: the matrix would not be a medium");
-  }
-  w.dose = r.optional_quantity("drug_particles.dose");
-  w.effective = r.optional_quantity("drug_particles.effective_concentration");
-  if (w.effective && !w.dose)
-    r.fail("drug_particles.effective_concentration", "needs drug_particles.dose (the count becomes a concentration only through the dose)");
-  const double height = w.plane - w.box.lo[D - 1];
-  w.volume_below = height;
-  if (w.box.cylinder_radius) w.volume_below *= M_PI * *w.box.cylinder_radius * *w.box.cylinder_radius;
-  else
-    for (int a = 0; a < D - 1; ++a) w.volume_below *= w.box.hi[a] - w.box.lo[a];
-  if (auto t = r.optional_quantity("drug_particles.thickness")) {
-    if (D != 2) r.fail("drug_particles.thickness", "is the out-of-plane thickness of a 2D domain: remove it in 3D");
-    w.volume_below *= *t;
-  } else if (D == 2) {
-    w.per_metre = true;
-  }
-  // Drift: the interstitial flow (drift_velocity) and the force on each cluster (Einstein).
-  if (auto v = r.optional_vector("drug_particles.drift_velocity")) w.drift = to_vec<D>(*v);
-  const double force = r.quantity("drug_particles.force_per_particle");
-  if (force != 0.0) {
-    if (!w.dose) r.fail("drug_particles.force_per_particle", "needs drug_particles.dose: the molecules per particle set the drift a force gives");
-    if (!(w.diffusivity > 0.0)) r.fail("drug_particles.force_per_particle", "needs drug_particles.diffusivity > 0 (the mobility is D / k_B T)");
-    w.molecules = *w.dose * kAvogadro / static_cast<double>(w.count);
-    w.force_drift = fluid::drift_from_force(force, w.diffusivity, w.molecules, r.quantity("drug_particles.temperature"));
-    w.drift[D - 1] -= w.force_drift;  // downward
-  }
-  if (!(w.diffusivity > 0.0) && w.drift.norm() == 0.0)
-    r.fail("drug_particles.diffusivity", "is 0 and nothing drifts the particles: they would not move");
-  w.end = r.quantity("time.end");
-  w.interval = r.optional_quantity("output.interval").value_or(w.end / 20.0);
-  w.probe = r.optional_quantity("output.probe_interval").value_or(w.interval / 10.0);
-  if (w.interval > w.end * (1.0 + 1e-12)) r.fail("output.interval", "is longer than the run (time.end)");
-  if (w.probe > w.interval * (1.0 + 1e-12)) r.fail("output.probe_interval", "is longer than output.interval");
-  // The step: a step length (rms, per axis) small against the grains (mirroring at a curved
-  // surface is accurate to O(step / radius)) or against the domain without grains.
-  double smallest = 1e300;
-  for (int a = 0; a < D; ++a) smallest = std::min(smallest, w.box.hi[a] - w.box.lo[a]);
-  w.step_length = r.optional_quantity("drug_particles.step_length").value_or(w.has_matrix ? 0.1 * w.grain_radius : 0.01 * smallest);
-  if (w.has_matrix && w.step_length > 0.5 * w.grain_radius)
-    r.fail("drug_particles.step_length", fmt::format("is over half the grain radius ({:g} m): steps would jump through grains", 0.5 * w.grain_radius));
-  double dt = w.probe;
-  if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.diffusivity));
-  if (w.drift.norm() > 0.0) dt = std::min(dt, w.step_length / w.drift.norm());
-  w.dt = w.probe / std::ceil(w.probe / dt * (1.0 - 1e-12));
-  return w;
-}
-
-template <int D>
-bodies::OverlappingGrains<D> make_matrix(const Walk<D>& w, int trial) {
-  std::function<bool(const fluid::Vec<D>&)> keep_out;
-  if (w.needle) {
-    const Needle<D> n = *w.needle;
-    const double R = w.grain_radius;
-    keep_out = [n, R](const fluid::Vec<D>& c) { return n.contains(c, R); };  // the needle displaced the tissue
-  }
-  return bodies::OverlappingGrains<D>(w.box.lo, w.box.hi, w.box.periodic, w.porosity, w.grain_radius,
-                                      w.matrix_seed + static_cast<std::uint64_t>(trial), keep_out);
-}
-
-// Uniform random starts in the needle (or region), outside grains and the container.
-template <int D, class Grains>
-std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int trial, const fluid::BrownianDrug<D>& probe) {
-  fluid::Vec<D> lo = w.region_lo, hi = w.region_hi;
-  if (w.needle) {
-    lo = w.needle->tip, hi = w.needle->tip;
-    for (int a = 0; a < D - 1; ++a) lo[a] -= w.needle->base_radius, hi[a] += w.needle->base_radius;
-    hi[D - 1] += w.needle->length;
-  }
-  std::mt19937_64 rng(0x5eed0000ULL + w.seed + static_cast<std::uint64_t>(trial));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<fluid::Vec<D>> x;
-  for (std::size_t tries = 0; x.size() < w.count; ++tries) {
-    if (tries > 1000 * w.count + 100000)
-      throw std::runtime_error("could not place the drug particles: the start region is covered by grains");
-    fluid::Vec<D> y;
-    for (int a = 0; a < D; ++a) y[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
-    if (w.needle && !w.needle->contains(y)) continue;
-    if (grains.find(y) >= 0 || !probe.inside(y)) continue;
-    x.push_back(y);
-  }
-  return x;
-}
+using drug_walk::make_matrix;
+using drug_walk::read_walk;
+using drug_walk::starts;
+using drug_walk::Walk;
 
 struct TrialResult {
   std::vector<double> below;     // per probe
   std::vector<double> msd;       // mean squared displacement per probe (for drug_walk_matrix)
+  std::vector<double> var_x;     // variance of the displacement along x per probe (taylor_dispersion)
   std::size_t inside_grains = 0; // particles found inside a grain at any probe
   std::uint64_t blocked = 0, moves = 0;
   double porosity = 1.0;
@@ -216,16 +59,19 @@ class DrugWalkRun {
     snap << "# trial 1: drug particle positions at every output time\ntime_s,particle";
     for (int a = 0; a < D; ++a) snap << "," << "xyz"[a] << "_m";
     snap << "\n";
+    if (!w_.flow_case.empty()) make_flow();
     for (int trial = 0; trial < w_.trials; ++trial) {
       TrialResult tr;
-      if (w_.has_matrix) {
+      if (flow_) {
+        walk(fluid::NoGrains<D>{}, trial, tr, probes, per_probe, per_output, snap, *flow_);
+      } else if (w_.has_matrix) {
         const auto grains = make_matrix<D>(w_, trial);
         tr.grains = grains.centres().size();
         tr.porosity = grains.sampled_porosity(200000, 77 + static_cast<std::uint64_t>(trial));
         if (trial == 0) write_matrix(grains);
-        walk(grains, trial, tr, probes, per_probe, per_output, snap);
+        walk(grains, trial, tr, probes, per_probe, per_output, snap, fluid::NoFlow<D>{});
       } else {
-        walk(fluid::NoGrains<D>{}, trial, tr, probes, per_probe, per_output, snap);
+        walk(fluid::NoGrains<D>{}, trial, tr, probes, per_probe, per_output, snap, fluid::NoFlow<D>{});
       }
       results_.push_back(std::move(tr));
     }
@@ -243,9 +89,34 @@ class DrugWalkRun {
   }
 
  private:
-  template <class Grains>
+  // Runs the flow case to its end (the same fluid solver as any case) and freezes its velocity on
+  // a grid at half its particle spacing; the domains must agree.
+  void make_flow() {
+    const CaseReader fr(w_.flow_case);
+    auto scene = build_scene<D>(fr);
+    const auto& dom = scene->solver->domain();  // read_walk checked it is this case's
+    RunOptions opt;
+    opt.out_dir = (std::filesystem::path(out_) / "flow").string();
+    opt.case_file = w_.flow_case;
+    opt.progress = false;
+    opt.log = &log_;
+    log_ << fmt::format("flow: running {} to t = {:g} s (output in {})\n", w_.flow_case, scene->run.end_time, opt.out_dir);
+    const RunOutcome o = run_scene<D>(*scene, opt);
+    if (!o.completed) throw std::runtime_error("the flow case stopped: " + o.error);
+    const auto& m = scene->solver->model();
+    const auto& p = scene->solver->particles();
+    flow_.emplace(p, dom, m.kernel, m.h, 0.5 * m.dp);
+    double flux = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.is_fluid(i)) flux += p.mass[i] / p.density[i] * p.velocity[i][0], volume += p.mass[i] / p.density[i];
+    mean_flow_ = flux / volume;
+    log_ << fmt::format("flow: frozen at t = {:g} s, mean velocity along x {:.4g} m/s ({} steps, {:.1f} s wall)\n",
+                        scene->solver->time(), mean_flow_, o.steps, o.wall_seconds);
+  }
+
+  template <class Grains, class Flow>
   void walk(const Grains& grains, int trial, TrialResult& tr, std::size_t probes, std::size_t per_probe,
-            std::size_t per_output, std::ofstream& snap) {
+            std::size_t per_output, std::ofstream& snap, const Flow& flow) {
     fluid::BrownianDrug<D> probe({}, w_.diffusivity, w_.drift, w_.box, 0);
     auto x0 = starts<D>(w_, grains, trial, probe);
     fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box, w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
@@ -258,6 +129,7 @@ class DrugWalkRun {
       }
       tr.below.push_back(static_cast<double>(below));
       tr.msd.push_back(drug.mean_squared_displacement());
+      tr.var_x.push_back(drug.displacement_variance(0));
       tr.inside_grains = std::max(tr.inside_grains, inside);
       if (trial == 0 && p % per_output == 0) {
         const double t = static_cast<double>(p) * w_.probe;
@@ -272,7 +144,7 @@ class DrugWalkRun {
     const auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
     for (std::size_t p = 1; p <= probes; ++p) {
-      for (std::size_t s = 0; s < per_probe; ++s) drug.advance(w_.dt, grains);
+      for (std::size_t s = 0; s < per_probe; ++s) drug.advance(w_.dt, grains, flow);
       record(p);
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last).count() > 10.0 || p == probes) {
@@ -389,6 +261,8 @@ class DrugWalkRun {
   std::string out_;
   std::ostream& log_;
   std::vector<TrialResult> results_;
+  std::optional<fluid::SampledVelocity<D>> flow_;
+  double mean_flow_ = 0.0;
 };
 
 template <int D>
@@ -448,6 +322,38 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
                          std::abs(eps - w_.porosity) <= 0.02});
     return;
   }
+  if (type == "taylor_dispersion") {
+    if (!flow_ || w_.has_matrix || w_.needle)
+      r_.fail("validation.type", "taylor_dispersion needs drug_particles.flow (a channel flow along x) and a start region");
+    // Taylor-Aris dispersion in plane Poiseuille flow between walls at y = +-h: the axial spread
+    // grows at D_eff = D [1 + (2/105) Pe^2], Pe = U h / D with U the mean velocity (Wooding 1960,
+    // J. Fluid Mech. 7:501; Aris 1956), once t >> h^2 / D (the slowest cross-channel mode decays
+    // on 4 h^2 / (pi^2 D)). Measured: the slope of the variance of the axial displacement between a
+    // third of the run and its end.
+    const double h = 0.5 * (w_.box.hi[1] - w_.box.lo[1]);
+    const double pe = mean_flow_ * h / w_.diffusivity;
+    const double exact = 1.0 + 2.0 / 105.0 * pe * pe;
+    const std::size_t first = probes / 3;
+    const double t1 = static_cast<double>(first) * w_.probe, t2 = static_cast<double>(probes) * w_.probe;
+    double v1 = 0.0, v2 = 0.0;
+    for (const auto& t : results_) v1 += t.var_x[first], v2 += t.var_x[probes];
+    v1 /= results_.size(), v2 /= results_.size();
+    const double measured = (v2 - v1) / (2.0 * (t2 - t1)) / w_.diffusivity;
+    const double settle = t1 * w_.diffusivity / (h * h);
+    if (settle < 1.0)
+      r_.fail("time.end", fmt::format("a third of the run is {:.2g} h^2/D: run at least 3 h^2/D = {:.3g} s for Taylor's regime", settle, 3.0 * h * h / w_.diffusivity));
+    // Statistics: a variance of n_all particles has relative SD sqrt(2 / n_all); the slope's is
+    // that times v2 / (v2 - v1) (the two estimates are correlated, this bounds it); 4 of them.
+    const double noise = 4.0 * std::sqrt(2.0 / n_all) * v2 / (v2 - v1);
+    const double e = std::abs(measured / exact - 1.0);
+    const double tol = std::max(w_.tolerance, noise);
+    o.metrics.push_back({fmt::format("D_eff / D, Pe = U h / D = {:.3g}", pe), measured,
+                         fmt::format("Taylor-Aris 1 + 2 Pe^2/105 = {:.4g}", exact), tol * exact, e <= tol});
+    MetricRow m{"mean flow velocity (m/s) from the fluid case", mean_flow_, "the SPH channel flow, frozen", 0.0, true};
+    m.informational = true;
+    o.metrics.push_back(m);
+    return;
+  }
   if (type == "microneedle") {
     std::size_t inside = 0;
     double eps = 0.0;
@@ -482,7 +388,7 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     }
     return;
   }
-  r_.fail("validation.type", "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix or microneedle");
+  r_.fail("validation.type", "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix, taylor_dispersion or microneedle");
 }
 
 }  // namespace

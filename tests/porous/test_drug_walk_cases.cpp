@@ -2,7 +2,8 @@
 // The drug-particle cases through `hemosph validate`'s path, quick variants: the slab against the
 // exact erfc solution with wall images, the matrix's effective diffusivity under the
 // Hashin-Shtrikman bound, and both microneedles (no particle inside a grain, porosity on target,
-// the study's figures reported).
+// the study's figures reported), and Taylor dispersion of drug particles carried by an SPH channel
+// flow.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -48,3 +49,13 @@ TEST(DrugWalkCases, Microneedle3dRunsWithTheStudysFigures) {
 }
 
 }  // namespace
+
+TEST(DrugWalkCases, TaylorDispersionInTheSphChannelFlow) {
+  // The fluid solver runs the channel flow, the drug rides its frozen velocity: D_eff / D against
+  // Taylor-Aris at Pe = 10 (2.911). Measured 2.928 with 20 000 particles (0.6 %), 2.952 with the
+  // quick variant's 5000 (1.4 %), whose statistics set the tolerance to 12 % (4 sigma): still far
+  // from the 1.0 of a drug that ignored the flow.
+  const auto r = quick("cases/validation/taylor_dispersion_2d.yaml");
+  expect_passes(r, 2);
+  EXPECT_GT(r.rows[0].value, 2.0);
+}
