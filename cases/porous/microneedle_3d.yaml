@@ -1,7 +1,8 @@
 # The dissertation's 3D microneedle (3.6): about 8000 drug particles leave a cone 600 um long with a
-# 400 um base into a cylinder of skin 4 mm high and 2.5 mm in radius (volume 1.963e-8 m^3), and
-# random-walk through a fixed matrix of overlapping spheres at porosity 0.5 whose radius, 93 um,
-# puts about 4000 grains in the cylinder, the study's count of matrix points; the particles past
+# 400 um base into a cylinder of skin 4 mm high and 2.5 mm in radius, and
+# random-walk through a fixed matrix of overlapping spheres at porosity 0.5 whose radius, 148 um,
+# puts about 4000 grains in the cylinder, the study's count of matrix points (the study's volume,
+# 1.963e-8 m^3, is that of a 1.25 mm radius: with its 2.5 mm it is 7.85e-8 m^3); the particles past
 # the dermis-fat interface (2 mm under the surface) are counted over 120 s, in 3 trials. As in 2D the
 # interstitial flow is not solved (Peclet number < 0.2, docs/porous.md).
 name: microneedle_3d
@@ -22,7 +23,7 @@ drug_particles:
   effective_concentration: 0.004267 mol/m^3
   matrix:
     porosity: 0.5
-    grain_radius: 93 um
+    grain_radius: 148 um
     seed: 1
   trials: 3
 time:
