@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The drug_particles case, read and checked (app/porous/drug_walk.hpp runs it): the container,
-// the start (needle or region), the matrix, the drift (interstitial flow, or a force by Einstein's
+// the start (needle or region), the matrix, the drift (uniform, or from a force by Einstein's
 // relation), the flow case, the depth plane and the step; and the per-trial matrix and starts.
 #pragma once
 #include <fmt/format.h>
@@ -143,7 +143,7 @@ Walk<D> read_walk(const CaseReader& r) {
   } else if (D == 2) {
     w.per_metre = true;
   }
-  // Drift: the interstitial flow (drift_velocity) and the force on each cluster (Einstein).
+  // Drift: a uniform drift (drift_velocity) and the force on each cluster (Einstein).
   if (auto v = r.optional_vector("drug_particles.drift_velocity")) w.drift = to_vec<D>(*v);
   const double force = r.quantity("drug_particles.force_per_particle");
   if (force != 0.0) {
