@@ -33,6 +33,17 @@ struct DrugContainer {
   std::array<bool, D> periodic{};
   std::optional<double> cylinder_radius;
   Vec<D> cylinder_axis = Vec<D>::Zero();  // a point on the axis (its last coordinate is ignored)
+
+  bool contains(const Vec<D>& y) const {
+    for (int a = 0; a < D; ++a)
+      if (!periodic[a] && (y[a] < lo[a] || y[a] > hi[a])) return false;
+    if (cylinder_radius) {
+      Vec<D> r = y - cylinder_axis;
+      r[D - 1] = 0.0;
+      if (r.norm() > *cylinder_radius) return false;
+    }
+    return true;
+  }
 };
 
 // No obstacles (free space).
@@ -105,7 +116,7 @@ class BrownianDrug {
         y = wall_mirror(grains.mirror(k, y));
         k = grains.find(y);
       }
-      if (k >= 0 || !inside(y)) {
+      if (k >= 0 || !box_.contains(y)) {
         ++blocked;  // the step is not taken: the particle waits where it was
         continue;
       }
@@ -122,16 +133,6 @@ class BrownianDrug {
     ++step_;
   }
 
-  bool inside(const Vec<D>& y) const {
-    for (int a = 0; a < D; ++a)
-      if (!box_.periodic[a] && (y[a] < box_.lo[a] || y[a] > box_.hi[a])) return false;
-    if (box_.cylinder_radius) {
-      Vec<D> r = y - box_.cylinder_axis;
-      r[D - 1] = 0.0;
-      if (r.norm() > *box_.cylinder_radius) return false;
-    }
-    return true;
-  }
 
  private:
   static std::uint64_t mix(std::uint64_t z) {  // splitmix64 finaliser (Steele, Lea & Flood 2014)

@@ -117,8 +117,7 @@ class DrugWalkRun {
   template <class Grains, class Flow>
   void walk(const Grains& grains, int trial, TrialResult& tr, std::size_t probes, std::size_t per_probe,
             std::size_t per_output, std::ofstream& snap, const Flow& flow) {
-    fluid::BrownianDrug<D> probe({}, w_.diffusivity, w_.drift, w_.box, 0);
-    auto x0 = starts<D>(w_, grains, trial, probe);
+    auto x0 = starts<D>(w_, grains, trial);
     fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box, w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
     auto record = [&](std::size_t p) {
       const auto& x = drug.positions();
@@ -406,8 +405,7 @@ int check_drug_walk(const CaseReader& reader, std::ostream& out) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<bodies::OverlappingGrains<D>> g;
       if (w.has_matrix) g.emplace(make_matrix<D>(w, 0)), grains = g->centres().size();
-      fluid::BrownianDrug<D> probe({}, w.diffusivity, w.drift, w.box, 0);
-      std::vector<fluid::Vec<D>> x = g ? starts<D>(w, *g, 0, probe) : starts<D>(w, fluid::NoGrains<D>{}, 0, probe);
+      std::vector<fluid::Vec<D>> x = g ? starts<D>(w, *g, 0) : starts<D>(w, fluid::NoGrains<D>{}, 0);
       fluid::BrownianDrug<D> drug(x, w.diffusivity, w.drift, w.box, 1);
       const auto t1 = std::chrono::steady_clock::now();
       int steps = 0;

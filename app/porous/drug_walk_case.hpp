@@ -189,7 +189,7 @@ bodies::OverlappingGrains<D> make_matrix(const Walk<D>& w, int trial) {
 
 // Uniform random starts in the needle (or region), outside grains and the container.
 template <int D, class Grains>
-std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int trial, const fluid::BrownianDrug<D>& probe) {
+std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int trial) {
   fluid::Vec<D> lo = w.region_lo, hi = w.region_hi;
   if (w.needle) {
     lo = w.needle->tip, hi = w.needle->tip;
@@ -205,7 +205,7 @@ std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int tr
     fluid::Vec<D> y;
     for (int a = 0; a < D; ++a) y[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
     if (w.needle && !w.needle->contains(y)) continue;
-    if (grains.find(y) >= 0 || !probe.inside(y)) continue;
+    if (grains.find(y) >= 0 || !w.box.contains(y)) continue;
     x.push_back(y);
   }
   return x;
