@@ -24,6 +24,10 @@ if(HEMOSPH_WERROR)
 endif()
 if(HEMOSPH_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12 reports a false -Wmaybe-uninitialized inside Eigen's AVX-512 reductions (predux).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
-// Throughput of the fluid step on a standard 3D scene: a channel periodic along x and z between
-// walls of dynamic boundary particles, Wendland C2 with h = 1.3 dp, symplectic, laminar viscosity,
-// Fourtakas density diffusion. For each particle count and thread count: warm-up steps, then
-// repeats of timed steps; prints particle-steps/s (median of the repeats, with min and max), pair
-// interactions/s and the time split by stage.
-//   bench_throughput [N ...] [--steps S] [--repeats R] [--threads T ...]
+// Throughput of the fluid step on a standard 3D scene. For each particle count and thread count:
+// warm-up steps, then repeats of timed steps; prints particle-steps/s (median of the repeats, with
+// min and max), pair interactions/s and the time split by stage.
+//   bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]
+// channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
+//   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
+// dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
+//   defaults): a water column of 0.3 m in a 0.8 x 0.3 x 0.5 m tank, gravity, Wendland C2 with
+//   h = sqrt(3) dp (coefh = 1, about 170 neighbours within 2h), symplectic, dynamic boundary
+//   particles, Fourtakas diffusion delta = 0.1, artificial viscosity alpha = 0.1.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -41,29 +45,58 @@ time: {{end: 1 s}}
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
+std::unique_ptr<app::Scene<3>> dam_break(double target_particles) {
+  // The spacing divides the tank's 0.1 m lengths: dp = 0.1 m / k, k picked for the target count
+  // (column 0.027 m^3 / dp^3 plus the five walls, 1.34 m^2 of four layers, 5.36 m^2 / dp^2).
+  auto count = [](int k) { const double dp = 0.1 / k; return 0.027 / (dp * dp * dp) + 5.36 / (dp * dp); };
+  int k = 1;
+  while (std::abs(count(k + 1) - target_particles) < std::abs(count(k) - target_particles)) ++k;
+  const double dp = 0.1 / k;
+  const std::string yaml = fmt::format(R"(
+name: bench_dam_break_3d
+dimension: 3
+domain: {{min: [0, 0, 0], max: [0.8, 0.3, 0.5]}}
+particles: {{spacing: {dp}, smoothing_ratio: 1.7320508, kernel: wendland_c2}}
+fluid: {{density: 1000 kg/m^3, region: {{min: [0, 0, 0], max: [0.3, 0.3, 0.3]}}}}
+gravity: [0, 0, -9.81 m/s^2]
+walls: [{{side: z_min}}, {{side: x_min}}, {{side: x_max}}, {{side: y_min}}, {{side: y_max}}]
+methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1}}
+time: {{end: 1 s}}
+)",
+                                       fmt::arg("dp", dp));
+  return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<double> counts;
   std::vector<int> threads;
   int steps = 20, repeats = 3;
+  std::string scene_name = "channel";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--steps" && k + 1 < argc) steps = std::atoi(argv[++k]);
     else if (a == "--repeats" && k + 1 < argc) repeats = std::atoi(argv[++k]);
+    else if (a == "--scene" && k + 1 < argc) scene_name = argv[++k];
     else if (a == "--threads") {
       while (k + 1 < argc && argv[k + 1][0] != '-') threads.push_back(std::atoi(argv[++k]));
     } else counts.push_back(std::atof(a.c_str()));
   }
   if (counts.empty()) counts = {25000, 100000};
   if (threads.empty()) threads = {1, omp_get_num_procs()};
+  if (scene_name != "channel" && scene_name != "dam_break") {
+    fmt::print(stderr, "unknown --scene {} (allowed: channel, dam_break)\n", scene_name);
+    return 2;
+  }
+  fmt::print("scene: {}\n", scene_name);
 
   fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9}\n", "particles", "threads",
              "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %");
   for (double target : counts) {
     for (int t : threads) {
       omp_set_num_threads(t);
-      auto scene = channel(target);
+      auto scene = scene_name == "dam_break" ? dam_break(target) : channel(target);
       auto& solver = *scene->solver;
       solver.initialize();
       for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up

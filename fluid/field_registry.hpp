@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "fluid/parallel.hpp"
+
 namespace hemosph::fluid {
 
 enum FieldFlag : unsigned {
@@ -38,6 +40,7 @@ class FieldBase {
   // this[k] = old this[order[k]] for k < order.size(); entries past order.size() are kept.
   virtual void permute(const std::vector<std::uint32_t>& order) = 0;
   virtual void copy_element(std::size_t dst, std::size_t src) = 0;
+  virtual void copy_elements(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) = 0;
   virtual std::size_t size() const = 0;
   virtual ElementType element_type() const = 0;
   virtual int components() const = 0;  // scalars per particle
@@ -79,11 +82,19 @@ class Field final : public FieldBase {
   void permute(const std::vector<std::uint32_t>& order) override {
     if (!active()) return;
     scratch_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) scratch_[k] = data_[order[k]];
+    const auto n = static_cast<std::int64_t>(order.size());
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+    for (std::int64_t k = 0; k < n; ++k) scratch_[k] = data_[order[k]];
     std::copy(scratch_.begin(), scratch_.end(), data_.begin());
   }
   void copy_element(std::size_t dst, std::size_t src) override {
     if (active()) data_[dst] = data_[src];
+  }
+  void copy_elements(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) override {
+    if (!active()) return;
+    const auto n = static_cast<std::int64_t>(dst.size());
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+    for (std::int64_t k = 0; k < n; ++k) data_[dst[k]] = data_[src[k]];
   }
   std::size_t size() const override { return data_.size(); }
   ElementType element_type() const override { return detail::ElementTraits<T>::type; }
@@ -110,6 +121,11 @@ class FieldRegistry {
   void copy_imaged(std::size_t dst, std::size_t src) {
     for (auto* f : fields_)
       if (f->has(kImaged)) f->copy_element(dst, src);
+  }
+  // copy_imaged for a batch: dst[k] from src[k], field by field (the images of one periodic axis).
+  void copy_imaged(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) {
+    for (auto* f : fields_)
+      if (f->has(kImaged)) f->copy_elements(dst, src);
   }
   FieldBase* find(const std::string& name) const {
     for (auto* f : fields_)

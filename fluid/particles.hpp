@@ -117,7 +117,7 @@ class ParticleSet {
     registry.resize(n);
   }
 
-  // Drops the images and appends a new set; the caller fills their fields through copy_image().
+  // Drops the images and appends a new set; the caller fills their fields through copy_images().
   void resize_images(std::size_t n_images) {
     n_total = n_real + n_images;
     image_source.resize(n_images);
@@ -128,12 +128,21 @@ class ParticleSet {
   void refresh_images(Field<T>& f) {
     for (std::size_t k = 0; k < image_source.size(); ++k) f[n_real + k] = f[image_source[k]];
   }
-  void copy_image(std::size_t image_index, std::uint32_t source, const Vec<D>& shift) {
-    const std::size_t k = n_real + image_index;
-    image_source[image_index] = source;
-    registry.copy_imaged(k, source);
-    position[k] = position[source] + shift;
+  // Fills images [first, first + sources.size()) from their sources: every imaged field copied,
+  // the position shifted.
+  void copy_images(std::size_t first, const std::vector<std::uint32_t>& sources, const std::vector<Vec<D>>& shifts) {
+    std::vector<std::uint32_t>& dst = image_scratch_;
+    dst.resize(sources.size());
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      dst[k] = static_cast<std::uint32_t>(n_real + first + k);
+      image_source[first + k] = sources[k];
+    }
+    registry.copy_imaged(dst, sources);
+    for (std::size_t k = 0; k < sources.size(); ++k) position[dst[k]] = position[sources[k]] + shifts[k];
   }
+
+ private:
+  std::vector<std::uint32_t> image_scratch_;
 };
 
 }  // namespace hemosph::fluid

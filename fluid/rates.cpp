@@ -75,7 +75,18 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
   p.refresh_images(p.sps_stress);
 }
 
-template <class Shape, int D>
+// Whether an evaluation needs only the plain terms: continuity or summation, pressure, artificial or
+// Morris viscosity, density diffusion, dynamic walls; none of shifting diagnostics, XSPH, SPS, solute,
+// ledger tracking, the central viscous form or the Adami and repulsive walls. main_pass<true> is
+// compiled with those branches removed (the benchmark scene and most vessel cases take it).
+template <int D>
+bool plain_terms(const Model<D>& m) {
+  return m.wall_model == WallModel::dynamic && m.viscosity != ViscosityModel::laminar_sps &&
+         m.viscosity != ViscosityModel::monaghan_2005 && m.xsph_epsilon == 0.0 && !m.shifting && !m.concentration &&
+         !m.solute && !m.track_boundary_force;
+}
+
+template <bool Plain, class Shape, int D>
 RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
                      double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool with_laminar) {
   const double h = model.h;
@@ -88,17 +99,19 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const Vec<D> drive = model.body_force.at(time);
   const bool artificial = model.viscosity == ViscosityModel::artificial;
   const bool laminar = !artificial && with_laminar;
-  const bool sps = model.viscosity == ViscosityModel::laminar_sps;
-  const bool xsph = model.xsph_epsilon != 0.0;
-  const bool diagnose = model.shifting || model.concentration;
+  // With Plain every feature outside plain_terms() is a compile-time false.
+  const bool sps = !Plain && model.viscosity == ViscosityModel::laminar_sps;
+  const bool xsph = !Plain && model.xsph_epsilon != 0.0;
+  const bool diagnose = !Plain && (model.shifting || model.concentration);
   const bool continuity = model.density == DensityModel::continuity;
-  const bool solute = model.solute;
-  const bool track = model.track_boundary_force;
-  const bool central = model.viscosity == ViscosityModel::monaghan_2005;
+  const bool solute = !Plain && model.solute;
+  const bool track = !Plain && model.track_boundary_force;
+  const bool central = !Plain && model.viscosity == ViscosityModel::monaghan_2005;
   // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
   // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
-  const bool kernel_walls = model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
-  const bool adami = model.wall_model == WallModel::adami_2012;
+  const bool kernel_walls =
+      Plain || model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
+  const bool adami = !Plain && model.wall_model == WallModel::adami_2012;
   const auto n = static_cast<std::int64_t>(p.n_real);
   const auto n_all = static_cast<std::int64_t>(p.n_total);
   ws.inv_density.resize(p.n_total);
@@ -259,7 +272,8 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
           boundary::adami_2012_wall_state(p, cells, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
                                           model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
-        return main_pass(p, cells, model, W, time, viscous_velocity, workspace, laminar);
+        if (plain_terms(model)) return main_pass<true>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
+        return main_pass<false>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
       },
       model.kernel);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -81,7 +82,21 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
 
 template <int D>
 void Solver<D>::check_state() const {
-  for (std::size_t i = 0; i < p_.n_real; ++i) {
+  // Find the first particle in trouble in parallel; the loop below then says what is wrong with it.
+  auto in_trouble = [&](std::size_t i) {
+    if (!(p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]))) return true;
+    if (!p_.is_fluid(i)) return false;
+    for (int a = 0; a < D; ++a)
+      if (!d_.periodic[a] && (p_.position[i][a] < d_.lo[a] - 0.5 * m_.dp || p_.position[i][a] > d_.hi[a] + 0.5 * m_.dp))
+        return true;
+    return false;
+  };
+  const auto n = static_cast<std::int64_t>(p_.n_real);
+  std::int64_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n > kParallelParticleLoop)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (in_trouble(static_cast<std::size_t>(i))) first = std::min(first, i);
+  for (std::size_t i = static_cast<std::size_t>(first); i < p_.n_real; ++i) {
     const bool finite = p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]);
     if (!finite)
       throw SimulationError("non-finite position, velocity or density of " + describe(p_, i) +

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fluid/parallel.hpp"
 #include "fluid/vec.hpp"
 
 namespace hemosph::fluid {
@@ -51,21 +52,29 @@ class CellList {
   std::optional<std::size_t> build(const Vec<D>* x, std::size_t n) {
     if (n >= std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("more than 2^32 particles");
     keys_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto ni = static_cast<std::int64_t>(n);
+    std::int64_t bad = ni;  // the first particle outside the grid
+#pragma omp parallel for schedule(static) reduction(min : bad) if (ni > kParallelParticleLoop)
+    for (std::int64_t i = 0; i < ni; ++i) {
       const std::int64_t c = cell_of(x[i]);
-      if (c < 0) return i;
-      keys_[i] = (static_cast<std::uint64_t>(c) << 32) | static_cast<std::uint64_t>(i);
+      if (c < 0) bad = std::min(bad, i);
+      keys_[i] = (static_cast<std::uint64_t>(c < 0 ? 0 : c) << 32) | static_cast<std::uint64_t>(i);
     }
+    if (bad < ni) return static_cast<std::size_t>(bad);
     radix_sort_high_bits();
     order_.resize(n);
     sorted_x_.resize(n);
-    std::fill(cell_start_.begin(), cell_start_.end(), 0u);
-    for (std::size_t k = 0; k < n; ++k) {
+    // A cell's start is the first sorted key of that cell or a later one: each key that opens a new
+    // cell sets the starts of the cells from just after the previous key's up to its own.
+    auto cell = [&](std::int64_t k) { return static_cast<std::uint32_t>(keys_[k] >> 32); };
+#pragma omp parallel for schedule(static) if (ni > kParallelParticleLoop)
+    for (std::int64_t k = 0; k < ni; ++k) {
       order_[k] = static_cast<std::uint32_t>(keys_[k] & 0xffffffffu);
       sorted_x_[k] = x[order_[k]];
-      ++cell_start_[(keys_[k] >> 32) + 1];
+      const std::uint32_t from = k == 0 ? 0u : cell(k - 1) + 1, to = cell(k);
+      for (std::uint32_t c = from; c <= to; ++c) cell_start_[c] = static_cast<std::uint32_t>(k);
     }
-    for (std::uint32_t c = 0; c < n_cells_; ++c) cell_start_[c + 1] += cell_start_[c];
+    for (std::uint32_t c = n == 0 ? 0u : cell(ni - 1) + 1; c <= n_cells_; ++c) cell_start_[c] = static_cast<std::uint32_t>(n);
     return std::nullopt;
   }
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fluid/domain.hpp"
 #include "fluid/particles.hpp"
@@ -20,15 +21,10 @@ void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double ra
     const double L = domain.hi[a] - domain.lo[a];
     if (L < radius)
       throw std::runtime_error("periodic length along axis " + std::to_string(a) + " is shorter than the kernel support");
-    // Count first, so that the fields are resized once per axis, then copy.
     const std::size_t candidates = p.n_total;
-    std::size_t extra = 0;
-    for (std::size_t k = 0; k < candidates; ++k) {
-      const double xa = p.position[k][a];
-      extra += (xa < domain.lo[a] + radius ? 1 : 0) + (xa >= domain.hi[a] - radius ? 1 : 0);
-    }
-    std::size_t img = p.n_total - p.n_real;
-    p.resize_images(img + extra);
+    const std::size_t first = p.n_total - p.n_real;
+    std::vector<std::uint32_t> sources;
+    std::vector<Vec<D>> shifts;
     for (std::size_t k = 0; k < candidates; ++k) {
       const double xa = p.position[k][a];
       const bool near_lo = xa < domain.lo[a] + radius, near_hi = xa >= domain.hi[a] - radius;
@@ -36,16 +32,18 @@ void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double ra
       const std::uint32_t source = k < p.n_real ? static_cast<std::uint32_t>(k) : p.image_source[k - p.n_real];
       const Vec<D> base = p.position[k] - p.position[source];
       if (near_lo) {  // an image beyond the upper face
-        Vec<D> shift = base;
-        shift[a] += L;
-        p.copy_image(img++, source, shift);
+        sources.push_back(source);
+        shifts.push_back(base);
+        shifts.back()[a] += L;
       }
       if (near_hi) {  // and beyond the lower face (both when L < 2 radius)
-        Vec<D> shift = base;
-        shift[a] -= L;
-        p.copy_image(img++, source, shift);
+        sources.push_back(source);
+        shifts.push_back(base);
+        shifts.back()[a] -= L;
       }
     }
+    p.resize_images(first + sources.size());
+    p.copy_images(first, sources, shifts);
   }
 }
 
