@@ -85,8 +85,13 @@ int check_scene(const CaseReader& r, std::ostream& o) {
   // Limits from the case's scales (the state at t = 0 can be at rest).
   const FlowScales& sc = S.scales;
   const double f = m.gravity.norm() + m.body_force.peak_magnitude();
+  // The viscous limit takes the most viscous fluid (a cell's cytoplasm may be 5x the plasma).
+  double nu_max = sc.kinematic_viscosity;
+  for (std::size_t i = 0; i < solver.particles().n_real; ++i)
+    if (solver.particles().is_fluid(i))
+      nu_max = std::max(nu_max, solver.particles().viscosity[i] / solver.particles().density[i]);
   const fluid::TimeStepLimits L =
-      fluid::time_step_limits(m, m.c0, sc.velocity, f, m.viscosity == fluid::ViscosityModel::artificial ? 0.0 : sc.kinematic_viscosity);
+      fluid::time_step_limits(m, m.c0, sc.velocity, f, m.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
   struct Row {
     const char* name;
     std::string formula;
@@ -96,14 +101,18 @@ int check_scene(const CaseReader& r, std::ostream& o) {
       {"acoustic", fmt::format("{:g} h / (c0 + U)", m.cfl_acoustic), L.acoustic},
       {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m.cfl_force, f), L.force},
       {"viscous", m.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m.cfl_viscous,
-                                                     m.cfl_viscous * m.h * m.h / sc.kinematic_viscosity)
+                                                     m.cfl_viscous * m.h * m.h / nu_max)
                                        : m.viscosity == fluid::ViscosityModel::monaghan_2005
                                              ? fmt::format("{:g} h^2 / ({} nu), central form", m.cfl_viscous, 2 * (D + 2))
                                              : fmt::format("{:g} h^2 / nu", m.cfl_viscous),
        L.viscous},
   };
   if (std::isfinite(L.cap)) rows.push_back({"max_step", "time.max_step", L.cap});
-  const double dt = L.min();
+  const double coupling_limit = S.coupling.max_step();
+  if (std::isfinite(coupling_limit))
+    rows.push_back({"coupling", "membrane stable step (explicit coupling)", coupling_limit});
+  const double dt = std::min(L.min(), coupling_limit);
+  const std::string dominant = coupling_limit < L.min() ? std::string("coupling") : L.dominant();
   o << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
   for (const auto& row : rows)
     o << fmt::format("  {:<9} {:<48} {}{}\n", row.name, row.formula,
@@ -114,10 +123,12 @@ int check_scene(const CaseReader& r, std::ostream& o) {
     if (std::isfinite(row.value)) finite.push_back(row.value);
   std::sort(finite.begin(), finite.end());
   if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
-    warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", L.dominant(),
+    warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", dominant,
                      finite[1] / finite[0],
-                     L.dominant() == "viscous" ? " (implicit viscosity or a larger spacing would lift it)"
-                     : L.dominant() == "acoustic" ? " (the sound speed may be higher than the flow needs)" : ""));
+                     dominant == "viscous"    ? " (implicit viscosity or a larger spacing would lift it)"
+                     : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
+                     : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
+                                              : ""));
   const double steps = std::ceil(S.run.end_time / dt);
   const double evals = m.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
   o << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S.run.end_time, steps, evals);

@@ -378,19 +378,22 @@ RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
       if (next_extra < extra.size()) t_next = std::min(t_next, extra[next_extra]);
       const auto lim = solver.limits();
       const double remaining = t_next - solver.time();
-      const double limit = lim.min();
+      // The bodies' coupling limit (a stiff membrane: coupling::CellMarkers::max_step) joins the fluid's.
+      const double coupling_limit = s.coupling.max_step();
+      const double limit = std::min(lim.min(), coupling_limit);
+      const std::string dominant = coupling_limit < lim.min() ? std::string("coupling") : lim.dominant();
       if (first_limit == 0.0) first_limit = limit;
       if (limit < s.run.dt_floor * first_limit)
         throw fluid::SimulationError(
             fmt::format("the time step collapsed: the {} limit is {:.3g} s, below checks.dt_floor = {:g} of the first step's "
                         "{:.3g} s (likely cause: an instability growing velocities or accelerations without bound; the "
                         "state written last is the last good one)",
-                        lim.dominant(), limit, s.run.dt_floor, first_limit),
+                        dominant, limit, s.run.dt_floor, first_limit),
             solver.time(), solver.step_count());
       // Land exactly on t_next in as few equal steps as the limit allows (no sliver of a step).
       const double dt_max = remaining / std::max(1.0, std::ceil(remaining / limit - 1e-9));
       last_dt = coupling::coupled_step(solver, s.coupling, dt_max);
-      last_limit = last_dt < 0.5 * limit ? "output time" : lim.dominant();
+      last_limit = last_dt < 0.5 * limit ? "output time" : dominant;
       if (dynamic_bodies) check_ledger(s);
       if (s.run.target_flow_rate) steer_flow_rate(s, last_dt);
       check_density_band(s);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -393,6 +394,15 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
       if (r.choice("body_force.region") != "all")
         r.fail("cells", "cells take the driving force on their volume, defined for body_force.region: all only");
       cells.emplace(read_cells(r, geo, m.dp, s_inertia));
+      if (cells->cytoplasm) {
+        if (m.viscosity == fluid::ViscosityModel::artificial || m.viscosity == fluid::ViscosityModel::laminar_sps)
+          r.fail("cell.interior", "cytoplasm needs a laminar viscosity (methods.viscosity: monaghan_2005 or morris_1997): "
+                                  "the cytoplasm's viscosity enters through it");
+        if (m.wall_model == fluid::WallModel::adami_2012)
+          r.fail("cell.interior", "cytoplasm works with dynamic or repulsive walls: the Adami wall state would average the "
+                                  "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
+        m.compartments = true;
+      }
       for (auto& note : cells->notes) S.notes.push_back(note);
       S.cell_modulus_scale = r.quantity("cell.modulus_scale");
       S.cell_shear_modulus = r.quantity("cell.shear_modulus") * S.cell_modulus_scale;
@@ -468,6 +478,20 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   }
   if (p.n_real == 0) r.fail("particles.spacing", "no fluid particle fits in the fluid region at this spacing");
   S.fluid_count = p.n_real;
+  if constexpr (D == 3) {
+    if (cells && cells->cytoplasm) {  // the particles inside a membrane are its cytoplasm
+      std::size_t inside = 0;
+      for (std::size_t i = 0; i < p.n_real; ++i) {
+        const int c = cells->inside(p.position[i]);
+        if (c < 0) continue;
+        p.compartment[i] = static_cast<std::uint32_t>(c + 1);
+        p.viscosity[i] = cells->cytoplasm_viscosity;
+        ++inside;
+      }
+      S.notes.push_back(fmt::format("cells: {} cytoplasm particles ({:g} Pa*s, viscosity ratio {:.3g}) inside the membranes",
+                                    inside, cells->cytoplasm_viscosity, cells->cytoplasm_viscosity / mu));
+    }
+  }
   if (m.solute) {
     const bool box = r.has("solute.region");
     const auto needle = read_needle<D>(r, "solute");
@@ -542,7 +566,10 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
       const fluid::Solver<D>* solver = S.solver.get();
       const double rho0 = m.rho0;
       // The pressure gradient the driving body force stands for, on each cell's volume.
-      auto drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
+      // (A cytoplasm-filled cell's particles feel the body force themselves.)
+      std::function<fluid::Vec<3>(double)> drive;
+      if (!cells->cytoplasm)
+        drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
       auto body = std::make_unique<coupling::CellMarkers>("cells", std::move(cells->population), cells->time_step_safety, drive);
       const auto seeds = body->seeds();
       for (std::size_t c = 0; c < body->count(); ++c) S.cell_start_x.push_back(body->cell(c).measure().centroid.x() * 1e-6);

@@ -3,6 +3,7 @@
 // warm-up steps, then repeats of timed steps; prints particle-steps/s (median of the repeats, with
 // min and max), pair interactions/s and the time split by stage.
 //   bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]
+//                    [--csv FILE]   (appends one row per count and thread count; tools/performance_chart.py)
 // channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
 //   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
 // dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
@@ -11,11 +12,14 @@
 //   particles, Fourtakas diffusion delta = 0.1, artificial viscosity alpha = 0.1.
 #include <fmt/format.h>
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -43,6 +47,13 @@ time: {{end: 1 s}}
 )",
                                        fmt::arg("L", L), fmt::arg("dp", dp));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
+}
+
+// Peak resident memory of this process so far, bytes.
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * static_cast<double>(u.ru_maxrss);
 }
 
 std::unique_ptr<app::Scene<3>> dam_break(double target_particles) {
@@ -73,12 +84,13 @@ int main(int argc, char** argv) {
   std::vector<double> counts;
   std::vector<int> threads;
   int steps = 20, repeats = 3;
-  std::string scene_name = "channel";
+  std::string scene_name = "channel", csv_path;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--steps" && k + 1 < argc) steps = std::atoi(argv[++k]);
     else if (a == "--repeats" && k + 1 < argc) repeats = std::atoi(argv[++k]);
     else if (a == "--scene" && k + 1 < argc) scene_name = argv[++k];
+    else if (a == "--csv" && k + 1 < argc) csv_path = argv[++k];
     else if (a == "--threads") {
       while (k + 1 < argc && argv[k + 1][0] != '-') threads.push_back(std::atoi(argv[++k]));
     } else counts.push_back(std::atof(a.c_str()));
@@ -90,9 +102,26 @@ int main(int argc, char** argv) {
     return 2;
   }
   fmt::print("scene: {}\n", scene_name);
+  std::FILE* csv = nullptr;
+  if (!csv_path.empty()) {
+    const bool fresh = !std::filesystem::exists(csv_path);
+    csv = std::fopen(csv_path.c_str(), "a");
+    if (!csv) {
+      fmt::print(stderr, "cannot open {} for writing\n", csv_path);
+      return 2;
+    }
+    if (fresh)
+      fmt::print(csv,
+                 "scene,particles,threads,steps_per_s_median,steps_per_s_min,steps_per_s_max,pairs_per_s,neighbours,"
+                 "neighbour_share,rates_share,integrate_share,bytes_per_particle\n");
+  }
 
-  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9}\n", "particles", "threads",
-             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %");
+  // Memory per particle: the growth of the peak resident memory over the process before any scene,
+  // divided by the particles of the run (so periodic images, cell lists and buffers count against
+  // them). Counts rise from row to row, so each row's peak is its own.
+  const double rss0 = peak_rss_bytes();
+  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8}\n", "particles", "threads",
+             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part");
   for (double target : counts) {
     for (int t : threads) {
       omp_set_num_threads(t);
@@ -116,10 +145,19 @@ int main(int argc, char** argv) {
       const double nb = st.neighbours - st0.neighbours, ra = st.rates - st0.rates, in = st.integrate - st0.integrate;
       const double sum = nb + ra + in;
       const double pairs = static_cast<double>(solver.pair_interactions() - pairs0);
-      fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f}\n",
+      fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f}\n",
                  solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(), pairs / total_wall,
                  pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)), 100 * nb / sum,
-                 100 * ra / sum, 100 * in / sum);
+                 100 * ra / sum, 100 * in / sum,
+                 (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
+      if (csv) {
+        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", scene_name,
+                   solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(), pairs / total_wall,
+                   pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)), nb / sum, ra / sum,
+                   in / sum, (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
+        std::fflush(csv);
+      }
     }
   }
+  if (csv) std::fclose(csv);
 }

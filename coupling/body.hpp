@@ -11,6 +11,7 @@
 // marker k of body b to a particle slot by the particle's id, which sorting does not change.
 #pragma once
 #include <span>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ class Body {
   virtual void kinematics(std::size_t marker, MarkerKinematics<D>& out) const = 0;
   // The fluid's force on each marker (N; 2D: N/m), and the body's step over dt from time t.
   virtual void advance(double /*t*/, double /*dt*/) {}
+  // The largest fluid step (s) at which the explicit, partitioned coupling with this body stays
+  // stable; infinite where the fluid's own limits suffice.
+  virtual double max_step() const { return std::numeric_limits<double>::infinity(); }
 
   // Called by the layer after each gather: the per-marker forces and their sums (marker order).
   void receive(std::vector<fluid::Vec<D>>&& marker_forces);

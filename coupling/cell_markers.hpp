@@ -3,8 +3,9 @@
 // cell-wall contact) as one body of the layer, 3D only. Its markers are the membrane vertices of
 // every cell, cell after cell, one boundary particle each, with the outward vertex normal and depth
 // 0 (fluid may lie on both sides: the no-slip factor is 1, the plain dynamic-boundary pair). The
-// interior is left empty: the node masses carry the cytoplasm (MembraneModel::mass) and volume
-// conservation holds the shape; docs/coupling.md says when a cytoplasm-filled interior is needed.
+// interior is either left empty (the node masses carry the cytoplasm, MembraneModel::mass, and
+// volume conservation holds the shape) or filled with cytoplasm particles that interact with the
+// membrane only (fluid::Model::compartments; docs/coupling.md says which scenes need which).
 //
 // Time: the fluid's force on each vertex (N) is a node load held over the fluid step, and the
 // membranes advance in n equal Bullet sub-steps, n = ceil(dt / stable membrane step) (the smallest
@@ -14,8 +15,9 @@
 // membranes' internal forces and the cell-cell contact sum to zero, so the cells gain exactly dt
 // times the summed load (what the fluid lost) plus the wall contact and the drive.
 // Drive: a body force that drives the fluid stands for a pressure gradient G = rho f, which acts on
-// a cell's volume as on the fluid it displaces; the empty interior does not feel it through the
-// particles, so each cell takes G(t) V_cell, shared over its nodes by mass (as for rigid bodies).
+// a cell's volume as on the fluid it displaces; an empty interior does not feel it through the
+// particles, so each such cell takes G(t) V_cell, shared over its nodes by mass (as for rigid
+// bodies); a cytoplasm-filled one takes no drive (an empty `drive`).
 // Units: the cells work in um, us, pg, nN (membrane_units.hpp); this class converts at the border.
 #pragma once
 #include <algorithm>
@@ -90,6 +92,16 @@ class CellMarkers final : public Body<3> {
     for (std::size_t k = 0; k < positions_.size(); ++k) average_velocity_[k] = (positions_[k] - start[k]) / dt_us;
     update_normals();
   }
+
+  // The partitioned coupling holds the fluid's force on a vertex over the fluid step while the
+  // membrane moves under it; a membrane whose fastest mode is shorter than that step is driven out
+  // of phase and gains energy. Measured (rbc_shear at 1 um, 252 vertices, every modulus x 100,
+  // membrane stable step 2.96e-8 s): stable over 3000 steps at 1.0 and 1.5 times the membrane's
+  // stable step, blown up at 2.0 (step 2371) and 2.9 (step 221) times it, whatever the sub-steps.
+  // The fluid step is therefore held to the membrane's stable step (sub-steps then only absorb the
+  // shapes' change within a step). Normal cells (stable step ~3e-7 s) never reach it.
+  double max_step() const override { return kCouplingStepFactor * cells_->stable_time_step() * kMicrosecond; }
+  static constexpr double kCouplingStepFactor = 1.0;
 
   fluid::Vec<3> momentum() const override {
     fluid::Vec<3> p = fluid::Vec<3>::Zero();

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 // One coupled step (DESIGN.md section 3): the fluid step, the fluid's forces to the bodies (the
 // last evaluation's: the symplectic midpoint), the dynamic bodies' step over the same dt, and
-// their kinematics back into the markers. Returns the step taken.
+// their kinematics back into the markers. The step is capped by the bodies' coupling limits
+// (Body::max_step). Returns the step taken.
 #pragma once
+#include <algorithm>
+
 #include "coupling/coupling_layer.hpp"
 #include "fluid/solver.hpp"
 
@@ -10,7 +13,7 @@ namespace hemosph::coupling {
 
 template <int D>
 double coupled_step(fluid::Solver<D>& solver, CouplingLayer<D>& layer, double dt_max = 1e300) {
-  const double dt = solver.advance(dt_max);
+  const double dt = solver.advance(std::min(dt_max, layer.max_step()));
   layer.collect(solver.particles());
   if (layer.has_dynamic_bodies()) {
     layer.advance(solver.rates_time(), dt);

@@ -10,6 +10,7 @@
 //  advance(): each dynamic body steps over the fluid's dt.
 // `fluid/` knows only particles, `bodies/` only bodies; this is the one place that knows both.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -90,6 +91,12 @@ class CouplingLayer {
   void advance(double t, double dt) {
     for (auto& b : bodies_)
       if (b->dynamic()) b->advance(t, dt);
+  }
+  // The smallest of the bodies' coupling limits on the fluid step (s).
+  double max_step() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& b : bodies_) m = std::min(m, b->max_step());
+    return m;
   }
   bool has_dynamic_bodies() const {
     for (const auto& b : bodies_)

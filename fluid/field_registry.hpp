@@ -81,11 +81,20 @@ class Field final : public FieldBase {
   }
   void permute(const std::vector<std::uint32_t>& order) override {
     if (!active()) return;
-    scratch_.resize(order.size());
+    // One scratch array per element type (and thread that sorts), shared by the fields of that
+    // type: a buffer per field would add its whole size again to every particle's memory.
+    // (The workers of the loops below see the sorting thread's buffer through the pointer; named
+    // inside the loops, thread_local would be each worker's own.)
+    thread_local std::vector<T> scratch;
+    scratch.resize(order.size());
+    T* buffer = scratch.data();
+    T* data = data_.data();
+    const std::uint32_t* from = order.data();
     const auto n = static_cast<std::int64_t>(order.size());
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
-    for (std::int64_t k = 0; k < n; ++k) scratch_[k] = data_[order[k]];
-    std::copy(scratch_.begin(), scratch_.end(), data_.begin());
+    for (std::int64_t k = 0; k < n; ++k) buffer[k] = data[from[k]];
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+    for (std::int64_t k = 0; k < n; ++k) data[k] = buffer[k];
   }
   void copy_element(std::size_t dst, std::size_t src) override {
     if (active()) data_[dst] = data_[src];
@@ -104,7 +113,6 @@ class Field final : public FieldBase {
 
  private:
   std::vector<T> data_;
-  std::vector<T> scratch_;  // reused by permute: no allocation per sort once warmed up
 };
 
 class FieldRegistry {

@@ -175,6 +175,7 @@ struct Model {
   bool concentration = false;          // compute C_i = sum_j V_j W_ij (diagnostics: voids)
   bool solute = false;                 // carry a solute concentration (fluid/solute_diffusion.hpp)
   bool track_boundary_force = false;   // store each fluid particle's acceleration from boundary pairs (ledger)
+  bool compartments = false;           // fluid pairs of different ParticleSet::compartment do not interact (cytoplasm)
   // Darcy-Brinkman porous medium (fluid/darcy_brinkman.hpp): drag -nu/K v on fluid inside the box.
   double inverse_permeability = 0.0;   // 1/K, 1/m^2; 0 = none
   Vec<D> porous_lo = Vec<D>::Constant(-std::numeric_limits<double>::infinity());

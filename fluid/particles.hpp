@@ -21,7 +21,7 @@ class ParticleSet {
              &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
              &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
              &concentration_gradient, &position_divergence, &concentration, &sps_stress, &viscous_acceleration, &solute,
-             &solute_rate, &solute0, &boundary_acceleration})
+             &solute_rate, &solute0, &boundary_acceleration, &compartment})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);
@@ -33,6 +33,7 @@ class ParticleSet {
     solute_rate.set_active(false);
     solute0.set_active(false);
     boundary_acceleration.set_active(false);
+    compartment.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -81,6 +82,9 @@ class ParticleSet {
   // Fluid particles: the part of the last evaluation's acceleration that boundary particles (the
   // bodies' markers) exerted; the coupling ledger's fluid side (Model::track_boundary_force).
   Field<Vec<D>> boundary_acceleration{"boundary_acceleration", "m/s^2", kSorted};
+  // Model::compartments: the fluid region a particle belongs to (0 outside every cell, c + 1 inside
+  // cell c's membrane). Fluid particles of different compartments do not interact.
+  Field<std::uint32_t> compartment{"compartment", "", kState};
 
   FieldRegistry registry;
   std::size_t n_real = 0;

@@ -40,6 +40,7 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
     const Vec<D> xi = p.position[i];
     double rho = 0.0;  // the particle's own entry (r = 0) is included
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>&, double r2) {
+      if (model.compartments && p.is_fluid(i) && p.is_fluid(j) && p.compartment[i] != p.compartment[j]) return;
       if (kernel_walls || p.is_fluid(j)) rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
     });
     if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
@@ -77,13 +78,14 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
 
 // Whether an evaluation needs only the plain terms: continuity or summation, pressure, artificial or
 // Morris viscosity, density diffusion, dynamic walls; none of shifting diagnostics, XSPH, SPS, solute,
-// ledger tracking, the central viscous form or the Adami and repulsive walls. main_pass<true> is
+// ledger tracking, compartments, the central viscous form or the Adami and repulsive walls.
+// main_pass<true> is
 // compiled with those branches removed (the benchmark scene and most vessel cases take it).
 template <int D>
 bool plain_terms(const Model<D>& m) {
   return m.wall_model == WallModel::dynamic && m.viscosity != ViscosityModel::laminar_sps &&
          m.viscosity != ViscosityModel::monaghan_2005 && m.xsph_epsilon == 0.0 && !m.shifting && !m.concentration &&
-         !m.solute && !m.track_boundary_force;
+         !m.solute && !m.track_boundary_force && !m.compartments;
 }
 
 template <bool Plain, class Shape, int D>
@@ -107,6 +109,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool solute = !Plain && model.solute;
   const bool track = !Plain && model.track_boundary_force;
   const bool central = !Plain && model.viscosity == ViscosityModel::monaghan_2005;
+  const bool split = !Plain && model.compartments;  // plasma and cytoplasm do not see each other
   // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
   // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
   const bool kernel_walls =
@@ -145,6 +148,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       if (j == i) return;
       const bool fj = p.is_fluid(j);
       if (!fi && !fj) return;  // wall-wall pairs carry nothing
+      if (split && fi && fj && p.compartment[i] != p.compartment[j]) return;  // across a membrane
       ++pairs_i;
       const double rr = std::sqrt(r2);
       const Vec<D> gradW = W.gradient_factor(rr) * r;

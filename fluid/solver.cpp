@@ -43,6 +43,10 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
   p_.solute_rate.set_active(m_.solute);
   p_.solute0.set_active(m_.solute);
   p_.boundary_acceleration.set_active(m_.track_boundary_force);
+  p_.compartment.set_active(m_.compartments);
+  if (m_.compartments && (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps ||
+                          m_.wall_model == WallModel::adami_2012))
+    throw std::invalid_argument("compartments (cytoplasm) work with the explicit pair terms and dynamic or repulsive walls only");
   if (m_.implicit_viscosity && m_.integrator != IntegratorKind::symplectic)
     throw std::invalid_argument("implicit viscosity needs the symplectic integrator");
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::monaghan_2005)

@@ -67,7 +67,7 @@ set_tests_properties(paraview_opens_xdmf PROPERTIES LABELS app SKIP_RETURN_CODE 
 # The coupling layer (coupling/): action = reaction, conservation, no penetration, rest, Galilean
 # invariance, determinism, the added-mass limit.
 hemosph_test(test_coupling coupling coupling/test_coupling.cpp coupling/test_coupling_cases.cpp)
-hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp)
+hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp coupling/test_cytoplasm.cpp)
 
 # Drug particles in porous media (fluid/brownian_drug.hpp, bodies/porous/): the walk, the matrix,
 # the cases.

@@ -10,10 +10,14 @@ that no other run beats on both) marked. Cases:
   - Womersley channel, alpha = 3 (womersley_channel_2d.yaml): largest amplitude error (centre
     velocity, flow rate, wall shear stress) against the exact solution;
   - 75 % stenosis, 2D channel (stenosis_lubrication_75_2d.yaml): excess pressure drop against
-    lubrication theory.
+    lubrication theory;
+  - RBC stretching (cases/cells/rbc_stretch.yaml, no release) over the membrane mesh (252-1962
+    vertices): the axial diameter at 193 pN against the finest mesh's (self-convergence: the model's
+    own error against Mills et al. 2004 is in docs/cells.md).
 Kernels go with their usual support: quintic at h = dp (Morris et al.), Wendland C2 at h = 1.3 dp.
 Needs Debian's python3-matplotlib (/usr/bin/python3) and a built hemosph:
-  /usr/bin/python3 tools/accuracy_cost.py -o docs/accuracy_cost.png     (about 10 min on 2 cores)
+  /usr/bin/python3 tools/accuracy_cost.py -o docs/accuracy_cost.png     (about 15 min on 2 cores)
+  --only TEXT reruns the cases whose label contains TEXT and keeps the other rows of the CSV.
 """
 import argparse
 import csv
@@ -43,6 +47,10 @@ def stenosis_error(rows):
     return max(r["value"] for r in rows if "pressure drop" in r["metric"])
 
 
+def stretch_axial(rows):
+    return next(r["value"] for r in rows if r["metric"].startswith("D_A at 193"))
+
+
 def sweeps():
     """(case label, case file, error function, list of (label, --set list))."""
     out = []
@@ -65,7 +73,27 @@ def sweeps():
         runs.append((dict(resolution=f"R0/{20 // dp}", kernel=k, integrator="symplectic", viscosity="morris_1997"),
                      [f"particles.spacing={dp}um", f"particles.kernel={k}", f"particles.smoothing_ratio={ratio}"]))
     out.append(("75 % stenosis, pressure drop (2D)", "cases/validation/stenosis_lubrication_75_2d.yaml", stenosis_error, runs))
+    runs = []
+    for n in (252, 492, 1002, 1962):
+        runs.append((dict(resolution=f"{n} v", kernel="membrane", integrator="relaxation", viscosity="none"),
+                     [f"cell.vertices={n}", "stretch.release=false"]))
+    out.append((STRETCH, "cases/cells/rbc_stretch.yaml", stretch_axial, runs))
     return out
+
+
+STRETCH = "RBC stretching, D_A at 193 pN vs finest mesh"
+
+
+def self_convergence(table):
+    """The stretching rows carry D_A; their error is the difference from the finest mesh's."""
+    rows = [t for t in table if t["case"] == STRETCH and t["error"] == t["error"]]
+    if not rows:
+        return
+    finest = max(rows, key=lambda t: int(t["resolution"].split()[0]))
+    ref = finest["error"]
+    for t in rows:
+        t["error"] = abs(t["error"] - ref) / ref if t is not finest else float("nan")
+    finest["status"] = "reference"
 
 
 def run(case, sets, out_dir):
@@ -81,7 +109,8 @@ def run(case, sets, out_dir):
     summary = os.path.join(out_dir, "summary.json")
     if os.path.exists(summary):
         with open(summary) as f:
-            rows = json.load(f).get("validation", {}).get("rows", [])
+            v = json.load(f).get("validation", {})
+            rows = v if isinstance(v, list) else v.get("rows", [])  # the stretch case lists its rows directly
     return code, rows, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0
 
 
@@ -98,9 +127,21 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("-o", "--output", default="docs/accuracy_cost.png")
     ap.add_argument("--runs", default="runs/accuracy_cost")
+    ap.add_argument("--only", default="", help="rerun only the cases whose label contains this; keep the other rows")
     args = ap.parse_args()
+    csv_path = os.path.splitext(args.output)[0] + ".csv"
     table = []
+    if args.only and os.path.exists(csv_path):
+        with open(csv_path, newline="") as f:
+            kept = [r for r in csv.DictReader(line for line in f if not line.startswith("#")) if args.only not in r["case"]]
+        for r in kept:
+            r.pop("pareto", None)
+            for k in ("error", "cpu_seconds", "peak_memory_mib"):
+                r[k] = float(r[k])
+        table += kept
     for label, case, error_of, runs in sweeps():
+        if args.only and args.only not in label:
+            continue
         for k, (params, sets) in enumerate(runs):
             out = os.path.join(args.runs, os.path.splitext(os.path.basename(case))[0], str(k))
             code, rows, cpu, mib = run(case, sets, out)
@@ -108,7 +149,7 @@ def main():
             table.append(dict(case=label, **params, status="completed" if code in (0, 1) else f"stopped ({code})",
                               error=error, cpu_seconds=cpu, peak_memory_mib=mib))
             print(table[-1], flush=True)
-    csv_path = os.path.splitext(args.output)[0] + ".csv"
+    self_convergence(table)
     with open(csv_path, "w", newline="") as f:
         f.write("# Accuracy against cost (tools/accuracy_cost.py): the case's error metric, CPU seconds (user + system) "
                 "and peak memory of each run; pareto = on the front\n")
@@ -122,10 +163,10 @@ def main():
         w.writeheader()
         for t in table:
             w.writerow({**t, "pareto": t.get("pareto", False)})
-    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.4))
-    colours = {"quintic": "tab:blue", "wendland_c2": "tab:orange"}
+    fig, axes = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 4.4))
+    colours = {"quintic": "tab:blue", "wendland_c2": "tab:orange", "membrane": "tab:green"}
     markers = {("symplectic", "morris_1997"): "o", ("verlet", "morris_1997"): "s",
-               ("symplectic", "monaghan_2005"): "^", ("verlet", "monaghan_2005"): "D"}
+               ("symplectic", "monaghan_2005"): "^", ("verlet", "monaghan_2005"): "D", ("relaxation", "none"): "P"}
     for ax, c in zip(axes, cases):
         done = [t for t in table if t["case"] == c and t["error"] == t["error"]]
         for t in done:

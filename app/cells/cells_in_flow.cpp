@@ -21,16 +21,38 @@ Eigen::Matrix3d orientation(const Eigen::Vector3d& axis) {
 
 }  // namespace
 
+namespace {
+
+// x (m) in um, shifted by whole periods along x to the image nearest cell c's box.
+Eigen::Vector3d near_image(const CellsInFlow& f, std::size_t c, const Eigen::Vector3d& x_m) {
+  Eigen::Vector3d x = x_m / kUm;
+  if (f.period_x > 0.0) x.x() -= f.period_x * std::round((x.x() - 0.5 * (f.lo[c].x() + f.hi[c].x())) / f.period_x);
+  return x;
+}
+
+bool in_box(const CellsInFlow& f, std::size_t c, const Eigen::Vector3d& x) {
+  return !((x.array() < f.lo[c].array()).any() || (x.array() > f.hi[c].array()).any());
+}
+
+}  // namespace
+
+int CellsInFlow::inside(const Eigen::Vector3d& x_m) const {
+  for (std::size_t c = 0; c < vertices.size(); ++c) {
+    const Eigen::Vector3d x = near_image(*this, c, x_m);
+    if (in_box(*this, c, x) && bodies::winding_number(vertices[c], population->cell(c).rest(), x) > 0.5)
+      return static_cast<int>(c);
+  }
+  return -1;
+}
+
 bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
   for (std::size_t c = 0; c < vertices.size(); ++c) {
-    Eigen::Vector3d x = x_m / kUm;
-    if (period_x > 0.0) x.x() -= period_x * std::round((x.x() - 0.5 * (lo[c].x() + hi[c].x())) / period_x);
-    if ((x.array() < lo[c].array()).any() || (x.array() > hi[c].array()).any()) continue;
+    const Eigen::Vector3d x = near_image(*this, c, x_m);
+    if (!in_box(*this, c, x)) continue;
     for (const auto& v : vertices[c])
       if ((v - x).squaredNorm() < clearance * clearance) return true;
-    if (bodies::winding_number(vertices[c], population->cell(c).rest(), x) > 0.5) return true;
   }
-  return false;
+  return !cytoplasm && inside(x_m) >= 0;
 }
 
 CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
@@ -116,6 +138,8 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   if (out.period_x > 0.0) contact.set_periodic_x(out.period_x);
   out.population = std::make_unique<bodies::CellPopulation>(mesh, model, placements, contact);
   out.time_step_safety = r.quantity("cells.time_step_safety");
+  out.cytoplasm = r.choice("cell.interior") == "cytoplasm";
+  out.cytoplasm_viscosity = r.quantity("cell.cytoplasm_viscosity");
   out.clearance = 0.75 * dp / kUm;
   for (std::size_t c = 0; c < out.population->size(); ++c) {
     const auto x = out.population->cell(c).positions();

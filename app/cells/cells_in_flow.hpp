@@ -2,7 +2,8 @@
 // The `cells` section of a fluid case: red blood cells (the `cell` membrane model) placed by hand
 // (`cells.at`) or at a haematocrit in a vessel's lumen (random sequential addition, seeded), their
 // contact with each other and with the vessel wall, and which fluid lattice points they displace
-// (those inside a membrane or closer to a vertex than half a spacing). 3D only.
+// (those closer to a vertex than 0.75 spacings, and those inside a membrane unless the interior is
+// filled with cytoplasm: `cell.interior`). 3D only.
 #pragma once
 #include <memory>
 #include <string>
@@ -18,8 +19,13 @@ struct CellsInFlow {
   std::unique_ptr<bodies::CellPopulation> population;
   double time_step_safety = 1.0;
   std::vector<std::string> notes;
-  // True where a fluid lattice point (m) would lie inside a cell or on its membrane.
+  // True where a fluid lattice point (m) is taken out: on a membrane, or inside an empty cell.
   bool displaces(const Eigen::Vector3d& x) const;
+  // The cell whose membrane encloses x (m), or -1.
+  int inside(const Eigen::Vector3d& x) const;
+
+  bool cytoplasm = false;            // cell.interior: cytoplasm
+  double cytoplasm_viscosity = 0.0;  // Pa s
 
   std::vector<bodies::Positions> vertices;      // um, per cell, at placement
   std::vector<Eigen::Vector3d> lo, hi;           // bounding boxes (um) grown by the clearance

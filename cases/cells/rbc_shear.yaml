@@ -9,7 +9,8 @@
 # What is modelled and why: a periodic box 16 x 12 x 12 um, walls 12 um apart (the cell's diameter
 # plus 2 um each side: wall effects of order (a/H)^2 remain and are stated), the plasma at 0.5 um.
 # The interior is empty (viscosity ratio 0, where real cytoplasm gives ~5): the tumbling-to-tank-
-# treading transition of a real cell lies at higher shear rates than this model's. Membrane
+# treading transition of a real cell lies at higher shear rates than this model's; --set
+# cell.interior=cytoplasm fills it with particles of 6 mPa s (ratio 5), which slows the membrane. Membrane
 # viscosity off. Cost: `hemosph check` (the Reynolds number of the wall speed over the gap bounds the
 # inertia scaling; the central form's 3D viscous step): 7.2 h here, about 1 h at 0.8 um with
 # 252 vertices (the command under validation); neither is in the default test suite.

@@ -4,15 +4,18 @@
 // stopped by the growth check with a message that names the violated factor, the step and the
 // particle, instead of running on into noise or NaN. Start-up Poiseuille flow with explicit
 // viscosity (the sound speed set low, so that the viscous limit sets the step) and the hydrostatic
-// column for the acoustic factor of the Verlet scheme.
+// column for the acoustic factor of the Verlet scheme; partitioned coupling with a stiff membrane.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
 #include "app/case/reader.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
+#include "coupling/cell_markers.hpp"
+#include "coupling/coupled_step.hpp"
 
 using namespace hemosph::app;
 
@@ -87,4 +90,47 @@ TEST(Stability, VerletAcousticFactorInsideAndOutside) {
   const auto outside = run_case("hydrostatic_2d.yaml", with(base, "time.cfl_acoustic=0.6"));
   ASSERT_FALSE(outside.completed);
   EXPECT_NE(outside.error.find("particle id"), std::string::npos) << outside.error;
+}
+
+// Partitioned coupling where it fails: one cell in shear (rbc_shear at 1 um, 252 vertices) with
+// every membrane modulus x 100, so the membrane's stable explicit step (3.0e-8 s) is a third of the
+// fluid's acoustic step (8.7e-8 s). Stepped at the fluid's own limit (membrane sub-steps taking
+// up the difference) the membrane is driven out of phase by the force held over the fluid step and
+// the density next to it leaves the band (measured: step 221; at 2.0x the membrane step, step
+// 2371; stable over 3000 steps at 1.0x and 1.5x). The fluid step held to the membrane's stable step
+// (CellMarkers::max_step, the `coupling` limit) runs.
+TEST(Stability, StiffMembraneCouplingFailsAboveItsStepAndRunsAtIt) {
+  const std::vector<std::string> sets = {"particles.spacing=1um", "cell.vertices=252", "cell.modulus_scale=100",
+                                         "validation.regime=tumbling", "time.end=36us", "output.interval=12us",
+                                         "output.probe_interval=12us"};
+  const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/cells/rbc_shear.yaml", sets);
+  {  // outside: the fluid's own limit, past the layer's cap (coupled_step without it)
+    auto scene = build_scene<3>(r);
+    auto& solver = *scene->solver;
+    scene->coupling.publish(solver.particles());
+    solver.initialize();
+    scene->coupling.collect(solver.particles());
+    const double cap = scene->coupling.max_step();
+    const double rho0 = solver.model().rho0;
+    int failed_at = -1;
+    for (int k = 0; k < 600 && failed_at < 0; ++k) {
+      const double dt = solver.advance(1e9);
+      if (k == 0) {
+        EXPECT_GT(dt, 2.0 * cap);  // the scene is past the limit: a test of the failure
+      }
+      scene->coupling.collect(solver.particles());
+      scene->coupling.advance(solver.rates_time(), dt);
+      scene->coupling.publish(solver.particles());
+      const auto& p = solver.particles();
+      for (std::size_t i = 0; i < p.n_real; ++i) {
+        if (!(std::abs(p.density[i] / rho0 - 1.0) < 0.2)) failed_at = k;
+      }
+    }
+    std::printf("  stepped at %.3g s (coupling limit %.3g s): density out of band at step %d\n", solver.time() / (failed_at + 1), cap, failed_at);
+    EXPECT_GE(failed_at, 0) << "the stiff membrane stepped at the fluid's limit stayed stable over 600 steps";
+  }
+  // inside: the run loop with the coupling limit, over more steps than the failure took.
+  const auto o = run_case("../cells/rbc_shear.yaml", sets);
+  EXPECT_TRUE(o.completed) << o.error;
+  EXPECT_GT(o.steps, 1000u);  // 36 us at the coupling limit (~3e-8 s), not the acoustic 8.7e-8 s
 }
