@@ -5,14 +5,13 @@
 //    over half turns (the axis has no sign);
 //  - the phase phi of each membrane node about the centroid in the shear plane, unwrapped, of the
 //    nodes that lie near the shear plane (|z - z_c| < a quarter of the extent along z).
-// Over the last 60 % of the run: tumbling when the inclination turned by more than 90 degrees
-// (the whole cell rotates; period = time per half turn of theta), tank-treading when the
-// inclination stays within a band while the membrane rotates. Rows (reported; the regime row
-// passes when it is the one validation.regime names):
+// Over the last 60 % of the run (cell_rotation.hpp): tumbling when the membrane turns with the
+// shape (a body rotation), tank-treading when the shape holds its inclination while the membrane
+// turns. Rows (reported; the regime row passes when it is the one validation.regime names):
 //  - regime; tumbling: the period against Jeffery's (1922) for an oblate spheroid of the cell's
 //    measured aspect ratio r (thickness / diameter) with its axis in the shear plane,
 //    T = 2 pi (r + 1/r) / gamma (a rigid-body reference: a cell at low capillary number is
-//    nearly rigid);
+//    nearly rigid), the measured period from the Jeffery orbit fitted over the window;
 //  - the membrane rotation frequency f = <d phi / dt> / (2 pi) and f / gamma, the measure of
 //    tank-treading (Fischer 2007 measures f / gamma ~ 0.03-0.1 in viscous suspending media);
 //  - the capillary number mu gamma a / mu_s (a = 3.91 um) of the run.
@@ -23,6 +22,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/validation/cell_rotation.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/cell_markers.hpp"
 #include "coupling/wall_body.hpp"
@@ -98,26 +98,33 @@ class RbcShear final : public Monitor<3> {
     while (k0 < times_.size() && times_[k0] < 0.4 * end_) ++k0;
     if (times_.size() < k0 + 3) return {{"rbc_shear", std::nan(""), "too few samples in the last 60 % of the run", 0.0, false}};
     const double dt = times_.back() - times_[k0];
-    const double turned = std::abs(theta_.back() - theta_[k0]);
     double lo = 1e300, hi = -1e300;
     for (std::size_t k = k0; k < theta_.size(); ++k) lo = std::min(lo, theta_[k]), hi = std::max(hi, theta_[k]);
-    const bool tumbling = hi - lo > 0.5 * std::numbers::pi;
-    const double f = std::abs(phi_.back() - phi_[k0]) / dt / (2.0 * std::numbers::pi);
+    const double membrane_turn = std::abs(phi_.back() - phi_[k0]);
+    const std::string observed = rotation_regime(hi - lo, membrane_turn);
+    const bool tumbling = observed == "tumbling";
+    const double f = membrane_turn / dt / (2.0 * std::numbers::pi);
     const double ca = mu_ * std::abs(gamma_) * 3.91e-6 / shear_modulus_;
     std::vector<MetricRow> rows;
-    const std::string observed = tumbling ? "tumbling" : "tank-treading";
-    rows.push_back({fmt::format("regime: {} (inclination swept {:.0f} deg over the last 60 %; shear rate {:.4g} 1/s{})",
-                                observed, (hi - lo) * 180.0 / std::numbers::pi, gamma_,
+    rows.push_back({fmt::format("regime: {} (over the last 60 %: inclination swept {:.0f} deg, membrane turned {:.0f} deg; "
+                                "shear rate {:.4g} 1/s{})",
+                                observed, (hi - lo) * 180.0 / std::numbers::pi, membrane_turn * 180.0 / std::numbers::pi,
+                                gamma_,
                                 modulus_scale_ != 1.0 ? fmt::format(", moduli x {:g}: as {:.4g} 1/s physically",
                                                                     modulus_scale_, gamma_ / modulus_scale_)
                                                       : std::string()),
                     tumbling ? 1.0 : 0.0, "validation.regime: " + regime_, 0.0,
                     regime_.empty() || regime_ == observed});
     if (tumbling) {
-      const double period = dt * std::numbers::pi / turned;
+      // The Jeffery orbit from the window's first inclination, at the rate that turns it as far as
+      // the cell turned (cell_rotation.hpp): the measured period is Jeffery's over that factor.
       const double jeffery = 2.0 * std::numbers::pi * (aspect_ + 1.0 / aspect_) / std::abs(gamma_);
-      MetricRow r{fmt::format("tumbling period {:.4g} s = {:.3g} / gamma", period, period * std::abs(gamma_)), period / jeffery,
-                  fmt::format("Jeffery 1922, oblate r = {:.3f}: {:.4g} s (ratio)", aspect_, jeffery), 0.0, true};
+      const double k = jeffery_rate_factor(theta_[k0], theta_.back() - theta_[k0], dt, gamma_, aspect_);
+      const double period = jeffery / k;
+      MetricRow r{fmt::format("tumbling period {:.4g} s = {:.3g} / gamma (Jeffery orbit fitted over the window)", period,
+                              period * std::abs(gamma_)),
+                  period / jeffery, fmt::format("Jeffery 1922, oblate r = {:.3f}: {:.4g} s (ratio)", aspect_, jeffery), 0.0,
+                  true};
       r.informational = true;
       rows.push_back(r);
     }
