@@ -479,18 +479,9 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   if (p.n_real == 0) r.fail("particles.spacing", "no fluid particle fits in the fluid region at this spacing");
   S.fluid_count = p.n_real;
   if constexpr (D == 3) {
-    if (cells && cells->cytoplasm) {  // the particles inside a membrane are its cytoplasm
-      std::size_t inside = 0;
-      for (std::size_t i = 0; i < p.n_real; ++i) {
-        const int c = cells->inside(p.position[i]);
-        if (c < 0) continue;
-        p.compartment[i] = static_cast<std::uint32_t>(c + 1);
-        p.viscosity[i] = cells->cytoplasm_viscosity;
-        ++inside;
-      }
+    if (cells && cells->cytoplasm)
       S.notes.push_back(fmt::format("cells: {} cytoplasm particles ({:g} Pa*s, viscosity ratio {:.3g}) inside the membranes",
-                                    inside, cells->cytoplasm_viscosity, cells->cytoplasm_viscosity / mu));
-    }
+                                    cells->tag_cytoplasm(p), cells->cytoplasm_viscosity, cells->cytoplasm_viscosity / mu));
   }
   if (m.solute) {
     const bool box = r.has("solute.region");

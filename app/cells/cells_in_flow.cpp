@@ -45,6 +45,19 @@ int CellsInFlow::inside(const Eigen::Vector3d& x_m) const {
   return -1;
 }
 
+std::size_t CellsInFlow::tag_cytoplasm(fluid::ParticleSet<3>& p) const {
+  std::size_t tagged = 0;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (!p.is_fluid(i)) continue;
+    const int c = inside(p.position[i]);
+    if (c < 0) continue;
+    p.compartment[i] = static_cast<std::uint32_t>(c + 1);
+    p.viscosity[i] = cytoplasm_viscosity;
+    ++tagged;
+  }
+  return tagged;
+}
+
 bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
   for (std::size_t c = 0; c < vertices.size(); ++c) {
     const Eigen::Vector3d x = near_image(*this, c, x_m);

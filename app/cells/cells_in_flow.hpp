@@ -12,6 +12,7 @@
 #include "app/case/reader.hpp"
 #include "app/geometry.hpp"
 #include "bodies/cells/cell_population.hpp"
+#include "fluid/particles.hpp"
 
 namespace hemosph::app {
 
@@ -23,6 +24,9 @@ struct CellsInFlow {
   bool displaces(const Eigen::Vector3d& x) const;
   // The cell whose membrane encloses x (m), or -1.
   int inside(const Eigen::Vector3d& x) const;
+  // Cytoplasm: the fluid particles inside a membrane take cell c's compartment (c + 1) and the
+  // cytoplasm's viscosity. Returns how many.
+  std::size_t tag_cytoplasm(fluid::ParticleSet<3>& p) const;
 
   bool cytoplasm = false;            // cell.interior: cytoplasm
   double cytoplasm_viscosity = 0.0;  // Pa s
