@@ -47,6 +47,7 @@ class CellMarkers final : public Body<3> {
     }
     normals_.resize(positions_.size());
     update_normals();
+    stable_us_ = cells_->stable_time_step();
   }
 
   const char* kind() const override { return "cell"; }
@@ -84,13 +85,14 @@ class CellMarkers final : public Body<3> {
       }
     }
     const double dt_us = dt / kMicrosecond;
-    const double stable = safety_ * cells_->stable_time_step();
+    const double stable = safety_ * stable_us_;
     substeps_ = std::max(1, static_cast<int>(std::ceil(dt_us / stable - 1e-12)));
     const auto start = positions_;
     cells_->step(dt_us, substeps_);
     positions_ = cells_->positions();
     for (std::size_t k = 0; k < positions_.size(); ++k) average_velocity_[k] = (positions_[k] - start[k]) / dt_us;
     update_normals();
+    stable_us_ = cells_->stable_time_step();
   }
 
   // The partitioned coupling holds the fluid's force on a vertex over the fluid step while the
@@ -100,7 +102,7 @@ class CellMarkers final : public Body<3> {
   // stable step, blown up at 2.0 (step 2371) and 2.9 (step 221) times it, whatever the sub-steps.
   // The fluid step is therefore held to the membrane's stable step (sub-steps then only absorb the
   // shapes' change within a step). Normal cells (stable step ~3e-7 s) never reach it.
-  double max_step() const override { return kCouplingStepFactor * cells_->stable_time_step() * kMicrosecond; }
+  double max_step() const override { return kCouplingStepFactor * stable_us_ * kMicrosecond; }
   static constexpr double kCouplingStepFactor = 1.0;
 
   fluid::Vec<3> momentum() const override {
@@ -142,6 +144,7 @@ class CellMarkers final : public Body<3> {
       std::copy(x.begin(), x.end(), positions_.begin() + static_cast<long>(offsets_[c]));
     }
     update_normals();
+    stable_us_ = cells_->stable_time_step();
   }
 
   int last_substeps() const { return substeps_; }
@@ -187,6 +190,9 @@ class CellMarkers final : public Body<3> {
   bodies::Positions positions_, average_velocity_;
   std::vector<Eigen::Vector3d> normals_;
   int substeps_ = 0;
+  // The membranes' stable explicit step (us) for the current shapes: evaluated once per step (after
+  // the step, at construction and on restore), read by the sub-step count and by max_step().
+  double stable_us_ = 0.0;
 };
 
 }  // namespace hemosph::coupling
