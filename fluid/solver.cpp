@@ -86,38 +86,35 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
 
 template <int D>
 void Solver<D>::check_state() const {
-  // Find the first particle in trouble in parallel; the loop below then says what is wrong with it.
-  auto in_trouble = [&](std::size_t i) {
-    if (!(p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]))) return true;
-    if (!p_.is_fluid(i)) return false;
+  // What is wrong with particle i: 0 nothing, -1 a non-finite state, a + 1 a fluid particle past
+  // the domain's closed sides along axis a (by more than half a spacing).
+  const double tol = 0.5 * m_.dp;
+  auto trouble = [&](std::size_t i) {
+    if (!(p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]))) return -1;
+    if (!p_.is_fluid(i)) return 0;
     for (int a = 0; a < D; ++a)
-      if (!d_.periodic[a] && (p_.position[i][a] < d_.lo[a] - 0.5 * m_.dp || p_.position[i][a] > d_.hi[a] + 0.5 * m_.dp))
-        return true;
-    return false;
+      if (!d_.periodic[a] && (p_.position[i][a] < d_.lo[a] - tol || p_.position[i][a] > d_.hi[a] + tol)) return a + 1;
+    return 0;
   };
+  // The first particle in trouble (in parallel; the smallest index, whatever the thread count).
   const auto n = static_cast<std::int64_t>(p_.n_real);
   std::int64_t first = n;
 #pragma omp parallel for schedule(static) reduction(min : first) if (n > kParallelParticleLoop)
   for (std::int64_t i = 0; i < n; ++i)
-    if (in_trouble(static_cast<std::size_t>(i))) first = std::min(first, i);
-  for (std::size_t i = static_cast<std::size_t>(first); i < p_.n_real; ++i) {
-    const bool finite = p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]);
-    if (!finite)
-      throw SimulationError("non-finite position, velocity or density of " + describe(p_, i) +
-                                " (likely cause: a time step above the stability limit, or an unstable parameter set)",
-                            t_, step_, p_.id[i]);
-    if (!p_.is_fluid(i)) continue;
-    for (int a = 0; a < D; ++a) {
-      if (d_.periodic[a]) continue;
-      const double tol = 0.5 * m_.dp;
-      if (p_.position[i][a] < d_.lo[a] - tol || p_.position[i][a] > d_.hi[a] + tol)
-        throw SimulationError(describe(p_, i) + " left the domain through the " + std::string(1, "xyz"[a]) +
-                                  (p_.position[i][a] < d_.lo[a] ? "_min" : "_max") +
-                                  " side (a wall was penetrated or an open side crossed; likely cause: time step or "
-                                  "sound speed too small for the flow)",
-                              t_, step_, p_.id[i]);
-    }
-  }
+    if (trouble(static_cast<std::size_t>(i)) != 0) first = std::min(first, i);
+  if (first == n) return;
+  const auto i = static_cast<std::size_t>(first);
+  const int what = trouble(i);
+  if (what < 0)
+    throw SimulationError("non-finite position, velocity or density of " + describe(p_, i) +
+                              " (likely cause: a time step above the stability limit, or an unstable parameter set)",
+                          t_, step_, p_.id[i]);
+  const int a = what - 1;
+  throw SimulationError(describe(p_, i) + " left the domain through the " + std::string(1, "xyz"[a]) +
+                            (p_.position[i][a] < d_.lo[a] ? "_min" : "_max") +
+                            " side (a wall was penetrated or an open side crossed; likely cause: time step or "
+                            "sound speed too small for the flow)",
+                        t_, step_, p_.id[i]);
 }
 
 template <int D>
