@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Steady flow through a periodic stenosed vessel driven by a body force F, against the long-wave
-// (lubrication) estimate, exact as Re -> 0 and as the wall slope -> 0 (see
-// stenosis_pressure_drop_estimates.csv): the local Poiseuille law integrated along the vessel,
-//   tube:    dp/dx = -8 mu Q / (pi R(x)^4),      channel: dp/dx = -3 mu q / (2 R(x)^3) (per depth).
+// Steady flow through a periodic stenosed vessel driven by a body force F, against the Stokes flow
+// of that geometry as the lubrication expansion in the wall slope gives it to fourth order
+// (lubrication.hpp; the long-wave law alone, exact only as the slope -> 0, is 9-11 % off at a 75 %
+// stenosis): the resistance per period int r dx, with
+//   tube: r = 8 mu / (pi R^4) [1 + O(R'^2)],   channel: r = 3 mu / (2 R^3) [1 + O(R'^2)] (per depth).
 // Over the period the driving pressure drop is rho F L, so the estimate predicts the flow rate
-// Q_lub = rho F L / int (resistance) dx, and, from the measured Q, the excess pressure drop of the
-// stenosis over a straight vessel: Q int (resistance(R) - resistance(R0)) dx. The rows compare
-// the measured flow rate with Q_lub and the measured excess, rho F L - Q L resistance(R0), with
-// the estimate. The flow rate is averaged over the last fifth of the run, which must be steady.
+// Q_S = rho F L / int r dx, and, from the measured Q, the excess pressure drop of the stenosis over
+// a straight vessel: Q int (r - r(R0)) dx. The rows compare the measured flow rate with Q_S and the
+// measured excess, rho F L - Q L r(R0), with the estimate; the long-wave figures and the size of the
+// expansion's last term (its own uncertainty) are reported beside them. The flow rate is averaged
+// over the last fifth of the run, which must be steady.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -33,7 +35,7 @@ class StenosisLubrication final : public Monitor<D> {
     rho_ = m.rho0;
     tol_ = s.validation->tolerance;
     end_ = s.run.end_time;
-    resistance_ = lubrication::period_resistance(v_, mu_, D == 3);
+    terms_ = lubrication::period_resistance_terms(v_, mu_, D == 3);
   }
 
   void sample(double t, Scene<D>& s) override {
@@ -52,25 +54,38 @@ class StenosisLubrication final : public Monitor<D> {
     for (double x : q_) q += x;
     q /= static_cast<double>(q_.size());
     const double drift = std::abs(q_.back() - q_.front()) / std::abs(q);
-    const double drive = rho_ * F_ * v_.length;
-    const double q_lub = drive / resistance_;
-    const double excess = drive - q * v_.length * resistance(v_.radius);
-    const double excess_lub = q * (resistance_ - v_.length * resistance(v_.radius));
-    const double e_q = std::abs(q / q_lub - 1.0), e_dp = std::abs(excess / excess_lub - 1.0);
+    const double drive = rho_ * F_ * v_.length, straight = v_.length * resistance(v_.radius);
+    const double q_stokes = drive / terms_.total(), q_lub = drive / terms_.order0;
+    const double excess = drive - q * straight;
+    const double excess_stokes = q * (terms_.total() - straight), excess_lub = q * (terms_.order0 - straight);
+    const double e_q = std::abs(q / q_stokes - 1.0), e_dp = std::abs(excess / excess_stokes - 1.0);
     const double D0 = 2.0 * v_.radius, area = D == 2 ? D0 : std::numbers::pi * v_.radius * v_.radius;
     const double U = q / area, Re = rho_ * U * D0 / mu_;
+    MetricRow long_wave{fmt::format("long-wave law alone (classical lubrication): flow rate {:+.2f} %, excess {:+.2f} % off it",
+                                    100.0 * (q / q_lub - 1.0), 100.0 * (excess / excess_lub - 1.0)),
+                        std::abs(q / q_lub - 1.0), fmt::format("Q_lub = {:.5g}, excess {:.5g} Pa", q_lub, excess_lub), 0.0,
+                        true};
+    long_wave.informational = true;
+    MetricRow truncation{"the Stokes estimate's last (4th-order) term, share of the resistance",
+                         std::abs(terms_.order4) / terms_.total(),
+                         fmt::format("2nd-order term {:.3g}", terms_.order2 / terms_.total()), 0.0, true};
+    truncation.informational = true;
     return {
         {fmt::format("flow rate steady over the last fifth (drift, Re = {:.3g})", Re), drift, "steady", 0.2 * tol_,
          drift <= 0.2 * tol_},
-        {fmt::format("flow rate vs lubrication (Q = {:.5g})", q), e_q, fmt::format("Q_lub = {:.5g}", q_lub), tol_, e_q <= tol_},
-        {fmt::format("stenosis excess pressure drop vs lubrication ({:.5g} Pa, {:.4g} rho U^2)", excess, excess / (rho_ * U * U)),
-         e_dp, fmt::format("lubrication {:.5g} Pa", excess_lub), tol_, e_dp <= tol_}};
+        {fmt::format("flow rate vs Stokes (lubrication to 4th order in the slope; Q = {:.5g})", q), e_q,
+         fmt::format("Q_S = {:.5g}", q_stokes), tol_, e_q <= tol_},
+        {fmt::format("stenosis excess pressure drop vs Stokes ({:.5g} Pa, {:.4g} rho U^2)", excess, excess / (rho_ * U * U)),
+         e_dp, fmt::format("Stokes estimate {:.5g} Pa", excess_stokes), tol_, e_dp <= tol_},
+        long_wave,
+        truncation};
   }
 
  private:
   double resistance(double R) const { return lubrication::resistance(R, mu_, D == 3); }
   bodies::VesselProfile v_;
-  double F_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, end_ = 0, last_ = -1.0, resistance_ = 0.0;
+  double F_ = 0, mu_ = 0, rho_ = 0, tol_ = 0, end_ = 0, last_ = -1.0;
+  lubrication::SlopeTerms terms_;
   std::vector<double> q_;
 };
 

@@ -41,6 +41,12 @@ struct VesselProfile {
     const double k = 2.0 * std::numbers::pi / stenosis_length;
     return radius * s0 * k * std::sin(k * u);
   }
+  double d2R(double x) const {
+    const double u = local(x);
+    if (s0 == 0.0 || std::abs(u) > 0.5 * stenosis_length) return 0.0;
+    const double k = 2.0 * std::numbers::pi / stenosis_length;
+    return radius * s0 * k * k * std::cos(k * u);
+  }
   double throat_radius() const { return radius * (1.0 - 2.0 * s0); }
   // Normal distance from the wall surface of a point at (x, rho), rho = |y| or the distance from the
   // axis; positive inside the lumen (first order in the wall slope).

@@ -1,7 +1,9 @@
 # Steady low-Reynolds flow through a 25 % stenosis (cosine profile of Varghese et al. 2007,
 # L_s = 2 D0) in a periodic 2D channel 40 um wide: the flow rate and the stenosis's excess pressure
-# drop against the long-wave (lubrication) estimate, the local plane-Poiseuille law integrated
-# along the channel, which is exact as Re -> 0 and the wall slope -> 0 (Re here is 0.03 or less).
+# drop against the Stokes flow of the geometry (Re here is 0.03 or less): the local plane-Poiseuille
+# law integrated along the channel (the long-wave or lubrication estimate, exact only as the wall
+# slope -> 0) extended to 4th order in the slope (app/validation/lubrication.hpp), which the steep
+# 75 % stenosis needs: there the long-wave law alone is 10 % low in resistance.
 # In 2D the "area" is the channel width. The axisymmetric estimate of
 # reference/stenosis_pressure_drop_estimates.csv is checked against the same code by the tests.
 name: stenosis_lubrication_25_2d
@@ -29,6 +31,7 @@ output:
   interval: 0.1 ms
 validation:
   type: stenosis_lubrication
-  tolerance: 0.05           # lubrication's own error at these slopes is well below that (docs/validation.md)
-  quick:
-    particles.spacing: 2 um  # R0/10
+  tolerance: 0.05           # the estimate's own truncation (its last term) is 0.04 % / 0.8 % (25 / 75 %)
+  quick:                     # R0/16 for 1 ms (7 e-foldings; 0.2 % from the 2 ms flow rate); R0/10 is
+    particles.spacing: 1.25 um  # 9 % off at 75 % (docs/validation.md: the convergence)
+    time.end: 1 ms

@@ -1,10 +1,11 @@
 # Steady low-Reynolds flow through the 75 % (area) axisymmetric cosine stenosis of Varghese et al.
-# (2007), L_s = 2 D0, in a periodic tube of the study's diameter D0 = 40 um: the flow rate and the
-# stenosis's excess pressure drop against the long-wave estimate of
-# reference/stenosis_pressure_drop_estimates.csv (32 int [(R0/R)^4 - 1] d(x/D0) mu U / D0), exact as
-# Re -> 0 and the wall slope -> 0; Re here is 0.004. The tube needs R0/8 for 5 %: measured 13.7 % /
-# 17 % at R0/5 and 2.7 % / 3.7 % at R0/8 (flow rate / excess pressure drop); the throat then holds
-# 4 particles in radius.
+# (2007), L_s = 2 D0, in a periodic tube of the study's diameter D0 = 40 um (Re 0.004): the flow
+# rate and the stenosis's excess pressure drop against the Stokes flow of the geometry, the
+# long-wave estimate of reference/stenosis_pressure_drop_estimates.csv (32 int [(R0/R)^4 - 1]
+# d(x/D0) mu U / D0) extended to 4th order in the wall slope (app/validation/lubrication.hpp; the
+# long-wave law alone is 6 % low in resistance here). Measured at R0/8 (the throat 4 particles in
+# radius): 9.1 % / 11.7 % off (flow rate / excess pressure drop), converging at order ~1.8 from
+# 21 % / 24 % at R0/5: 5 % needs about R0/14-16 (1.5-3 h on 2 cores), so this case fails its rows.
 name: stenosis_lubrication_75_tube
 dimension: 3
 vessel:
