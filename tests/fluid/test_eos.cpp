@@ -37,3 +37,12 @@ TEST(Eos, TaitSoundSpeedIsPressureDerivative) {
     EXPECT_NEAR(t.sound_speed(rho), std::sqrt(c2), 1e-6 * t.sound_speed(rho));
   }
 }
+
+// The Tait power by repeated squaring for whole exponents: each multiplication rounds once, so
+// x^16 (four squarings and the product) is within a few ulp of std::pow (1e-14 is ~45 ulp);
+// other exponents go to std::pow itself.
+TEST(Eos, WholePowerMatchesStdPow) {
+  for (double x : {0.93, 0.999, 1.0, 1.0004, 1.07})
+    for (double e : {1.0, 2.0, 3.0, 7.0, 16.0, 7.5, 0.5, 20.0})
+      EXPECT_NEAR(eos::power(x, e) / std::pow(x, e), 1.0, 1e-14) << x << "^" << e;
+}
