@@ -13,10 +13,13 @@ that no other run beats on both) marked. Cases:
     lubrication theory;
   - RBC stretching (cases/cells/rbc_stretch.yaml, no release) over the membrane mesh (252-1962
     vertices): the axial diameter at 193 pN against the finest mesh's (self-convergence: the model's
-    own error against Mills et al. 2004 is in docs/cells.md).
+    own error against Mills et al. 2004 is in docs/cells.md);
+  - a red blood cell in a capillary (cases/cells/rbc_capillary.yaml, 10 ms) over the plasma spacing
+    (1-0.5 um) with a membrane mesh to match: the cell's speed over the mean flow, V/U, against the
+    finest run's (self-convergence; about 1.5 h on one core).
 Kernels go with their usual support: quintic at h = dp (Morris et al.), Wendland C2 at h = 1.3 dp.
 Needs Debian's python3-matplotlib (/usr/bin/python3) and a built hemosph:
-  /usr/bin/python3 tools/accuracy_cost.py -o docs/accuracy_cost.png     (about 15 min on 2 cores)
+  /usr/bin/python3 tools/accuracy_cost.py -o docs/accuracy_cost.png     (about 1.5 h on 2 cores)
   --only TEXT reruns the cases whose label contains TEXT and keeps the other rows of the CSV.
 """
 import argparse
@@ -51,6 +54,10 @@ def stretch_axial(rows):
     return next(r["value"] for r in rows if r["metric"].startswith("D_A at 193"))
 
 
+def capillary_speed(rows):
+    return next(r["value"] for r in rows if r["metric"].startswith("V/U"))
+
+
 def sweeps():
     """(case label, case file, error function, list of (label, --set list))."""
     out = []
@@ -78,27 +85,43 @@ def sweeps():
         runs.append((dict(resolution=f"{n} v", kernel="membrane", integrator="relaxation", viscosity="none"),
                      [f"cell.vertices={n}", "stretch.release=false"]))
     out.append((STRETCH, "cases/cells/rbc_stretch.yaml", stretch_axial, runs))
+    runs = []
+    # The coupled case: plasma spacing with a membrane mesh of about its edge length (252 vertices:
+    # edge ~0.8 um; 492: ~0.57 um), so that the markers stay closer than the fluid's spacing.
+    # Spacings divide the 16 um segment: 16, 20, 24, 32 across it.
+    for across, n in ((16, 252), (20, 252), (24, 492), (32, 492)):
+        dp = 16.0 / across
+        runs.append((dict(resolution=f"{dp:.3g} um / {n} v", kernel="wendland_c2", integrator="symplectic",
+                          viscosity="morris_1997"),
+                     [f"particles.spacing={dp:.9g}um", f"cell.vertices={n}", f"time.end={CAPILLARY_END_MS}ms"]))
+    out.append((CAPILLARY, "cases/cells/rbc_capillary.yaml", capillary_speed, runs))
     return out
 
 
 STRETCH = "RBC stretching, D_A at 193 pN vs finest mesh"
+CAPILLARY = "RBC in a capillary, V/U vs finest (coupled)"
+CAPILLARY_END_MS = 10
 
 
 def self_convergence(table):
-    """The stretching rows carry D_A; their error is the difference from the finest mesh's."""
-    rows = [t for t in table if t["case"] == STRETCH and t["error"] == t["error"]]
-    if not rows:
-        return
-    finest = max(rows, key=lambda t: int(t["resolution"].split()[0]))
-    ref = finest["error"]
-    for t in rows:
-        t["error"] = abs(t["error"] - ref) / ref if t is not finest else float("nan")
-    finest["status"] = "reference"
+    """The stretching and capillary rows carry the measured value (D_A, V/U); their error is the
+    difference from the finest resolution's (the stretching: most vertices; the capillary: the
+    smallest plasma spacing)."""
+    for case, fineness in ((STRETCH, lambda t: int(t["resolution"].split()[0])),
+                           (CAPILLARY, lambda t: -float(t["resolution"].split()[0]))):
+        rows = [t for t in table if t["case"] == case and t.get("fresh") and t["error"] == t["error"]]
+        if not rows:
+            continue
+        finest = max(rows, key=fineness)
+        ref = finest["error"]
+        for t in rows:
+            t["error"] = abs(t["error"] - ref) / ref if t is not finest else float("nan")
+        finest["status"] = "reference"
 
 
-def run(case, sets, out_dir):
+def run(case, sets, out_dir, threads, hemosph):
     """Runs hemosph; returns (status, rows, CPU seconds, peak memory in MiB) of that child alone."""
-    cmd = ["build/hemosph", "run", case, "--out", out_dir]
+    cmd = [hemosph, "run", case, "--out", out_dir] + (["--threads", str(threads)] if threads else [])
     for s in sets + ["output.snapshots=false"]:
         cmd += ["--set", s]
     with open(os.devnull, "w") as null:
@@ -127,6 +150,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("-o", "--output", default="docs/accuracy_cost.png")
     ap.add_argument("--runs", default="runs/accuracy_cost")
+    ap.add_argument("--hemosph", default="build/hemosph", help="the hemosph binary (a copy keeps a long sweep apart from rebuilds)")
+    ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per run (default: all cores)")
     ap.add_argument("--only", default="", help="rerun only the cases whose label contains this; keep the other rows")
     args = ap.parse_args()
     csv_path = os.path.splitext(args.output)[0] + ".csv"
@@ -144,10 +169,10 @@ def main():
             continue
         for k, (params, sets) in enumerate(runs):
             out = os.path.join(args.runs, os.path.splitext(os.path.basename(case))[0], str(k))
-            code, rows, cpu, mib = run(case, sets, out)
+            code, rows, cpu, mib = run(case, sets, out, args.threads, args.hemosph)
             error = error_of(rows) if code in (0, 1) and rows else float("nan")
             table.append(dict(case=label, **params, status="completed" if code in (0, 1) else f"stopped ({code})",
-                              error=error, cpu_seconds=cpu, peak_memory_mib=mib))
+                              error=error, cpu_seconds=cpu, peak_memory_mib=mib, fresh=True))
             print(table[-1], flush=True)
     self_convergence(table)
     with open(csv_path, "w", newline="") as f:
@@ -162,7 +187,7 @@ def main():
                                           "cpu_seconds", "peak_memory_mib", "pareto"])
         w.writeheader()
         for t in table:
-            w.writerow({**t, "pareto": t.get("pareto", False)})
+            w.writerow({**{k: v for k, v in t.items() if k != "fresh"}, "pareto": t.get("pareto", False)})
     fig, axes = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 4.4))
     colours = {"quintic": "tab:blue", "wendland_c2": "tab:orange", "membrane": "tab:green"}
     markers = {("symplectic", "morris_1997"): "o", ("verlet", "morris_1997"): "s",

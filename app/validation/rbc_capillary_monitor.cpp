@@ -79,6 +79,9 @@ class RbcCapillary final : public Monitor<3> {
     rows.push_back({fmt::format("cell velocity / mean velocity = {:.4g} (V = {:.4g} mm/s, U = {:.4g} mm/s); distance outside [1, 2]",
                                 ratio, 1e3 * u_cell_ / n_, 1e3 * u_bulk_ / n_),
                     outside, "1 < V/U < 2 (a cell in the core of Poiseuille flow)", 0.0, outside == 0.0});
+    MetricRow speed{"V/U, cell velocity over bulk mean velocity (last 30 %)", ratio, "the value itself (for convergence studies)", 0.0, true};
+    speed.informational = true;
+    rows.push_back(speed);
     // Pries et al. (1990) at the tube diameter and the discharge haematocrit H_D = V_cell V / (U A L).
     const double d_um = 2e6 * radius_, vc = cells_->cell(0).rest().volume() * 1e-18;
     const double hd = vc * (u_cell_ / n_) / ((u_bulk_ / n_) * std::numbers::pi * radius_ * radius_ * length_);
