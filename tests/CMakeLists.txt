@@ -55,10 +55,11 @@ hemosph_test(test_validation validation
   validation/test_time_compression.cpp validation/test_cylinder_array.cpp
   validation/test_solute_diffusion.cpp validation/test_cell_rotation.cpp)
 
-# The full-resolution validation table (minutes): ctest -L full, or build/hemosph validate --full.
+# The full-resolution validation table: ctest -L full, or build/hemosph validate --full. Hours on
+# 2 cores (rbc_shear at 0.5 um alone is 7.2 h by `hemosph check`, rbc_capillary 78 min).
 add_test(NAME validate_full COMMAND hemosph validate --full --out ${CMAKE_BINARY_DIR}/validate_full
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 3600)
+set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 43200)
 
 add_test(NAME paraview_opens_xdmf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/paraview_open.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR})
