@@ -4,8 +4,9 @@
 # long-wave estimate of reference/stenosis_pressure_drop_estimates.csv (32 int [(R0/R)^4 - 1]
 # d(x/D0) mu U / D0) extended to 4th order in the wall slope (app/validation/lubrication.hpp; the
 # long-wave law alone is 6 % low in resistance here). Measured at R0/8 (the throat 4 particles in
-# radius): 9.1 % / 11.7 % off (flow rate / excess pressure drop), converging at order ~1.8 from
-# 21 % / 24 % at R0/5: 5 % needs about R0/14-16 (1.5-3 h on 2 cores), so this case fails its rows.
+# radius): 9.1 % / 11.7 % off (flow rate / excess pressure drop), converging at about second order
+# (R0/5: 21 / 24 %, R0/10: 5.4 / 7.2 %, R0/12: 4.0 / 5.3 %, 45 min on one thread): 5 % in both needs
+# about R0/14 (1.5 h, not run), so at R0/8 this case fails its rows (docs/validation.md).
 name: stenosis_lubrication_75_tube
 dimension: 3
 vessel:
