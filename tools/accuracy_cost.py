@@ -10,7 +10,7 @@ that no other run beats on both) marked. Cases:
   - Womersley channel, alpha = 3 (womersley_channel_2d.yaml): largest amplitude error (centre
     velocity, flow rate, wall shear stress) against the exact solution;
   - 75 % stenosis, 2D channel (stenosis_lubrication_75_2d.yaml): excess pressure drop against
-    lubrication theory;
+    the Stokes flow (lubrication theory extended to 4th order in the wall slope);
   - RBC stretching (cases/cells/rbc_stretch.yaml, no release) over the membrane mesh (252-1962
     vertices): the axial diameter at 193 pN against the finest mesh's (self-convergence: the model's
     own error against Mills et al. 2004 is in docs/cells.md);

@@ -17,14 +17,6 @@ inline double resistance(double R, double mu, bool tube) {
   return tube ? 8.0 * mu / (std::numbers::pi * R * R * R * R) : 1.5 * mu / (R * R * R);
 }
 
-// int resistance(R(x)) dx over one period of the vessel (midpoint rule, 4000 points).
-inline double period_resistance(const bodies::VesselProfile& v, double mu, bool tube) {
-  const int n = 4000;
-  double sum = 0.0;
-  for (int k = 0; k < n; ++k) sum += resistance(v.R((k + 0.5) * v.length / n), mu, tube);
-  return sum * v.length / n;
-}
-
 // Stokes flow beyond the long-wave limit: the expansion of the Stokes equations in the wall slope
 // (extended lubrication theory; Tavakol, Froehlicher, Holmes & Stone 2017, Proc. R. Soc. A 473:
 // 20170234, to second order; here carried to fourth). With x-derivatives counted by e, the stream
@@ -55,9 +47,9 @@ inline SlopeTerms local_gradient_factor(double R, double R1, double R2, double R
               1400.0};
 }
 
-// int resistance dx over one period, order by order in the slope. Over a period the terms with R3
-// and R4 integrate by parts into R1 and R2 (the profile's R2 may jump; R1 is continuous), e.g. for
-// the channel int R2/R^2 = 2 int R1^2/R^3:
+// int resistance dx over one period (midpoint rule, 4000 points), order by order in the slope.
+// Over a period the terms with R3 and R4 integrate by parts into R1 and R2 (the profile's R2 may
+// jump; R1 is continuous), e.g. for the channel int R2/R^2 = 2 int R1^2/R^3:
 //   channel: (3 mu / 2) int [1/R^3 + (6/5) R1^2/R^3 - (2/175) R2^2/R - (239/525) R1^4/R^3] dx
 //   tube:    (8 mu / pi) int [1/R^4 + (4/3) R1^2/R^4 - R2^2/(72 R^2) - (13/24) R1^4/R^4] dx.
 inline SlopeTerms period_resistance_terms(const bodies::VesselProfile& v, double mu, bool tube) {
@@ -80,6 +72,11 @@ inline SlopeTerms period_resistance_terms(const bodies::VesselProfile& v, double
   s.order2 *= dx;
   s.order4 *= dx;
   return s;
+}
+
+// int resistance(R(x)) dx over one period of the vessel: the long-wave law alone.
+inline double period_resistance(const bodies::VesselProfile& v, double mu, bool tube) {
+  return period_resistance_terms(v, mu, tube).order0;
 }
 
 // Range (max - min) of the lubrication pressure along the vessel when a body force per unit

@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "tests/validation/quick_case.hpp"
