@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The fluid alone in a fully periodic box: total momentum is conserved to round-off by every
 // viscosity model and both integrators (the pair forces are antisymmetric), and the result is
-// identical whatever the thread count.
+// identical whatever the thread count; a free blob keeps its angular momentum with the central
+// viscous form.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <Eigen/Geometry>
+#include <cstdio>
 #include <random>
 
 #include "fluid/solver.hpp"
@@ -14,8 +17,9 @@ using namespace hemosph::fluid;
 
 namespace {
 
+// Water-like fluid at dp = 0.1 m, h = 1.3 dp, c0 = 10 m/s.
 template <int D>
-std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind integ, unsigned seed) {
+Model<D> test_model(ViscosityModel visc, IntegratorKind integ) {
   Model<D> m;
   m.dp = 0.1;
   m.h = 1.3 * m.dp;
@@ -23,10 +27,16 @@ std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind inte
   m.c0 = 10.0;
   m.eos = eos::Tait{m.rho0, m.c0, 7.0, 0.0};
   m.viscosity = visc;
+  m.integrator = integ;
+  return m;
+}
+
+template <int D>
+std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind integ, unsigned seed) {
+  Model<D> m = test_model<D>(visc, integ);
   m.artificial_alpha = 0.1;
   m.diffusion = DensityDiffusion::molteni_colagrossi_2009;
   m.xsph_epsilon = 0.3;
-  m.integrator = integ;
   Domain<D> d;
   const int n = D == 2 ? 12 : 7;
   d.lo = Vec<D>::Zero();
@@ -57,13 +67,69 @@ void expect_momentum_conserved(ViscosityModel visc, IntegratorKind integ) {
 }  // namespace
 
 TEST(Conservation, MomentumInPeriodicBox2D) {
-  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps})
+  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps,
+                 ViscosityModel::monaghan_2005})
     for (auto i : {IntegratorKind::symplectic, IntegratorKind::verlet}) expect_momentum_conserved<2>(v, i);
 }
 
 TEST(Conservation, MomentumInPeriodicBox3D) {
-  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps})
+  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps,
+                 ViscosityModel::monaghan_2005})
     expect_momentum_conserved<3>(v, IntegratorKind::symplectic);
+}
+
+namespace {
+
+// Total angular momentum about the origin (z component in 2D).
+template <int D>
+Vec<3> angular_momentum(const ParticleSet<D>& p) {
+  Vec<3> L = Vec<3>::Zero();
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    Vec<3> x = Vec<3>::Zero(), v = Vec<3>::Zero();
+    x.head<D>() = p.position[i];
+    v.head<D>() = p.velocity[i];
+    L += p.mass[i] * x.cross(v);
+  }
+  return L;
+}
+
+// A free blob of viscous fluid (no walls, no periodic sides) with random velocities: the change of
+// its angular momentum over 100 steps, relative to sum |m x v| (the size of the terms that cancel).
+template <int D>
+double angular_momentum_drift(ViscosityModel visc) {
+  const Model<D> m = test_model<D>(visc, IntegratorKind::symplectic);
+  Domain<D> d;
+  d.lo = Vec<D>::Constant(-2.0);
+  d.hi = Vec<D>::Constant(3.0);
+  Solver<D> s(m, d);
+  std::mt19937_64 rng(3);
+  add_jittered_lattice(s, D == 2 ? 10 : 6, 0.1, rng, [](std::mt19937_64&) { return 1.0; });
+  s.initialize();
+  auto moment_scale = [](const ParticleSet<D>& p) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i) sum += p.mass[i] * p.position[i].norm() * p.velocity[i].norm();
+    return sum;
+  };
+  const Vec<3> L0 = angular_momentum(s.particles());
+  const double scale = moment_scale(s.particles());
+  for (int step = 0; step < 100; ++step) s.advance(1e9);
+  return (angular_momentum(s.particles()) - L0).norm() / scale;
+}
+
+}  // namespace
+
+// The central form of Monaghan (2005), the default for free bodies and cells, exists for this: its
+// pair force lies along r_ij, so angular momentum is conserved, where the Morris form's (along
+// v_ij) is not. Round-off over 100 steps stays below 1e-12 of the moments that cancel; the Morris
+// form loses far more in the same blob (its viscous torques do not cancel pair by pair).
+TEST(Conservation, CentralViscosityConservesAngularMomentum) {
+  const double central_2d = angular_momentum_drift<2>(ViscosityModel::monaghan_2005);
+  const double central_3d = angular_momentum_drift<3>(ViscosityModel::monaghan_2005);
+  const double morris = angular_momentum_drift<2>(ViscosityModel::morris_1997);
+  std::printf("  angular momentum drift: central 2D %.3g, 3D %.3g; Morris 2D %.3g\n", central_2d, central_3d, morris);
+  EXPECT_LT(central_2d, 1e-12);
+  EXPECT_LT(central_3d, 1e-12);
+  EXPECT_GT(morris, 1e3 * central_2d);
 }
 
 TEST(Determinism, SameResultForOneAndTwoThreads) {
