@@ -39,166 +39,202 @@ std::string human_time(double s) {
   return fmt::format("{:.1f} days", s / 86400);
 }
 
+// The report of `hemosph check`, section by section.
 template <int D>
-int check_scene(const CaseReader& r, std::ostream& o) {
-  auto scene = build_scene<D>(r);
-  auto& S = *scene;
-  auto& solver = *S.solver;
-  const auto& m = solver.model();
-  int warnings = 0;
-  auto warn = [&](const std::string& w) {
-    o << "  warning: " << w << "\n";
-    ++warnings;
-  };
+class CheckReport {
+ public:
+  CheckReport(const CaseReader& r, Scene<D>& S, std::ostream& o) : r_(r), S_(S), o_(o), m_(S.solver->model()) {}
 
-  for (const auto& w : factors_above_stable(m)) warn(w);
-  o << fmt::format("case {} ({}), {}D\n", S.run.name, r.file(), D);
-  for (const auto& note : S.notes) o << "  note: " << note << "\n";
-  const std::size_t n = S.fluid_count + S.boundary_count;
-  o << fmt::format("particles: {} fluid + {} boundary = {} ({} wall layers)\n", S.fluid_count, S.boundary_count, n,
-                   S.wall_layers);
-
-  // Calibration: initialise and take a few steps of the case itself.
-  S.coupling.publish(solver.particles());
-  solver.initialize();
-  const double neighbours = static_cast<double>(solver.current_rates().pairs) / static_cast<double>(n);
-  const auto initial = solver.limits();
-  const int calib_steps = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
-  const auto t1 = std::chrono::steady_clock::now();
-  S.coupling.collect(solver.particles());
-  // The coupled step itself: the bodies' share (Bullet rigid bodies, cell membranes) is in the time.
-  for (int k = 0; k < calib_steps; ++k) coupling::coupled_step(solver, S.coupling, initial.min());
-  const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps;
-  if constexpr (D == 3) {
-    if (S.cells_body >= 0) {
-      const auto& cells = dynamic_cast<const coupling::CellMarkers&>(*S.coupling.bodies()[static_cast<std::size_t>(S.cells_body)]);
-      o << fmt::format("cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
-                       cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
-    }
+  int write() {
+    for (const auto& w : factors_above_stable(m_)) warn(w);
+    o_ << fmt::format("case {} ({}), {}D\n", S_.run.name, r_.file(), D);
+    for (const auto& note : S_.notes) o_ << "  note: " << note << "\n";
+    o_ << fmt::format("particles: {} fluid + {} boundary = {} ({} wall layers)\n", S_.layout.fluid_count,
+                      S_.layout.boundary_count, particles(), S_.layout.wall_layers);
+    const double per_step = calibrate();
+    const double dt = limits();
+    cost(dt, per_step);
+    compression();
+    numbers();
+    o_ << (warnings_ ? fmt::format("{} warning(s)\n", warnings_) : std::string("case is valid\n"));
+    return warnings_;
   }
-  const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
-  o << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
-                   human_bytes(bytes), bytes / static_cast<double>(n));
-  o << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
-                   fluid::kernel_name(m.kernel), m.h, m.h / m.dp, m.support_radius(), neighbours);
 
-  // Limits from the case's scales (the state at t = 0 can be at rest).
-  const FlowScales& sc = S.scales;
-  const double f = m.gravity.norm() + m.body_force.peak_magnitude();
-  // The viscous limit takes the most viscous fluid (a cell's cytoplasm may be 5x the plasma).
-  double nu_max = sc.kinematic_viscosity;
-  for (std::size_t i = 0; i < solver.particles().n_real; ++i)
-    if (solver.particles().is_fluid(i))
-      nu_max = std::max(nu_max, solver.particles().viscosity[i] / solver.particles().density[i]);
-  const fluid::TimeStepLimits L =
-      fluid::time_step_limits(m, m.c0, sc.velocity, f, m.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
-  struct Row {
-    const char* name;
-    std::string formula;
-    double value;
-  };
-  std::vector<Row> rows = {
-      {"acoustic", fmt::format("{:g} h / (c0 + U)", m.cfl_acoustic), L.acoustic},
-      {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m.cfl_force, f), L.force},
-      {"viscous", m.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m.cfl_viscous,
-                                                     m.cfl_viscous * m.h * m.h / nu_max)
-                                       : m.viscosity == fluid::ViscosityModel::monaghan_2005
-                                             ? fmt::format("{:g} h^2 / ({} nu), central form", m.cfl_viscous, 2 * (D + 2))
-                                             : fmt::format("{:g} h^2 / nu", m.cfl_viscous),
-       L.viscous},
-  };
-  if (std::isfinite(L.cap)) rows.push_back({"max_step", "time.max_step", L.cap});
-  const double coupling_limit = S.coupling.max_step();
-  if (std::isfinite(coupling_limit))
-    rows.push_back({"coupling", "membrane stable step (explicit coupling)", coupling_limit});
-  const double dt = std::min(L.min(), coupling_limit);
-  const std::string dominant = coupling_limit < L.min() ? std::string("coupling") : L.dominant();
-  o << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
-  for (const auto& row : rows)
-    o << fmt::format("  {:<9} {:<48} {}{}\n", row.name, row.formula,
-                     std::isfinite(row.value) ? fmt::format("{:.4g} s", row.value) : std::string("none"),
-                     row.value == dt ? "   <- dominates" : "");
-  std::vector<double> finite;
-  for (const auto& row : rows)
-    if (std::isfinite(row.value)) finite.push_back(row.value);
-  std::sort(finite.begin(), finite.end());
-  if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
-    warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", dominant,
-                     finite[1] / finite[0],
-                     dominant == "viscous"    ? " (implicit viscosity or a larger spacing would lift it)"
-                     : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
-                     : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
-                                              : ""));
-  const double steps = std::ceil(S.run.end_time / dt);
-  const double evals = m.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
-  o << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S.run.end_time, steps, evals);
-  o << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
-                   human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps);
-  if (m.body_force.periodic()) {
-    const double T = m.body_force.period, per_period = std::ceil(T / dt), K = S.run.time_compression;
-    o << fmt::format("one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S.run.physical_period,
-                     K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
-                     human_time(per_period * per_step),
-                     S.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S.run.end_time / T) : "");
-    if (per_period * per_step > 7200.0)
-      warn(fmt::format("a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
-                       "(quasi-steady flow), or lift the limit",
-                       T, L.viscous <= 1.01 * dt ? "viscous" : L.dominant(), human_time(per_period * per_step)));
+ private:
+  void warn(const std::string& w) {
+    o_ << "  warning: " << w << "\n";
+    ++warnings_;
+  }
+  std::size_t particles() const { return S_.layout.fluid_count + S_.layout.boundary_count; }
+
+  // Initialise and take a few coupled steps of the case itself (the bodies' share, Bullet rigid
+  // bodies and cell membranes, is in the time); prints cells, memory and kernel. Returns s/step.
+  double calibrate() {
+    auto& solver = *S_.solver;
+    const std::size_t n = particles();
+    S_.coupling.publish(solver.particles());
+    solver.initialize();
+    const double neighbours = static_cast<double>(solver.current_rates().pairs) / static_cast<double>(n);
+    const auto initial = solver.limits();
+    calib_steps_ = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
+    const auto t1 = std::chrono::steady_clock::now();
+    S_.coupling.collect(solver.particles());
+    for (int k = 0; k < calib_steps_; ++k) coupling::coupled_step(solver, S_.coupling, initial.min());
+    const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps_;
+    if constexpr (D == 3) {
+      if (S_.cells) {
+        const auto& cells = *S_.cells->markers;
+        o_ << fmt::format("cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
+                          cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
+      }
+    }
+    const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
+    o_ << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
+                      human_bytes(bytes), bytes / static_cast<double>(n));
+    o_ << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
+                      fluid::kernel_name(m_.kernel), m_.h, m_.h / m_.dp, m_.support_radius(), neighbours);
+    return per_step;
+  }
+
+  // Every time-step limit from the case's scales (the state at t = 0 can be at rest), the
+  // dominant one marked; returns the step.
+  double limits() {
+    const FlowScales& sc = S_.scales;
+    const double f = m_.gravity.norm() + m_.body_force.peak_magnitude();
+    // The viscous limit takes the most viscous fluid (a cell's cytoplasm may be 5x the plasma).
+    double nu_max = sc.kinematic_viscosity;
+    for (std::size_t i = 0; i < S_.solver->particles().n_real; ++i)
+      if (S_.solver->particles().is_fluid(i))
+        nu_max = std::max(nu_max, S_.solver->particles().viscosity[i] / S_.solver->particles().density[i]);
+    L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f, m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
+    struct Row {
+      const char* name;
+      std::string formula;
+      double value;
+    };
+    std::vector<Row> rows = {
+        {"acoustic", fmt::format("{:g} h / (c0 + U)", m_.cfl_acoustic), L_.acoustic},
+        {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m_.cfl_force, f), L_.force},
+        {"viscous", m_.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m_.cfl_viscous,
+                                                       m_.cfl_viscous * m_.h * m_.h / nu_max)
+                                         : m_.viscosity == fluid::ViscosityModel::monaghan_2005
+                                               ? fmt::format("{:g} h^2 / ({:g} nu), central form", m_.cfl_viscous, fluid::viscous_stiffness(m_.viscosity, D))
+                                               : fmt::format("{:g} h^2 / nu", m_.cfl_viscous),
+         L_.viscous},
+    };
+    if (std::isfinite(L_.cap)) rows.push_back({"max_step", "time.max_step", L_.cap});
+    const double coupling_limit = S_.coupling.max_step();
+    if (std::isfinite(coupling_limit))
+      rows.push_back({"coupling", "membrane stable step (explicit coupling)", coupling_limit});
+    const double dt = std::min(L_.min(), coupling_limit);
+    const std::string dominant = coupling_limit < L_.min() ? std::string("coupling") : L_.dominant();
+    o_ << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
+    for (const auto& row : rows)
+      o_ << fmt::format("  {:<9} {:<48} {}{}\n", row.name, row.formula,
+                       std::isfinite(row.value) ? fmt::format("{:.4g} s", row.value) : std::string("none"),
+                       row.value == dt ? "   <- dominates" : "");
+    std::vector<double> finite;
+    for (const auto& row : rows)
+      if (std::isfinite(row.value)) finite.push_back(row.value);
+    std::sort(finite.begin(), finite.end());
+    if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
+      warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", dominant,
+                       finite[1] / finite[0],
+                       dominant == "viscous"    ? " (implicit viscosity or a larger spacing would lift it)"
+                       : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
+                       : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
+                                                : ""));
+    return dt;
+  }
+
+  void cost(double dt, double per_step) {
+    const double steps = std::ceil(S_.run.end_time / dt);
+    const double evals = m_.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
+    o_ << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S_.run.end_time, steps, evals);
+    o_ << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
+                     human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps_);
+    if (m_.body_force.periodic()) {
+      const double T = m_.body_force.period, per_period = std::ceil(T / dt), K = S_.run.time_compression;
+      o_ << fmt::format("one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S_.run.physical_period,
+                       K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
+                       human_time(per_period * per_step),
+                       S_.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S_.run.end_time / T) : "");
+      if (per_period * per_step > 7200.0)
+        warn(fmt::format("a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
+                         "(quasi-steady flow), or lift the limit",
+                         T, L_.viscous <= 1.01 * dt ? "viscous" : L_.dominant(), human_time(per_period * per_step)));
+  }
+
   }
 
   // Time compression of the pulse: the largest factors for 1 % and 5 % error (time_compression.hpp).
-  const double R_conduit = S.vessel ? S.vessel->radius : 0.5 * S.conduit_gap;
-  if (m.body_force.periodic() && S.conduit != Conduit::none && R_conduit > 0.0 && sc.kinematic_viscosity > 0.0) {
-    const auto g = S.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
-    const double alpha = R_conduit * std::sqrt(2.0 * std::numbers::pi / S.run.physical_period / sc.kinematic_viscosity);
-    std::vector<double> samples(256);
-    const fluid::Vec<D> dir = m.body_force.tabulated() ? m.body_force.direction : fluid::Vec<D>::Unit(0);
-    for (std::size_t k = 0; k < samples.size(); ++k)
-      samples[k] = m.body_force.shape(m.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size())).dot(dir);
-    const auto w = compression::waveform_from_samples(samples);
-    const double k1 = compression::largest_factor(g, alpha, w, 0.01), k5 = compression::largest_factor(g, alpha, w, 0.05);
-    o << fmt::format("time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n", alpha);
-    o << fmt::format("  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
-                     alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
-    const double bound = r.quantity("body_force.max_compressed_womersley");
-    o << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound, std::pow(bound / alpha, 2));
-    o << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, time_compression.hpp)\n";
-    const double K = S.run.time_compression;
-    if (K != 1.0) {
-      const auto e = compression::compression_error(g, alpha, w, K);
-      o << fmt::format("  this case: K = {:g}, predicted error flow rate {:.3g} %, wall shear {:.3g} %, profile {:.3g} %\n", K,
-                       100.0 * e.flow_rate, 100.0 * e.wall_shear, 100.0 * e.profile);
-      if (e.max() > 0.05) warn(fmt::format("time compression {:g} costs {:.3g} % error (over 5 %)", K, 100.0 * e.max()));
-    }
+  void compression() {
+    const FlowScales& sc = S_.scales;
+    const double R_conduit = S_.layout.vessel ? S_.layout.vessel->radius : 0.5 * S_.layout.gap;
+    if (m_.body_force.periodic() && S_.layout.conduit != Conduit::none && R_conduit > 0.0 && sc.kinematic_viscosity > 0.0) {
+      const auto g = S_.layout.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
+      const double alpha = R_conduit * std::sqrt(2.0 * std::numbers::pi / S_.run.physical_period / sc.kinematic_viscosity);
+      std::vector<double> samples(256);
+      const fluid::Vec<D> dir = m_.body_force.tabulated() ? m_.body_force.direction : fluid::Vec<D>::Unit(0);
+      for (std::size_t k = 0; k < samples.size(); ++k)
+        samples[k] = m_.body_force.shape(m_.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size())).dot(dir);
+      const auto w = compression::waveform_from_samples(samples);
+      const double k1 = compression::largest_factor(g, alpha, w, 0.01), k5 = compression::largest_factor(g, alpha, w, 0.05);
+      o_ << fmt::format("time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n", alpha);
+      o_ << fmt::format("  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
+                       alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
+      const double bound = r_.quantity("body_force.max_compressed_womersley");
+      o_ << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound, std::pow(bound / alpha, 2));
+      o_ << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, time_compression.hpp)\n";
+      const double K = S_.run.time_compression;
+      if (K != 1.0) {
+        const auto e = compression::compression_error(g, alpha, w, K);
+        o_ << fmt::format("  this case: K = {:g}, predicted error flow rate {:.3g} %, wall shear {:.3g} %, profile {:.3g} %\n", K,
+                         100.0 * e.flow_rate, 100.0 * e.wall_shear, 100.0 * e.profile);
+        if (e.max() > 0.05) warn(fmt::format("time compression {:g} costs {:.3g} % error (over 5 %)", K, 100.0 * e.max()));
+      }
   }
 
-  // Dimensionless numbers.
-  const double nu = sc.kinematic_viscosity;
-  o << "dimensionless numbers:\n";
-  o << fmt::format("  velocity scale U = {:.4g} m/s ({}), length L = {:.4g} m\n", sc.velocity,
-                   sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
-  if (nu > 0) o << fmt::format("  Reynolds U L / nu = {:.4g}\n", sc.velocity * sc.length / nu);
-  o << fmt::format("  Mach U / c0 = {:.3g}\n", sc.velocity / m.c0);
-  if (m.body_force.periodic()) {
-    const double omega = 2.0 * std::numbers::pi / m.body_force.period;
-    if (nu > 0) o << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n", 0.5 * sc.length * std::sqrt(omega / nu), m.body_force.period);
   }
-  const double g = m.gravity.norm();
+
+  void numbers() {
+    const FlowScales& sc = S_.scales;
+    const double nu = sc.kinematic_viscosity;
+    o_ << "dimensionless numbers:\n";
+    o_ << fmt::format("  velocity scale U = {:.4g} m/s ({}), length L = {:.4g} m\n", sc.velocity,
+                     sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
+    if (nu > 0) o_ << fmt::format("  Reynolds U L / nu = {:.4g}\n", sc.velocity * sc.length / nu);
+    o_ << fmt::format("  Mach U / c0 = {:.3g}\n", sc.velocity / m_.c0);
+    if (m_.body_force.periodic()) {
+      const double omega = 2.0 * std::numbers::pi / m_.body_force.period;
+      if (nu > 0) o_ << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n", 0.5 * sc.length * std::sqrt(omega / nu), m_.body_force.period);
+  }
+  const double g = m_.gravity.norm();
   const double bound = 10.0 * std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
-  if (m.c0 < bound * (1 - 1e-12))
+  if (m_.c0 < bound * (1 - 1e-12))
     warn(fmt::format("sound speed c0 = {:.4g} m/s breaks Eq. 3-19, c0 >= 10 max(U, sqrt(2 g H)) = {:.4g} m/s: "
                      "density errors above 1 %",
-                     m.c0, bound));
+                     m_.c0, bound));
   else
-    o << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m.c0, bound);
-  o << (warnings ? fmt::format("{} warning(s)\n", warnings) : std::string("case is valid\n"));
-  return warnings;
-}
+    o_ << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m_.c0, bound);
+  }
+
+  const CaseReader& r_;
+  Scene<D>& S_;
+  std::ostream& o_;
+  const fluid::Model<D>& m_;
+  fluid::TimeStepLimits L_;
+  int warnings_ = 0, calib_steps_ = 0;
+};
 
 }  // namespace
 
-int check_case(const CaseReader& reader, std::ostream& out) {
-  return with_dimension(reader.dimension(), [&]<int D>() { return check_scene<D>(reader, out); });
+template <int D>
+int check_scene(const CaseReader& r, Scene<D>& S, std::ostream& o) {
+  return CheckReport<D>(r, S, o).write();
 }
+
+template int check_scene<2>(const CaseReader&, Scene<2>&, std::ostream&);
+template int check_scene<3>(const CaseReader&, Scene<3>&, std::ostream&);
 
 }  // namespace hemosph::app

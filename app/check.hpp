@@ -6,10 +6,13 @@
 #include <ostream>
 
 #include "app/case/reader.hpp"
+#include "app/scene.hpp"
 
 namespace hemosph::app {
 
-// Prints the report; returns the number of warnings.
-int check_case(const CaseReader& reader, std::ostream& out);
+// Prints the report of a scene built from the reader's case; returns the number of warnings. Takes
+// a few calibration steps of the scene (the flow experiment's check, app/experiment.hpp).
+template <int D>
+int check_scene(const CaseReader& reader, Scene<D>& scene, std::ostream& out);
 
 }  // namespace hemosph::app

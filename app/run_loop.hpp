@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.hpp"
 #include "app/scene.hpp"
 #include "app/validation/metric.hpp"
 
@@ -26,7 +27,9 @@ struct RunOptions {
 struct RunOutcome {
   bool completed = false;
   bool interrupted = false;  // stopped by SIGINT/SIGTERM, checkpoint written
-  bool output_failed = false;  // an output file could not be written (the run stopped, or the summary)
+  // The class of the error that stopped the run (or failed its summary): stopped (blow-up),
+  // output_failed, bad_input, internal; success when none did.
+  ExitStatus failure = ExitStatus::success;
   std::string error;  // why the run stopped early
   std::uint64_t steps = 0;
   double simulated_time = 0.0;
@@ -34,6 +37,8 @@ struct RunOutcome {
   double particle_steps_per_second = 0.0;
   std::vector<MetricRow> metrics;
   bool validation_passed() const;
+  // The command's exit status for this outcome (app/errors.hpp).
+  ExitStatus exit_status() const;
 };
 
 template <int D>

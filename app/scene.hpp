@@ -13,6 +13,10 @@
 #include "coupling/coupling_layer.hpp"
 #include "fluid/solver.hpp"
 
+namespace hemosph::coupling {
+class CellMarkers;
+}
+
 namespace hemosph::app {
 
 struct RunSettings {
@@ -62,37 +66,68 @@ struct ValidationSpec {
 };
 
 template <int D>
+class Monitor;  // app/validation/monitor.hpp
+
+// What the walls make and how many particles went where: the part channel, pipe and vessel
+// consumers (probes, monitors, check) ask for.
+template <int D>
+struct Layout {
+  Conduit conduit = Conduit::none;              // a channel, a pipe, or neither
+  double gap = 0.0;                             // channel width or pipe diameter
+  std::optional<bodies::VesselProfile> vessel;  // for vessel cases
+  int wall_layers = 0;
+  std::size_t fluid_count = 0, boundary_count = 0;
+};
+
+// The obstacles (`obstacles`) and the porous matrix (`porous_matrix`), as the coupling layer holds them.
+struct Obstacles {
+  struct Listed {
+    int body = -1;        // coupling body index
+    double radius = 0.0;  // m
+    bool free = false;    // a Bullet rigid body (motion: free)
+  };
+  std::vector<Listed> listed;                 // in the order of `obstacles`
+  std::vector<int> bodies;                    // coupling body index of every obstacle wall, matrix grains included
+  double solid_volume = 0.0;                  // of the obstacles and grains (area in 2D)
+  double grain_radius = 0.0;                  // of the porous matrix, 0 without one
+  std::optional<double> target_permeability;  // porous_matrix.target_permeability (calibration)
+};
+
+// The red blood cells of a 3D case (`cells`).
+struct CellsPart {
+  int body = -1;                                  // coupling body index
+  const coupling::CellMarkers* markers = nullptr;  // owned by the coupling layer
+  std::vector<double> start_x;                    // each cell's centroid x at placement (m)
+  double shear_modulus = 0.0;                     // of the membranes as run (N/m, with cell.modulus_scale)
+  double modulus_scale = 1.0;
+};
+
+// The solute's start (`solute`): where it was put, and the needle's drug particles.
+struct SoluteStart {
+  bool box = false;
+  std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)
+  double inside = 0.0, outside = 0.0;          // mol/m^3
+  std::vector<char> drug;                      // by particle id: started in the needle
+  std::size_t drug_count = 0;
+  std::optional<double> depth_plane, dose, effective;  // m, mol, mol/m^3
+};
+
+// A case turned into its parts. Each part is written by one section reader (app/scene/) and read
+// by the consumers that need it.
+template <int D>
 struct Scene {
   RunSettings run;
   FlowScales scales;
   std::optional<ValidationSpec> validation;
+  std::shared_ptr<Monitor<D>> monitor;  // the validation block's measurements (nullptr without one)
   std::unique_ptr<fluid::Solver<D>> solver;
   coupling::CouplingLayer<D> coupling;
   std::vector<std::string> notes;  // defaults the scene computed, printed by run and check
-  std::size_t fluid_count = 0, boundary_count = 0;
-  int wall_layers = 0;
-  Conduit conduit = Conduit::none;              // what the walls make: a channel, a pipe, or neither
-  double conduit_gap = 0.0;                      // channel width or pipe diameter
-  std::optional<bodies::VesselProfile> vessel;  // for vessel cases
-  double solid_volume = 0.0;                     // of the obstacles (area in 2D)
-  std::vector<int> obstacle_bodies;              // coupling body index of each obstacle
-  int cells_body = -1;                           // coupling body index of the red blood cells (3D), -1 without
-  std::vector<double> cell_start_x;              // each cell's centroid x at placement (m)
-  double cell_shear_modulus = 0.0;               // of the cells' membranes as run (N/m, with cell.modulus_scale)
-  double cell_modulus_scale = 1.0;
-  double inertia_scale = 1.0;                    // fluid.inertia_scale
-  double obstacle_radius = 0.0;                  // of the first listed obstacle, 0 without one
-  double grain_radius = 0.0;                     // of the porous matrix, 0 without one
-  std::optional<double> target_permeability;     // porous_matrix.target_permeability (calibration)
-  struct SoluteStart {
-    bool box = false;
-    std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)
-    double inside = 0.0, outside = 0.0;          // mol/m^3
-    std::vector<char> drug;                      // by particle id: started in the needle
-    std::size_t drug_count = 0;
-    std::optional<double> depth_plane, dose, effective;  // m, mol, mol/m^3
-  };
+  Layout<D> layout;
+  Obstacles obstacles;
+  std::optional<CellsPart> cells;
   std::optional<SoluteStart> solute;
+  double inertia_scale = 1.0;  // fluid.inertia_scale
 };
 
 template <int D>

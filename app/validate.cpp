@@ -13,10 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "app/case/reader.hpp"
-#include "app/cells/stretch_experiment.hpp"
-#include "app/porous/drug_walk.hpp"
-#include "app/run_loop.hpp"
-#include "app/scene.hpp"
+#include "app/experiment.hpp"
 
 namespace hemosph::app {
 
@@ -27,7 +24,7 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   if (!full) {
     const CaseReader plain(case_file);
     if (plain.boolean("validation.full_only")) {
-      result.case_name = plain.optional_text("name").value_or(std::filesystem::path(case_file).stem().string());
+      result.case_name = case_name(plain);
       result.skipped = true;
       return result;
     }
@@ -35,18 +32,6 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   }
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   const CaseReader reader(case_file, sets);
-  std::ostringstream log;
-  if (reader.has("stretch") || reader.has("drug_particles")) {
-    result.case_name = reader.optional_text("name").value_or(std::filesystem::path(case_file).stem().string()) +
-                       (full ? "" : " (quick)");
-    const std::string dir = (std::filesystem::path(out_dir) / result.case_name).string();
-    const RunOutcome o = reader.has("stretch") ? run_stretch_experiment(reader, dir, log) : run_drug_walk(reader, dir, log);
-    result.rows = o.metrics;
-    result.wall_seconds = o.wall_seconds;
-    if (!o.completed) result.error = o.error;
-    else if (o.metrics.empty()) result.error = "the case has no validation block";
-    return result;
-  }
   std::optional<ValidationResult> baseline;
   if (auto b = reader.optional_text("validation.baseline")) {
     const auto path = (std::filesystem::path(reader.directory()) / *b).lexically_normal().string();
@@ -55,20 +40,19 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
     baseline = run_validation_case(path, full, out_dir,
                                    {fmt::format("particles.spacing={:.17g} m", reader.quantity("particles.spacing"))});
   }
-  with_dimension(reader.dimension(), [&]<int D>() {
-    auto scene = build_scene<D>(reader);
-    result.case_name = scene->run.name + (full ? "" : " (quick)");
-    RunOptions opt;
-    opt.out_dir = (std::filesystem::path(out_dir) / scene->run.name).string();
-    opt.case_file = case_file;
-    opt.progress = false;
-    opt.log = &log;
-    const RunOutcome o = run_scene<D>(*scene, opt);
-    result.rows = o.metrics;
-    result.wall_seconds = o.wall_seconds;
-    if (!o.completed) result.error = o.error;
-    else if (o.metrics.empty()) result.error = "the case has no validation block";
-  });
+  auto experiment = make_experiment(reader);
+  result.case_name = experiment->name() + (full ? "" : " (quick)");
+  std::ostringstream log;
+  RunOptions opt;
+  opt.out_dir = (std::filesystem::path(out_dir) / experiment->name()).string();
+  opt.case_file = case_file;
+  opt.progress = false;
+  opt.log = &log;
+  const RunOutcome o = experiment->run(opt);
+  result.rows = o.metrics;
+  result.wall_seconds = o.wall_seconds;
+  if (!o.completed) result.error = o.error;
+  else if (o.metrics.empty()) result.error = "the case has no validation block";
   if (baseline && result.error.empty()) {
     if (!baseline->error.empty()) {
       result.error = "baseline " + baseline->case_name + ": " + baseline->error;

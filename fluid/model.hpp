@@ -23,6 +23,11 @@ enum class DensityDiffusion { none, molteni_colagrossi_2009, fourtakas_2019 };
 enum class IntegratorKind { symplectic, verlet };
 enum class WallModel { dynamic, adami_2012, lennard_jones, monaghan_repulsive };
 
+// Walls whose particles are in the kernel sums (continuity, pressure, viscosity, the density
+// summation, the probes' wall layers): dynamic boundaries and Adami's. Repulsive walls (Lennard-
+// Jones, Monaghan) act only through their wall force.
+inline bool kernel_walls(WallModel w) { return w == WallModel::dynamic || w == WallModel::adami_2012; }
+
 // Name tables: the YAML names (and what they mean) for each choice.
 template <class E>
 struct NamedChoice {

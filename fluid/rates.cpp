@@ -31,7 +31,7 @@ bool parallel_pairs(const ParticleSet<D>& p, const Model<D>& m) {
 // Density by kernel summation, Eq. 2-38 (self contribution included).
 template <class Shape, int D>
 void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W) {
-  const bool kernel_walls = model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
+  const bool walls_in_kernel = kernel_walls(model.wall_model);
   const auto n = static_cast<std::int64_t>(p.n_real);
   const bool parallel = parallel_pairs(p, model);
 #pragma omp parallel for schedule(static) if (parallel)
@@ -41,7 +41,7 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
     double rho = 0.0;  // the particle's own entry (r = 0) is included
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>&, double r2) {
       if (model.compartments && p.is_fluid(i) && p.is_fluid(j) && p.compartment[i] != p.compartment[j]) return;
-      if (kernel_walls || p.is_fluid(j)) rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
+      if (walls_in_kernel || p.is_fluid(j)) rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
     });
     if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
     p.density[i] = rho;
@@ -112,8 +112,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const bool split = !Plain && model.compartments;  // plasma and cytoplasm do not see each other
   // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
   // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
-  const bool kernel_walls =
-      Plain || model.wall_model == WallModel::dynamic || model.wall_model == WallModel::adami_2012;
+  const bool walls_in_kernel = Plain || kernel_walls(model.wall_model);
   const bool adami = !Plain && model.wall_model == WallModel::adami_2012;
   const auto n = static_cast<std::int64_t>(p.n_real);
   const auto n_all = static_cast<std::int64_t>(p.n_total);
@@ -165,7 +164,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       const Vec<D> v_kin = wall_pair ? (fi ? Vec<D>(vi - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : vij;
       const double v_dot_r = v_kin.dot(r);
       const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
-      if (!wall_pair || kernel_walls) {
+      if (!wall_pair || walls_in_kernel) {
         // Continuity, Eq. 2-43, with density diffusion between fluid particles.
         drho += m_j * v_kin.dot(gradW);
         if (!wall_pair && model.diffusion != DensityDiffusion::none) {

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "fluid/model.hpp"
+#include "fluid/viscosity/monaghan_2005_central.hpp"
 
 namespace hemosph::fluid {
 
@@ -48,6 +49,11 @@ inline StableFactors measured_stable_factors(IntegratorKind k, ViscosityModel v 
   return f;
 }
 
+// How much shorter a viscosity model's explicit viscous step is than the Morris form's (1 for Morris).
+inline double viscous_stiffness(ViscosityModel v, int dimension) {
+  return v == ViscosityModel::monaghan_2005 ? viscosity::central_form_factor(dimension) : 1.0;
+}
+
 template <int D>
 TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, double max_force, double nu_max) {
   TimeStepLimits L;
@@ -65,7 +71,7 @@ TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, 
     // stable at 0.125 h^2/nu in 2D (unstable at 0.19) and at 0.04 in 3D (unstable at 0.08), where
     // Morris runs to 0.5. Dividing by 2(D+2) keeps cfl_viscous on Morris's scale: the measured
     // stable factors become 1.0 (2D) and 0.4 (3D).
-    if (m.viscosity == ViscosityModel::monaghan_2005) L.viscous /= 2.0 * (D + 2);
+    if (m.viscosity == ViscosityModel::monaghan_2005) L.viscous /= viscous_stiffness(m.viscosity, D);
     // Verlet advances the (lagged) viscous term over 2 dt: half the step for the same stability.
     if (m.integrator == IntegratorKind::verlet) L.viscous *= 0.5;
   }

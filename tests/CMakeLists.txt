@@ -23,6 +23,9 @@ hemosph_test(test_app app
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
 set_tests_properties(broken_cases_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME exit_status_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_status_cli.sh $<TARGET_FILE:hemosph>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(exit_status_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
 add_test(NAME stop_and_restart_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/stop_and_restart_cli.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(stop_and_restart_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)

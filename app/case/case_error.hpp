@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
-// A problem with a case file: where (file, line, column, key path) and what is allowed.
+// A problem with a case file: where (file, line, column, key path) and what is allowed (exit 2).
 #pragma once
-#include <stdexcept>
 #include <string>
+
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
-struct CaseError : std::runtime_error {
+struct CaseError : InputError {
   CaseError(const std::string& location, const std::string& path, const std::string& message)
-      : std::runtime_error(location + ": " + (path.empty() ? "" : path + ": ") + message),
+      : InputError(location + ": " + (path.empty() ? "" : path + ": ") + message),
         location(location), path(path) {}
   std::string location;  // "file.yaml:12:5", "file.yaml", or "--set key=value"
   std::string path;      // key path, e.g. "fluid.density"

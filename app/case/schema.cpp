@@ -6,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "app/validation/validation_types.hpp"
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/model.hpp"
 
@@ -308,7 +309,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
   s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", {"morris1997_poiseuille", "morris1997_couette", "hydrostatic", "womersley", "stenosis_lubrication", "rbc_stretch", "cylinder_array", "darcy_permeability", "diffusion_erfc", "sphere_array", "brinkman_channel", "jeffery_rotation", "rbc_capillary", "rbc_shear", "drug_walk_erfc", "drug_walk_matrix", "taylor_dispersion", "microneedle"}, "", "Which check."));
+  s.push_back(choice("validation.type", validation_type_names(), "", "Which check (docs/validation.md); each experiment runs its own types."));
   s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
   s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
   s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
@@ -389,6 +390,11 @@ std::string schema_markdown() {
     o << "| `" << k.path << "` | " << type << " | " << (k.unit.empty() ? "" : "`" + k.unit + "`") << " | " << def
       << " | " << meaning << " |\n";
   }
+  o << "\n## Validation types\n\n"
+       "Each kind of case runs its own types (a flow case, a `stretch` experiment, a `drug_particles` walk); "
+       "a type of another kind is refused before the run.\n\n"
+       "| `validation.type` | case kind | compares |\n| --- | --- | --- |\n";
+  for (const auto& t : validation_types()) o << "| `" << t.name << "` | " << t.experiment << " | " << t.what << " |\n";
   return o.str();
 }
 

@@ -10,9 +10,12 @@
 #include <fstream>
 
 #include "app/cells/cell_model.hpp"
+#include "app/errors.hpp"
 #include "app/output/cell_probe_writer.hpp"
 #include "app/output/cell_surface_writer.hpp"
+#include "app/output/summary_file.hpp"
 #include "app/validation/reference_csv.hpp"
+#include "app/validation/validation_types.hpp"
 #include "bodies/cells/membrane_units.hpp"
 #include "bodies/cells/optical_tweezers.hpp"
 
@@ -31,7 +34,7 @@ struct Band {
 std::vector<Band> read_bands(const std::string& path, bool set_b) {
   std::vector<Band> out;
   for (const auto& row : read_reference_csv(path)) {
-    if (row.size() < 7) throw std::runtime_error(path + ": expected 7 columns");
+    if (row.size() < 7) throw InputError(path + ": expected 7 columns");
     std::vector<double> v;
     for (const auto& c : row) v.push_back(std::stod(c));
     Band b;
@@ -103,82 +106,141 @@ int check_stretch_experiment(const CaseReader& r, std::ostream& out) {
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
   // Measured: each level settles in 0.4-3 ms of relaxation at the default drag (docs/cells.md).
   const double relax = 2000.0;
-  const double estimate = forces.size() * relax / dt * per_step + (r.boolean("stretch.release") ? 20000 * 3 * per_step : 0.0);
-  out << fmt::format("case {} ({}): optical-tweezers stretching, no fluid\n", r.optional_text("name").value_or("rbc_stretch"), r.file());
+  const double estimate =
+      forces.size() * relax / dt * per_step + (r.boolean("stretch.release") ? 20000 * 3 * per_step : 0.0);
+  out << fmt::format("case {} ({}): optical-tweezers stretching, no fluid\n",
+                     r.optional_text("name").value_or("rbc_stretch"), r.file());
   out << fmt::format("cell: {} vertices, {} triangles, area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
                      mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(), mesh.edge_lengths().min,
                      mesh.edge_lengths().max);
   out << fmt::format("membrane step {:.3f} us (explicit limit {:.3f} us), {:.3f} ms per step (1 thread)\n", dt,
                      2.0 * cell.stable_time_step(), per_step * 1e3);
-  out << fmt::format("{} force levels, about {:.0f} us of relaxation each: estimated run time {:.0f} s\n", forces.size(),
-                     relax, estimate);
+  out << fmt::format("{} force levels, about {:.0f} us of relaxation each: estimated run time {:.0f} s\n",
+                     forces.size(), relax, estimate);
   return 0;
 }
 
-RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_dir, std::ostream& log) {
-  const auto t_start = std::chrono::steady_clock::now();
-  RunOutcome o;
-  auto resolve = [&](const std::string& key) { return resolve_file(r, key); };
-  const std::vector<double> forces = read_force_levels(r);
-  const bodies::MembraneModel model = read_membrane_model(r);
-  const bodies::MembraneMesh mesh = read_cell_mesh(r);
-  const bool release = r.boolean("stretch.release");
-  if (release && !(model.membrane_viscosity > 0.0))
-    r.fail("stretch.release", "the recovery needs cell.membrane_viscosity > 0 (about 1e-6 N*s/m for a red cell)");
+std::vector<ValidationType> stretch_validation_types() {
+  return {{"rbc_stretch", "stretch",
+           "optical-tweezers stretch of a red cell against both digitisations of Mills et al. (2004)"}};
+}
 
-  bodies::MembraneModel stretch_model = model;
-  stretch_model.membrane_viscosity = 0.0;  // equilibria do not depend on it; it would only slow the relaxation
-  bodies::RedBloodCell cell(mesh, stretch_model);
-  bodies::TweezersSettings ts;
-  ts.contact_diameter = r.quantity("stretch.contact_diameter") * cu::length;
-  ts.drag_rate = r.quantity("stretch.drag_rate") / cu::time;
-  ts.tolerance = r.quantity("stretch.tolerance") * cu::length;
-  ts.max_time = r.quantity("stretch.max_relaxation") * cu::time;
-  if (auto dt = r.optional_quantity("cell.time_step")) ts.time_step = *dt * cu::time;
-  bodies::OpticalTweezers tweezers(cell, ts);
+namespace {
 
-  std::filesystem::create_directories(out_dir);
-  CellSurfaceWriter surfaces(out_dir, mesh.triangles, std::vector<int>(mesh.vertices.size(), 0));
-  CellProbeWriter probes(out_dir);
-  log << fmt::format("rbc stretch: {} vertices, {} triangles, rest area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
-                     mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(),
-                     mesh.edge_lengths().min, mesh.edge_lengths().max);
-  log << fmt::format("  mu0 {:.3g} uN/m, kappa {:.3g} J, ka {:.3g} mN/m, kd {:.3g} mN/m, kv {:.3g} kPa; {} nodes per bead patch, dt {:.3f} us\n",
-                     model.shear_modulus * 1e6, model.bending_modulus, model.area_modulus_global * 1e3,
-                     model.area_modulus_local * 1e3, model.volume_modulus * 1e-3, tweezers.patch_nodes(),
-                     tweezers.time_step());
+// One stretching experiment: the force levels, the release, the validation rows, the summary.
+class StretchExperiment {
+ public:
+  StretchExperiment(const CaseReader& r, const std::string& out_dir, std::ostream& log)
+      : r_(r),
+        out_dir_(out_dir),
+        log_(log),
+        forces_(read_force_levels(r)),
+        model_(read_membrane_model(r)),
+        mesh_(read_cell_mesh(r)),
+        release_(r.boolean("stretch.release")),
+        stretch_model_(without_viscosity(model_)),
+        cell_(mesh_, stretch_model_),
+        tweezers_(cell_, tweezer_settings(r)) {
+    if (release_ && !(model_.membrane_viscosity > 0.0))
+      r.fail("stretch.release", "the recovery needs cell.membrane_viscosity > 0 (about 1e-6 N*s/m for a red cell)");
+  }
 
-  std::ofstream csv(std::filesystem::path(out_dir) / "stretch.csv");
-  csv << "# Optical-tweezers stretching: equilibrium diameters per force level (force on each bead)\n"
-         "force_pN,DA_um,DT_um,deformation_index,area_ratio,volume_ratio,max_strain,relaxation_us,converged\n";
-  std::vector<bodies::StretchPoint> points;
-  double simulated = 0.0;
-  for (double f : forces) {
-    const bodies::StretchPoint p = tweezers.equilibrate(f * 1e-12 * cu::force);
-    simulated += p.relaxation_time / cu::time;
-    points.push_back(p);
-    const auto& s = p.shape;
-    csv << fmt::format("{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{}\n", f, s.axial, s.transverse,
-                       s.deformation_index, s.area_ratio, s.volume_ratio, s.max_strain, p.relaxation_time,
-                       p.converged ? 1 : 0);
-    csv.flush();
-    surfaces.write(simulated, in_metres(cell.positions()));
-    probes.write(simulated, 0, s);
-    log << fmt::format("  F = {:6.1f} pN: D_A {:6.3f} um, D_T {:6.3f} um, area {:+.3f} %, volume {:+.3f} %, max strain {:.2f}, {:.0f} us{}\n",
-                       f, s.axial, s.transverse, 100 * (s.area_ratio - 1), 100 * (s.volume_ratio - 1), s.max_strain,
-                       p.relaxation_time, p.converged ? "" : " NOT CONVERGED");
-    if (!std::isfinite(s.axial)) {
-      o.error = fmt::format("the cell blew up at F = {} pN (non-finite node positions): reduce cell.time_step", f);
-      break;
+  RunOutcome run() {
+    const auto t_start = std::chrono::steady_clock::now();
+    std::filesystem::create_directories(out_dir_);
+    CellSurfaceWriter surfaces(out_dir_, mesh_.triangles, std::vector<int>(mesh_.vertices.size(), 0));
+    CellProbeWriter probes(out_dir_);
+    describe();
+    stretch_levels(surfaces, probes);
+    if (release_ && o_.error.empty()) recover(surfaces, probes);
+    o_.simulated_time = simulated_;
+    o_.completed = o_.error.empty();
+    o_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (r_.has("validation") && o_.completed) validate();
+    summarise();
+    return o_;
+  }
+
+ private:
+  // Equilibria do not depend on the membrane viscosity; it would only slow the relaxation.
+  static bodies::MembraneModel without_viscosity(bodies::MembraneModel m) {
+    m.membrane_viscosity = 0.0;
+    return m;
+  }
+  static bodies::TweezersSettings tweezer_settings(const CaseReader& r) {
+    bodies::TweezersSettings ts;
+    ts.contact_diameter = r.quantity("stretch.contact_diameter") * cu::length;
+    ts.drag_rate = r.quantity("stretch.drag_rate") / cu::time;
+    ts.tolerance = r.quantity("stretch.tolerance") * cu::length;
+    ts.max_time = r.quantity("stretch.max_relaxation") * cu::time;
+    if (auto dt = r.optional_quantity("cell.time_step")) ts.time_step = *dt * cu::time;
+    return ts;
+  }
+
+  void describe() {
+    const auto& mesh = mesh_;
+    const auto& model = model_;
+    log_ << fmt::format(
+        "rbc stretch: {} vertices, {} triangles, rest area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
+        mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(), mesh.edge_lengths().min,
+        mesh.edge_lengths().max);
+    log_ << fmt::format(
+        "  mu0 {:.3g} uN/m, kappa {:.3g} J, ka {:.3g} mN/m, kd {:.3g} mN/m, kv {:.3g} kPa; {} nodes per bead patch, dt "
+        "{:.3f} us\n",
+        model.shear_modulus * 1e6, model.bending_modulus, model.area_modulus_global * 1e3,
+        model.area_modulus_local * 1e3, model.volume_modulus * 1e-3, tweezers_.patch_nodes(), tweezers_.time_step());
+  }
+
+  // The equilibrium of each force level (stretch.csv, a surface and a probe row each).
+  void stretch_levels(CellSurfaceWriter& surfaces, CellProbeWriter& probes) {
+    const std::string& out_dir = out_dir_;
+    std::ostream& log = log_;
+    RunOutcome& o = o_;
+    auto& tweezers = tweezers_;
+    auto& cell = cell_;
+    auto& points = points_;
+    double& simulated = simulated_;
+    std::ofstream csv(std::filesystem::path(out_dir) / "stretch.csv");
+    csv << "# Optical-tweezers stretching: equilibrium diameters per force level (force on each bead)\n"
+           "force_pN,DA_um,DT_um,deformation_index,area_ratio,volume_ratio,max_strain,relaxation_us,converged\n";
+    for (double f : forces_) {
+      const bodies::StretchPoint p = tweezers.equilibrate(f * 1e-12 * cu::force);
+      simulated += p.relaxation_time / cu::time;
+      points.push_back(p);
+      const auto& s = p.shape;
+      csv << fmt::format("{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{}\n", f, s.axial, s.transverse,
+                         s.deformation_index, s.area_ratio, s.volume_ratio, s.max_strain, p.relaxation_time,
+                         p.converged ? 1 : 0);
+      csv.flush();
+      surfaces.write(simulated, in_metres(cell.positions()));
+      probes.write(simulated, 0, s);
+      log << fmt::format(
+          "  F = {:6.1f} pN: D_A {:6.3f} um, D_T {:6.3f} um, area {:+.3f} %, volume {:+.3f} %, max strain {:.2f}, "
+          "{:.0f} us{}\n",
+          f, s.axial, s.transverse, 100 * (s.area_ratio - 1), 100 * (s.volume_ratio - 1), s.max_strain,
+          p.relaxation_time, p.converged ? "" : " NOT CONVERGED");
+      if (!std::isfinite(s.axial)) {
+        o.error = fmt::format("the cell blew up at F = {} pN (non-finite node positions): reduce cell.time_step", f);
+        break;
+      }
     }
   }
 
   // Release: the load comes off and the membrane viscosity alone damps the recovery. The motion
   // is overdamped (inertial time m/gamma << eta_m/mu0), so node masses are scaled up to allow a
-  // step about 20000 times shorter than the recovery window; the check below keeps that valid.
-  double recovery_time = 0.0;
-  double inertial_ratio = 0.0;
-  if (release && o.error.empty()) {
+  // step about 20000 times shorter than the recovery window; inertial_ratio_ keeps that valid.
+  void recover(CellSurfaceWriter& surfaces, CellProbeWriter& probes) {
+    const CaseReader& r = r_;
+    const std::string& out_dir = out_dir_;
+    std::ostream& log = log_;
+    RunOutcome& o = o_;
+    auto& cell = cell_;
+    const auto& model = model_;
+    const auto& mesh = mesh_;
+    const auto& stretch_model = stretch_model_;
+    double& simulated = simulated_;
+    double& recovery_time = recovery_time_;
+    double& inertial_ratio = inertial_ratio_;
     for (auto& v : cell.load()) v.setZero();
     cell.set_relaxation_drag(0.0);
     cell.set_velocities(bodies::Positions(cell.nodes(), Eigen::Vector3d::Zero()));
@@ -191,8 +253,9 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
     const double gamma = cell.dashpot_coefficient();
     const double t_visc = model.membrane_viscosity / model.shear_modulus * cu::time;  // eta_m / mu0, us
     inertial_ratio = cell.node_mass(0) / gamma / t_visc;
-    log << fmt::format("  release: eta_m {:.3g} N s/m, mass x {:.3g}, dt {:.2f} us; inertial time m/gamma = {:.3g} of eta_m/mu0\n",
-                       model.membrane_viscosity, scale, dt, inertial_ratio);
+    log << fmt::format(
+        "  release: eta_m {:.3g} N s/m, mass x {:.3g}, dt {:.2f} us; inertial time m/gamma = {:.3g} of eta_m/mu0\n",
+        model.membrane_viscosity, scale, dt, inertial_ratio);
     std::ofstream rc(std::filesystem::path(out_dir) / "recovery.csv");
     rc << "# Shape recovery after release; y = (lambda - lambda_inf)/(lambda + lambda_inf), lambda = D_A/D_T\n"
           "time_s,DA_um,DT_um,y\n";
@@ -236,14 +299,15 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
                        model.membrane_viscosity / model.shear_modulus);
   }
 
-  o.simulated_time = simulated;
-  o.completed = o.error.empty();
-  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-
-  // Validation rows.
-  if (r.has("validation") && o.completed) {
-    if (r.choice("validation.type") != "rbc_stretch")
-      r.fail("validation.type", "a stretching experiment validates as rbc_stretch");
+  // The rows against both digitisations of Mills et al. (2004).
+  void validate() {
+    const CaseReader& r = r_;
+    RunOutcome& o = o_;
+    const auto& points = points_;
+    const auto& model = model_;
+    const bool release = release_;
+    const double recovery_time = recovery_time_, inertial_ratio = inertial_ratio_;
+    auto resolve = [&](const std::string& key) { return resolve_file(r, key); };
     const auto set_a = read_bands(resolve("validation.reference"), false);
     const auto set_b = read_bands(resolve("validation.reference_b"), true);
     double sa = 0, st = 0, sd_a = 0, sd_t = 0;
@@ -275,8 +339,10 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
     // (no pass criterion: the criterion is the A|B band of every level above; set A and B
     // differ by up to 1 um themselves).
     const double rms_a = std::sqrt(sa / n), rms_t = std::sqrt(st / n);
-    MetricRow ra{"RMS D_A - set A mean (um)", rms_a, fmt::format("reported; set A mean SD {:.2f}", sd_a / n), sd_a / n, true};
-    MetricRow rt{"RMS D_T - set A mean (um)", rms_t, fmt::format("reported; set A mean SD {:.2f}", sd_t / n), sd_t / n, true};
+    MetricRow ra{"RMS D_A - set A mean (um)", rms_a, fmt::format("reported; set A mean SD {:.2f}", sd_a / n), sd_a / n,
+                 true};
+    MetricRow rt{"RMS D_T - set A mean (um)", rms_t, fmt::format("reported; set A mean SD {:.2f}", sd_t / n), sd_t / n,
+                 true};
     ra.informational = rt.informational = true;
     o.metrics.push_back(ra);
     o.metrics.push_back(rt);
@@ -293,29 +359,59 @@ RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_di
     }
   }
 
-  for (const auto& m : o.metrics)
-    log << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference,
-                       m.informational ? "info" : m.pass ? "pass" : "FAIL");
-  log << fmt::format("  {:.1f} s wall; stretch.csv, cells.xdmf, summary.json in {}\n", o.wall_seconds, out_dir);
+  void summarise() {
+    const CaseReader& r = r_;
+    const std::string& out_dir = out_dir_;
+    std::ostream& log = log_;
+    RunOutcome& o = o_;
+    const auto& mesh = mesh_;
+    const auto& model = model_;
+    const bool release = release_;
+    const double recovery_time = recovery_time_;
+    auto& tweezers = tweezers_;
+    for (const auto& m : o.metrics)
+      log << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference,
+                         m.informational ? "info"
+                         : m.pass        ? "pass"
+                                         : "FAIL");
+    log << fmt::format("  {:.1f} s wall; stretch.csv, cells.xdmf, summary.json in {}\n", o.wall_seconds, out_dir);
 
-  nlohmann::json j;
-  j["case"] = r.file();
-  j["experiment"] = "rbc_stretch";
-  j["vertices"] = mesh.vertices.size();
-  j["shear_modulus_N_per_m"] = model.shear_modulus;
-  j["bending_modulus_J"] = model.bending_modulus;
-  j["time_step_us"] = tweezers.time_step();
-  j["patch_nodes"] = tweezers.patch_nodes();
-  j["wall_seconds"] = o.wall_seconds;
-  j["completed"] = o.completed;
-  if (!o.error.empty()) j["error"] = o.error;
-  if (release) j["recovery_time_s"] = recovery_time;
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& m : o.metrics)
-    rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance}, {"pass", m.pass}, {"informational", m.informational}});
-  j["validation"] = rows;
-  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << j.dump(2) << "\n";
-  return o;
+    nlohmann::json j;
+    j["case"] = r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
+    j["case_file"] = r.file();
+    j["experiment"] = "stretch";
+    j["vertices"] = mesh.vertices.size();
+    j["shear_modulus_N_per_m"] = model.shear_modulus;
+    j["bending_modulus_J"] = model.bending_modulus;
+    j["time_step_us"] = tweezers.time_step();
+    j["patch_nodes"] = tweezers.patch_nodes();
+    j["wall_seconds"] = o.wall_seconds;
+    j["status"] = status_text(o);
+    if (!o.error.empty()) j["error"] = o.error;
+    if (release) j["recovery_time_s"] = recovery_time;
+    j["validation"] = metric_rows_json(o.metrics);
+    write_summary(out_dir, j, o);
+  }
+
+  const CaseReader& r_;
+  std::string out_dir_;
+  std::ostream& log_;
+  std::vector<double> forces_;
+  bodies::MembraneModel model_;
+  bodies::MembraneMesh mesh_;
+  bool release_;
+  bodies::MembraneModel stretch_model_;
+  bodies::RedBloodCell cell_;
+  bodies::OpticalTweezers tweezers_;
+  RunOutcome o_;
+  std::vector<bodies::StretchPoint> points_;
+  double simulated_ = 0.0, recovery_time_ = 0.0, inertial_ratio_ = 0.0;
+};
+
+}  // namespace
+
+RunOutcome run_stretch_experiment(const CaseReader& r, const std::string& out_dir, std::ostream& log) {
+  return StretchExperiment(r, out_dir, log).run();
 }
 
 }  // namespace hemosph::app

@@ -27,6 +27,7 @@
 #include "app/output/csv_resume.hpp"
 #include "app/scene.hpp"
 #include "coupling/cell_markers.hpp"
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -34,11 +35,11 @@ class CellFlowProbe {
  public:
   CellFlowProbe(const std::string& directory, const Scene<3>& s, bool surfaces, std::optional<double> resume,
                 std::uint64_t step)
-      : cells_(dynamic_cast<const coupling::CellMarkers&>(*s.coupling.bodies()[static_cast<std::size_t>(s.cells_body)])) {
+      : cells_(*s.cells->markers), start_x_(s.cells->start_x) {
     const auto& dom = s.solver->domain();
     period_ = dom.periodic[0] ? dom.hi[0] - dom.lo[0] : 0.0;
     x0_ = dom.lo[0];
-    if (s.vessel && s.vessel->s0 > 0.0 && period_ > 0.0) throat_ = s.vessel->center;
+    if (s.layout.vessel && s.layout.vessel->s0 > 0.0 && period_ > 0.0) throat_ = s.layout.vessel->center;
     const std::string cells_csv = (std::filesystem::path(directory) / "cells.csv").string();
     const std::string traffic_csv = (std::filesystem::path(directory) / "cell_traffic.csv").string();
     if (resume) {
@@ -58,7 +59,7 @@ class CellFlowProbe {
                  << "time_s,cells_upstream,cells_downstream,passed_throat,mean_deformation_index\n";
       }
     }
-    if (!out_ || (throat_ && !traffic_)) throw std::runtime_error("cannot write " + cells_csv + " or " + traffic_csv);
+    if (!out_ || (throat_ && !traffic_)) throw OutputError("cannot write " + cells_csv + " or " + traffic_csv);
     if (surfaces) {
       const auto& pop = cells_.cells();
       surfaces_ = std::make_unique<CellSurfaceWriter>(directory, pop.triangles(), pop.cell_of_node(),
@@ -101,7 +102,7 @@ class CellFlowProbe {
         const double rel = x.x() - *throat_ - period_ * std::round((x.x() - *throat_) / period_);
         (rel < 0.0 ? up : down) += 1;
         passed += static_cast<long>(std::floor((x.x() - *throat_) / period_) -
-                                    std::floor((s.cell_start_x[c] - *throat_) / period_));
+                                    std::floor((start_x_[c] - *throat_) / period_));
       }
     }
     out_.flush();
@@ -111,7 +112,7 @@ class CellFlowProbe {
       traffic_ << fmt::format("{:.9g},{},{},{},{:.6f}\n", t, up, down, passed, di_sum / cells_.count());
       traffic_.flush();
     }
-    if (!out_ || (throat_ && !traffic_)) throw std::runtime_error("cannot write cells.csv / cell_traffic.csv (disk full?)");
+    if (!out_ || (throat_ && !traffic_)) throw OutputError("cannot write cells.csv / cell_traffic.csv (disk full?)");
   }
 
   void write_surfaces(double t) {
@@ -134,6 +135,7 @@ class CellFlowProbe {
 
  private:
   const coupling::CellMarkers& cells_;
+  std::vector<double> start_x_;  // each cell's centroid x at placement (m)
   double period_ = 0.0, x0_ = 0.0;
   std::optional<double> throat_;
   long passed_ = 0;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bodies/cells/red_blood_cell.hpp"
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -18,7 +19,7 @@ class CellProbeWriter {
  public:
   explicit CellProbeWriter(const std::string& directory)
       : out_((std::filesystem::path(directory) / "cell_probes.csv").string()) {
-    if (!out_) throw std::runtime_error("cannot write " + (std::filesystem::path(directory) / "cell_probes.csv").string());
+    if (!out_) throw OutputError("cannot write " + (std::filesystem::path(directory) / "cell_probes.csv").string());
     out_ << "# Per-cell probes: SI units; DI = (L - B)/(L + B) of the two longest principal extents\n"
             "time_s,cell,centroid_x_m,centroid_y_m,centroid_z_m,axial_m,transverse_m,deformation_index,area_ratio,"
             "volume_ratio,max_strain\n";
@@ -29,7 +30,7 @@ class CellProbeWriter {
                         m.centroid.x() * 1e-6, m.centroid.y() * 1e-6, m.centroid.z() * 1e-6, m.axial * 1e-6,
                         m.transverse * 1e-6, m.deformation_index, m.area_ratio, m.volume_ratio, m.max_strain);
     out_.flush();
-    if (!out_) throw std::runtime_error("cannot write cell_probes.csv");
+    if (!out_) throw OutputError("cannot write cell_probes.csv");
   }
 
  private:

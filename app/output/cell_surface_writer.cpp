@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/output/hdf5_handles.hpp"
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -68,7 +69,7 @@ void CellSurfaceWriter::write_xdmf() const {
         << "    </Attribute>\n   </Grid>\n";
     }
     o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    if (!o) throw std::runtime_error("cannot write " + tmp);
+    if (!o) throw OutputError("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, xdmf_);
 }

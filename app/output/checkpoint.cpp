@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "app/case/reader.hpp"
+#include "app/errors.hpp"
 #include "app/output/hdf5_handles.hpp"
 
 namespace hemosph::app {
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: observers' states in /observers (1: the vessel probe's in the root)
 
 hid_t hdf5_type(fluid::ElementType t) {
   switch (t) {
@@ -32,7 +33,7 @@ void fsync_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0 || ::fsync(fd) != 0) {
     if (fd >= 0) ::close(fd);
-    throw std::runtime_error("cannot fsync " + path);
+    throw OutputError("cannot fsync " + path);
   }
   ::close(fd);
 }
@@ -46,8 +47,28 @@ template <class T>
 T read_attr(hid_t obj, const char* name, hid_t type, const std::string& file) {
   T value{};
   if (!h5::read_attribute(obj, name, type, &value))
-    throw std::runtime_error(fmt::format("{}: not a complete hemosph checkpoint (attribute '{}' missing)", file, name));
+    throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint (attribute '{}' missing)", file, name));
   return value;
+}
+
+// Every dataset of /observers: an observer's state, by its name.
+void read_observer_states(hid_t root, const std::string& file, std::map<std::string, std::vector<double>>& out) {
+  h5::Handle group{H5Gopen2(root, "observers", H5P_DEFAULT), H5Gclose};
+  if (group.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (/observers missing)");
+  H5G_info_t info;
+  if (H5Gget_info(group.id, &info) < 0) throw CheckpointError(file + ": cannot read /observers");
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char name[256];
+    if (H5Lget_name_by_idx(group.id, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0)
+      throw CheckpointError(file + ": cannot read /observers");
+    h5::Handle set{H5Dopen2(group.id, name, H5P_DEFAULT), H5Dclose};
+    h5::Handle space{set.id >= 0 ? H5Dget_space(set.id) : -1, H5Sclose};
+    const hssize_t n = space.id >= 0 ? H5Sget_simple_extent_npoints(space.id) : -1;
+    std::vector<double> state(n > 0 ? static_cast<std::size_t>(n) : 0);
+    if (n < 0 || (n > 0 && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0))
+      throw CheckpointError(fmt::format("{}: cannot read the state of observer '{}' (truncated?)", file, name));
+    out[name] = std::move(state);
+  }
 }
 
 }  // namespace
@@ -74,20 +95,18 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
     attr(root, "pair_interactions", H5T_NATIVE_ULLONG, pairs);
     attr(root, "krylov_iterations", H5T_NATIVE_ULLONG, its);
     attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
-    const long long k_out = loop.k_out, k_probe = loop.k_probe, k_profile = loop.k_profile;
+    const long long k_out = loop.k_out, k_probe = loop.k_probe;
     const unsigned long long next_extra = loop.next_extra;
     attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
     attr(root, "k_probe", H5T_NATIVE_LLONG, k_probe);
-    attr(root, "k_profile", H5T_NATIVE_LLONG, k_profile);
     attr(root, "next_extra", H5T_NATIVE_ULLONG, next_extra);
     attr(root, "last_dt", H5T_NATIVE_DOUBLE, loop.last_dt);
     attr(root, "last_probe", H5T_NATIVE_DOUBLE, loop.last_probe);
     attr(root, "last_frame", H5T_NATIVE_DOUBLE, loop.last_frame);
-    attr(root, "last_profile", H5T_NATIVE_DOUBLE, loop.last_profile);
-    attr(root, "peak_pressure", H5T_NATIVE_DOUBLE, loop.peak_pressure);
-    attr(root, "peak_x", H5T_NATIVE_DOUBLE, loop.peak_x);
-    attr(root, "peak_t", H5T_NATIVE_DOUBLE, loop.peak_t);
-    attr(root, "last_flow_rate", H5T_NATIVE_DOUBLE, loop.last_flow_rate);
+    h5::Handle observers{H5Gcreate2(root, "observers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    h5::check(observers.id, "create group /observers in " + tmp);
+    for (const auto& [name, state] : loop.observers)
+      h5::write_dataset(observers.id, name, H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
     h5::write_dataset(root, "grid_lo", H5T_NATIVE_DOUBLE, solver.grid().lo.data(), D, 1);
     h5::write_dataset(root, "grid_hi", H5T_NATIVE_DOUBLE, solver.grid().hi.data(), D, 1);
     const std::vector<char> name(s.run.name.begin(), s.run.name.end());
@@ -104,7 +123,7 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
       if (!state.empty())
         h5::write_dataset(root, fmt::format("body_state_{}", b), H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
     }
-    if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + tmp);
+    if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw OutputError("HDF5: cannot flush " + tmp);
   }
   fsync_file(tmp);
   std::error_code ec;
@@ -114,7 +133,7 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
 
 template <int D>
 LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::Solver<D>::Grid& grid) {
-  if (!file_exists(file)) throw std::runtime_error(file + ": checkpoint not found");
+  if (!file_exists(file)) throw CheckpointError(file + ": checkpoint not found");
   H5E_auto2_t old_func = nullptr;
   void* old_data = nullptr;
   H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
@@ -126,53 +145,53 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   } restore{old_func, old_data};
 
   h5::Handle h{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
-  if (h.id < 0) throw std::runtime_error(file + ": not an HDF5 file, or truncated (cannot open it)");
+  if (h.id < 0) throw CheckpointError(file + ": not an HDF5 file, or truncated (cannot open it)");
   const hid_t root = h.id;
   int version = 0;
   if (!h5::read_attribute(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, &version))
-    throw std::runtime_error(file + ": an HDF5 file but not a hemosph checkpoint");
+    throw CheckpointError(file + ": an HDF5 file but not a hemosph checkpoint");
   if (version != kVersion)
-    throw std::runtime_error(fmt::format("{}: checkpoint version {} (this hemosph reads {})", file, version, kVersion));
+    throw CheckpointError(fmt::format("{}: checkpoint version {} (this hemosph reads {})", file, version, kVersion));
   const int dim = read_attr<int>(root, "dimension", H5T_NATIVE_INT, file);
-  if (dim != D) throw std::runtime_error(fmt::format("{}: a {}D checkpoint for a {}D case", file, dim, D));
+  if (dim != D) throw CheckpointError(fmt::format("{}: a {}D checkpoint for a {}D case", file, dim, D));
   auto& solver = *s.solver;
   auto& p = solver.particles();
   const auto n = read_attr<unsigned long long>(root, "particles", H5T_NATIVE_ULLONG, file);
   if (n != p.n_real)
-    throw std::runtime_error(fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
+    throw CheckpointError(fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
                                          "other parameters",
                                          file, n, p.n_real));
   {
     h5::Handle set{H5Dopen2(root, "case_name", H5P_DEFAULT), H5Dclose};
-    if (set.id < 0) throw std::runtime_error(file + ": not a complete hemosph checkpoint (case_name missing)");
+    if (set.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (case_name missing)");
     h5::Handle space{H5Dget_space(set.id), H5Sclose};
     std::vector<char> name(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id)));
     H5Dread(set.id, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, name.data());
     const std::string case_name(name.begin(), name.end());
     if (case_name != s.run.name)
-      throw std::runtime_error(fmt::format("{}: a checkpoint of case '{}', not of '{}'", file, case_name, s.run.name));
+      throw CheckpointError(fmt::format("{}: a checkpoint of case '{}', not of '{}'", file, case_name, s.run.name));
   }
   auto read_vector = [&](const char* name, fluid::Vec<D>& v) {
     h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
     if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-      throw std::runtime_error(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
+      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
   };
   read_vector("grid_lo", grid.lo);
   read_vector("grid_hi", grid.hi);
   h5::Handle fields{H5Gopen2(root, "fields", H5P_DEFAULT), H5Gclose};
-  if (fields.id < 0) throw std::runtime_error(file + ": not a complete hemosph checkpoint (/fields missing)");
+  if (fields.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (/fields missing)");
   for (fluid::FieldBase* f : p.registry.fields()) {
     if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
     h5::Handle set{H5Dopen2(fields.id, f->name().c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0)
-      throw std::runtime_error(fmt::format("{}: field '{}' missing (a checkpoint of other methods?)", file, f->name()));
+      throw CheckpointError(fmt::format("{}: field '{}' missing (a checkpoint of other methods?)", file, f->name()));
     h5::Handle space{H5Dget_space(set.id), H5Sclose};
     const auto points = static_cast<unsigned long long>(H5Sget_simple_extent_npoints(space.id));
     if (points != n * static_cast<unsigned long long>(f->components()))
-      throw std::runtime_error(fmt::format("{}: field '{}' has {} values, expected {}", file, f->name(), points,
+      throw CheckpointError(fmt::format("{}: field '{}' has {} values, expected {}", file, f->name(), points,
                                            n * static_cast<unsigned long long>(f->components())));
     if (H5Dread(set.id, hdf5_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
-      throw std::runtime_error(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
+      throw CheckpointError(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
   }
   for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b) {
     std::vector<double> state = s.coupling.bodies()[b]->state();
@@ -180,9 +199,13 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     const std::string name = fmt::format("body_state_{}", b);
     h5::Handle set{H5Dopen2(root, name.c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0)
-      throw std::runtime_error(fmt::format("{}: not a complete hemosph checkpoint (the state of body '{}' is missing)", file,
+      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint (the state of body '{}' is missing)", file,
                                            s.coupling.bodies()[b]->name()));
-    s.coupling.body(b).restore(state);
+    try {
+      s.coupling.body(b).restore(state);
+    } catch (const std::runtime_error& e) {  // the body's own check: a state of another body
+      throw CheckpointError(file + ": " + e.what());
+    }
   }
   solver.restore_clock(read_attr<double>(root, "time", H5T_NATIVE_DOUBLE, file),
                        read_attr<unsigned long long>(root, "step", H5T_NATIVE_ULLONG, file),
@@ -193,16 +216,11 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   LoopState L;
   L.k_out = read_attr<long long>(root, "k_out", H5T_NATIVE_LLONG, file);
   L.k_probe = read_attr<long long>(root, "k_probe", H5T_NATIVE_LLONG, file);
-  L.k_profile = read_attr<long long>(root, "k_profile", H5T_NATIVE_LLONG, file);
   L.next_extra = read_attr<unsigned long long>(root, "next_extra", H5T_NATIVE_ULLONG, file);
   L.last_dt = read_attr<double>(root, "last_dt", H5T_NATIVE_DOUBLE, file);
   L.last_probe = read_attr<double>(root, "last_probe", H5T_NATIVE_DOUBLE, file);
   L.last_frame = read_attr<double>(root, "last_frame", H5T_NATIVE_DOUBLE, file);
-  L.last_profile = read_attr<double>(root, "last_profile", H5T_NATIVE_DOUBLE, file);
-  L.peak_pressure = read_attr<double>(root, "peak_pressure", H5T_NATIVE_DOUBLE, file);
-  L.peak_x = read_attr<double>(root, "peak_x", H5T_NATIVE_DOUBLE, file);
-  L.peak_t = read_attr<double>(root, "peak_t", H5T_NATIVE_DOUBLE, file);
-  L.last_flow_rate = read_attr<double>(root, "last_flow_rate", H5T_NATIVE_DOUBLE, file);
+  read_observer_states(root, file, L.observers);
   return L;
 }
 

@@ -3,24 +3,26 @@
 // One HDF5 file holds every registered particle field flagged kCheckpoint (rows in the solver's
 // current order, raw values), the solver's clock and counters, its cell grid (so the restarted
 // run sums in the same order and continues bit for bit), the flow-rate controller's force scale,
-// the run loop's output counters and the vessel probe's running peak. Written atomically: a
+// the run loop's output counters and each run observer's state under its name (/observers/NAME). Written atomically: a
 // temporary file is written, flushed and fsync'ed, the previous checkpoint is kept as
 // checkpoint.prev.h5 and the new one renamed over checkpoint.h5, so a kill at any moment leaves
 // at least one complete checkpoint.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "app/scene.hpp"
 
 namespace hemosph::app {
 
-// The run loop's position in its output schedule.
+// The run loop's position in its output schedule, and the observers' states by name.
 struct LoopState {
-  std::int64_t k_out = 0, k_probe = 0, k_profile = 0;
+  std::int64_t k_out = 0, k_probe = 0;
   std::uint64_t next_extra = 0;
-  double last_dt = 0.0, last_probe = -1.0, last_frame = -1.0, last_profile = -1.0;
-  double peak_pressure = -1e300, peak_x = 0.0, peak_t = 0.0, last_flow_rate = 0.0;  // vessel probe
+  double last_dt = 0.0, last_probe = -1.0, last_frame = -1.0;
+  std::map<std::string, std::vector<double>> observers;  // app/observers/observer.hpp
 };
 
 // DIR/checkpoint.h5 (the previous one kept as DIR/checkpoint.prev.h5).

@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.hpp"
+
 namespace hemosph::app {
 
 inline void reopen_csv_after(std::ofstream& out, const std::string& path, double time) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot continue " + path + ": it is missing (restart into the run's own folder)");
+  if (!in) throw CheckpointError("cannot continue " + path + ": it is missing (restart into the run's own folder)");
   std::vector<std::string> keep;
   bool header = false;
   const double eps = 1e-12 * std::max(1.0, std::abs(time));
@@ -34,11 +36,11 @@ inline void reopen_csv_after(std::ofstream& out, const std::string& path, double
   {
     std::ofstream o(tmp);
     for (const auto& line : keep) o << line << "\n";
-    if (!o) throw std::runtime_error("cannot write " + tmp);
+    if (!o) throw OutputError("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, path);
   out.open(path, std::ios::app);
-  if (!out) throw std::runtime_error("cannot append to " + path);
+  if (!out) throw OutputError("cannot append to " + path);
 }
 
 }  // namespace hemosph::app

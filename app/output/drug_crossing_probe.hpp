@@ -17,6 +17,7 @@
 
 #include "app/output/csv_resume.hpp"
 #include "app/scene.hpp"
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -39,7 +40,7 @@ class DrugCrossingProbe {
       out_ << "time_s,drug_particles_below,fraction_below" << (st.dose ? ",concentration_below_mol_m3" : "")
            << ",solute_below_mol\n";
     }
-    if (!out_) throw std::runtime_error("cannot write " + path_);
+    if (!out_) throw OutputError("cannot write " + path_);
   }
 
   void write(const Scene<D>& s) {
@@ -62,7 +63,7 @@ class DrugCrossingProbe {
     }
     out_ << fmt::format(",{:.6g}\n", amount);
     out_.flush();
-    if (!out_) throw std::runtime_error("cannot write " + path_);
+    if (!out_) throw OutputError("cannot write " + path_);
     last_fraction_ = fraction;
     last_below_ = below;
   }

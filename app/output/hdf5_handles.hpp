@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.hpp"
+
 namespace hemosph::app::h5 {
 
 struct Handle {
@@ -21,7 +23,7 @@ struct Handle {
 };
 
 inline void check(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+  if (id < 0) throw OutputError("HDF5: cannot " + what);
 }
 
 // A dataset of rows x cols elements (1D when cols == 1).
@@ -31,14 +33,14 @@ inline void write_dataset(hid_t group, const std::string& name, hid_t type, cons
   check(space.id, "create dataspace for " + name);
   Handle set{H5Dcreate2(group, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
   check(set.id, "create dataset " + name);
-  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) throw std::runtime_error("HDF5: cannot write dataset " + name);
+  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) throw OutputError("HDF5: cannot write dataset " + name);
 }
 
 inline void write_attribute(hid_t obj, const char* name, hid_t type, const void* value) {
   Handle space{H5Screate(H5S_SCALAR), H5Sclose};
   Handle attr{H5Acreate2(obj, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
   check(attr.id, std::string("create attribute ") + name);
-  if (H5Awrite(attr.id, type, value) < 0) throw std::runtime_error(std::string("HDF5: cannot write attribute ") + name);
+  if (H5Awrite(attr.id, type, value) < 0) throw OutputError(std::string("HDF5: cannot write attribute ") + name);
 }
 
 // Reads a scalar attribute; false if it is absent or of another size.

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "coupling/rigid_body_markers.hpp"
+#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -22,7 +23,7 @@ ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene, std:
     return;
   }
   out_.open(path);
-  if (!out_) throw std::runtime_error("cannot write " + path);
+  if (!out_) throw OutputError("cannot write " + path);
   const char* ax = "xyz";
   const std::string per_depth = D == 2 ? "_per_m" : "";  // 2D quantities are per unit depth
   out_ << "# hemosph probes of case " << scene.run.name << "; 2D extensive quantities are per metre of depth\n";
@@ -87,7 +88,7 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
   }
   out_ << "\n";
   out_.flush();
-  if (!out_) throw std::runtime_error("cannot write to " + path_ + " (disk full?)");
+  if (!out_) throw OutputError("cannot write to " + path_ + " (disk full?)");
 }
 
 template class ProbeWriter<2>;

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "app/errors.hpp"
+
 namespace hemosph::app {
 namespace {
 
@@ -96,14 +98,14 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
         break;
     }
   }
-  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
+  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw OutputError("HDF5: cannot flush " + h5_);
   frames_.push_back(std::move(frame));
   write_xdmf();
 }
 
 void SnapshotWriter::resume(double time) {
   h5::Handle file{H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
-  if (file.id < 0) throw std::runtime_error("cannot continue " + h5_ + ": missing or unreadable (restart into the run's own folder)");
+  if (file.id < 0) throw CheckpointError("cannot continue " + h5_ + ": missing or unreadable (restart into the run's own folder)");
   h5::Handle frames{H5Gopen2(file.id, "frames", H5P_DEFAULT), H5Gclose};
   check(frames.id, "open /frames in " + h5_);
   hsize_t count = 0;
@@ -143,7 +145,7 @@ void SnapshotWriter::resume(double time) {
     }
     frames_.push_back(std::move(frame));
   }
-  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + h5_);
+  if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) throw OutputError("HDF5: cannot flush " + h5_);
   write_xdmf();
 }
 
@@ -173,7 +175,7 @@ void SnapshotWriter::write_xdmf() const {
       o << "   </Grid>\n";
     }
     o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    if (!o) throw std::runtime_error("cannot write " + tmp);
+    if (!o) throw OutputError("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, xdmf_);
 }

@@ -11,13 +11,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
+
 namespace hemosph::app {
 
 template <int D>
 VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins, std::optional<double> reference,
                             std::optional<double> resume_series, std::optional<double> resume_profile)
     : bins_(bins), reference_(reference) {
-  const auto& v = *s.vessel;
+  const auto& v = *s.layout.vessel;
   length_ = v.length;
   dx_ = length_ / bins_;
   auto bin_of = [&](double x) {
@@ -39,7 +41,7 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
   }
   series_.open(fs::path(dir) / "vessel.csv");
   profile_.open(fs::path(dir) / "wall_profile.csv");
-  if (!series_ || !profile_) throw std::runtime_error("cannot write vessel.csv / wall_profile.csv in " + dir);
+  if (!series_ || !profile_) throw OutputError("cannot write vessel.csv / wall_profile.csv in " + dir);
   const char* per = D == 2 ? " per m of depth" : "";
   series_ << "# hemosph vessel probes of " << s.run.name << "; flow rate in m^" << (D == 2 ? "2" : "3") << "/s" << per
           << "; pressures in Pa" << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
@@ -53,7 +55,7 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
 
 template <int D>
 typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
-  const auto& v = *s.vessel;
+  const auto& v = *s.layout.vessel;
   const auto& p = s.solver->particles();
   const double dp = s.solver->model().dp;
   Bins b;
@@ -125,7 +127,7 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
 template <int D>
 std::pair<double, double> disorder(const Scene<D>& s, double length) {
   const auto& p = s.solver->particles();
-  const auto& v = *s.vessel;
+  const auto& v = *s.layout.vessel;
   const double dp = s.solver->model().dp, support = s.solver->model().support_radius();
   const auto slices = static_cast<std::size_t>(std::max(1L, std::lround(length / dp)));
   std::vector<double> sum(slices, 0.0), count(slices, 0.0);
@@ -162,7 +164,7 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
     if (b.n_first[k] > 0 && b.p_peak[k] > peak) peak = b.p_peak[k], peak_x = b.x[k];
   }
   last_flow_rate_ = q;
-  const double R0 = s.vessel->radius;
+  const double R0 = s.layout.vessel->radius;
   const double area0 = D == 2 ? 2.0 * R0 : std::numbers::pi * R0 * R0;
   const double t = s.solver->time();
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "app/errors.hpp"
 #include "app/porous/drug_walk.hpp"
 
 #include <fmt/format.h>
@@ -13,13 +14,16 @@
 
 #include "app/case/vectors.hpp"
 #include "app/geometry.hpp"
+#include "app/output/summary_file.hpp"
 #include "app/scene.hpp"
 #include "app/porous/drug_walk_case.hpp"
 #include "app/porous/drug_walk_reference.hpp"
 #include "app/validation/reference_csv.hpp"
+#include "app/validation/validation_types.hpp"
 #include "bodies/porous/overlapping_grains.hpp"
 #include "fluid/brownian_drug.hpp"
 #include "fluid/sampled_velocity.hpp"
+#include "fluid/simulation_error.hpp"
 
 namespace hemosph::app {
 namespace {
@@ -84,7 +88,7 @@ class DrugWalkRun {
     for (const auto& m : o.metrics)
       log_ << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference, m.informational ? "info" : m.pass ? "pass" : "FAIL");
     log_ << fmt::format("  {:.1f} s wall; drug_crossing.csv, drug_particles.csv, summary.json in {}\n", o.wall_seconds, out_);
-    write_summary(o, probes);
+    summarise(o, probes);
     return o;
   }
 
@@ -102,7 +106,12 @@ class DrugWalkRun {
     opt.log = &log_;
     log_ << fmt::format("flow: running {} to t = {:g} s (output in {})\n", w_.flow_case, scene->run.end_time, opt.out_dir);
     const RunOutcome o = run_scene<D>(*scene, opt);
-    if (!o.completed) throw std::runtime_error("the flow case stopped: " + o.error);
+    if (!o.completed) {  // the flow run's own failure, with its class
+      const std::string why = "the flow case " + w_.flow_case + " stopped: " + o.error;
+      if (o.failure == ExitStatus::output_failed) throw OutputError(why);
+      if (o.failure == ExitStatus::bad_input) throw InputError(why);
+      throw fluid::SimulationError(why, o.simulated_time, o.steps);
+    }
     const auto& m = scene->solver->model();
     const auto& p = scene->solver->particles();
     flow_.emplace(p, dom, m.kernel, m.h, 0.5 * m.dp);
@@ -202,7 +211,7 @@ class DrugWalkRun {
       if (w_.dose) c << fmt::format(",{:.6g},{:.6g}", concentration(m), concentration(s));
       c << "\n";
     }
-    if (!c) throw std::runtime_error("cannot write drug_crossing.csv in " + out_);
+    if (!c) throw OutputError("cannot write drug_crossing.csv in " + out_);
   }
 
   std::size_t probe_at(double t) const {
@@ -211,10 +220,11 @@ class DrugWalkRun {
 
   void validate(RunOutcome& o, std::size_t probes);
 
-  void write_summary(const RunOutcome& o, std::size_t probes) {
+  void summarise(RunOutcome& o, std::size_t probes) {
     nlohmann::json j;
-    j["case"] = r_.file();
-    j["experiment"] = "drug_particles";
+    j["case"] = r_.optional_text("name").value_or(std::filesystem::path(r_.file()).stem().string());
+    j["case_file"] = r_.file();
+    j["experiment"] = "drug_walk";
     j["particles_per_trial"] = w_.count;
     j["trials"] = w_.trials;
     j["time_step_s"] = w_.dt;
@@ -247,12 +257,9 @@ class DrugWalkRun {
     for (const auto& t : results_) blocked += t.blocked, moves += t.moves;
     j["blocked_move_fraction"] = moves ? static_cast<double>(blocked) / static_cast<double>(moves) : 0.0;
     j["wall_seconds"] = o.wall_seconds;
-    j["completed"] = o.completed;
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& m : o.metrics)
-      rows.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance}, {"pass", m.pass}, {"informational", m.informational}});
-    j["validation"] = rows;
-    std::ofstream(std::filesystem::path(out_) / "summary.json") << j.dump(2) << "\n";
+    j["status"] = status_text(o);
+    j["validation"] = metric_rows_json(o.metrics);
+    write_summary(out_, j, o);
   }
 
   const CaseReader& r_;
@@ -391,6 +398,13 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
 }
 
 }  // namespace
+
+std::vector<ValidationType> drug_walk_validation_types() {
+  return {{"drug_walk_erfc", "drug_walk", "drug particles diffusing from a slab against erfc with wall images"},
+          {"drug_walk_matrix", "drug_walk", "drug particles through a grain matrix: effective diffusivity under the Hashin-Shtrikman bound"},
+          {"taylor_dispersion", "drug_walk", "drug particles carried by an SPH channel flow against Taylor-Aris dispersion"},
+          {"microneedle", "drug_walk", "the microneedle study: drug crossing the depth plane, next to the dissertation's figures"}};
+}
 
 RunOutcome run_drug_walk(const CaseReader& reader, const std::string& out_dir, std::ostream& log) {
   return with_dimension(reader.dimension(), [&]<int D>() { return DrugWalkRun<D>(reader, out_dir, log).run(); });

@@ -17,6 +17,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/case/vectors.hpp"
+#include "app/errors.hpp"
 #include "app/geometry.hpp"
 #include "bodies/porous/overlapping_grains.hpp"
 #include "fluid/brownian_drug.hpp"
@@ -201,7 +202,7 @@ std::vector<fluid::Vec<D>> starts(const Walk<D>& w, const Grains& grains, int tr
   std::vector<fluid::Vec<D>> x;
   for (std::size_t tries = 0; x.size() < w.count; ++tries) {
     if (tries > 1000 * w.count + 100000)
-      throw std::runtime_error("could not place the drug particles: the start region is covered by grains");
+      throw InputError("could not place the drug particles: the start region is covered by grains");
     fluid::Vec<D> y;
     for (int a = 0; a < D; ++a) y[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
     if (w.needle && !w.needle->contains(y)) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 
 namespace hemosph::app {
@@ -28,15 +29,15 @@ class BrinkmanChannel final : public Monitor<D> {
  public:
   explicit BrinkmanChannel(const Scene<D>& s) {
     const auto& m = s.solver->model();
-    if (s.conduit != Conduit::channel || D != 2)
-      throw std::runtime_error("validation: brinkman_channel needs a 2D channel (walls on y_min and y_max)");
+    if (s.layout.conduit != Conduit::channel || D != 2)
+      throw InputError("validation: brinkman_channel needs a 2D channel (walls on y_min and y_max)");
     if (m.inverse_permeability > 0.0) {
       K_ = 1.0 / m.inverse_permeability;
-    } else if (!s.obstacle_bodies.empty() && s.validation->permeability) {
+    } else if (!s.obstacles.bodies.empty() && s.validation->permeability) {
       K_ = *s.validation->permeability;
-      cells_ = static_cast<int>(s.obstacle_bodies.size());
+      cells_ = static_cast<int>(s.obstacles.bodies.size());
     } else {
-      throw std::runtime_error("validation: brinkman_channel needs `porous_medium`, or obstacles in the channel with "
+      throw InputError("validation: brinkman_channel needs `porous_medium`, or obstacles in the channel with "
                                "validation.permeability (their K measured in a periodic cell)");
     }
     const auto& dom = s.solver->domain();

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 #include "app/validation/reference_csv.hpp"
 #include "coupling/rigid_body_markers.hpp"
@@ -41,40 +42,40 @@ class CylinderArray final : public Monitor<D> {
     const auto& m = s.solver->model();
     const fluid::Vec<D> f = m.body_force.scale * m.body_force.mean;
     g_ = f.norm();
-    if (g_ == 0.0) throw std::runtime_error("validation: cylinder_array needs a steady body force (body_force.mean)");
+    if (g_ == 0.0) throw InputError("validation: cylinder_array needs a steady body force (body_force.mean)");
     dir_ = f / g_;
-    if (s.obstacle_bodies.empty()) throw std::runtime_error("validation: cylinder_array needs `obstacles`");
+    if (s.obstacles.bodies.empty()) throw InputError("validation: cylinder_array needs `obstacles`");
     const auto& dom = s.solver->domain();
     cell_ = 1.0;
     for (int a = 0; a < D; ++a) {
       if (!dom.periodic[static_cast<std::size_t>(a)])
-        throw std::runtime_error("validation: cylinder_array needs a domain periodic along every axis");
+        throw InputError("validation: cylinder_array needs a domain periodic along every axis");
       cell_ *= dom.hi[a] - dom.lo[a];
     }
     L2_ = std::pow(cell_, 2.0 / D);
-    phi_ = s.solid_volume / cell_;
+    phi_ = s.obstacles.solid_volume / cell_;
     mu_ = m.rho0 * s.scales.kinematic_viscosity;
     rho_ = m.rho0;
-    bodies_ = s.obstacle_bodies;
+    bodies_ = s.obstacles.bodies;
     tol_ = s.validation->tolerance;
     force_tol_ = s.validation->force_tolerance.value_or(tol_);
     end_ = s.run.end_time;
     if (spheres_) {
-      if (D != 3 || s.obstacle_bodies.size() != 1)
-        throw std::runtime_error("validation: sphere_array needs a 3D periodic cell with one obstacle");
-      radius_ = std::cbrt(3.0 * s.solid_volume / (4.0 * std::numbers::pi));
+      if (D != 3 || s.obstacles.bodies.size() != 1)
+        throw InputError("validation: sphere_array needs a 3D periodic cell with one obstacle");
+      radius_ = std::cbrt(3.0 * s.obstacles.solid_volume / (4.0 * std::numbers::pi));
       const double c = phi_;
       reference_ = 1.0 / (1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c + 3.9799 * std::pow(c, 7.0 / 3.0) -
                           3.0734 * std::pow(c, 8.0 / 3.0));
-      if (c > 0.2) throw std::runtime_error("validation: sphere_array: the dilute expansion holds for solid fractions <= 0.2");
+      if (c > 0.2) throw InputError("validation: sphere_array: the dilute expansion holds for solid fractions <= 0.2");
       return;
     }
-    if (s.validation->reference.empty()) throw std::runtime_error("validation: cylinder_array needs validation.reference");
+    if (s.validation->reference.empty()) throw InputError("validation: cylinder_array needs validation.reference");
     std::vector<std::pair<double, double>> table;
     for (const auto& row : read_reference_csv(s.validation->reference)) table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
     const double key = darcy_ ? 1.0 - phi_ : phi_;  // porosity or solid fraction
     if (key < table.front().first || key > table.back().first)
-      throw std::runtime_error(fmt::format("validation: {} {:.4g} outside the table ({:g}-{:g})",
+      throw InputError(fmt::format("validation: {} {:.4g} outside the table ({:g}-{:g})",
                                            darcy_ ? "porosity" : "solid fraction", key, table.front().first,
                                            table.back().first));
     for (std::size_t k = 0; k + 1 < table.size(); ++k)
@@ -83,9 +84,9 @@ class CylinderArray final : public Monitor<D> {
         reference_ = std::exp((1 - w) * std::log(table[k].second) + w * std::log(table[k + 1].second));
         break;
       }
-    grain_diameter_ = 2.0 * s.grain_radius;
-    target_ = s.target_permeability;
-    if (darcy_ && !(grain_diameter_ > 0.0)) throw std::runtime_error("validation: darcy_permeability needs `porous_matrix`");
+    grain_diameter_ = 2.0 * s.obstacles.grain_radius;
+    target_ = s.obstacles.target_permeability;
+    if (darcy_ && !(grain_diameter_ > 0.0)) throw InputError("validation: darcy_permeability needs `porous_matrix`");
   }
 
   void sample(double t, Scene<D>& s) override {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 
 namespace hemosph::app {
@@ -19,12 +20,12 @@ template <int D>
 class DiffusionErfc final : public Monitor<D> {
  public:
   explicit DiffusionErfc(const Scene<D>& s) {
-    if (!s.solute || !s.solute->box) throw std::runtime_error("validation: diffusion_erfc needs `solute` with a `region`");
+    if (!s.solute || !s.solute->box) throw InputError("validation: diffusion_erfc needs `solute` with a `region`");
     const auto& dom = s.solver->domain();
-    if (!dom.periodic[0]) throw std::runtime_error("validation: diffusion_erfc needs a domain periodic along x");
+    if (!dom.periodic[0]) throw InputError("validation: diffusion_erfc needs a domain periodic along x");
     for (int a = 1; a < D; ++a)
       if (s.solute->lo[a] > dom.lo[a] || s.solute->hi[a] < dom.hi[a])
-        throw std::runtime_error("validation: diffusion_erfc needs the solute region to span the domain across x (a slab)");
+        throw InputError("validation: diffusion_erfc needs the solute region to span the domain across x (a slab)");
     a_ = s.solute->lo[0];
     b_ = s.solute->hi[0];
     L_ = dom.hi[0] - dom.lo[0];

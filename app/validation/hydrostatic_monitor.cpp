@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 
 namespace hemosph::app {
@@ -27,26 +28,26 @@ class Hydrostatic final : public Monitor<D> {
   explicit Hydrostatic(const Scene<D>& s) {
     const auto& m = s.solver->model();
     g_ = m.gravity.norm();
-    if (g_ == 0.0) throw std::runtime_error("validation: hydrostatic needs gravity");
+    if (g_ == 0.0) throw InputError("validation: hydrostatic needs gravity");
     axis_ = -1;
     for (int a = 0; a < D; ++a)
       if (m.gravity[a] != 0.0) {
-        if (axis_ >= 0) throw std::runtime_error("validation: hydrostatic needs gravity along one axis");
+        if (axis_ >= 0) throw InputError("validation: hydrostatic needs gravity along one axis");
         axis_ = a;
       }
     down_is_min_ = m.gravity[axis_] < 0.0;
     const std::string bottom = std::string(1, static_cast<char>('x' + axis_)) + (down_is_min_ ? "_min" : "_max");
     for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b)
       if (s.coupling.bodies()[b]->name() == bottom) bottom_ = static_cast<int>(b);
-    if (bottom_ < 0) throw std::runtime_error("validation: hydrostatic needs a wall named " + bottom);
-    kernel_walls_ = m.wall_model == fluid::WallModel::dynamic || m.wall_model == fluid::WallModel::adami_2012;
+    if (bottom_ < 0) throw InputError("validation: hydrostatic needs a wall named " + bottom);
+    kernel_walls_ = fluid::kernel_walls(m.wall_model);
     rho0_ = m.rho0;
     dp_ = m.dp;
     H_ = s.scales.depth;
     margin_ = m.support_radius();
     lo_ = s.solver->domain().lo;
     hi_ = s.solver->domain().hi;
-    fluid_weight_ = static_cast<double>(s.fluid_count) * rho0_ * std::pow(dp_, D) * g_;
+    fluid_weight_ = static_cast<double>(s.layout.fluid_count) * rho0_ * std::pow(dp_, D) * g_;
     tol_ = s.validation->tolerance;
     force_tol_ = s.validation->force_tolerance.value_or(tol_);
     noise_tol_ = s.validation->noise_tolerance.value_or(tol_);

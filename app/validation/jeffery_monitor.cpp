@@ -13,6 +13,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/rigid_body_markers.hpp"
 #include "coupling/wall_body.hpp"
@@ -30,19 +31,20 @@ class JefferyRotation final : public Monitor<D> {
         top = std::max(top, w->velocity()[0]);
         bottom = std::min(bottom, w->velocity()[0]);
       } else if (const auto* r = dynamic_cast<const coupling::RigidBodyMarkers<D>*>(b.get())) {
-        if (body_) throw std::runtime_error("validation: jeffery_rotation needs exactly one free body");
+        if (body_) throw InputError("validation: jeffery_rotation needs exactly one free body");
         body_ = r;
       }
     }
-    if (!body_) throw std::runtime_error("validation: jeffery_rotation needs one obstacle with motion: free");
-    if (s.conduit != Conduit::channel || !(s.conduit_gap > 0.0))
-      throw std::runtime_error("validation: jeffery_rotation needs walls on y_min and y_max (a plane Couette cell)");
-    gamma_ = (top - bottom) / s.conduit_gap;
-    if (gamma_ == 0.0) throw std::runtime_error("validation: jeffery_rotation needs the walls to slide (walls[].velocity along x)");
+    if (!body_) throw InputError("validation: jeffery_rotation needs one obstacle with motion: free");
+    if (s.layout.conduit != Conduit::channel || !(s.layout.gap > 0.0))
+      throw InputError("validation: jeffery_rotation needs walls on y_min and y_max (a plane Couette cell)");
+    gamma_ = (top - bottom) / s.layout.gap;
+    if (gamma_ == 0.0) throw InputError("validation: jeffery_rotation needs the walls to slide (walls[].velocity along x)");
     y0_ = body_->position()[1];
-    radius_ = s.obstacle_radius;
+    for (const auto& o : s.obstacles.listed)
+      if (o.free) radius_ = o.radius;
     nu_ = s.scales.kinematic_viscosity;
-    gap_ = s.conduit_gap;
+    gap_ = s.layout.gap;
     end_ = s.run.end_time;
     tol_ = s.validation->tolerance;
   }

@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 #include "app/validation/morris_1997.hpp"
 
@@ -31,15 +32,14 @@ class StartupChannel final : public Monitor<D> {
     F_ = solver.model().body_force.mean[0];
     rho_ = solver.model().rho0;
     dp_ = solver.model().dp;
-    kernel_walls_ = solver.model().wall_model == fluid::WallModel::dynamic ||
-                    solver.model().wall_model == fluid::WallModel::adami_2012;
+    kernel_walls_ = fluid::kernel_walls(solver.model().wall_model);
     noise_tol_ = s.validation->noise_tolerance.value_or(0.01);  // 1 % of the wall shear stress scale
     for (const auto& b : s.coupling.bodies())
       if (const auto* w = dynamic_cast<const coupling::WallBody<D>*>(b.get()))
         if (w->name() == "y_max" || w->velocity()[0] != 0.0) V0_ = std::max(V0_, w->velocity()[0]);
-    if (!(nu_ > 0.0)) throw std::runtime_error("validation: the Morris start-up flows need a physical viscosity");
-    if (couette_ && V0_ == 0.0) throw std::runtime_error("validation: Couette needs a moving wall (walls[].velocity along x)");
-    if (!couette_ && F_ == 0.0) throw std::runtime_error("validation: Poiseuille needs body_force.mean along x");
+    if (!(nu_ > 0.0)) throw InputError("validation: the Morris start-up flows need a physical viscosity");
+    if (couette_ && V0_ == 0.0) throw InputError("validation: Couette needs a moving wall (walls[].velocity along x)");
+    if (!couette_ && F_ == 0.0) throw InputError("validation: Poiseuille needs body_force.mean along x");
     end_ = s.run.end_time;
     std::set<double> times;
     if (!s.validation->reference.empty()) {

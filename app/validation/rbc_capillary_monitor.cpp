@@ -20,6 +20,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/cell_markers.hpp"
 
@@ -29,13 +30,13 @@ namespace {
 class RbcCapillary final : public Monitor<3> {
  public:
   explicit RbcCapillary(const Scene<3>& s) {
-    if (!s.vessel || s.vessel->s0 > 0.0 || s.conduit != Conduit::pipe)
-      throw std::runtime_error("validation: rbc_capillary needs a straight tube vessel (vessel.shape: tube, no stenosis)");
-    if (s.cells_body < 0) throw std::runtime_error("validation: rbc_capillary needs one cell (cells.at)");
-    cells_ = &dynamic_cast<const coupling::CellMarkers&>(*s.coupling.bodies()[static_cast<std::size_t>(s.cells_body)]);
-    if (cells_->count() != 1) throw std::runtime_error("validation: rbc_capillary needs exactly one cell");
-    radius_ = s.vessel->radius;
-    length_ = s.vessel->length;
+    if (!s.layout.vessel || s.layout.vessel->s0 > 0.0 || s.layout.conduit != Conduit::pipe)
+      throw InputError("validation: rbc_capillary needs a straight tube vessel (vessel.shape: tube, no stenosis)");
+    if (!s.cells) throw InputError("validation: rbc_capillary needs one cell (cells.at)");
+    cells_ = s.cells->markers;
+    if (cells_->count() != 1) throw InputError("validation: rbc_capillary needs exactly one cell");
+    radius_ = s.layout.vessel->radius;
+    length_ = s.layout.vessel->length;
     end_ = s.run.end_time;
     tol_ = s.validation->tolerance;
     re_ = s.scales.velocity * s.scales.length / s.scales.kinematic_viscosity;
@@ -136,7 +137,7 @@ class RbcCapillary final : public Monitor<3> {
 template <int D>
 std::unique_ptr<Monitor<D>> make_rbc_capillary_monitor(const Scene<D>& scene) {
   if constexpr (D == 3) return std::make_unique<RbcCapillary>(scene);
-  else throw std::runtime_error("validation: rbc_capillary is a 3D case (cells are 3D bodies)");
+  else throw InputError("validation: rbc_capillary is a 3D case (cells are 3D bodies)");
 }
 
 template std::unique_ptr<Monitor<2>> make_rbc_capillary_monitor<2>(const Scene<2>&);

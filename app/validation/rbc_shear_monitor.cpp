@@ -22,6 +22,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/cell_rotation.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/cell_markers.hpp"
@@ -40,16 +41,16 @@ class RbcShear final : public Monitor<3> {
         top = std::max(top, w->velocity()[0]);
         bottom = std::min(bottom, w->velocity()[0]);
       }
-    if (s.conduit != Conduit::channel || !(s.conduit_gap > 0.0))
-      throw std::runtime_error("validation: rbc_shear needs walls on y_min and y_max (a plane Couette cell)");
-    gamma_ = (top - bottom) / s.conduit_gap;
-    if (gamma_ == 0.0) throw std::runtime_error("validation: rbc_shear needs the walls to slide (walls[].velocity along x)");
-    if (s.cells_body < 0) throw std::runtime_error("validation: rbc_shear needs one cell (cells.at)");
-    cells_ = &dynamic_cast<const coupling::CellMarkers&>(*s.coupling.bodies()[static_cast<std::size_t>(s.cells_body)]);
-    if (cells_->count() != 1) throw std::runtime_error("validation: rbc_shear needs exactly one cell");
+    if (s.layout.conduit != Conduit::channel || !(s.layout.gap > 0.0))
+      throw InputError("validation: rbc_shear needs walls on y_min and y_max (a plane Couette cell)");
+    gamma_ = (top - bottom) / s.layout.gap;
+    if (gamma_ == 0.0) throw InputError("validation: rbc_shear needs the walls to slide (walls[].velocity along x)");
+    if (!s.cells) throw InputError("validation: rbc_shear needs one cell (cells.at)");
+    cells_ = s.cells->markers;
+    if (cells_->count() != 1) throw InputError("validation: rbc_shear needs exactly one cell");
     end_ = s.run.end_time;
     mu_ = s.scales.kinematic_viscosity * s.solver->model().rho0;
-    shear_modulus_ = s.cell_shear_modulus;
+    shear_modulus_ = s.cells->shear_modulus;
   }
 
   void sample(double t, Scene<3>&) override {
@@ -151,7 +152,7 @@ class RbcShear final : public Monitor<3> {
 template <int D>
 std::unique_ptr<Monitor<D>> make_rbc_shear_monitor(const Scene<D>& scene, const std::string& regime, double modulus_scale) {
   if constexpr (D == 3) return std::make_unique<RbcShear>(scene, regime, modulus_scale);
-  else throw std::runtime_error("validation: rbc_shear is a 3D case (cells are 3D bodies)");
+  else throw InputError("validation: rbc_shear is a 3D case (cells are 3D bodies)");
 }
 
 template std::unique_ptr<Monitor<2>> make_rbc_shear_monitor<2>(const Scene<2>&, const std::string&, double);

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.hpp"
+
 namespace hemosph::app {
 
 inline std::vector<std::vector<std::string>> read_reference_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open reference " + path);
+  if (!in) throw InputError("cannot open reference " + path);
   std::vector<std::vector<std::string>> rows;
   std::string line;
   bool header = false;

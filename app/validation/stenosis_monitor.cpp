@@ -16,6 +16,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/lubrication.hpp"
 #include "app/validation/monitor.hpp"
 
@@ -25,11 +26,11 @@ namespace {
 template <int D>
 class StenosisLubrication final : public Monitor<D> {
  public:
-  explicit StenosisLubrication(const Scene<D>& s) : v_(s.vessel.value_or(bodies::VesselProfile{})) {
-    if (!s.vessel) throw std::runtime_error("validation: stenosis_lubrication needs a vessel");
+  explicit StenosisLubrication(const Scene<D>& s) : v_(s.layout.vessel.value_or(bodies::VesselProfile{})) {
+    if (!s.layout.vessel) throw InputError("validation: stenosis_lubrication needs a vessel");
     const auto& m = s.solver->model();
     if (m.body_force.periodic() || m.body_force.slab)
-      throw std::runtime_error("validation: stenosis_lubrication needs a steady body force on all fluid (body_force.mean)");
+      throw InputError("validation: stenosis_lubrication needs a steady body force on all fluid (body_force.mean)");
     F_ = m.body_force.mean[0];
     mu_ = s.scales.kinematic_viscosity * m.rho0;
     rho_ = m.rho0;

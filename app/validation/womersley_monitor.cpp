@@ -13,6 +13,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
 #include "app/validation/womersley.hpp"
 
@@ -27,15 +28,15 @@ class WomersleyMonitor final : public Monitor<D> {
  public:
   explicit WomersleyMonitor(const Scene<D>& s) {
     const auto& m = s.solver->model();
-    if (s.conduit == Conduit::none || (s.vessel && s.vessel->s0 > 0.0))
-      throw std::runtime_error("validation: womersley needs a straight channel or pipe (a vessel without stenosis, or "
+    if (s.layout.conduit == Conduit::none || (s.layout.vessel && s.layout.vessel->s0 > 0.0))
+      throw InputError("validation: womersley needs a straight channel or pipe (a vessel without stenosis, or "
                                "walls on both sides of one axis)");
-    geometry_ = s.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
-    if (!s.vessel && geometry_ == womersley::Geometry::channel) {
+    geometry_ = s.layout.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
+    if (!s.layout.vessel && geometry_ == womersley::Geometry::channel) {
       // A box channel: walls on y_min / y_max, flow along x.
       centre_ = 0.5 * (s.solver->domain().lo[1] + s.solver->domain().hi[1]);
     }
-    half_ = 0.5 * s.conduit_gap;
+    half_ = 0.5 * s.layout.gap;
     nu_ = s.scales.kinematic_viscosity;
     rho_ = m.rho0;
     force_amp_ = m.body_force.amplitude[0];
@@ -51,15 +52,15 @@ class WomersleyMonitor final : public Monitor<D> {
     phase_tol_ = s.validation->phase_tolerance.value_or(2.0);
     end_ = s.run.end_time;
     dp_ = m.dp;
-    kernel_walls_ = m.wall_model == fluid::WallModel::dynamic || m.wall_model == fluid::WallModel::adami_2012;
+    kernel_walls_ = fluid::kernel_walls(m.wall_model);
     noise_tol_ = s.validation->noise_tolerance.value_or(0.01);  // 1 % of the wall shear stress scale
     if (!(nu_ > 0.0) || force_amp_ == 0.0)
-      throw std::runtime_error("validation: womersley needs a viscosity and body_force.amplitude along x");
+      throw InputError("validation: womersley needs a viscosity and body_force.amplitude along x");
     // Start-up transient: slowest mode exp(-lambda nu t / l^2), lambda = pi^2/4 (channel), 5.783 (pipe).
     const double lambda = geometry_ == womersley::Geometry::pipe ? 5.783 : std::numbers::pi * std::numbers::pi / 4.0;
     const double left = std::exp(-lambda * nu_ * (end_ - period_) / (half_ * half_));
     if (end_ < period_ || left > 0.1 * tol_)
-      throw std::runtime_error(fmt::format(
+      throw InputError(fmt::format(
           "validation: womersley analyses the last period, but the start-up transient is still {:.2g} of the signal at "
           "its start; run to at least {:.4g} s",
           left, period_ + std::log(10.0 / tol_) * half_ * half_ / (lambda * nu_)));

@@ -38,7 +38,7 @@ class CellList {
       total *= static_cast<std::uint64_t>(dims_[a]);
     }
     if (total >= (std::uint64_t{1} << 32) - 1)
-      throw std::runtime_error("cell grid too large (more than 2^32 cells): domain too big for the kernel support");
+      throw std::invalid_argument("cell grid too large (more than 2^32 cells): domain too big for the kernel support");
     origin_ = lo - Vec<D>::Constant(split * cell_);
     n_cells_ = static_cast<std::uint32_t>(total);
     cell_start_.assign(n_cells_ + 1, 0);
@@ -50,7 +50,7 @@ class CellList {
   // Sorts particles [0, n) by cell. Returns the index of a particle outside the grid, if any (the
   // list is then not usable).
   std::optional<std::size_t> build(const Vec<D>* x, std::size_t n) {
-    if (n >= std::numeric_limits<std::uint32_t>::max()) throw std::runtime_error("more than 2^32 particles");
+    if (n >= std::numeric_limits<std::uint32_t>::max()) throw std::invalid_argument("more than 2^32 particles");
     keys_.resize(n);
     const auto ni = static_cast<std::int64_t>(n);
     std::int64_t bad = ni;  // the first particle outside the grid

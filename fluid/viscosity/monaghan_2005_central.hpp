@@ -11,11 +11,15 @@
 
 namespace hemosph::fluid::viscosity {
 
+// The factor 2 (D + 2) of the central form: its coefficient below, and how much shorter its explicit
+// viscous step is than the Morris form's (fluid/time_step.hpp).
+constexpr double central_form_factor(int dimension) { return 2.0 * (dimension + 2); }
+
 // Coefficient K with dv_i/dt += m_j K (v_ij . r_ij) grad_i W_ij. Symmetric in i and j.
 template <int D>
 inline double central_coefficient(double mu_i, double mu_j, double inv_rho_i_rho_j, double inv_r2_eta2) {
   const double mu_ij = mu_i + mu_j > 0.0 ? 2.0 * mu_i * mu_j / (mu_i + mu_j) : 0.0;
-  return 2.0 * (D + 2) * mu_ij * inv_rho_i_rho_j * inv_r2_eta2;
+  return central_form_factor(D) * mu_ij * inv_rho_i_rho_j * inv_r2_eta2;
 }
 
 }  // namespace hemosph::fluid::viscosity

@@ -111,7 +111,7 @@ TEST(BlowUp, AnOutputThatCannotBeWrittenStopsTheRunAndSaysWhich) {
   opt.log = &log;
   const auto o = run_scene<2>(*scene, opt);
   EXPECT_FALSE(o.completed);
-  EXPECT_TRUE(o.output_failed);
+  EXPECT_EQ(o.failure, hemosph::app::ExitStatus::output_failed);
   EXPECT_NE(o.error.find("probes.csv"), std::string::npos) << o.error;
   EXPECT_NE(o.error.find("could not be written"), std::string::npos) << o.error;
   std::ifstream in(dir / "summary.json");
@@ -127,7 +127,7 @@ TEST(BlowUp, FluidThroughAVesselWallIsLocated) {
                      {"time.end=0.1 ms", "output.interval=0.05 ms"});
   auto scene = build_scene<3>(r);
   auto& p = scene->solver->particles();
-  const double dp = scene->solver->model().dp, R0 = scene->vessel->radius;
+  const double dp = scene->solver->model().dp, R0 = scene->layout.vessel->radius;
   std::size_t moved = 0;
   while (!p.is_fluid(moved)) ++moved;
   p.position[moved] = hemosph::fluid::Vec<3>(0.5 * dp, R0 + 1.5 * dp, 0.0);

@@ -12,6 +12,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/cells/stretch_experiment.hpp"
+#include "app/experiment.hpp"
 #include "app/porous/drug_walk.hpp"
 #include "app/scene.hpp"
 
@@ -20,19 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What `hemosph check` does with a case: make its experiment (a flow scene is built and checked
+// here), then check it (the stretch and drug-walk drivers read their sections there).
 void load(const std::string& file) {
   const CaseReader r(file);
-  if (r.has("stretch")) {  // a cell-only experiment: what `hemosph check` does with it
-    std::ostringstream sink;
-    check_stretch_experiment(r, sink);
-    return;
-  }
-  if (r.has("drug_particles")) {  // drug particles without a fluid: likewise
-    std::ostringstream sink;
-    check_drug_walk(r, sink);
-    return;
-  }
-  with_dimension(r.dimension(), [&]<int D>() { (void)build_scene<D>(r); });
+  std::ostringstream sink;
+  make_experiment(r)->check(sink);
 }
 
 }  // namespace

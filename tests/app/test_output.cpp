@@ -50,7 +50,7 @@ RunOutcome run_output_case(const fs::path& dir, const std::vector<std::string>& 
   fs::remove_all(dir);
   const CaseReader r = CaseReader::from_string(kCase, "output_check.yaml", sets);
   auto scene = build_scene<3>(r);
-  if (n) *n = scene->fluid_count + scene->boundary_count;
+  if (n) *n = scene->layout.fluid_count + scene->layout.boundary_count;
   RunOptions opt;
   opt.out_dir = dir.string();
   std::ostringstream log;

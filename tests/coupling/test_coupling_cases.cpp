@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <numbers>
 
 #include "app/case/reader.hpp"
@@ -30,13 +33,20 @@ TEST(CouplingCases, FreeDiscInShearSpinsAtHalfTheShearRate) {
 // (monaghan_2005); the Morris form gave 53 % of it (docs/coupling.md). 5 %: the tolerance.
 TEST(CouplingCases, TorqueOnSpinningDiscIsTheRotlets) {
   const double w = -0.05, a = 62.5e-6, mu = 1e-3;
-  const hemosph::app::CaseReader r(HEMOSPH_SOURCE_DIR "/cases/validation/jeffery_disc_couette_2d.yaml",
-                                   {"particles.spacing=15.625um", "obstacles[0].density=1e12kg/m^3",
-                                    "fluid.initial_shear_rate=0 s^-1", "walls[0].velocity=[0, 0]",
-                                    "walls[1].velocity=[0, 0]", "fluid.sound_speed=0.1 m/s"});
+  // The Jeffery case without its validation block (with the walls at rest it is no Jeffery orbit,
+  // and its monitor refuses it).
+  std::ifstream in(HEMOSPH_SOURCE_DIR "/cases/validation/jeffery_disc_couette_2d.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto block = yaml.find("\nvalidation:");
+  ASSERT_NE(block, std::string::npos);
+  yaml.erase(block + 1);  // the validation block is the file's last
+  const auto r = hemosph::app::CaseReader::from_string(yaml, "jeffery_disc_spinning.yaml",
+                                                       {"particles.spacing=15.625um", "obstacles[0].density=1e12kg/m^3",
+                                                        "fluid.initial_shear_rate=0 s^-1", "walls[0].velocity=[0, 0]",
+                                                        "walls[1].velocity=[0, 0]", "fluid.sound_speed=0.1 m/s"});
   auto s = hemosph::app::build_scene<2>(r);
   auto& p = s->solver->particles();
-  auto& disc = s->coupling.body(s->obstacle_bodies.front());
+  auto& disc = s->coupling.body(s->obstacles.bodies.front());
   auto state = disc.state();
   state[12] = w;  // angular velocity about z (RigidBody::state layout)
   disc.restore(state);

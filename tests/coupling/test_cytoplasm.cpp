@@ -69,7 +69,7 @@ TEST(Cytoplasm, NoParticleCrossesTheMembraneInShear) {
   scene->coupling.publish(p);
   solver.initialize();
   scene->coupling.collect(p);
-  const auto& cells = dynamic_cast<const coupling::CellMarkers&>(*scene->coupling.bodies()[static_cast<std::size_t>(scene->cells_body)]);
+  const auto& cells = *scene->cells->markers;
   long wrong_side = 0;
   for (int k = 0; k < 1500; ++k) {
     coupling::coupled_step(solver, scene->coupling, 1e9);

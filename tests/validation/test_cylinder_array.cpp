@@ -34,7 +34,7 @@ TEST(CylinderArray, ObstacleParticlesSealNothingAndFluidStaysOut) {
                                    {"particles.spacing=50um"});
   auto s = hemosph::app::build_scene<2>(r);
   const auto& p = s->solver->particles();
-  ASSERT_EQ(s->obstacle_bodies.size(), 1u);
+  ASSERT_EQ(s->obstacles.bodies.size(), 1u);
   const double R = r.quantity("obstacles[0].radius");
   const Eigen::Vector2d c(0.5e-3, 0.5e-3);
   std::size_t markers = 0;
@@ -44,11 +44,11 @@ TEST(CylinderArray, ObstacleParticlesSealNothingAndFluidStaysOut) {
       EXPECT_GE(d, R) << "fluid particle inside the cylinder";
       continue;
     }
-    if (p.body[i] != s->obstacle_bodies[0]) continue;
+    if (p.body[i] != s->obstacles.bodies[0]) continue;
     ++markers;
     EXPECT_LT(d, R);
     EXPECT_NEAR(p.wall_distance[i], R - d, 1e-12);
-    EXPECT_LE(p.wall_distance[i], s->wall_layers * 50e-6);
+    EXPECT_LE(p.wall_distance[i], s->layout.wall_layers * 50e-6);
     EXPECT_NEAR(p.wall_normal[i].norm(), 1.0, 1e-12);
     EXPECT_GT(p.wall_normal[i].dot(p.position[i] - c), 0.0);
   }
@@ -80,7 +80,7 @@ TEST(PorousMatrix, SameSeedSameMatrixAndSealingGapsRefused) {
     std::vector<Eigen::Vector2d> x;
     const auto& p = s->solver->particles();
     for (std::size_t i = 0; i < p.n_real; ++i)
-      if (p.body[i] == s->obstacle_bodies.at(0)) x.push_back(p.position[i]);
+      if (p.body[i] == s->obstacles.bodies.at(0)) x.push_back(p.position[i]);
     return x;
   };
   const auto a = grains({}), b = grains({}), c = grains({"porous_matrix.seed=2"});

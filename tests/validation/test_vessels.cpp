@@ -43,7 +43,7 @@ Result run_case(const std::string& name) {
   const std::string file = HEMOSPH_SOURCE_DIR "/cases/vessels/" + name + ".yaml";
   const app::CaseReader reader(file);
   auto scene = app::build_scene<3>(reader);
-  const auto v = *scene->vessel;
+  const auto v = *scene->layout.vessel;
   const double mu = scene->scales.kinematic_viscosity * scene->solver->model().rho0;
   const double target = *scene->run.target_flow_rate;
   app::RunOptions opt;

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// What watches a run: the probes and writers, the validation monitor, the blow-up checks and the
+// flow-rate controller, all with one small interface. The run loop (app/run_loop.cpp) is the
+// schedule: after every step it calls on_step, at probe times on_sample, at frame times on_frame;
+// the checkpoint stores each observer's state under its name, and summary.json gets each one's part.
+// The scene's observers are registered by make_observers (registry.cpp).
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/scene.hpp"
+
+namespace hemosph::app {
+
+// The step just taken, for the observers that report it.
+struct StepInfo {
+  double dt = 0.0;
+  std::string limit = "-";  // the limit that set it, or "output time"
+};
+
+// Where a restarted run continues its files: the times of the last probe row and the last frame
+// on the stopped run's schedule (rows and frames after them are dropped).
+struct Resume {
+  std::optional<double> last_probe, last_frame;
+  std::uint64_t step = 0;
+};
+
+template <int D>
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  // Its name: the group of its state in the checkpoint and its key in summary.json.
+  virtual std::string name() const = 0;
+  // After every step (checks throw fluid::SimulationError; a controller adjusts the forcing).
+  virtual void on_step(Scene<D>&, const StepInfo&) {}
+  // At every probe time, and at the extra times it asks for.
+  virtual void on_sample(Scene<D>&, const StepInfo&) {}
+  virtual std::vector<double> sample_times() const { return {}; }
+  // At every output (frame) time.
+  virtual void on_frame(Scene<D>&) {}
+  // Its running state, written into checkpoints and restored on --restart (empty: none).
+  virtual std::vector<double> state() const { return {}; }
+  virtual void restore(const std::vector<double>&) {}
+  // Its part of summary.json (under name()) and of the closing paragraph; a note of its files.
+  virtual std::optional<nlohmann::json> summary() const { return std::nullopt; }
+  virtual void report(std::ostream&) const {}
+  virtual std::string files() const { return ""; }
+};
+
+template <int D>
+using Observers = std::vector<std::unique_ptr<Observer<D>>>;
+
+// The observers a scene's run needs, in the order they act: checks and controller first (on_step),
+// then the writers and the monitor (on_sample, on_frame).
+template <int D>
+Observers<D> make_observers(Scene<D>& scene, const std::string& out_dir, const Resume& resume);
+
+}  // namespace hemosph::app

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// The rules where one key constrains another across sections (a method that needs another, a body
+// that needs a method), checked once every section is read and before anything is placed. Each rule
+// names the key the user should change and says what is allowed.
+#include <fmt/format.h>
+
+#include <array>
+
+#include "app/scene/draft.hpp"
+
+namespace hemosph::app::scene {
+namespace {
+
+template <int D>
+using Rule = void (*)(const CaseReader&, const Draft<D>&);
+
+template <int D>
+void artificial_viscosity_needs_alpha(const CaseReader& r, const Draft<D>& d) {
+  if (d.model.viscosity == fluid::ViscosityModel::artificial && d.model.artificial_alpha == 0.0)
+    r.fail("methods.artificial_alpha", "is zero with methods.viscosity = artificial: the flow would have no viscosity at all");
+}
+
+template <int D>
+void implicit_viscosity_needs(const CaseReader& r, const Draft<D>& d) {
+  const auto& m = d.model;
+  if (m.implicit_viscosity && m.viscosity == fluid::ViscosityModel::artificial)
+    r.fail("methods.implicit_viscosity", "needs a laminar viscosity (methods.viscosity: morris_1997 or laminar_sps), not artificial");
+  if (m.implicit_viscosity && m.integrator != fluid::IntegratorKind::symplectic)
+    r.fail("methods.implicit_viscosity", "needs methods.integrator: symplectic (the Verlet scheme lags its viscous term)");
+}
+
+template <int D>
+void wall_force_shape(const CaseReader& r, const Draft<D>& d) {
+  const auto& m = d.model;
+  if (m.lj_p2 >= m.lj_p1) r.fail("methods.lj_p2", "must be below methods.lj_p1 (the repulsive exponent)");
+  if (m.lj_range > m.support_radius())
+    r.fail("methods.lj_range", fmt::format("({:g} m) exceeds the kernel support {:g} m: pairs beyond it are never "
+                                           "visited, so the force would be cut off there",
+                                           m.lj_range, m.support_radius()));
+}
+
+// Free obstacles (Bullet rigid bodies): their own keys, and what they need of the fluid.
+template <int D>
+void free_obstacles_fit(const CaseReader& r, const Draft<D>& d) {
+  for (std::size_t k = 0; k < r.list_size("obstacles"); ++k) {
+    const std::string base = fmt::format("obstacles[{}]", k);
+    if (r.choice(base + ".motion") != "free") {
+      for (const char* key : {".density", ".velocity", ".acceleration"})
+        if (r.has(base + key)) r.fail(base + key, "applies to a free body only (give motion: free)");
+      continue;
+    }
+    if (!r.has(base + ".density")) r.fail(base + ".motion", "a free body needs its density (obstacles[].density)");
+    const double ratio = r.quantity(base + ".density") / d.model.rho0;
+    if (ratio < 0.1)
+      r.fail(base + ".density",
+             fmt::format("is {:.3g} of the fluid's density: below 0.1 the explicit fluid-body coupling is unstable (added "
+                         "mass: the body's response to the fluid's force outruns the fluid's, docs/coupling.md)",
+                         ratio));
+    if (d.model.implicit_viscosity)
+      r.fail(base + ".motion", "free bodies need explicit viscosity (methods.implicit_viscosity: false): the coupling "
+                               "ledger and the body's force are taken from the explicit pair terms");
+    if (r.choice("body_force.region") != "all")
+      r.fail(base + ".motion", "free bodies take the driving force on their volume, defined for body_force.region: all only");
+  }
+}
+
+// Red blood cells: 3D bodies, explicit pair terms, and a cytoplasm that the methods can carry.
+template <int D>
+void cells_fit(const CaseReader& r, const Draft<D>& d) {
+  if (!r.has("cells")) return;
+  const auto& m = d.model;
+  if (D == 2) r.fail("cells", "red blood cells are 3D bodies (Bullet soft bodies): give dimension: 3");
+  if (m.implicit_viscosity)
+    r.fail("cells", "cells need explicit viscosity (methods.implicit_viscosity: false): the coupling ledger and the "
+                    "membrane loads are taken from the explicit pair terms");
+  if (r.choice("body_force.region") != "all")
+    r.fail("cells", "cells take the driving force on their volume, defined for body_force.region: all only");
+  if (r.choice("cell.interior") != "cytoplasm") return;
+  if (m.viscosity == fluid::ViscosityModel::artificial || m.viscosity == fluid::ViscosityModel::laminar_sps)
+    r.fail("cell.interior", "cytoplasm needs a laminar viscosity (methods.viscosity: monaghan_2005 or morris_1997): "
+                            "the cytoplasm's viscosity enters through it");
+  if (m.wall_model == fluid::WallModel::adami_2012)
+    r.fail("cell.interior", "cytoplasm works with dynamic or repulsive walls: the Adami wall state would average the "
+                            "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
+}
+
+}  // namespace
+
+template <int D>
+void check_cross_section_rules(const CaseReader& r, const Draft<D>& d) {
+  constexpr std::array<Rule<D>, 5> rules{artificial_viscosity_needs_alpha<D>, implicit_viscosity_needs<D>,
+                                         wall_force_shape<D>, free_obstacles_fit<D>, cells_fit<D>};
+  for (const Rule<D> rule : rules) rule(r, d);
+}
+
+template void check_cross_section_rules<2>(const CaseReader&, const Draft<2>&);
+template void check_cross_section_rules<3>(const CaseReader&, const Draft<3>&);
+
+}  // namespace hemosph::app::scene
