@@ -23,13 +23,18 @@ template <int D>
 std::size_t field_bytes(const fluid::ParticleSet<D>& p) {
   std::size_t bytes = 0;
   for (const auto* f : p.registry.fields())
-    if (f->active()) bytes += f->size() * static_cast<std::size_t>(f->components()) *
-                              (f->element_type() == fluid::ElementType::f64 ? 8 : f->element_type() == fluid::ElementType::u8 ? 1 : 4);
+    if (f->active())
+      bytes += f->size() * static_cast<std::size_t>(f->components()) *
+               (f->element_type() == fluid::ElementType::f64  ? 8
+                : f->element_type() == fluid::ElementType::u8 ? 1
+                                                              : 4);
   return bytes;
 }
 
 std::string human_bytes(double b) {
-  return b > 1e9 ? fmt::format("{:.2f} GB", b / 1e9) : b > 1e6 ? fmt::format("{:.1f} MB", b / 1e6) : fmt::format("{:.0f} kB", b / 1e3);
+  return b > 1e9   ? fmt::format("{:.2f} GB", b / 1e9)
+         : b > 1e6 ? fmt::format("{:.1f} MB", b / 1e6)
+                   : fmt::format("{:.0f} kB", b / 1e3);
 }
 
 std::string human_time(double s) {
@@ -84,11 +89,13 @@ class CheckReport {
     if constexpr (D == 3) {
       if (S_.cells) {
         const auto& cells = *S_.cells->markers;
-        o_ << fmt::format("cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
-                          cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
+        o_ << fmt::format(
+            "cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
+            cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
       }
     }
-    const double bytes = static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
+    const double bytes =
+        static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
     o_ << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
                       human_bytes(bytes), bytes / static_cast<double>(n));
     o_ << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
@@ -106,7 +113,8 @@ class CheckReport {
     for (std::size_t i = 0; i < S_.solver->particles().n_real; ++i)
       if (S_.solver->particles().is_fluid(i))
         nu_max = std::max(nu_max, S_.solver->particles().viscosity[i] / S_.solver->particles().density[i]);
-    L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f, m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
+    L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f,
+                                 m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
     struct Row {
       const char* name;
       std::string formula;
@@ -115,11 +123,13 @@ class CheckReport {
     std::vector<Row> rows = {
         {"acoustic", fmt::format("{:g} h / (c0 + U)", m_.cfl_acoustic), L_.acoustic},
         {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m_.cfl_force, f), L_.force},
-        {"viscous", m_.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m_.cfl_viscous,
-                                                       m_.cfl_viscous * m_.h * m_.h / nu_max)
-                                         : m_.viscosity == fluid::ViscosityModel::monaghan_2005
-                                               ? fmt::format("{:g} h^2 / ({:g} nu), central form", m_.cfl_viscous, fluid::viscous_stiffness(m_.viscosity, D))
-                                               : fmt::format("{:g} h^2 / nu", m_.cfl_viscous),
+        {"viscous",
+         m_.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m_.cfl_viscous,
+                                             m_.cfl_viscous * m_.h * m_.h / nu_max)
+         : m_.viscosity == fluid::ViscosityModel::monaghan_2005
+             ? fmt::format("{:g} h^2 / ({:g} nu), central form", m_.cfl_viscous,
+                           fluid::viscous_stiffness(m_.viscosity, D))
+             : fmt::format("{:g} h^2 / nu", m_.cfl_viscous),
          L_.viscous},
     };
     if (std::isfinite(L_.cap)) rows.push_back({"max_step", "time.max_step", L_.cap});
@@ -131,15 +141,15 @@ class CheckReport {
     o_ << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";
     for (const auto& row : rows)
       o_ << fmt::format("  {:<9} {:<48} {}{}\n", row.name, row.formula,
-                       std::isfinite(row.value) ? fmt::format("{:.4g} s", row.value) : std::string("none"),
-                       row.value == dt ? "   <- dominates" : "");
+                        std::isfinite(row.value) ? fmt::format("{:.4g} s", row.value) : std::string("none"),
+                        row.value == dt ? "   <- dominates" : "");
     std::vector<double> finite;
     for (const auto& row : rows)
       if (std::isfinite(row.value)) finite.push_back(row.value);
     std::sort(finite.begin(), finite.end());
     if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
-      warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}", dominant,
-                       finite[1] / finite[0],
+      warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}",
+                       dominant, finite[1] / finite[0],
                        dominant == "viscous"    ? " (implicit viscosity or a larger spacing would lift it)"
                        : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
                        : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
@@ -152,49 +162,61 @@ class CheckReport {
     const double evals = m_.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
     o_ << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S_.run.end_time, steps, evals);
     o_ << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
-                     human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps_);
+                      human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps_);
     if (m_.body_force.periodic()) {
       const double T = m_.body_force.period, per_period = std::ceil(T / dt), K = S_.run.time_compression;
-      o_ << fmt::format("one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S_.run.physical_period,
-                       K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
-                       human_time(per_period * per_step),
-                       S_.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S_.run.end_time / T) : "");
+      o_ << fmt::format(
+          "one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S_.run.physical_period,
+          K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
+          human_time(per_period * per_step),
+          S_.run.end_time < T ? fmt::format("; this run covers {:.3g} % of it", 100.0 * S_.run.end_time / T) : "");
       if (per_period * per_step > 7200.0)
-        warn(fmt::format("a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
-                         "(quasi-steady flow), or lift the limit",
-                         T, L_.viscous <= 1.01 * dt ? "viscous" : L_.dominant(), human_time(per_period * per_step)));
-  }
-
+        warn(fmt::format(
+            "a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
+            "(quasi-steady flow), or lift the limit",
+            T, L_.viscous <= 1.01 * dt ? "viscous" : L_.dominant(), human_time(per_period * per_step)));
+    }
   }
 
   // Time compression of the pulse: the largest factors for 1 % and 5 % error (time_compression.hpp).
   void compression() {
     const FlowScales& sc = S_.scales;
     const double R_conduit = S_.layout.vessel ? S_.layout.vessel->radius : 0.5 * S_.layout.gap;
-    if (m_.body_force.periodic() && S_.layout.conduit != Conduit::none && R_conduit > 0.0 && sc.kinematic_viscosity > 0.0) {
+    if (m_.body_force.periodic() && S_.layout.conduit != Conduit::none && R_conduit > 0.0 &&
+        sc.kinematic_viscosity > 0.0) {
       const auto g = S_.layout.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
-      const double alpha = R_conduit * std::sqrt(2.0 * std::numbers::pi / S_.run.physical_period / sc.kinematic_viscosity);
+      const double alpha =
+          R_conduit * std::sqrt(2.0 * std::numbers::pi / S_.run.physical_period / sc.kinematic_viscosity);
       std::vector<double> samples(256);
       const fluid::Vec<D> dir = m_.body_force.tabulated() ? m_.body_force.direction : fluid::Vec<D>::Unit(0);
       for (std::size_t k = 0; k < samples.size(); ++k)
-        samples[k] = m_.body_force.shape(m_.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size())).dot(dir);
+        samples[k] =
+            m_.body_force.shape(m_.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size()))
+                .dot(dir);
       const auto w = compression::waveform_from_samples(samples);
-      const double k1 = compression::largest_factor(g, alpha, w, 0.01), k5 = compression::largest_factor(g, alpha, w, 0.05);
-      o_ << fmt::format("time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n", alpha);
-      o_ << fmt::format("  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
-                       alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
+      const double k1 = compression::largest_factor(g, alpha, w, 0.01),
+                   k5 = compression::largest_factor(g, alpha, w, 0.05);
+      o_ << fmt::format(
+          "time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n",
+          alpha);
+      o_ << fmt::format(
+          "  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
+          alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
       const double bound = r_.quantity("body_force.max_compressed_womersley");
-      o_ << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound, std::pow(bound / alpha, 2));
-      o_ << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, time_compression.hpp)\n";
+      o_ << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound,
+                        std::pow(bound / alpha, 2));
+      o_ << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, "
+            "time_compression.hpp)\n";
       const double K = S_.run.time_compression;
       if (K != 1.0) {
         const auto e = compression::compression_error(g, alpha, w, K);
-        o_ << fmt::format("  this case: K = {:g}, predicted error flow rate {:.3g} %, wall shear {:.3g} %, profile {:.3g} %\n", K,
-                         100.0 * e.flow_rate, 100.0 * e.wall_shear, 100.0 * e.profile);
-        if (e.max() > 0.05) warn(fmt::format("time compression {:g} costs {:.3g} % error (over 5 %)", K, 100.0 * e.max()));
+        o_ << fmt::format(
+            "  this case: K = {:g}, predicted error flow rate {:.3g} %, wall shear {:.3g} %, profile {:.3g} %\n", K,
+            100.0 * e.flow_rate, 100.0 * e.wall_shear, 100.0 * e.profile);
+        if (e.max() > 0.05)
+          warn(fmt::format("time compression {:g} costs {:.3g} % error (over 5 %)", K, 100.0 * e.max()));
       }
-  }
-
+    }
   }
 
   void numbers() {
@@ -202,21 +224,24 @@ class CheckReport {
     const double nu = sc.kinematic_viscosity;
     o_ << "dimensionless numbers:\n";
     o_ << fmt::format("  velocity scale U = {:.4g} m/s ({}), length L = {:.4g} m\n", sc.velocity,
-                     sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
+                      sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
     if (nu > 0) o_ << fmt::format("  Reynolds U L / nu = {:.4g}\n", sc.velocity * sc.length / nu);
     o_ << fmt::format("  Mach U / c0 = {:.3g}\n", sc.velocity / m_.c0);
     if (m_.body_force.periodic()) {
       const double omega = 2.0 * std::numbers::pi / m_.body_force.period;
-      if (nu > 0) o_ << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n", 0.5 * sc.length * std::sqrt(omega / nu), m_.body_force.period);
-  }
-  const double g = m_.gravity.norm();
-  const double bound = 10.0 * std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
-  if (m_.c0 < bound * (1 - 1e-12))
-    warn(fmt::format("sound speed c0 = {:.4g} m/s breaks Eq. 3-19, c0 >= 10 max(U, sqrt(2 g H)) = {:.4g} m/s: "
-                     "density errors above 1 %",
-                     m_.c0, bound));
-  else
-    o_ << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m_.c0, bound);
+      if (nu > 0)
+        o_ << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n",
+                          0.5 * sc.length * std::sqrt(omega / nu), m_.body_force.period);
+    }
+    const double g = m_.gravity.norm();
+    const double bound = 10.0 * std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
+    if (m_.c0 < bound * (1 - 1e-12))
+      warn(
+          fmt::format("sound speed c0 = {:.4g} m/s breaks Eq. 3-19, c0 >= 10 max(U, sqrt(2 g H)) = {:.4g} m/s: "
+                      "density errors above 1 %",
+                      m_.c0, bound));
+    else
+      o_ << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m_.c0, bound);
   }
 
   const CaseReader& r_;

@@ -38,7 +38,8 @@ class FlowExperiment final : public Experiment {
 };
 
 // The experiments without a fluid scene: their drivers read the case when they run.
-template <RunOutcome (*Run)(const CaseReader&, const std::string&, std::ostream&), int (*Check)(const CaseReader&, std::ostream&)>
+template <RunOutcome (*Run)(const CaseReader&, const std::string&, std::ostream&),
+          int (*Check)(const CaseReader&, std::ostream&)>
 class DriverExperiment final : public Experiment {
  public:
   explicit DriverExperiment(const CaseReader& r) : Experiment(case_name(r)), reader_(r) {}
@@ -85,8 +86,8 @@ std::unique_ptr<Experiment> make_experiment(const CaseReader& r) {
       const std::string type = r.choice("validation.type");
       const auto allowed = validation_type_names(kind.name);
       if (std::find(allowed.begin(), allowed.end(), type) == allowed.end())
-        r.fail("validation.type", fmt::format("{} is not a validation of a {} case (this kind of case validates as {})", type,
-                                              kind.name, fmt::join(allowed, ", ")));
+        r.fail("validation.type", fmt::format("{} is not a validation of a {} case (this kind of case validates as {})",
+                                              type, kind.name, fmt::join(allowed, ", ")));
     }
     return kind.make(r);
   }

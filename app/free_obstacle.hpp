@@ -21,8 +21,8 @@ namespace hemosph::app {
 // A free obstacle: a Bullet rigid body whose markers are the obstacle's shell of wall particles,
 // held in the body frame (offsets from the centre by the nearest periodic image).
 template <int D>
-inline int add_free_obstacle(const CaseReader& r, Scene<D>& S, const bodies::Wall<D>& w, std::size_t k, const fluid::Model<D>& m,
-                      double mu, double volume) {
+inline int add_free_obstacle(const CaseReader& r, Scene<D>& S, const bodies::Wall<D>& w, std::size_t k,
+                             const fluid::Model<D>& m, double mu, double volume) {
   const std::string base = fmt::format("obstacles[{}]", k);
   const fluid::Vec<D> c = to_vec<D>(r.vector(base + ".center"));
   const double R = r.quantity(base + ".radius"), rho = r.quantity(base + ".density");
@@ -31,7 +31,8 @@ inline int add_free_obstacle(const CaseReader& r, Scene<D>& S, const bodies::Wal
   for (const auto& q : w.particles) {
     fluid::Vec<D> d = q.position - c;
     for (int a = 0; a < D; ++a)
-      if (dom.periodic[static_cast<std::size_t>(a)]) d[a] -= (dom.hi[a] - dom.lo[a]) * std::round(d[a] / (dom.hi[a] - dom.lo[a]));
+      if (dom.periodic[static_cast<std::size_t>(a)])
+        d[a] -= (dom.hi[a] - dom.lo[a]) * std::round(d[a] / (dom.hi[a] - dom.lo[a]));
     local.push_back({d, q.normal, q.depth});
     placed.push_back({q.position, q.normal, q.depth});
   }
@@ -53,8 +54,8 @@ inline int add_free_obstacle(const CaseReader& r, Scene<D>& S, const bodies::Wal
     return applied + displaced * solver->model().body_force.at(t);
   };
   auto body = std::make_unique<coupling::RigidBodyMarkers<D>>(w.name, spec, std::move(local), external);
-  S.notes.push_back(fmt::format("{}: free rigid body (Bullet), {} markers, mass {:.4g} kg{}, density ratio {:.3g}", w.name,
-                                w.particles.size(), spec.mass, D == 2 ? "/m" : "", rho / m.rho0));
+  S.notes.push_back(fmt::format("{}: free rigid body (Bullet), {} markers, mass {:.4g} kg{}, density ratio {:.3g}",
+                                w.name, w.particles.size(), spec.mass, D == 2 ? "/m" : "", rho / m.rho0));
   return S.coupling.add_body(std::move(body), placed, S.solver->particles(), m.rho0, mu, volume);
 }
 

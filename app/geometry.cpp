@@ -35,9 +35,10 @@ void require_affordable(const CaseReader& r, double estimate) {
   const double cap = static_cast<double>(r.integer("particles.max_count"));
   if (estimate > cap)
     r.fail("particles.spacing",
-           fmt::format("makes about {:.3g} particles, more than particles.max_count = {:.3g} (about {:.3g} GB of memory at "
-                       "~700 bytes each); coarsen the spacing, or raise particles.max_count if you mean it",
-                       estimate, cap, estimate * 700.0 / 1e9));
+           fmt::format(
+               "makes about {:.3g} particles, more than particles.max_count = {:.3g} (about {:.3g} GB of memory at "
+               "~700 bytes each); coarsen the spacing, or raise particles.max_count if you mean it",
+               estimate, cap, estimate * 700.0 / 1e9));
 }
 
 // Obstacles (discs or spheres) of boundary particles on the fluid lattice: lattice points inside an
@@ -67,7 +68,8 @@ fluid::Vec<D> periodic_offset(const fluid::Domain<D>& dom, fluid::Vec<D> d) {
 // spacing or two would be sealed by the boundary particles' kernel).
 template <int D>
 std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const fluid::Domain<D>& dom, double R, double gap,
-                                                 double solid_fraction, const fluid::Vec<D>& lo, const fluid::Vec<D>& hi) {
+                                                 double solid_fraction, const fluid::Vec<D>& lo,
+                                                 const fluid::Vec<D>& hi) {
   double box = 1.0;
   for (int a = 0; a < D; ++a) box *= hi[a] - lo[a];
   const double grain = D == 2 ? M_PI * R * R : 4.0 / 3.0 * M_PI * R * R * R;
@@ -154,7 +156,8 @@ double matrix_grain_radius(const CaseReader& r) {
     return r.quantity("porous_matrix.grain_radius");
   }
   if (r.has("porous_matrix.grain_radius"))
-    r.fail("porous_matrix.grain_radius", "give either grain_radius or target_permeability (which sets the radius), not both");
+    r.fail("porous_matrix.grain_radius",
+           "give either grain_radius or target_permeability (which sets the radius), not both");
   const double eps = r.quantity("porous_matrix.porosity");
   const double k = r.optional_quantity("porous_matrix.permeability_factor")
                        .value_or(eps * eps * eps / (180.0 * (1.0 - eps) * (1.0 - eps)));  // Kozeny-Carman
@@ -188,10 +191,12 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
     if (o.R < 2.0 * dp) r.fail(base + ".radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
     for (int a = 0; a < D; ++a)
       if (!dom.periodic[static_cast<std::size_t>(a)] && (o.c[a] - o.R < dom.lo[a] || o.c[a] + o.R > dom.hi[a]))
-        r.fail(base + ".radius", fmt::format("reaches outside the domain along the non-periodic axis {}", axis_name(a)));
+        r.fail(base + ".radius",
+               fmt::format("reaches outside the domain along the non-periodic axis {}", axis_name(a)));
     for (const auto& other : grains)
       if (offset(o.c - other.c).norm() < o.R + other.R + 2.0 * dp)
-        r.fail(base + ".center", "overlaps (or nearly touches) an earlier obstacle: keep at least 2 spacings between them");
+        r.fail(base + ".center",
+               "overlaps (or nearly touches) an earlier obstacle: keep at least 2 spacings between them");
     bodies::Wall<D> wall;
     wall.name = r.optional_text(base + ".name").value_or(fmt::format("obstacle_{}", k));
     g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
@@ -200,14 +205,18 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
   }
   if (r.has("porous_matrix")) {
     const double R = matrix_grain_radius(r);
-    if (R < 2.0 * dp) r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+    if (R < 2.0 * dp)
+      r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
     const double gap = r.optional_quantity("porous_matrix.gap").value_or(4.0 * dp);
     if (gap < 2.0 * dp)
-      r.fail("porous_matrix.gap", fmt::format("({:g} m) is under 2 particle spacings: the boundary particles would seal "
-                                              "the pore throats",
-                                              gap));
-    const fluid::Vec<D> lo = r.has("porous_matrix.region.min") ? to_vec<D>(r.vector("porous_matrix.region.min")) : dom.lo;
-    const fluid::Vec<D> hi = r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
+      r.fail("porous_matrix.gap",
+             fmt::format("({:g} m) is under 2 particle spacings: the boundary particles would seal "
+                         "the pore throats",
+                         gap));
+    const fluid::Vec<D> lo =
+        r.has("porous_matrix.region.min") ? to_vec<D>(r.vector("porous_matrix.region.min")) : dom.lo;
+    const fluid::Vec<D> hi =
+        r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
     const double phi = r.quantity("porous_matrix.porosity");
     const int wall = static_cast<int>(g.walls.size());
     const auto needle = read_needle<D>(r, "solute");
@@ -264,7 +273,8 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
       const auto it = bins.find(q);
       if (it != bins.end())
         for (int k : it->second)
-          if (periodic_offset<D>(dom, x - grains[static_cast<std::size_t>(k)].c).norm() < grains[static_cast<std::size_t>(k)].R)
+          if (periodic_offset<D>(dom, x - grains[static_cast<std::size_t>(k)].c).norm() <
+              grains[static_cast<std::size_t>(k)].R)
             return k;
       int a = 0;
       for (; a < D; ++a) {
@@ -328,8 +338,8 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     if (face.axis >= D) r.fail(base + ".side", fmt::format("'{}' does not exist in {}D", side, D));
     if (!sides.insert(side).second) r.fail(base + ".side", "a wall on '" + side + "' is already listed");
     if (domain.periodic[static_cast<std::size_t>(face.axis)])
-      r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic", side,
-                                         axis_name(face.axis)));
+      r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic",
+                                         side, axis_name(face.axis)));
     wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
     if (wall.velocity[face.axis] != 0.0)
       r.fail(base + ".velocity", "has a component normal to the wall; a wall can only slide along itself");
@@ -340,7 +350,8 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     g.walls.push_back(std::move(wall));
   }
   for (int a = 0; a < D; ++a) {
-    const bool both = sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max");
+    const bool both =
+        sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max");
     if (both) g.gap = std::min(g.gap, domain.hi[a] - domain.lo[a]);
     const bool upper_wall = sides.count(std::string(axis_name(a)) + "_max") > 0;
     if (!domain.periodic[static_cast<std::size_t>(a)] && !upper_wall) continue;
@@ -348,8 +359,9 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
                   fmt::format("the domain length along {} (periodic or walled on both sides)", axis_name(a)).c_str(),
                   domain.hi[a] - domain.lo[a], dp);
     if (domain.periodic[static_cast<std::size_t>(a)] && domain.hi[a] - domain.lo[a] < support)
-      r.fail("domain.max", fmt::format("the periodic length along {} ({:g} m) is shorter than the kernel support {:g} m",
-                                       axis_name(a), domain.hi[a] - domain.lo[a], support));
+      r.fail("domain.max",
+             fmt::format("the periodic length along {} ({:g} m) is shorter than the kernel support {:g} m",
+                         axis_name(a), domain.hi[a] - domain.lo[a], support));
   }
   if (std::isfinite(g.gap)) g.conduit = Conduit::channel;
   bodies::fill_box_walls<D>(g.walls, faces, domain.lo, domain.hi, domain.periodic, dp, layers);
@@ -388,8 +400,7 @@ Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int 
     int given = 0;
     for (const char* k : {"vessel.stenosis.area_reduction", "vessel.stenosis.diameter_reduction", "vessel.stenosis.s0"})
       given += r.has(k) ? 1 : 0;
-    if (given != 1)
-      r.fail("vessel.stenosis", "give exactly one of area_reduction, diameter_reduction or s0");
+    if (given != 1) r.fail("vessel.stenosis", "give exactly one of area_reduction, diameter_reduction or s0");
     if (auto a = r.optional_quantity("vessel.stenosis.area_reduction"))
       // The cross-section is the width of a channel and the disc of a tube: 1 - 2 s0 = (1 - a) or sqrt(1 - a).
       v.s0 = 0.5 * (1.0 - (D == 2 ? 1.0 - *a : std::sqrt(1.0 - *a)));
@@ -400,9 +411,11 @@ Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int 
     v.stenosis_length = r.optional_quantity("vessel.stenosis.length").value_or(4.0 * v.radius);
     v.center = r.optional_quantity("vessel.stenosis.center").value_or(0.5 * v.length);
     if (v.stenosis_length > v.length)
-      r.fail("vessel.stenosis.length", fmt::format("({:g} m) exceeds the vessel length {:g} m", v.stenosis_length, v.length));
+      r.fail("vessel.stenosis.length",
+             fmt::format("({:g} m) exceeds the vessel length {:g} m", v.stenosis_length, v.length));
     if (v.throat_radius() < 2.0 * dp)
-      r.fail("vessel.stenosis", fmt::format("leaves a throat radius of {:g} m, under 2 particle spacings", v.throat_radius()));
+      r.fail("vessel.stenosis",
+             fmt::format("leaves a throat radius of {:g} m, under 2 particle spacings", v.throat_radius()));
   }
   g.vessel = v;
   g.conduit = D == 2 ? Conduit::channel : Conduit::pipe;
@@ -437,7 +450,8 @@ std::optional<double> Geometry<D>::peak_speed(double force, double nu) const {
   double resistance = 0.0;
   for (int k = 0; k < n; ++k) {
     const double R = v.R((k + 0.5) * v.length / n);
-    resistance += (conduit == Conduit::channel ? 1.5 * nu / (R * R * R) : 8.0 * nu / (M_PI * R * R * R * R)) * v.length / n;
+    resistance +=
+        (conduit == Conduit::channel ? 1.5 * nu / (R * R * R) : 8.0 * nu / (M_PI * R * R * R * R)) * v.length / n;
   }
   const double flux = force * v.length / resistance, Rt = v.throat_radius();
   return conduit == Conduit::channel ? 1.5 * flux / (2.0 * Rt) : 2.0 * flux / (M_PI * Rt * Rt);

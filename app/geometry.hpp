@@ -30,7 +30,7 @@ struct Geometry {
   double gap = std::numeric_limits<double>::infinity();  // distance between opposite walls
   Conduit conduit = Conduit::none;
   std::optional<bodies::VesselProfile> vessel;
-  double solid_volume = 0.0;  // of the obstacles and matrix grains (area in 2D)
+  double solid_volume = 0.0;        // of the obstacles and matrix grains (area in 2D)
   std::vector<int> obstacle_walls;  // walls that are obstacles or the porous matrix
   std::size_t matrix_grains = 0;
 

@@ -3,8 +3,8 @@
 // validation row failed; 2 bad input (case file, options, a referenced file); 3 the run stopped
 // early (blow-up, step limit); 4 an output could not be written (or a checkpoint read); 5
 // interrupted by SIGINT/SIGTERM (checkpoint written: continue with --restart); 6 an internal error.
-#include <CLI/CLI.hpp>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <iostream>
@@ -48,14 +48,16 @@ void define_cli(CLI::App& cli, Command& c) {
   c.run = cli.add_subcommand("run", "Run a case");
   add_case_options(c.run, c);
   c.run->add_option("--out", c.out_dir, "Output folder (default: runs/<case name>)");
-  c.run->add_option("--restart", c.restart,
-                    "Continue from a checkpoint (DIR/checkpoint.h5 of this case's run; its folder is the default --out)");
+  c.run->add_option(
+      "--restart", c.restart,
+      "Continue from a checkpoint (DIR/checkpoint.h5 of this case's run; its folder is the default --out)");
   c.check = cli.add_subcommand("check", "Validate a case and estimate its cost without running it");
   add_case_options(c.check, c);
   c.validate = cli.add_subcommand("validate", "Run the validation cases and print the table");
   c.validate->add_flag("--full", c.full, "Full-resolution variants (long); default: the quick variants");
-  c.validate->add_option("--cases", c.folders,
-                         "Folder of validation cases, repeatable (default: cases/validation, cases/cells, cases/porous)");
+  c.validate->add_option(
+      "--cases", c.folders,
+      "Folder of validation cases, repeatable (default: cases/validation, cases/cells, cases/porous)");
   c.validate->add_option("--out", c.out_dir, "Output folder (default: runs/validate)");
   c.validate->add_option("--threads", c.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   c.schema = cli.add_subcommand("schema", "Print the case-file reference (docs/cases.md)");
@@ -118,7 +120,8 @@ int main(int argc, char** argv) {
     return code(ExitStatus::internal);
   } catch (const std::exception& e) {
     const ExitStatus status = exit_status_of(e);
-    std::cerr << "error: " << (status == ExitStatus::internal ? "internal error (please report it with the case file): " : "")
+    std::cerr << "error: "
+              << (status == ExitStatus::internal ? "internal error (please report it with the case file): " : "")
               << e.what() << "\n";
     return code(status);
   }

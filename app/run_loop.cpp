@@ -59,7 +59,8 @@ struct SignalScope {
 std::string hms(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
-  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60) : fmt::format("{}:{:02d}", s / 60, s % 60);
+  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
+                   : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
 template <int D>
@@ -86,7 +87,6 @@ nlohmann::json parameters_json(const Scene<D>& s) {
   }
   return j;
 }
-
 
 // One run of a scene: its schedule, its observers and its outcome.
 template <int D>
@@ -144,11 +144,13 @@ template <int D>
 void RunLoop<D>::restore(typename fluid::Solver<D>::Grid& grid) {
   if (opt_.restart.empty()) return;
   if (s_.monitor)
-    throw InputError("validation cases cannot be restarted (their monitors accumulate over the whole run); run the case again");
+    throw InputError(
+        "validation cases cannot be restarted (their monitors accumulate over the whole run); run the case again");
   resumed_ = read_checkpoint(opt_.restart, s_, grid);
   k_out_ = resumed_->k_out, k_probe_ = resumed_->k_probe, next_extra_ = resumed_->next_extra;
   step_.dt = resumed_->last_dt, last_probe_ = resumed_->last_probe, last_frame_ = resumed_->last_frame;
-  log_ << fmt::format("note: continuing from {} at t = {:.6g} s, step {}\n", opt_.restart, solver_.time(), solver_.step_count());
+  log_ << fmt::format("note: continuing from {} at t = {:.6g} s, step {}\n", opt_.restart, solver_.time(),
+                      solver_.step_count());
 }
 
 template <int D>
@@ -198,10 +200,11 @@ double RunLoop<D>::next_step_limit(std::string& dominant) {
   if (first_limit_ == 0.0) first_limit_ = limit;
   if (limit < s_.run.dt_floor * first_limit_)
     throw fluid::SimulationError(
-        fmt::format("the time step collapsed: the {} limit is {:.3g} s, below checks.dt_floor = {:g} of the first step's "
-                    "{:.3g} s (likely cause: an instability growing velocities or accelerations without bound; the "
-                    "state written last is the last good one)",
-                    dominant, limit, s_.run.dt_floor, first_limit_),
+        fmt::format(
+            "the time step collapsed: the {} limit is {:.3g} s, below checks.dt_floor = {:g} of the first step's "
+            "{:.3g} s (likely cause: an instability growing velocities or accelerations without bound; the "
+            "state written last is the last good one)",
+            dominant, limit, s_.run.dt_floor, first_limit_),
         solver_.time(), solver_.step_count());
   return limit;
 }
@@ -228,7 +231,8 @@ template <int D>
 bool RunLoop<D>::stop_requested(RunOutcome& out) {
   namespace fs = std::filesystem;
   if (s_.run.max_steps > 0 && solver_.step_count() >= static_cast<std::uint64_t>(s_.run.max_steps)) {
-    out.error = fmt::format("stopped after time.max_steps = {} steps at t = {:.6g} s", s_.run.max_steps, solver_.time());
+    out.error =
+        fmt::format("stopped after time.max_steps = {} steps at t = {:.6g} s", s_.run.max_steps, solver_.time());
     return true;
   }
   if (const int sig = g_signal.load(); sig != 0) {
@@ -270,11 +274,12 @@ void RunLoop<D>::progress(bool final_line) {
   const double eta = t > 0 ? wall * (T - t) / t : std::nan("");
   const std::string krylov =
       solver_.model().implicit_viscosity
-          ? fmt::format("  {} {} it/step", solver_.implicit_viscosity().symmetric() ? "CG" : "BiCGSTAB", solver_.last_step_iterations())
+          ? fmt::format("  {} {} it/step", solver_.implicit_viscosity().symmetric() ? "CG" : "BiCGSTAB",
+                        solver_.last_step_iterations())
           : "";
-  const std::string line = fmt::format("[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({}){}  {:.3g} particle-steps/s  ETA {}",
-                                       s_.run.name, t, T, 100.0 * t / T, solver_.step_count(), step_.dt, step_.limit, krylov,
-                                       rate, hms(eta));
+  const std::string line = fmt::format(
+      "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({}){}  {:.3g} particle-steps/s  ETA {}",
+      s_.run.name, t, T, 100.0 * t / T, solver_.step_count(), step_.dt, step_.limit, krylov, rate, hms(eta));
   log_ << (tty ? "\r" + line + "   " : line) << (final_line || !tty ? "\n" : "") << std::flush;
 }
 
@@ -315,7 +320,7 @@ RunOutcome RunLoop<D>::run() {
     out.failure = exit_status_of(e);
     const char* what = out.failure == ExitStatus::output_failed ? "an output could not be written"
                        : out.failure == ExitStatus::bad_input   ? "bad input"
-                                                                : "internal error (please report it with the case file)";
+                                                              : "internal error (please report it with the case file)";
     out.error = fmt::format("run stopped at t = {:.6g} s, step {}: {}: {}; everything written before stays",
                             solver_.time(), solver_.step_count(), what, e.what());
   }
@@ -339,19 +344,26 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   j["threads"] = omp_get_max_threads();
   j["particles"] = solver_.particles().n_real;
   j["particle_steps_per_second"] = out.particle_steps_per_second;
-  j["pair_interactions_per_second"] = static_cast<double>(solver_.pair_interactions()) / std::max(out.wall_seconds, 1e-9);
+  j["pair_interactions_per_second"] =
+      static_cast<double>(solver_.pair_interactions()) / std::max(out.wall_seconds, 1e-9);
   const auto& st = solver_.stage_seconds();
-  j["stage_seconds"] = {{"neighbours", st.neighbours}, {"rates", st.rates}, {"integrate", st.integrate}, {"implicit_viscosity", st.implicit}};
+  j["stage_seconds"] = {{"neighbours", st.neighbours},
+                        {"rates", st.rates},
+                        {"integrate", st.integrate},
+                        {"implicit_viscosity", st.implicit}};
   if (solver_.model().implicit_viscosity)
-    j["implicit_viscosity"] = {{"solver", solver_.implicit_viscosity().symmetric() ? "conjugate gradient" : "BiCGSTAB"},
-                               {"tolerance", solver_.model().implicit_tolerance},
-                               {"iterations_total", solver_.total_iterations()},
-                               {"iterations_per_step", out.steps > 0 ? static_cast<double>(solver_.total_iterations()) / out.steps : 0.0}};
+    j["implicit_viscosity"] = {
+        {"solver", solver_.implicit_viscosity().symmetric() ? "conjugate gradient" : "BiCGSTAB"},
+        {"tolerance", solver_.model().implicit_tolerance},
+        {"iterations_total", solver_.total_iterations()},
+        {"iterations_per_step", out.steps > 0 ? static_cast<double>(solver_.total_iterations()) / out.steps : 0.0}};
   for (const auto& o : observers_)
     if (auto part = o->summary()) j[o->name()] = *part;
   if (s_.monitor)
-    j["validation"] = {{"type", s_.validation->type}, {"reference_file", s_.validation->reference},
-                       {"rows", metric_rows_json(out.metrics)}, {"pass", out.validation_passed()}};
+    j["validation"] = {{"type", s_.validation->type},
+                       {"reference_file", s_.validation->reference},
+                       {"rows", metric_rows_json(out.metrics)},
+                       {"pass", out.validation_passed()}};
   return j;
 }
 
@@ -363,14 +375,19 @@ void RunLoop<D>::close_paragraph(const RunOutcome& out) const {
   log_ << fmt::format(
       "\n{} {} {} steps to t = {:.6g} s in {} wall ({:.3g} particle-steps/s, {} particles: {} fluid, {} boundary, "
       "{} threads). Output in {}: {}probes.csv, summary.json.{}\n",
-      s_.run.name, out.completed ? "completed" : out.interrupted ? "INTERRUPTED after" : "STOPPED after", out.steps,
-      out.simulated_time, hms(out.wall_seconds), out.particle_steps_per_second, solver_.particles().n_real,
+      s_.run.name,
+      out.completed     ? "completed"
+      : out.interrupted ? "INTERRUPTED after"
+                        : "STOPPED after",
+      out.steps, out.simulated_time, hms(out.wall_seconds), out.particle_steps_per_second, solver_.particles().n_real,
       s_.layout.fluid_count, s_.layout.boundary_count, omp_get_max_threads(), opt_.out_dir, files,
       out.error.empty() ? "" : "\n" + out.error);
   for (const auto& o : observers_) o->report(log_);
   for (const auto& m : out.metrics)
     log_ << fmt::format("  {}: {:.4g} (tolerance {:g}) vs {} -> {}\n", m.metric, m.value, m.tolerance, m.reference,
-                        m.informational ? "info" : m.pass ? "pass" : "FAIL");
+                        m.informational ? "info"
+                        : m.pass        ? "pass"
+                                        : "FAIL");
 }
 
 template <int D>
@@ -393,14 +410,16 @@ std::vector<std::string> factors_above_stable(const fluid::Model<D>& m) {
   const char* scheme = m.integrator == fluid::IntegratorKind::verlet ? "Verlet" : "symplectic";
   std::vector<std::string> out;
   if (!m.implicit_viscosity && m.viscosity != fluid::ViscosityModel::artificial && m.cfl_viscous > stable.viscous)
-    out.push_back(fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme "
-                              "with explicit {} viscosity (docs/stability.md)",
-                              m.cfl_viscous, stable.viscous, scheme,
-                              m.viscosity == fluid::ViscosityModel::monaghan_2005 ? "central-form" : "Morris"));
+    out.push_back(
+        fmt::format("time.cfl_viscous = {:g} is above {:g}, the largest value measured stable for the {} scheme "
+                    "with explicit {} viscosity (docs/stability.md)",
+                    m.cfl_viscous, stable.viscous, scheme,
+                    m.viscosity == fluid::ViscosityModel::monaghan_2005 ? "central-form" : "Morris"));
   if (m.cfl_acoustic > stable.acoustic)
-    out.push_back(fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
-                              "(docs/stability.md)",
-                              m.cfl_acoustic, stable.acoustic, scheme));
+    out.push_back(
+        fmt::format("time.cfl_acoustic = {:g} is above {:g}, the largest value measured stable for the {} scheme "
+                    "(docs/stability.md)",
+                    m.cfl_acoustic, stable.acoustic, scheme));
   return out;
 }
 

@@ -18,7 +18,7 @@ namespace hemosph::app {
 struct RunOptions {
   std::string out_dir;
   std::string case_file;
-  bool progress = true;   // progress lines on the log stream
+  bool progress = true;         // progress lines on the log stream
   std::ostream* log = nullptr;  // default std::cerr
   std::string restart;          // a checkpoint to continue from (its run's own output folder)
   bool handle_signals = false;  // SIGINT/SIGTERM: finish the step, checkpoint, stop (the CLI sets it)

@@ -23,10 +23,10 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   scene::choose_sound_speed(r, d, S);  // c0 (Eq. 3-19 and its raises), the equation of state
   scene::read_methods(r, d);           // methods, porous medium, step factors
   scene::check_cross_section_rules(r, d);
-  scene::read_bodies(r, d, S);    // cells first: they displace fluid lattice points
-  scene::place_fluid(r, d, S);    // the solver, the fluid particles
-  scene::place_solute(r, d, S);   // the solute's start
-  scene::add_bodies(r, d, S);     // walls, obstacles, matrix, free bodies, the cells' markers
+  scene::read_bodies(r, d, S);   // cells first: they displace fluid lattice points
+  scene::place_fluid(r, d, S);   // the solver, the fluid particles
+  scene::place_solute(r, d, S);  // the solute's start
+  scene::add_bodies(r, d, S);    // walls, obstacles, matrix, free bodies, the cells' markers
   S.validation = scene::read_validation(r);
   if (S.validation) {
     // The monitor checks that the case fits its validation type: a misfit is an error of the case.

@@ -25,14 +25,14 @@ struct RunSettings {
   double output_interval = 0.0;
   double probe_interval = 0.0;
   bool snapshots = true;
-  long checkpoint_steps = 0;           // 0: by wall time only
+  long checkpoint_steps = 0;  // 0: by wall time only
   double checkpoint_wall_seconds = 1800.0;
   long max_steps = 0;
   double density_band = 0.2;
-  double dt_floor = 1e-4;  // of the first step's limit
+  double dt_floor = 1e-4;      // of the first step's limit
   double growth_factor = 1.3;  // per-step growth of the top speed that, sustained, stops the run
   int growth_steps = 6;
-  int axial_bins = 4;                        // vessel probes
+  int axial_bins = 4;  // vessel probes
   // Flow-rate target (vessels): flow rate at the mean forcing, and the controller's time constant.
   std::optional<double> target_flow_rate;
   double target_time_constant = 0.0;
@@ -60,8 +60,8 @@ struct ValidationSpec {
   std::optional<double> force_tolerance;
   std::optional<double> phase_tolerance;  // degrees
   std::optional<double> noise_tolerance;
-  std::string regime;  // rbc_shear: the expected regime, empty = report only
-  std::optional<double> permeability;  // brinkman_channel with a resolved matrix: its measured K
+  std::string regime;                     // rbc_shear: the expected regime, empty = report only
+  std::optional<double> permeability;     // brinkman_channel with a resolved matrix: its measured K
   std::optional<double> darcy_tolerance;  // ... and the tolerance of its core-against-Darcy row
 };
 
@@ -95,19 +95,19 @@ struct Obstacles {
 
 // The red blood cells of a 3D case (`cells`).
 struct CellsPart {
-  int body = -1;                                  // coupling body index
+  int body = -1;                                   // coupling body index
   const coupling::CellMarkers* markers = nullptr;  // owned by the coupling layer
-  std::vector<double> start_x;                    // each cell's centroid x at placement (m)
-  double shear_modulus = 0.0;                     // of the membranes as run (N/m, with cell.modulus_scale)
+  std::vector<double> start_x;                     // each cell's centroid x at placement (m)
+  double shear_modulus = 0.0;                      // of the membranes as run (N/m, with cell.modulus_scale)
   double modulus_scale = 1.0;
 };
 
 // The solute's start (`solute`): where it was put, and the needle's drug particles.
 struct SoluteStart {
   bool box = false;
-  std::vector<double> lo, hi;                  // the region of solute.initial (all fluid if !box)
-  double inside = 0.0, outside = 0.0;          // mol/m^3
-  std::vector<char> drug;                      // by particle id: started in the needle
+  std::vector<double> lo, hi;          // the region of solute.initial (all fluid if !box)
+  double inside = 0.0, outside = 0.0;  // mol/m^3
+  std::vector<char> drug;              // by particle id: started in the needle
   std::size_t drug_count = 0;
   std::optional<double> depth_plane, dose, effective;  // m, mol, mol/m^3
 };

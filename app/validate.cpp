@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <fmt/ranges.h>
@@ -51,8 +51,10 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   const RunOutcome o = experiment->run(opt);
   result.rows = o.metrics;
   result.wall_seconds = o.wall_seconds;
-  if (!o.completed) result.error = o.error;
-  else if (o.metrics.empty()) result.error = "the case has no validation block";
+  if (!o.completed)
+    result.error = o.error;
+  else if (o.metrics.empty())
+    result.error = "the case has no validation block";
   if (baseline && result.error.empty()) {
     if (!baseline->error.empty()) {
       result.error = "baseline " + baseline->case_name + ": " + baseline->error;
@@ -82,7 +84,8 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   return result;
 }
 
-bool validate_folder(const std::vector<std::string>& folders, bool full, const std::string& out_dir, std::ostream& out) {
+bool validate_folder(const std::vector<std::string>& folders, bool full, const std::string& out_dir,
+                     std::ostream& out) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
   for (const auto& folder : folders) {
@@ -105,7 +108,8 @@ bool validate_folder(const std::vector<std::string>& folders, bool full, const s
     }
   }
   if (files.empty()) {
-    out << "no validation cases (*.yaml with a validation block) in " << fmt::format("{}", fmt::join(folders, ", ")) << "\n";
+    out << "no validation cases (*.yaml with a validation block) in " << fmt::format("{}", fmt::join(folders, ", "))
+        << "\n";
     return false;
   }
   bool all = true;
@@ -132,7 +136,10 @@ bool validate_folder(const std::vector<std::string>& folders, bool full, const s
     for (std::size_t k = 0; k < r.rows.size(); ++k) {
       const auto& m = r.rows[k];
       out << fmt::format("{:<28} {:<58} {:>10.4g} {:<40} {:>9.3g} {:<5} {:>8}\n", k == 0 ? r.case_name : "", m.metric,
-                         m.value, m.reference, m.tolerance, m.informational ? "info" : m.pass ? "pass" : "FAIL",
+                         m.value, m.reference, m.tolerance,
+                         m.informational ? "info"
+                         : m.pass        ? "pass"
+                                         : "FAIL",
                          k == 0 ? fmt::format("{:.1f}", r.wall_seconds) : "");
       all = all && (m.pass || m.informational);
     }

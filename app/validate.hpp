@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `hemosph validate`: runs every validation case of the given folders (cases/validation and cases/cells by default) and prints the
-// table case | metric | value | reference | tolerance | pass | wall time. Without --full each case
-// runs its `validation.quick` variant (coarser, shorter), the one the test suite also runs.
+// `hemosph validate`: runs every validation case of the given folders (cases/validation and cases/cells by default) and
+// prints the table case | metric | value | reference | tolerance | pass | wall time. Without --full each case runs its
+// `validation.quick` variant (coarser, shorter), the one the test suite also runs.
 #pragma once
 #include <ostream>
 #include <string>
@@ -15,7 +15,7 @@ struct ValidationResult {
   std::string case_name;
   std::vector<MetricRow> rows;
   double wall_seconds = 0.0;
-  std::string error;  // a case that failed to run
+  std::string error;     // a case that failed to run
   bool skipped = false;  // a full-only case in a quick validation
 };
 

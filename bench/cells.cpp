@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   }
   const hb::MembraneModel model;
   fmt::print("one cell, one thread ({} steps, median of {}):\n", steps, repeats);
-  fmt::print("{:>9} {:>10} {:>12} {:>14} {:>16}\n", "vertices", "dt (us)", "ms/step", "us/node-step", "ms/step eta_m on");
+  fmt::print("{:>9} {:>10} {:>12} {:>14} {:>16}\n", "vertices", "dt (us)", "ms/step", "us/node-step",
+             "ms/step eta_m on");
   omp_set_num_threads(1);
   for (int f : {5, 7, 10, 14}) {
     const hb::MembraneMesh mesh = hb::make_evans_fung_mesh(f);
@@ -66,8 +67,8 @@ int main(int argc, char** argv) {
   }
 
   fmt::print("\npopulations of 492-vertex cells with contact (range 0.3 um), vessel R = 10 um, haematocrit 0.15:\n");
-  fmt::print("{:>6} {:>8} {:>12} {:>12} {:>10} {:>14} {:>28}\n", "cells", "threads", "ms/step", "ms/cell-step", "speed-up",
-             "contact pairs", "split gather/contact/cells %");
+  fmt::print("{:>6} {:>8} {:>12} {:>12} {:>10} {:>14} {:>28}\n", "cells", "threads", "ms/step", "ms/cell-step",
+             "speed-up", "contact pairs", "split gather/contact/cells %");
   const hb::MembraneMesh mesh = hb::make_evans_fung_mesh(7);
   for (int n : {20, 100}) {
     hb::Lumen lumen;
@@ -90,8 +91,9 @@ int main(int argc, char** argv) {
       const double g = after.gather - before.gather, c = after.contact - before.contact, w = after.cells - before.cells;
       const double sum = g + c + w;
       if (threads == 1) t1 = t;
-      fmt::print("{:>6} {:>8} {:>12.3f} {:>12.4f} {:>10.2f} {:>14} {:>12.0f}/{:.0f}/{:.0f}\n", pop.size(), threads, 1e3 * t / s,
-                 1e3 * t / s / pop.size(), t1 / t, pop.contact_pairs(), 100 * g / sum, 100 * c / sum, 100 * w / sum);
+      fmt::print("{:>6} {:>8} {:>12.3f} {:>12.4f} {:>10.2f} {:>14} {:>12.0f}/{:.0f}/{:.0f}\n", pop.size(), threads,
+                 1e3 * t / s, 1e3 * t / s / pop.size(), t1 / t, pop.contact_pairs(), 100 * g / sum, 100 * c / sum,
+                 100 * w / sum);
     }
   }
   // In the coupled solver the membrane sub-steps inside one fluid step with the fluid and contact

@@ -50,8 +50,10 @@ int main(int argc, char** argv) {
     return v[v.size() / 2];
   };
   const double F = median(fluid), C = median(coupling), B = median(bullet), T = F + C + B;
-  std::printf("coupled step, 1 cell (492 vertices, %d membrane sub-steps) + %zu particles, %d threads, median of %d x %d steps:\n",
-              substeps, particles, omp_get_max_threads(), repeats, steps);
+  std::printf(
+      "coupled step, 1 cell (492 vertices, %d membrane sub-steps) + %zu particles, %d threads, median of %d x %d "
+      "steps:\n",
+      substeps, particles, omp_get_max_threads(), repeats, steps);
   std::printf("  fluid    %8.3f ms  %5.1f %%\n", 1e3 * F, 100 * F / T);
   std::printf("  coupling %8.3f ms  %5.1f %%\n", 1e3 * C, 100 * C / T);
   std::printf("  bullet   %8.3f ms  %5.1f %%\n", 1e3 * B, 100 * B / T);

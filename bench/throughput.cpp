@@ -59,7 +59,10 @@ double peak_rss_bytes() {
 std::unique_ptr<app::Scene<3>> dam_break(double target_particles) {
   // The spacing divides the tank's 0.1 m lengths: dp = 0.1 m / k, k picked for the target count
   // (column 0.027 m^3 / dp^3 plus the five walls, 1.34 m^2 of four layers, 5.36 m^2 / dp^2).
-  auto count = [](int k) { const double dp = 0.1 / k; return 0.027 / (dp * dp * dp) + 5.36 / (dp * dp); };
+  auto count = [](int k) {
+    const double dp = 0.1 / k;
+    return 0.027 / (dp * dp * dp) + 5.36 / (dp * dp);
+  };
   int k = 1;
   while (std::abs(count(k + 1) - target_particles) < std::abs(count(k) - target_particles)) ++k;
   const double dp = 0.1 / k;
@@ -87,13 +90,18 @@ int main(int argc, char** argv) {
   std::string scene_name = "channel", csv_path;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--steps" && k + 1 < argc) steps = std::atoi(argv[++k]);
-    else if (a == "--repeats" && k + 1 < argc) repeats = std::atoi(argv[++k]);
-    else if (a == "--scene" && k + 1 < argc) scene_name = argv[++k];
-    else if (a == "--csv" && k + 1 < argc) csv_path = argv[++k];
+    if (a == "--steps" && k + 1 < argc)
+      steps = std::atoi(argv[++k]);
+    else if (a == "--repeats" && k + 1 < argc)
+      repeats = std::atoi(argv[++k]);
+    else if (a == "--scene" && k + 1 < argc)
+      scene_name = argv[++k];
+    else if (a == "--csv" && k + 1 < argc)
+      csv_path = argv[++k];
     else if (a == "--threads") {
       while (k + 1 < argc && argv[k + 1][0] != '-') threads.push_back(std::atoi(argv[++k]));
-    } else counts.push_back(std::atof(a.c_str()));
+    } else
+      counts.push_back(std::atof(a.c_str()));
   }
   if (counts.empty()) counts = {25000, 100000};
   if (threads.empty()) threads = {1, omp_get_num_procs()};
@@ -152,9 +160,10 @@ int main(int argc, char** argv) {
                  (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
       if (csv) {
         fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", scene_name,
-                   solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(), pairs / total_wall,
-                   pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)), nb / sum, ra / sum,
-                   in / sum, (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
+                   solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(),
+                   pairs / total_wall, pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)),
+                   nb / sum, ra / sum, in / sum,
+                   (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
         std::fflush(csv);
       }
     }

@@ -10,8 +10,8 @@
 // Bullet rigid body and a Bullet soft cell all implement it; the layer (coupling_layer.hpp) maps
 // marker k of body b to a particle slot by the particle's id, which sorting does not change.
 #pragma once
-#include <span>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 

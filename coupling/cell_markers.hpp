@@ -123,7 +123,8 @@ class CellMarkers final : public Body<3> {
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       const auto x = cells_->cell(c).positions(), v = cells_->cell(c).velocities();
       for (std::size_t k = 0; k < x.size(); ++k)
-        for (const auto* q : {&x[k], &v[k], &average_velocity_[offsets_[c] + k]}) s.insert(s.end(), q->data(), q->data() + 3);
+        for (const auto* q : {&x[k], &v[k], &average_velocity_[offsets_[c] + k]})
+          s.insert(s.end(), q->data(), q->data() + 3);
     }
     return s;
   }
@@ -164,7 +165,8 @@ class CellMarkers final : public Body<3> {
   // The fluid's force on cell c (N): its markers' forces summed in marker order.
   fluid::Vec<3> cell_force(std::size_t c) const {
     fluid::Vec<3> f = fluid::Vec<3>::Zero();
-    for (std::size_t k = offsets_[c]; k < offsets_[c + 1] && k < this->marker_forces_.size(); ++k) f += this->marker_forces_[k];
+    for (std::size_t k = offsets_[c]; k < offsets_[c + 1] && k < this->marker_forces_.size(); ++k)
+      f += this->marker_forces_[k];
     return f;
   }
 
@@ -177,7 +179,8 @@ class CellMarkers final : public Body<3> {
     for (std::size_t c = 0; c < cells_->size(); ++c)
       for (const auto& t : cells_->cell(c).rest().triangles) {
         const std::size_t o = offsets_[c];
-        const Eigen::Vector3d n = (positions_[o + t[1]] - positions_[o + t[0]]).cross(positions_[o + t[2]] - positions_[o + t[0]]);
+        const Eigen::Vector3d n =
+            (positions_[o + t[1]] - positions_[o + t[0]]).cross(positions_[o + t[2]] - positions_[o + t[0]]);
         for (int v : t) normals_[o + static_cast<std::size_t>(v)] += n;
       }
     for (auto& n : normals_) n.normalize();

@@ -81,7 +81,8 @@ class CouplingLayer {
 #pragma omp parallel for schedule(static) if (n > fluid::kParallelParticleLoop)
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
-      if (p.body[i] >= 0) f[static_cast<std::size_t>(p.body[i])][marker_of_id_[p.id[i]]] = p.mass[i] * p.acceleration[i];
+      if (p.body[i] >= 0)
+        f[static_cast<std::size_t>(p.body[i])][marker_of_id_[p.id[i]]] = p.mass[i] * p.acceleration[i];
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_[b]->receive(std::move(f[b]));
     ledger_.record(p, bodies_);

@@ -22,9 +22,9 @@ template <int D>
 struct Ledger {
   fluid::Vec<D> on_bodies = fluid::Vec<D>::Zero();  // sum of the fluid's forces on all bodies
   fluid::Vec<D> on_fluid = fluid::Vec<D>::Zero();   // sum of the bodies' forces on the fluid
-  double magnitude = 0.0;                            // sum of |marker force| (the scale of the residual)
+  double magnitude = 0.0;                           // sum of |marker force| (the scale of the residual)
   bool has_fluid_side = false;
-  double max_residual = 0.0;                         // over the run
+  double max_residual = 0.0;  // over the run
 
   // |on_bodies + on_fluid| / magnitude (0 when there is no force at all, or no fluid side).
   double residual() const {

@@ -24,7 +24,9 @@ class RigidBodyMarkers final : public Body<D> {
   // the identity). external(t): the force on the body other than the fluid's, at time t.
   RigidBodyMarkers(std::string name, const bodies::RigidBodySpec& spec, std::vector<MarkerSeed<D>> markers,
                    std::function<fluid::Vec<D>(double)> external)
-      : Body<D>(std::move(name)), body_(std::make_unique<bodies::RigidBody>(spec)), seeds_(std::move(markers)),
+      : Body<D>(std::move(name)),
+        body_(std::make_unique<bodies::RigidBody>(spec)),
+        seeds_(std::move(markers)),
         external_(std::move(external)) {}
 
   const char* kind() const override { return "rigid"; }

@@ -70,8 +70,12 @@ class BrownianDrug {
  public:
   BrownianDrug(std::vector<Vec<D>> start, double diffusivity, const Vec<D>& drift, DrugContainer<D> box,
                std::uint64_t seed)
-      : x_(std::move(start)), travelled_(x_.size(), Vec<D>::Zero()), diffusivity_(diffusivity), drift_(drift),
-        box_(std::move(box)), seed_(seed) {}
+      : x_(std::move(start)),
+        travelled_(x_.size(), Vec<D>::Zero()),
+        diffusivity_(diffusivity),
+        drift_(drift),
+        box_(std::move(box)),
+        seed_(seed) {}
 
   const std::vector<Vec<D>>& positions() const { return x_; }
   std::uint64_t steps() const { return step_; }
@@ -103,7 +107,8 @@ class BrownianDrug {
     const long n = static_cast<long>(x_.size());
 #pragma omp parallel for schedule(static) reduction(+ : blocked)
     for (long i = 0; i < n; ++i) {
-      const std::uint64_t key = mix(seed_ ^ mix(static_cast<std::uint64_t>(i) + 0x632be59bd9b4e019ULL)) + step_ * kPairs;
+      const std::uint64_t key =
+          mix(seed_ ^ mix(static_cast<std::uint64_t>(i) + 0x632be59bd9b4e019ULL)) + step_ * kPairs;
       Vec<D> y = x_[static_cast<std::size_t>(i)] + (drift_ + flow(x_[static_cast<std::size_t>(i)])) * dt;
       for (int q = 0; q < kPairs; ++q) {
         const auto [z0, z1] = normal_pair(key + static_cast<std::uint64_t>(q));
@@ -132,7 +137,6 @@ class BrownianDrug {
     blocked_ += blocked;
     ++step_;
   }
-
 
  private:
   static std::uint64_t mix(std::uint64_t z) {  // splitmix64 finaliser (Steele, Lea & Flood 2014)

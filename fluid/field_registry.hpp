@@ -25,7 +25,8 @@ enum class ElementType { f64, u8, u32, i32 };
 
 class FieldBase {
  public:
-  FieldBase(std::string name, std::string unit, unsigned flags) : name_(std::move(name)), unit_(std::move(unit)), flags_(flags) {}
+  FieldBase(std::string name, std::string unit, unsigned flags)
+      : name_(std::move(name)), unit_(std::move(unit)), flags_(flags) {}
   virtual ~FieldBase() = default;
   FieldBase(const FieldBase&) = delete;
   FieldBase& operator=(const FieldBase&) = delete;
@@ -54,13 +55,30 @@ class FieldBase {
 };
 
 namespace detail {
-template <class T> struct ElementTraits;
-template <> struct ElementTraits<double> { static constexpr ElementType type = ElementType::f64; static constexpr int n = 1; };
-template <> struct ElementTraits<std::uint8_t> { static constexpr ElementType type = ElementType::u8; static constexpr int n = 1; };
-template <> struct ElementTraits<std::uint32_t> { static constexpr ElementType type = ElementType::u32; static constexpr int n = 1; };
-template <> struct ElementTraits<std::int32_t> { static constexpr ElementType type = ElementType::i32; static constexpr int n = 1; };
 template <class T>
-  requires requires { T::RowsAtCompileTime; }
+struct ElementTraits;
+template <>
+struct ElementTraits<double> {
+  static constexpr ElementType type = ElementType::f64;
+  static constexpr int n = 1;
+};
+template <>
+struct ElementTraits<std::uint8_t> {
+  static constexpr ElementType type = ElementType::u8;
+  static constexpr int n = 1;
+};
+template <>
+struct ElementTraits<std::uint32_t> {
+  static constexpr ElementType type = ElementType::u32;
+  static constexpr int n = 1;
+};
+template <>
+struct ElementTraits<std::int32_t> {
+  static constexpr ElementType type = ElementType::i32;
+  static constexpr int n = 1;
+};
+template <class T>
+requires requires { T::RowsAtCompileTime; }
 struct ElementTraits<T> {
   static constexpr ElementType type = ElementType::f64;
   static constexpr int n = T::RowsAtCompileTime * T::ColsAtCompileTime;

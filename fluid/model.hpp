@@ -41,7 +41,8 @@ inline constexpr std::array<NamedChoice<ViscosityModel>, 4> kViscosityModels{{
     {ViscosityModel::laminar_sps, "laminar_sps",
      "Eq. 3-11 plus the sub-particle-scale stress of Dalrymple & Rogers (2006), Eq. 3-13/3-14"},
     {ViscosityModel::monaghan_2005, "monaghan_2005",
-     "laminar viscosity in the central form (Monaghan 2005): conserves angular momentum, needed for torques on free bodies"},
+     "laminar viscosity in the central form (Monaghan 2005): conserves angular momentum, needed for torques on free "
+     "bodies"},
 }};
 inline constexpr std::array<NamedChoice<DensityModel>, 2> kDensityModels{{
     {DensityModel::continuity, "continuity", "continuity equation, Eq. 2-43"},
@@ -49,14 +50,18 @@ inline constexpr std::array<NamedChoice<DensityModel>, 2> kDensityModels{{
 }};
 inline constexpr std::array<NamedChoice<DensityDiffusion>, 3> kDensityDiffusions{{
     {DensityDiffusion::none, "none", "no density diffusion"},
-    {DensityDiffusion::molteni_colagrossi_2009, "molteni_colagrossi_2009", "delta-SPH term of Molteni & Colagrossi (2009)"},
+    {DensityDiffusion::molteni_colagrossi_2009, "molteni_colagrossi_2009",
+     "delta-SPH term of Molteni & Colagrossi (2009)"},
     {DensityDiffusion::fourtakas_2019, "fourtakas_2019",
      "Molteni-Colagrossi with the hydrostatic part removed, Fourtakas et al. (2019)"},
 }};
 inline constexpr std::array<NamedChoice<WallModel>, 4> kWallModels{{
-    {WallModel::dynamic, "dynamic", "dynamic boundary particles: density by continuity, pressure by EOS (section 4.5.2)"},
-    {WallModel::adami_2012, "adami_2012", "pressure and no-slip velocity extrapolated from the fluid, Adami et al. (2012)"},
-    {WallModel::lennard_jones, "lennard_jones", "Lennard-Jones repulsion of the first wall layer, Eq. 4-18 (Monaghan 1994)"},
+    {WallModel::dynamic, "dynamic",
+     "dynamic boundary particles: density by continuity, pressure by EOS (section 4.5.2)"},
+    {WallModel::adami_2012, "adami_2012",
+     "pressure and no-slip velocity extrapolated from the fluid, Adami et al. (2012)"},
+    {WallModel::lennard_jones, "lennard_jones",
+     "Lennard-Jones repulsion of the first wall layer, Eq. 4-18 (Monaghan 1994)"},
     {WallModel::monaghan_repulsive, "monaghan_repulsive",
      "repulsive function of the first wall layer, Eq. 4-19..4-21 (Monaghan & Kos 1999)"},
 }};
@@ -87,8 +92,8 @@ template <int D>
 struct Forcing {
   Vec<D> mean = Vec<D>::Zero();
   Vec<D> amplitude = Vec<D>::Zero();
-  double period = 0.8;  // s, one heartbeat
-  double phase = 0.0;   // rad
+  double period = 0.8;                          // s, one heartbeat
+  double phase = 0.0;                           // rad
   std::vector<double> table_time, table_value;  // one period, times ascending in [0, period)
   Vec<D> direction = Vec<D>::Unit(0);
   double scale = 1.0;  // set by a flow-rate controller; multiplies f(t)
@@ -157,13 +162,13 @@ struct Model {
 
   ViscosityModel viscosity = ViscosityModel::morris_1997;
   double artificial_alpha = 0.01;
-  double sps_smagorinsky = 0.12;   // C_s, Dalrymple & Rogers 2006
-  double sps_blin = 0.0066;        // C_I, Dalrymple & Rogers 2006
+  double sps_smagorinsky = 0.12;  // C_s, Dalrymple & Rogers 2006
+  double sps_blin = 0.0066;       // C_I, Dalrymple & Rogers 2006
   // Cap of the no-slip factor beta = 1 + d_wall/d_fluid. Morris et al. (1997) quote 1.5, which
   // already clips the first wall layer seen from the first fluid layer (beta = 2 on a lattice) and
   // leaves a slip of several per cent; 10 only clips fluid closer than a tenth of a layer's depth.
   double noslip_beta_max = 10.0;
-  double viscosity_eta2 = 0.001;   // eta^2 / h^2 of Eq. 3-11 (0.01 there; see morris_1997.hpp)
+  double viscosity_eta2 = 0.001;  // eta^2 / h^2 of Eq. 3-11 (0.01 there; see morris_1997.hpp)
   // The laminar term backward-Euler in time (viscosity/implicit_morris_1997.hpp): no viscous step
   // limit. Krylov tolerance relative to the right-hand side, and the iteration cap (then a blow-up).
   bool implicit_viscosity = false;
@@ -174,23 +179,23 @@ struct Model {
   DensityDiffusion diffusion = DensityDiffusion::none;
   double delta = 0.1;
   double xsph_epsilon = 0.0;
-  bool shifting = false;               // Lind et al. (2012), Eq. 4-9..4-17
+  bool shifting = false;  // Lind et al. (2012), Eq. 4-9..4-17
   double shifting_A = 2.0;
   bool shifting_free_surface = true;
-  bool concentration = false;          // compute C_i = sum_j V_j W_ij (diagnostics: voids)
-  bool solute = false;                 // carry a solute concentration (fluid/solute_diffusion.hpp)
-  bool track_boundary_force = false;   // store each fluid particle's acceleration from boundary pairs (ledger)
-  bool compartments = false;           // fluid pairs of different ParticleSet::compartment do not interact (cytoplasm)
+  bool concentration = false;         // compute C_i = sum_j V_j W_ij (diagnostics: voids)
+  bool solute = false;                // carry a solute concentration (fluid/solute_diffusion.hpp)
+  bool track_boundary_force = false;  // store each fluid particle's acceleration from boundary pairs (ledger)
+  bool compartments = false;          // fluid pairs of different ParticleSet::compartment do not interact (cytoplasm)
   // Darcy-Brinkman porous medium (fluid/darcy_brinkman.hpp): drag -nu/K v on fluid inside the box.
-  double inverse_permeability = 0.0;   // 1/K, 1/m^2; 0 = none
+  double inverse_permeability = 0.0;  // 1/K, 1/m^2; 0 = none
   Vec<D> porous_lo = Vec<D>::Constant(-std::numeric_limits<double>::infinity());
   Vec<D> porous_hi = Vec<D>::Constant(std::numeric_limits<double>::infinity());
   double solute_diffusivity = 0.0;     // its molecular diffusivity D, m^2/s
   bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
   WallModel wall_model = WallModel::dynamic;
-  double lj_strength = 0.0;            // D of the Lennard-Jones walls, m^2/s^2
+  double lj_strength = 0.0;  // D of the Lennard-Jones walls, m^2/s^2
   double lj_p1 = 12.0, lj_p2 = 4.0;
-  double lj_range = 0.0;               // r0 of Eq. 4-18 / Eq. 3-7 (the force acts inside it), m; default dp
+  double lj_range = 0.0;                // r0 of Eq. 4-18 / Eq. 3-7 (the force acts inside it), m; default dp
   double repulsive_coefficient = 0.02;  // Monaghan's beta = 0.02 c0^2 / y
 
   Vec<D> gravity = Vec<D>::Zero();  // conservative part, balanced by hydrostatic pressure
@@ -198,9 +203,9 @@ struct Model {
 
   IntegratorKind integrator = IntegratorKind::symplectic;
   int verlet_reset_steps = 40;
-  double cfl_acoustic = 0.4;   // lambda_1, Eq. 4-4
-  double cfl_force = 0.25;     // lambda_2, Eq. 4-4
-  double cfl_viscous = 0.125;  // Morris et al. 1997: dt <= 0.125 h^2 / nu
+  double cfl_acoustic = 0.4;                                  // lambda_1, Eq. 4-4
+  double cfl_force = 0.25;                                    // lambda_2, Eq. 4-4
+  double cfl_viscous = 0.125;                                 // Morris et al. 1997: dt <= 0.125 h^2 / nu
   double max_step = std::numeric_limits<double>::infinity();  // a user's cap on dt, s
 
   double support_radius() const { return kernel_support(kernel) * h; }

@@ -17,11 +17,34 @@ template <int D>
 class ParticleSet {
  public:
   ParticleSet() {
-    for (FieldBase* f : std::initializer_list<FieldBase*>{
-             &position, &velocity, &density, &pressure, &mass, &viscosity, &kind, &id, &body, &wall_normal,
-             &wall_distance, &noslip_velocity, &acceleration, &density_rate, &position_rate, &position0, &velocity0, &density0,
-             &concentration_gradient, &position_divergence, &concentration, &sps_stress, &viscous_acceleration, &solute,
-             &solute_rate, &solute0, &boundary_acceleration, &compartment})
+    for (FieldBase* f : std::initializer_list<FieldBase*>{&position,
+                                                          &velocity,
+                                                          &density,
+                                                          &pressure,
+                                                          &mass,
+                                                          &viscosity,
+                                                          &kind,
+                                                          &id,
+                                                          &body,
+                                                          &wall_normal,
+                                                          &wall_distance,
+                                                          &noslip_velocity,
+                                                          &acceleration,
+                                                          &density_rate,
+                                                          &position_rate,
+                                                          &position0,
+                                                          &velocity0,
+                                                          &density0,
+                                                          &concentration_gradient,
+                                                          &position_divergence,
+                                                          &concentration,
+                                                          &sps_stress,
+                                                          &viscous_acceleration,
+                                                          &solute,
+                                                          &solute_rate,
+                                                          &solute0,
+                                                          &boundary_acceleration,
+                                                          &compartment})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);

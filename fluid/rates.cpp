@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/rates.hpp"
-#include "fluid/solute_diffusion.hpp"
 #include "fluid/darcy_brinkman.hpp"
 #include "fluid/parallel.hpp"
+#include "fluid/solute_diffusion.hpp"
 
 #include <cmath>
 
@@ -41,7 +41,8 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
     double rho = 0.0;  // the particle's own entry (r = 0) is included
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>&, double r2) {
       if (model.compartments && p.is_fluid(i) && p.is_fluid(j) && p.compartment[i] != p.compartment[j]) return;
-      if (walls_in_kernel || p.is_fluid(j)) rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
+      if (walls_in_kernel || p.is_fluid(j))
+        rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
     });
     if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
     p.density[i] = rho;
@@ -146,7 +147,7 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i) return;
       const bool fj = p.is_fluid(j);
-      if (!fi && !fj) return;  // wall-wall pairs carry nothing
+      if (!fi && !fj) return;                                                 // wall-wall pairs carry nothing
       if (split && fi && fj && p.compartment[i] != p.compartment[j]) return;  // across a membrane
       ++pairs_i;
       const double rr = std::sqrt(r2);
@@ -161,7 +162,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       // A wall particle's velocity is that of its surface, which the viscous (no-slip) term sees;
       // continuity and artificial viscosity take the particle's own motion (position_rate), zero
       // for a surface sliding in place: a sliding lid must not compress the fluid at its ends.
-      const Vec<D> v_kin = wall_pair ? (fi ? Vec<D>(vi - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : vij;
+      const Vec<D> v_kin =
+          wall_pair ? (fi ? Vec<D>(vi - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : vij;
       const double v_dot_r = v_kin.dot(r);
       const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
       if (!wall_pair || walls_in_kernel) {
@@ -192,8 +194,10 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
                                                model.lj_strength, model.lj_p1, model.lj_p2)
                   : boundary::monaghan_repulsion<D>(x_fw, p.wall_normal[b], p.wall_distance[b], h, model.dp, model.c0,
                                                     model.repulsive_coefficient);
-          if (fi) acc += a_fluid;
-          else acc -= (m_j / p.mass[i]) * a_fluid;
+          if (fi)
+            acc += a_fluid;
+          else
+            acc -= (m_j / p.mass[i]) * a_fluid;
         }
       }
       if (laminar) {
@@ -220,7 +224,8 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
                  v_visc;
       }
       if (sps && fi && fj)
-        acc += m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
+        acc +=
+            m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
       if (solute && fi && fj) {
         const double inv_r2_visc = eta2 == eta2_monaghan ? inv_r2_eta2 : 1.0 / (r2 + eta2);
         dsolute += solute::laplacian_term(m_j * inv_rho[j], c_i, p.solute[j], r_dot_gradW, inv_r2_visc);
@@ -281,9 +286,9 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
       model.kernel);
 }
 
-template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&, bool,
-                                     bool);
-template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&, bool,
-                                     bool);
+template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&,
+                                     bool, bool);
+template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&,
+                                     bool, bool);
 
 }  // namespace hemosph::fluid

@@ -76,7 +76,8 @@ class SampledVelocity {
     const std::size_t count = p.n_real;
     std::vector<std::vector<std::size_t>> bins(u_.size());
     std::array<long, D> span{};
-    for (int a = 0; a < D; ++a) span[a] = static_cast<long>(std::ceil(reach / step_[a] + 0.5));  // bins hold the nearest node's particles
+    for (int a = 0; a < D; ++a)
+      span[a] = static_cast<long>(std::ceil(reach / step_[a] + 0.5));  // bins hold the nearest node's particles
     for (std::size_t j = 0; j < count; ++j) {
       std::array<long, D> c{};
       for (int a = 0; a < D; ++a) {
@@ -104,8 +105,10 @@ class SampledVelocity {
         bool valid = true;
         for (int a = 0; a < D; ++a) {
           b[a] = c[a] + d[a];
-          if (periodic_[a]) b[a] = ((b[a] % n_[a]) + n_[a]) % n_[a];
-          else if (b[a] < 0 || b[a] >= n_[a]) valid = false;
+          if (periodic_[a])
+            b[a] = ((b[a] % n_[a]) + n_[a]) % n_[a];
+          else if (b[a] < 0 || b[a] >= n_[a])
+            valid = false;
         }
         if (valid)
           for (std::size_t j : bins[index(b)]) {

@@ -44,9 +44,10 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
   p_.solute0.set_active(m_.solute);
   p_.boundary_acceleration.set_active(m_.track_boundary_force);
   p_.compartment.set_active(m_.compartments);
-  if (m_.compartments && (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps ||
-                          m_.wall_model == WallModel::adami_2012))
-    throw std::invalid_argument("compartments (cytoplasm) work with the explicit pair terms and dynamic or repulsive walls only");
+  if (m_.compartments &&
+      (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps || m_.wall_model == WallModel::adami_2012))
+    throw std::invalid_argument(
+        "compartments (cytoplasm) work with the explicit pair terms and dynamic or repulsive walls only");
   if (m_.implicit_viscosity && m_.integrator != IntegratorKind::symplectic)
     throw std::invalid_argument("implicit viscosity needs the symplectic integrator");
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::monaghan_2005)
@@ -163,9 +164,9 @@ int Solver<D>::implicit_solve(double dt) {
   seconds_.implicit += seconds_since(t0);
   if (!s.converged) {
     std::ostringstream msg;
-    msg << "implicit viscosity solve (half step of " << dt << " s) did not converge in "
-        << m_.implicit_max_iterations << " iterations: residual " << s.residual << " > tolerance "
-        << m_.implicit_tolerance << " (likely cause: a state already blowing up, or a tolerance below round-off)";
+    msg << "implicit viscosity solve (half step of " << dt << " s) did not converge in " << m_.implicit_max_iterations
+        << " iterations: residual " << s.residual << " > tolerance " << m_.implicit_tolerance
+        << " (likely cause: a state already blowing up, or a tolerance below round-off)";
     throw SimulationError(msg.str(), t_, step_);
   }
   return s.iterations;

@@ -85,7 +85,7 @@ class Solver {
   void update_neighbours();
   void check_state() const;
   bool verlet_euler_step() const;  // is the next Verlet step one of the periodic Euler steps
-  int implicit_solve(double dt);  // with the operator assembled on the last evaluation
+  int implicit_solve(double dt);   // with the operator assembled on the last evaluation
 
   Model<D> m_;
   Domain<D> d_;

@@ -4,7 +4,8 @@
 //                 relative-velocity term is always counted, as in Monaghan & Kos 1999, so that
 //                 a flow with |u| not << c is still bounded; alpha = 0 without artificial viscosity)
 //   force         dt_f  = lambda_2 sqrt(h / max_i |f_i|)                          (Eq. 4-3)
-//   viscous       dt_nu = 0.125 h^2 / nu_max          (and 0.125 h^2 / D of a solute; explicit laminar viscosity only, none with
+//   viscous       dt_nu = 0.125 h^2 / nu_max          (and 0.125 h^2 / D of a solute; explicit laminar viscosity only,
+//   none with
 //                 implicit viscosity; half
 //                 that with Verlet, whose leapfrog step spans 2 dt)
 //   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default; the acoustic and
@@ -76,9 +77,11 @@ TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, 
     if (m.integrator == IntegratorKind::verlet) L.viscous *= 0.5;
   }
   // A diffusing solute is explicit whatever the viscosity: the same limit with its diffusivity.
-  if (m.solute && m.solute_diffusivity > 0.0) L.viscous = std::min(L.viscous, m.cfl_viscous * m.h * m.h / m.solute_diffusivity);
+  if (m.solute && m.solute_diffusivity > 0.0)
+    L.viscous = std::min(L.viscous, m.cfl_viscous * m.h * m.h / m.solute_diffusivity);
   // Darcy drag, explicit: dt nu_max / K < 2, with a factor 4 of margin (it joins the viscous limit).
-  if (m.inverse_permeability > 0.0 && nu_max > 0.0) L.viscous = std::min(L.viscous, 0.5 / (nu_max * m.inverse_permeability));
+  if (m.inverse_permeability > 0.0 && nu_max > 0.0)
+    L.viscous = std::min(L.viscous, 0.5 / (nu_max * m.inverse_permeability));
   L.cap = m.max_step;
   return L;
 }

@@ -9,8 +9,7 @@ namespace hemosph::app {
 
 struct CaseError : InputError {
   CaseError(const std::string& location, const std::string& path, const std::string& message)
-      : InputError(location + ": " + (path.empty() ? "" : path + ": ") + message),
-        location(location), path(path) {}
+      : InputError(location + ": " + (path.empty() ? "" : path + ": ") + message), location(location), path(path) {}
   std::string location;  // "file.yaml:12:5", "file.yaml", or "--set key=value"
   std::string path;      // key path, e.g. "fluid.density"
 };

@@ -81,7 +81,8 @@ std::string dimension_name(const Dimension& d) {
 
 std::string expected_text(const KeySpec& s) {
   if (s.dimension.dimensionless()) return "a plain number";
-  return fmt::format("a {} in {} (or another unit of {})", dimension_name(s.dimension), s.unit, s.dimension.to_string());
+  return fmt::format("a {} in {} (or another unit of {})", dimension_name(s.dimension), s.unit,
+                     s.dimension.to_string());
 }
 
 std::string show(const YAML::Node& n) {
@@ -107,18 +108,21 @@ std::optional<bool> parse_bool(const std::string& s) {
 }  // namespace
 
 CaseReader::CaseReader(const std::string& file, const std::vector<std::string>& sets)
-    : CaseReader(file, [&] {
-        if (!file_exists(file)) throw CaseError(file, "", "case file not found");
-        if (std::filesystem::is_directory(file)) throw CaseError(file, "", "is a directory, not a case file");
-        try {
-          return YAML::LoadFile(file);
-        } catch (const YAML::ParserException& e) {
-          throw CaseError(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), "",
-                          "YAML syntax error: " + e.msg);
-        } catch (const YAML::BadFile&) {
-          throw CaseError(file, "", "cannot read the case file");
-        }
-      }(), sets) {}
+    : CaseReader(
+          file,
+          [&] {
+            if (!file_exists(file)) throw CaseError(file, "", "case file not found");
+            if (std::filesystem::is_directory(file)) throw CaseError(file, "", "is a directory, not a case file");
+            try {
+              return YAML::LoadFile(file);
+            } catch (const YAML::ParserException& e) {
+              throw CaseError(fmt::format("{}:{}:{}", file, e.mark.line + 1, e.mark.column + 1), "",
+                              "YAML syntax error: " + e.msg);
+            } catch (const YAML::BadFile&) {
+              throw CaseError(file, "", "cannot read the case file");
+            }
+          }(),
+          sets) {}
 
 CaseReader CaseReader::from_string(const std::string& yaml, const std::string& file,
                                    const std::vector<std::string>& sets) {
@@ -147,8 +151,7 @@ std::string CaseReader::directory() const {
 
 void CaseReader::apply_set(const std::string& assignment) {
   const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw CaseError("--set " + assignment, "", "expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw CaseError("--set " + assignment, "", "expected key.path=value");
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   const KeySpec* s = find_key_spec(path);
   if (!s) throw CaseError("--set " + assignment, path, "unknown key");
@@ -194,10 +197,11 @@ std::string CaseReader::location(const std::string& path) const {
   std::string p = path;
   for (;;) {
     const YAML::Node n = p.empty() ? root_ : lookup(p);
-    if (n.IsDefined() && n.Mark().line >= 0) return fmt::format("{}:{}:{}", file_, n.Mark().line + 1, n.Mark().column + 1);
+    if (n.IsDefined() && n.Mark().line >= 0)
+      return fmt::format("{}:{}:{}", file_, n.Mark().line + 1, n.Mark().column + 1);
     if (p.empty()) return file_;
     const std::size_t cut = std::max(p.rfind('.') == std::string::npos ? 0 : p.rfind('.'),
-                                      p.rfind('[') == std::string::npos ? 0 : p.rfind('['));
+                                     p.rfind('[') == std::string::npos ? 0 : p.rfind('['));
     p = p.substr(0, cut);
   }
 }
@@ -246,7 +250,8 @@ void CaseReader::validate() {
   // A stretching experiment is one cell and no fluid: the fluid's sections are not required, and
   // are an error if given (they would be ignored).
   const bool cell_experiment = lookup("stretch").IsDefined();
-  static const char* const kFluidSections[] = {"domain", "vessel", "walls", "particles", "fluid", "body_force", "methods"};
+  static const char* const kFluidSections[] = {"domain", "vessel",     "walls",  "particles",
+                                               "fluid",  "body_force", "methods"};
   if (cell_experiment) {
     if (dimension_ != 3) fail("dimension", "a stretching experiment (`stretch`) is 3D: set dimension: 3");
     for (const char* f : kFluidSections)
@@ -258,8 +263,9 @@ void CaseReader::validate() {
   // `output` of the flow sections apply.
   const bool drug_walk = lookup("drug_particles").IsDefined();
   if (drug_walk) {
-    static const char* const kNotWithDrug[] = {"vessel", "walls", "particles", "fluid", "body_force", "methods", "stretch",
-                                               "solute", "porous_matrix", "porous_medium", "obstacles", "cells", "cell"};
+    static const char* const kNotWithDrug[] = {"vessel",    "walls",   "particles", "fluid",         "body_force",
+                                               "methods",   "stretch", "solute",    "porous_matrix", "porous_medium",
+                                               "obstacles", "cells",   "cell"};
     for (const char* f : kNotWithDrug)
       if (lookup(f).IsDefined())
         fail(f, std::string("drug particles (`drug_particles`) move without a fluid: remove `") + f +
@@ -297,8 +303,9 @@ void CaseReader::validate() {
     }
     if (!lookup(k.path).IsDefined()) {
       const std::string what = k.kind == ValueKind::choice ? "one of: " + fmt::format("{}", fmt::join(k.choices, ", "))
-                               : k.kind == ValueKind::vector ? fmt::format("{} values, each {}", dimension_, expected_text(k))
-                                                             : expected_text(k);
+                               : k.kind == ValueKind::vector
+                                   ? fmt::format("{} values, each {}", dimension_, expected_text(k))
+                                   : expected_text(k);
       fail(k.path, "missing required key (" + what + ")");
     }
   }
@@ -330,7 +337,8 @@ void CaseReader::validate_map(const YAML::Node& map, const std::string& prefix) 
       if (best_d <= 2) msg += "; did you mean '" + best + "'?";
       msg += fmt::format(" Allowed {}: {}", prefix.empty() ? "at the top level" : "in '" + prefix + "'",
                          fmt::join(siblings, ", "));
-      throw CaseError(fmt::format("{}:{}:{}", file_, it->first.Mark().line + 1, it->first.Mark().column + 1), path, msg);
+      throw CaseError(fmt::format("{}:{}:{}", file_, it->first.Mark().line + 1, it->first.Mark().column + 1), path,
+                      msg);
     }
     validate_value(it->second, *s, path);
   }
@@ -375,11 +383,13 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
       parse_one(scalar_or_fail(expected_text(s)));
       return;
     case ValueKind::vector:
-      if (node.IsScalar() && parse_quantity(node.Scalar(), nullptr) && parse_quantity(node.Scalar(), nullptr)->value == 0.0)
+      if (node.IsScalar() && parse_quantity(node.Scalar(), nullptr) &&
+          parse_quantity(node.Scalar(), nullptr)->value == 0.0)
         return;  // 0: the zero vector
       if (!node.IsSequence() || node.size() != static_cast<std::size_t>(dimension_))
-        fail(path, fmt::format("expected a list of {} values (dimension {}), each {}, got {}", dimension_, dimension_,
-                               expected_text(s), node.IsSequence() ? std::to_string(node.size()) + " values" : show(node)));
+        fail(path,
+             fmt::format("expected a list of {} values (dimension {}), each {}, got {}", dimension_, dimension_,
+                         expected_text(s), node.IsSequence() ? std::to_string(node.size()) + " values" : show(node)));
       for (std::size_t i = 0; i < node.size(); ++i) {
         if (!node[i].IsScalar()) fail(path, "each entry must be a number with unit, got " + show(node[i]));
         parse_one(node[i].Scalar());
@@ -423,7 +433,8 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
       if (!node.IsMap()) fail(path, "expected a map of key.path: value, got " + show(node));
       for (auto it = node.begin(); it != node.end(); ++it)
         if (!it->first.IsScalar() || !find_key_spec(it->first.Scalar()))
-          fail(path, "unknown key '" + (it->first.IsScalar() ? it->first.Scalar() : std::string("?")) + "' in overrides");
+          fail(path,
+               "unknown key '" + (it->first.IsScalar() ? it->first.Scalar() : std::string("?")) + "' in overrides");
       return;
   }
 }

@@ -11,16 +11,16 @@
 namespace hemosph::app {
 
 enum class ValueKind {
-  section,       // a map of further keys
-  list,          // a sequence of sections (path ends in [])
-  quantity,      // number with unit
-  vector,        // one quantity per axis: [a, b] or [a, b, c]
+  section,   // a map of further keys
+  list,      // a sequence of sections (path ends in [])
+  quantity,  // number with unit
+  vector,    // one quantity per axis: [a, b] or [a, b, c]
   integer,
   boolean,
-  choice,        // one name of a fixed list
-  text,          // free string (names, file paths)
-  axes,          // list of axis names: [x, z]
-  overrides,     // map of key.path: value applied on top of the case (validation variants)
+  choice,     // one name of a fixed list
+  text,       // free string (names, file paths)
+  axes,       // list of axis names: [x, z]
+  overrides,  // map of key.path: value applied on top of the case (validation variants)
 };
 
 struct KeySpec {
@@ -35,8 +35,8 @@ struct KeySpec {
   bool lower_inclusive = true;
   std::optional<double> upper;
   bool upper_inclusive = true;
-  bool optional = false;        // may be absent with no default (the feature is then off)
-  std::string computed_default; // when absent, the solver computes it; text says how
+  bool optional = false;         // may be absent with no default (the feature is then off)
+  std::string computed_default;  // when absent, the solver computes it; text says how
 };
 
 const std::vector<KeySpec>& case_schema();

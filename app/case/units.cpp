@@ -46,9 +46,9 @@ struct Prefix {
   std::string_view symbol;
   double factor;
 };
-const Prefix kPrefixes[] = {{"f", 1e-15}, {"p", 1e-12}, {"n", 1e-9}, {"u", 1e-6}, {"\xC2\xB5", 1e-6},
-                            {"\xCE\xBC", 1e-6}, {"m", 1e-3}, {"c", 1e-2},  {"d", 1e-1}, {"k", 1e3},
-                            {"M", 1e6},        {"G", 1e9}};
+const Prefix kPrefixes[] = {{"f", 1e-15},       {"p", 1e-12},       {"n", 1e-9}, {"u", 1e-6},
+                            {"\xC2\xB5", 1e-6}, {"\xCE\xBC", 1e-6}, {"m", 1e-3}, {"c", 1e-2},
+                            {"d", 1e-1},        {"k", 1e3},         {"M", 1e6},  {"G", 1e9}};
 
 const UnitDef* find_unit(std::string_view s) {
   for (const auto& u : kUnits)
@@ -119,8 +119,10 @@ class Parser {
     const std::size_t start = pos_;
     while (pos_ < s_.size()) {
       const unsigned char c = static_cast<unsigned char>(s_[pos_]);
-      if (std::isalpha(c) || c == '%' || c >= 0x80) ++pos_;
-      else break;
+      if (std::isalpha(c) || c == '%' || c >= 0x80)
+        ++pos_;
+      else
+        break;
     }
     const std::string_view sym = s_.substr(start, pos_ - start);
     if (sym.empty()) return fail("unit symbol expected at '" + std::string(s_.substr(start)) + "'");

@@ -70,7 +70,8 @@ bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
 
 CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
   CellsInFlow out;
-  if (!r.has("cell")) r.fail("cells", "needs the membrane model: give the `cell` section (its keys all have defaults: `cell: {}`)");
+  if (!r.has("cell"))
+    r.fail("cells", "needs the membrane model: give the `cell` section (its keys all have defaults: `cell: {}`)");
   bodies::MembraneModel model = read_membrane_model(r);
   model.mass *= inertia_scale;
   const bodies::MembraneMesh mesh = read_cell_mesh(r);
@@ -93,7 +94,8 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   const bool by_haematocrit = r.has("cells.haematocrit");
   if (listed > 0 && by_haematocrit)
     r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
-  if (listed == 0 && !by_haematocrit) r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
+  if (listed == 0 && !by_haematocrit)
+    r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
   for (std::size_t k = 0; k < listed; ++k) {
     const std::string base = fmt::format("cells.at[{}]", k);
     bodies::CellPlacement pl;
@@ -107,19 +109,21 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
     for (const auto& v0 : mesh.vertices) {
       const Eigen::Vector3d x = pl.rotation * v0 + pl.centre;
       if (wall && std::hypot(x.y(), x.z()) > wall->at(x.x()) - gap)
-        r.fail(base + ".center", fmt::format("puts the cell within cells.gap = {:g} m of the vessel wall (or through it) at "
-                                             "x = {:.4g} m: move it toward the axis",
-                                             gap * kUm, x.x() * kUm));
+        r.fail(base + ".center",
+               fmt::format("puts the cell within cells.gap = {:g} m of the vessel wall (or through it) at "
+                           "x = {:.4g} m: move it toward the axis",
+                           gap * kUm, x.x() * kUm));
       for (int a = 1; a < 3; ++a)  // cells cross a periodic boundary along x only (contact by minimum image there)
         if (dom.periodic[static_cast<std::size_t>(a)] && (x[a] * kUm < dom.lo[a] || x[a] * kUm > dom.hi[a]))
-          r.fail(base + ".center", fmt::format("puts the cell across the periodic boundary along {}: cells may straddle "
-                                               "a periodic boundary along x only; move it inside",
-                                               "xyz"[a]));
+          r.fail(base + ".center",
+                 fmt::format("puts the cell across the periodic boundary along {}: cells may straddle "
+                             "a periodic boundary along x only; move it inside",
+                             "xyz"[a]));
       for (int a = 0; a < 3; ++a)
         if (!dom.periodic[static_cast<std::size_t>(a)] &&
             (x[a] * kUm < dom.lo[a] + gap * kUm || x[a] * kUm > dom.hi[a] - gap * kUm))
-          r.fail(base + ".center", fmt::format("puts the cell outside the domain (or within cells.gap of its side) along {}",
-                                               "xyz"[a]));
+          r.fail(base + ".center",
+                 fmt::format("puts the cell outside the domain (or within cells.gap of its side) along {}", "xyz"[a]));
     }
     placements.push_back(pl);
   }
@@ -138,15 +142,17 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
     const auto placed = bodies::place_cells(mesh, lumen, ht, static_cast<unsigned>(r.integer("cells.seed")), gap);
     if (!placed.error.empty()) r.fail("cells.haematocrit", placed.error);
     if (placed.cells.empty())
-      r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)", ht,
-                                              mesh.volume(), lumen.volume()));
+      r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)",
+                                              ht, mesh.volume(), lumen.volume()));
     placements = placed.cells;
-    out.notes.push_back(fmt::format("cells: {} placed at random (seed {}) in the lumen ({:.4g} um^3), haematocrit {:.3f} "
-                                    "({:.3f} asked)",
-                                    placements.size(), r.integer("cells.seed"), lumen.volume(), placed.haematocrit, ht));
+    out.notes.push_back(
+        fmt::format("cells: {} placed at random (seed {}) in the lumen ({:.4g} um^3), haematocrit {:.3f} "
+                    "({:.3f} asked)",
+                    placements.size(), r.integer("cells.seed"), lumen.volume(), placed.haematocrit, ht));
   }
 
-  bodies::CellContact contact(r.quantity("cells.contact_range") / kUm, r.quantity("cells.contact_stiffness") * 1e3);  // N/m -> nN/um
+  bodies::CellContact contact(r.quantity("cells.contact_range") / kUm,
+                              r.quantity("cells.contact_stiffness") * 1e3);  // N/m -> nN/um
   if (wall) contact.set_wall(*wall);
   if (out.period_x > 0.0) contact.set_periodic_x(out.period_x);
   out.population = std::make_unique<bodies::CellPopulation>(mesh, model, placements, contact);
@@ -166,13 +172,15 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   for (const auto& t : mesh.triangles)
     for (int e = 0; e < 3; ++e) edge = std::max(edge, (mesh.vertices[t[e]] - mesh.vertices[t[(e + 1) % 3]]).norm());
   if (edge * kUm > 1.5 * dp)
-    r.fail("cell.vertices", fmt::format("gives membrane edges up to {:.3g} um, over 1.5 particle spacings ({:.3g} um): fluid "
-                                        "leaks between the markers (measured at 1.9 spacings, docs/coupling.md); use more "
-                                        "vertices or a coarser spacing",
-                                        edge, 1.5 * dp / kUm));
-  out.notes.push_back(fmt::format("cells: {} red blood cells of {} vertices (edges up to {:.3g} um, spacing {:.3g} um), mass {:.4g} pg{}",
-                                  out.population->size(), mesh.vertices.size(), edge, dp / kUm, model.mass / 1e-15,
-                                  inertia_scale != 1.0 ? fmt::format(" (x {:g}, fluid.inertia_scale)", inertia_scale) : ""));
+    r.fail("cell.vertices",
+           fmt::format("gives membrane edges up to {:.3g} um, over 1.5 particle spacings ({:.3g} um): fluid "
+                       "leaks between the markers (measured at 1.9 spacings, docs/coupling.md); use more "
+                       "vertices or a coarser spacing",
+                       edge, 1.5 * dp / kUm));
+  out.notes.push_back(fmt::format(
+      "cells: {} red blood cells of {} vertices (edges up to {:.3g} um, spacing {:.3g} um), mass {:.4g} pg{}",
+      out.population->size(), mesh.vertices.size(), edge, dp / kUm, model.mass / 1e-15,
+      inertia_scale != 1.0 ? fmt::format(" (x {:g}, fluid.inertia_scale)", inertia_scale) : ""));
   return out;
 }
 

@@ -31,10 +31,10 @@ struct CellsInFlow {
   bool cytoplasm = false;            // cell.interior: cytoplasm
   double cytoplasm_viscosity = 0.0;  // Pa s
 
-  std::vector<bodies::Positions> vertices;      // um, per cell, at placement
-  std::vector<Eigen::Vector3d> lo, hi;           // bounding boxes (um) grown by the clearance
-  double clearance = 0.0;                        // um
-  double period_x = 0.0;                         // um; 0: not periodic
+  std::vector<bodies::Positions> vertices;  // um, per cell, at placement
+  std::vector<Eigen::Vector3d> lo, hi;      // bounding boxes (um) grown by the clearance
+  double clearance = 0.0;                   // um
+  double period_x = 0.0;                    // um; 0: not periodic
 };
 
 // Reads `cell` (membrane) and `cells` (placement, contact); masses scaled by `inertia_scale`.

@@ -31,9 +31,10 @@ class DensityBand final : public Observer<D> {
     for (std::size_t i = 0; i < p.n_real; ++i) {
       if (std::abs(p.density[i] / rho0 - 1.0) <= band) continue;
       throw fluid::SimulationError(
-          fmt::format("density {:.6g} kg/m^3 of {} particle id {} at ({}) m is outside rho0 (1 +- {:g}) (checks.density_band); "
-                      "likely cause: sound speed too low for the flow (Mach number too high) or an unstable time step",
-                      p.density[i], p.is_fluid(i) ? "fluid" : "boundary", p.id[i], position_text(p.position[i]), band),
+          fmt::format(
+              "density {:.6g} kg/m^3 of {} particle id {} at ({}) m is outside rho0 (1 +- {:g}) (checks.density_band); "
+              "likely cause: sound speed too low for the flow (Mach number too high) or an unstable time step",
+              p.density[i], p.is_fluid(i) ? "fluid" : "boundary", p.id[i], position_text(p.position[i]), band),
           s.solver->time(), s.solver->step_count(), p.id[i]);
     }
   }
@@ -50,10 +51,11 @@ class LedgerBalance final : public Observer<D> {
     const auto& L = s.coupling.ledger();
     if (L.residual() <= kLedgerTolerance) return;
     throw fluid::SimulationError(
-        fmt::format("the coupling ledger does not balance: the fluid's force on the bodies ({}) N and the bodies' force on "
-                    "the fluid ({}) N differ by {:.3g} of their magnitude (above {:g}): a fluid-body pair term is not "
-                    "equal and opposite",
-                    position_text(L.on_bodies), position_text(L.on_fluid), L.residual(), kLedgerTolerance),
+        fmt::format(
+            "the coupling ledger does not balance: the fluid's force on the bodies ({}) N and the bodies' force on "
+            "the fluid ({}) N differ by {:.3g} of their magnitude (above {:g}): a fluid-body pair term is not "
+            "equal and opposite",
+            position_text(L.on_bodies), position_text(L.on_fluid), L.residual(), kLedgerTolerance),
         s.solver->time(), s.solver->step_count());
   }
 };
@@ -74,9 +76,10 @@ class VesselWall final : public Observer<D> {
       const double R = v.R(p.position[i][0]);
       if (r <= R + tol) continue;
       throw fluid::SimulationError(
-          fmt::format("fluid particle id {} at ({}) m penetrated the vessel wall: {:.4g} m from the axis, where the wall "
-                      "surface is at {:.4g} m (likely cause: a time step or sound speed too small for the flow)",
-                      p.id[i], position_text(p.position[i]), r, R),
+          fmt::format(
+              "fluid particle id {} at ({}) m penetrated the vessel wall: {:.4g} m from the axis, where the wall "
+              "surface is at {:.4g} m (likely cause: a time step or sound speed too small for the flow)",
+              p.id[i], position_text(p.position[i]), r, R),
           s.solver->time(), s.solver->step_count(), p.id[i]);
     }
   }
@@ -109,10 +112,11 @@ class GrowthWatch final : public Observer<D> {
     const bool jump = jumped(counting, vmax);
     if (streak_ < s.run.growth_steps && !jump) return;
     const auto above = factors_above_stable(s.solver->model());
-    const std::string why = above.empty() ? "likely cause: a time step beyond the stability limit of the scheme" : above.front();
+    const std::string why =
+        above.empty() ? "likely cause: a time step beyond the stability limit of the scheme" : above.front();
     throw fluid::SimulationError(
-        fmt::format("numerical instability: the fastest fluid particle (id {} at ({}) m, {:.3g} m/s) {}; {}", p.id[imax],
-                    position_text(p.position[imax]), vmax,
+        fmt::format("numerical instability: the fastest fluid particle (id {} at ({}) m, {:.3g} m/s) {}; {}",
+                    p.id[imax], position_text(p.position[imax]), vmax,
                     jump ? std::string("is 100x faster than the fastest particle 10 steps ago")
                          : fmt::format("sped up by more than {:g}x in each of the last {} steps (checks.growth_factor)",
                                        s.run.growth_factor, streak_),
@@ -155,11 +159,11 @@ std::unique_ptr<Observer<D>> make_growth_check() {
   return std::make_unique<GrowthWatch<D>>();
 }
 
-#define HEMOSPH_CHECKS(D)                                                  \
-  template std::unique_ptr<Observer<D>> make_ledger_check<D>();            \
-  template std::unique_ptr<Observer<D>> make_density_band_check<D>();      \
-  template std::unique_ptr<Observer<D>> make_vessel_wall_check<D>();       \
-  template std::unique_ptr<Observer<D>> make_growth_check<D>();            \
+#define HEMOSPH_CHECKS(D)                                             \
+  template std::unique_ptr<Observer<D>> make_ledger_check<D>();       \
+  template std::unique_ptr<Observer<D>> make_density_band_check<D>(); \
+  template std::unique_ptr<Observer<D>> make_vessel_wall_check<D>();  \
+  template std::unique_ptr<Observer<D>> make_growth_check<D>();       \
   template std::string position_text<D>(const fluid::Vec<D>&);
 HEMOSPH_CHECKS(2)
 HEMOSPH_CHECKS(3)

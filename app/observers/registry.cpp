@@ -48,13 +48,16 @@ class Vessel final : public Observer<D> {
   void restore(const std::vector<double>& v) override { probe_.restore({v.at(0), v.at(1), v.at(2)}, v.at(3)); }
   std::optional<nlohmann::json> summary() const override {
     const auto& pk = probe_.peak();
-    return nlohmann::json{{"peak_wall_pressure_Pa", pk.pressure}, {"peak_wall_pressure_x_m", pk.x},
-                          {"peak_wall_pressure_t_s", pk.t}, {"flow_rate_last", probe_.mean_flow_rate()},
+    return nlohmann::json{{"peak_wall_pressure_Pa", pk.pressure},
+                          {"peak_wall_pressure_x_m", pk.x},
+                          {"peak_wall_pressure_t_s", pk.t},
+                          {"flow_rate_last", probe_.mean_flow_rate()},
                           {"pressure_reference", relative_ ? "relative (WCSPH)" : "outlet bin"}};
   }
   void report(std::ostream& log) const override {
-    log << fmt::format("  peak wall pressure {:.6g} Pa at x = {:.4g} m, t = {:.4g} s; vessel.csv and wall_profile.csv written\n",
-                       probe_.peak().pressure, probe_.peak().x, probe_.peak().t);
+    log << fmt::format(
+        "  peak wall pressure {:.6g} Pa at x = {:.4g} m, t = {:.4g} s; vessel.csv and wall_profile.csv written\n",
+        probe_.peak().pressure, probe_.peak().x, probe_.peak().t);
   }
 
  private:
@@ -70,7 +73,9 @@ class DrugCrossing final : public Observer<D> {
   std::string name() const override { return "drug_crossing"; }
   void on_sample(Scene<D>& s, const StepInfo&) override { probe_.write(s); }
   std::optional<nlohmann::json> summary() const override {
-    nlohmann::json j = {{"depth_plane_m", plane_}, {"drug_particles", count_}, {"below_at_end", probe_.last_below()},
+    nlohmann::json j = {{"depth_plane_m", plane_},
+                        {"drug_particles", count_},
+                        {"below_at_end", probe_.last_below()},
                         {"fraction_below_at_end", probe_.last_fraction()}};
     if (auto t = probe_.effective_reached()) j["effective_concentration_reached_s"] = *t;
     return j;
@@ -119,7 +124,9 @@ class Snapshots final : public Observer<D> {
  public:
   Snapshots(const std::string& dir, const Resume& r) : writer_(dir, r.last_frame) {}
   std::string name() const override { return "snapshots"; }
-  void on_frame(Scene<D>& s) override { writer_.write(s.solver->particles(), s.solver->time(), s.solver->step_count()); }
+  void on_frame(Scene<D>& s) override {
+    writer_.write(s.solver->particles(), s.solver->time(), s.solver->step_count());
+  }
   std::string files() const override { return fmt::format("snapshots.xdmf/.h5 ({} frames), ", writer_.frames()); }
 
  private:

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "app/errors.hpp"
 #include "app/output/cell_surface_writer.hpp"
 #include "app/output/csv_resume.hpp"
 #include "app/scene.hpp"
 #include "coupling/cell_markers.hpp"
-#include "app/errors.hpp"
 
 namespace hemosph::app {
 
@@ -53,9 +53,10 @@ class CellFlowProbe {
               "area_ratio,volume_ratio,max_strain,force_x_N,force_y_N,force_z_N,substeps\n";
       if (throat_) {
         traffic_.open(traffic_csv);
-        traffic_ << fmt::format("# cells upstream / downstream of the throat at x = {:.6g} m (half a period each side), net "
-                                "cells through the throat since the start\n",
-                                *throat_)
+        traffic_ << fmt::format(
+                        "# cells upstream / downstream of the throat at x = {:.6g} m (half a period each side), net "
+                        "cells through the throat since the start\n",
+                        *throat_)
                  << "time_s,cells_upstream,cells_downstream,passed_throat,mean_deformation_index\n";
       }
     }
@@ -90,11 +91,12 @@ class CellFlowProbe {
           transverse = std::max(transverse, hi - lo);
         }
       }
-      out_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
-                          "{:.6g},{:.6g},{:.6g},{}\n",
-                          t, c, x.x(), x.y(), x.z(), u.x(), u.y(), u.z(), m.axial * 1e-6, transverse * 1e-6,
-                          m.deformation_index, m.axial / transverse, m.area_ratio, m.volume_ratio, m.max_strain, f.x(), f.y(),
-                          f.z(), cells_.last_substeps());
+      out_ << fmt::format(
+          "{:.9g},{},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
+          "{:.6g},{:.6g},{:.6g},{}\n",
+          t, c, x.x(), x.y(), x.z(), u.x(), u.y(), u.z(), m.axial * 1e-6, transverse * 1e-6, m.deformation_index,
+          m.axial / transverse, m.area_ratio, m.volume_ratio, m.max_strain, f.x(), f.y(), f.z(),
+          cells_.last_substeps());
       di_sum += m.deformation_index;
       if (throat_) {
         // Position relative to the throat, in (-L/2, L/2]; crossings of the throat by the unwrapped

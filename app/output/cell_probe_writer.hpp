@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "bodies/cells/red_blood_cell.hpp"
 #include "app/errors.hpp"
+#include "bodies/cells/red_blood_cell.hpp"
 
 namespace hemosph::app {
 

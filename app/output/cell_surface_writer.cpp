@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/output/hdf5_handles.hpp"
 #include "app/errors.hpp"
+#include "app/output/hdf5_handles.hpp"
 
 namespace hemosph::app {
 
@@ -59,13 +59,17 @@ void CellSurfaceWriter::write_xdmf() const {
       o << fmt::format("   <Grid Name=\"frame{:06d}\" GridType=\"Uniform\">\n", f)
         << fmt::format("    <Time Value=\"{:.9g}\"/>\n", times_[f])
         << fmt::format("    <Topology TopologyType=\"Triangle\" NumberOfElements=\"{}\">\n", triangles_)
-        << fmt::format("     <DataItem Dimensions=\"{} 3\" NumberType=\"Int\" Format=\"HDF\">{}:/triangles</DataItem>\n",
-                       triangles_, h5)
+        << fmt::format(
+               "     <DataItem Dimensions=\"{} 3\" NumberType=\"Int\" Format=\"HDF\">{}:/triangles</DataItem>\n",
+               triangles_, h5)
         << "    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n"
-        << fmt::format("     <DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/frames/{:06d}/positions</DataItem>\n",
-                       nodes_, h5, f)
+        << fmt::format(
+               "     <DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"8\" "
+               "Format=\"HDF\">{}:/frames/{:06d}/positions</DataItem>\n",
+               nodes_, h5, f)
         << "    </Geometry>\n    <Attribute Name=\"cell\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-        << fmt::format("     <DataItem Dimensions=\"{}\" NumberType=\"Int\" Format=\"HDF\">{}:/cell</DataItem>\n", nodes_, h5)
+        << fmt::format("     <DataItem Dimensions=\"{}\" NumberType=\"Int\" Format=\"HDF\">{}:/cell</DataItem>\n",
+                       nodes_, h5)
         << "    </Attribute>\n   </Grid>\n";
     }
     o << "  </Grid>\n </Domain>\n</Xdmf>\n";

@@ -21,10 +21,14 @@ constexpr int kVersion = 2;  // 2: observers' states in /observers (1: the vesse
 
 hid_t hdf5_type(fluid::ElementType t) {
   switch (t) {
-    case fluid::ElementType::f64: return H5T_NATIVE_DOUBLE;
-    case fluid::ElementType::u8: return H5T_NATIVE_UINT8;
-    case fluid::ElementType::u32: return H5T_NATIVE_UINT32;
-    case fluid::ElementType::i32: return H5T_NATIVE_INT32;
+    case fluid::ElementType::f64:
+      return H5T_NATIVE_DOUBLE;
+    case fluid::ElementType::u8:
+      return H5T_NATIVE_UINT8;
+    case fluid::ElementType::u32:
+      return H5T_NATIVE_UINT32;
+    case fluid::ElementType::i32:
+      return H5T_NATIVE_INT32;
   }
   return H5T_NATIVE_DOUBLE;
 }
@@ -158,9 +162,10 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   auto& p = solver.particles();
   const auto n = read_attr<unsigned long long>(root, "particles", H5T_NATIVE_ULLONG, file);
   if (n != p.n_real)
-    throw CheckpointError(fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
-                                         "other parameters",
-                                         file, n, p.n_real));
+    throw CheckpointError(
+        fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
+                    "other parameters",
+                    file, n, p.n_real));
   {
     h5::Handle set{H5Dopen2(root, "case_name", H5P_DEFAULT), H5Dclose};
     if (set.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (case_name missing)");
@@ -189,7 +194,7 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     const auto points = static_cast<unsigned long long>(H5Sget_simple_extent_npoints(space.id));
     if (points != n * static_cast<unsigned long long>(f->components()))
       throw CheckpointError(fmt::format("{}: field '{}' has {} values, expected {}", file, f->name(), points,
-                                           n * static_cast<unsigned long long>(f->components())));
+                                        n * static_cast<unsigned long long>(f->components())));
     if (H5Dread(set.id, hdf5_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
       throw CheckpointError(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
   }
@@ -199,8 +204,8 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     const std::string name = fmt::format("body_state_{}", b);
     h5::Handle set{H5Dopen2(root, name.c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, state.data()) < 0)
-      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint (the state of body '{}' is missing)", file,
-                                           s.coupling.bodies()[b]->name()));
+      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint (the state of body '{}' is missing)",
+                                        file, s.coupling.bodies()[b]->name()));
     try {
       s.coupling.body(b).restore(state);
     } catch (const std::runtime_error& e) {  // the body's own check: a state of another body

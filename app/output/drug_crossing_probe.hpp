@@ -15,9 +15,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/errors.hpp"
 #include "app/output/csv_resume.hpp"
 #include "app/scene.hpp"
-#include "app/errors.hpp"
 
 namespace hemosph::app {
 

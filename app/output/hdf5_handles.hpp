@@ -27,13 +27,15 @@ inline void check(hid_t id, const std::string& what) {
 }
 
 // A dataset of rows x cols elements (1D when cols == 1).
-inline void write_dataset(hid_t group, const std::string& name, hid_t type, const void* data, std::size_t rows, int cols) {
+inline void write_dataset(hid_t group, const std::string& name, hid_t type, const void* data, std::size_t rows,
+                          int cols) {
   const hsize_t dims[2] = {rows, static_cast<hsize_t>(cols)};
   Handle space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
   check(space.id, "create dataspace for " + name);
   Handle set{H5Dcreate2(group, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
   check(set.id, "create dataset " + name);
-  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) throw OutputError("HDF5: cannot write dataset " + name);
+  if (H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    throw OutputError("HDF5: cannot write dataset " + name);
 }
 
 inline void write_attribute(hid_t obj, const char* name, hid_t type, const void* value) {

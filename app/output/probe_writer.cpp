@@ -10,8 +10,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "coupling/rigid_body_markers.hpp"
 #include "app/errors.hpp"
+#include "coupling/rigid_body_markers.hpp"
 
 namespace hemosph::app {
 
@@ -39,8 +39,11 @@ ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene, std:
     if (dynamic_cast<const coupling::RigidBodyMarkers<D>*>(b.get())) {
       for (int a = 0; a < D; ++a) out_ << "," << b->name() << "_" << ax[a] << "_m";
       for (int a = 0; a < D; ++a) out_ << "," << b->name() << "_v" << ax[a] << "_m_s";
-      if (D == 2) out_ << "," << b->name() << "_omega_z_rad_s," << b->name() << "_torque_z_N_m" << per_depth;
-      else out_ << "," << b->name() << "_omega_x_rad_s," << b->name() << "_omega_y_rad_s," << b->name() << "_omega_z_rad_s";
+      if (D == 2)
+        out_ << "," << b->name() << "_omega_z_rad_s," << b->name() << "_torque_z_N_m" << per_depth;
+      else
+        out_ << "," << b->name() << "_omega_x_rad_s," << b->name() << "_omega_y_rad_s," << b->name()
+             << "_omega_z_rad_s";
     }
   if (scene.coupling.has_dynamic_bodies()) {
     for (int a = 0; a < D; ++a) out_ << ",total_momentum_" << ax[a] << "_kg_m_s" << per_depth;
@@ -78,8 +81,10 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
     if (const auto* r = dynamic_cast<const coupling::RigidBodyMarkers<D>*>(b.get())) {
       for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", r->position()[a]);
       for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", r->velocity()[a]);
-      if (D == 2) out_ << fmt::format(",{:.9g},{:.9g}", r->angular_velocity().z(), r->torque_z());
-      else for (int a = 0; a < 3; ++a) out_ << fmt::format(",{:.9g}", r->angular_velocity()[a]);
+      if (D == 2)
+        out_ << fmt::format(",{:.9g},{:.9g}", r->angular_velocity().z(), r->torque_z());
+      else
+        for (int a = 0; a < 3; ++a) out_ << fmt::format(",{:.9g}", r->angular_velocity()[a]);
     }
   if (scene.coupling.has_dynamic_bodies()) {
     const fluid::Vec<D> P = scene.coupling.momentum(p);

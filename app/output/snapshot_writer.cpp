@@ -79,7 +79,9 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
         std::vector<double> data(n * static_cast<std::size_t>(out_comps), 0.0);
         const auto* src = static_cast<const double*>(f->raw());
         for (std::size_t i = 0; i < n; ++i)
-          for (int c = 0; c < comps; ++c) data[row[i] * static_cast<std::size_t>(out_comps) + static_cast<std::size_t>(c)] = src[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)];
+          for (int c = 0; c < comps; ++c)
+            data[row[i] * static_cast<std::size_t>(out_comps) + static_cast<std::size_t>(c)] =
+                src[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)];
         write_dataset(group.id, f->name(), H5T_NATIVE_DOUBLE, data, n, out_comps);
         frame.fields.push_back({f->name(), "Float", 8, out_comps});
         break;
@@ -105,7 +107,8 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
 
 void SnapshotWriter::resume(double time) {
   h5::Handle file{H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
-  if (file.id < 0) throw CheckpointError("cannot continue " + h5_ + ": missing or unreadable (restart into the run's own folder)");
+  if (file.id < 0)
+    throw CheckpointError("cannot continue " + h5_ + ": missing or unreadable (restart into the run's own folder)");
   h5::Handle frames{H5Gopen2(file.id, "frames", H5P_DEFAULT), H5Gclose};
   check(frames.id, "open /frames in " + h5_);
   hsize_t count = 0;
@@ -140,7 +143,11 @@ void SnapshotWriter::resume(double time) {
       const std::size_t size = H5Tget_size(type.id);
       const bool is_signed = !is_float && H5Tget_sign(type.id) == H5T_SGN_2;
       frame.count = dims[0];
-      frame.fields.push_back({set_name, is_float ? "Float" : size == 1 ? "UChar" : is_signed ? "Int" : "UInt",
+      frame.fields.push_back({set_name,
+                              is_float    ? "Float"
+                              : size == 1 ? "UChar"
+                              : is_signed ? "Int"
+                                          : "UInt",
                               static_cast<int>(size), rank == 2 ? static_cast<int>(dims[1]) : 1});
     }
     frames_.push_back(std::move(frame));
@@ -159,7 +166,8 @@ void SnapshotWriter::write_xdmf() const {
     for (const Frame& fr : frames_) {
       o << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n", fr.group.substr(fr.group.rfind('/') + 1));
       o << fmt::format("    <Time Value=\"{:.17g}\"/>\n", fr.time);
-      o << fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", fr.count);
+      o << fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n",
+                       fr.count);
       for (const FieldInfo& f : fr.fields) {
         const std::string item = fmt::format(
             "<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"{}\" Format=\"HDF\">{}:{}/{}</DataItem>",
@@ -168,8 +176,9 @@ void SnapshotWriter::write_xdmf() const {
         if (f.name == "position") {
           o << "    <Geometry GeometryType=\"XYZ\">\n     " << item << "\n    </Geometry>\n";
         } else {
-          o << fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n     {}\n    </Attribute>\n",
-                           f.name, f.components == 3 ? "Vector" : "Scalar", item);
+          o << fmt::format(
+              "    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n     {}\n    </Attribute>\n", f.name,
+              f.components == 3 ? "Vector" : "Scalar", item);
         }
       }
       o << "   </Grid>\n";

@@ -6,13 +6,19 @@
 
 namespace hemosph::app {
 
-std::string status_text(const RunOutcome& o) { return o.completed ? "completed" : o.interrupted ? "interrupted" : "stopped"; }
+std::string status_text(const RunOutcome& o) {
+  return o.completed ? "completed" : o.interrupted ? "interrupted" : "stopped";
+}
 
 nlohmann::json metric_rows_json(const std::vector<MetricRow>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& m : rows)
-    out.push_back({{"metric", m.metric}, {"value", m.value}, {"reference", m.reference}, {"tolerance", m.tolerance},
-                   {"pass", m.pass}, {"informational", m.informational}});
+    out.push_back({{"metric", m.metric},
+                   {"value", m.value},
+                   {"reference", m.reference},
+                   {"tolerance", m.tolerance},
+                   {"pass", m.pass},
+                   {"informational", m.informational}});
   return out;
 }
 

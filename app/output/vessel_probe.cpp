@@ -44,8 +44,10 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
   if (!series_ || !profile_) throw OutputError("cannot write vessel.csv / wall_profile.csv in " + dir);
   const char* per = D == 2 ? " per m of depth" : "";
   series_ << "# hemosph vessel probes of " << s.run.name << "; flow rate in m^" << (D == 2 ? "2" : "3") << "/s" << per
-          << "; pressures in Pa" << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
-          << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_ << " m\n";
+          << "; pressures in Pa"
+          << (reference_ ? fmt::format(", outlet bin at {:g} Pa", *reference_) : ", relative (WCSPH)")
+          << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_
+          << " m\n";
   series_ << "time_s,flow_rate,mean_velocity_m_s,pressure_drop_Pa,peak_wall_pressure_Pa,peak_wall_pressure_x_m,"
              "max_wall_shear_stress_Pa,driving_force_m_s2,pressure_noise_Pa,void_fraction\n";
   profile_ << "# hemosph wall profile of " << s.run.name << ": " << bins_ << " axial bins of " << dx_ << " m\n";
@@ -170,8 +172,8 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
   const auto [noise, voids] = disorder(s, length_);
   series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g}\n", t, q, q / area0,
-                         b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak,
-                         peak_x, shear_max, s.solver->model().body_force.at(t)[0], noise, voids);
+                         b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)],
+                         peak, peak_x, shear_max, s.solver->model().body_force.at(t)[0], noise, voids);
   series_.flush();
 }
 
@@ -180,8 +182,8 @@ void VesselProbe<D>::write_profile(const Scene<D>& s) {
   const Bins b = measure(s);
   const double t = s.solver->time();
   for (std::size_t k = 0; k < b.x.size(); ++k)
-    profile_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, b.x[k], b.p_sum[k], b.p_peak[k],
-                            b.normal[k], b.shear[k], b.fluid_p[k], b.flux[k]);
+    profile_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, b.x[k], b.p_sum[k],
+                            b.p_peak[k], b.normal[k], b.shear[k], b.fluid_p[k], b.flux[k]);
   profile_.flush();
 }
 

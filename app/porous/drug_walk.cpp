@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "app/errors.hpp"
 #include "app/porous/drug_walk.hpp"
+#include "app/errors.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,9 +15,9 @@
 #include "app/case/vectors.hpp"
 #include "app/geometry.hpp"
 #include "app/output/summary_file.hpp"
-#include "app/scene.hpp"
 #include "app/porous/drug_walk_case.hpp"
 #include "app/porous/drug_walk_reference.hpp"
+#include "app/scene.hpp"
 #include "app/validation/reference_csv.hpp"
 #include "app/validation/validation_types.hpp"
 #include "bodies/porous/overlapping_grains.hpp"
@@ -34,10 +34,10 @@ using drug_walk::starts;
 using drug_walk::Walk;
 
 struct TrialResult {
-  std::vector<double> below;     // per probe
-  std::vector<double> msd;       // mean squared displacement per probe (for drug_walk_matrix)
-  std::vector<double> var_x;     // variance of the displacement along x per probe (taylor_dispersion)
-  std::size_t inside_grains = 0; // particles found inside a grain at any probe
+  std::vector<double> below;      // per probe
+  std::vector<double> msd;        // mean squared displacement per probe (for drug_walk_matrix)
+  std::vector<double> var_x;      // variance of the displacement along x per probe (taylor_dispersion)
+  std::size_t inside_grains = 0;  // particles found inside a grain at any probe
   std::uint64_t blocked = 0, moves = 0;
   double porosity = 1.0;
   std::size_t grains = 0;
@@ -46,7 +46,8 @@ struct TrialResult {
 template <int D>
 class DrugWalkRun {
  public:
-  DrugWalkRun(const CaseReader& r, const std::string& out_dir, std::ostream& log) : r_(r), w_(read_walk<D>(r)), out_(out_dir), log_(log) {}
+  DrugWalkRun(const CaseReader& r, const std::string& out_dir, std::ostream& log)
+      : r_(r), w_(read_walk<D>(r)), out_(out_dir), log_(log) {}
 
   RunOutcome run() {
     RunOutcome o;
@@ -55,13 +56,18 @@ class DrugWalkRun {
     const std::size_t probes = static_cast<std::size_t>(std::llround(w_.end / w_.probe));
     const std::size_t per_probe = static_cast<std::size_t>(std::llround(w_.probe / w_.dt));
     const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
-    log_ << fmt::format("drug particles: {} x {} trials, D = {:.3g} m^2/s, drift {:.3g} m/s{}, step {:.3g} s ({:.3g} m rms)\n",
-                        w_.count, w_.trials, w_.diffusivity, w_.drift.norm(),
-                        w_.force_drift > 0 ? fmt::format(" (force: {:.3g} m/s for {:.3g} molecules per particle)", w_.force_drift, w_.molecules) : "",
-                        w_.dt, std::sqrt(2.0 * w_.diffusivity * w_.dt));
+    log_ << fmt::format(
+        "drug particles: {} x {} trials, D = {:.3g} m^2/s, drift {:.3g} m/s{}, step {:.3g} s ({:.3g} m rms)\n",
+        w_.count, w_.trials, w_.diffusivity, w_.drift.norm(),
+        w_.force_drift > 0
+            ? fmt::format(" (force: {:.3g} m/s for {:.3g} molecules per particle)", w_.force_drift, w_.molecules)
+            : "",
+        w_.dt, std::sqrt(2.0 * w_.diffusivity * w_.dt));
     std::ofstream snap((std::filesystem::path(out_) / "drug_particles.csv").string());
     snap << "# trial 1: drug particle positions at every output time\ntime_s,particle";
-    for (int a = 0; a < D; ++a) snap << "," << "xyz"[a] << "_m";
+    for (int a = 0; a < D; ++a)
+      snap << ","
+           << "xyz"[a] << "_m";
     snap << "\n";
     if (!w_.flow_case.empty()) make_flow();
     for (int trial = 0; trial < w_.trials; ++trial) {
@@ -86,8 +92,12 @@ class DrugWalkRun {
     o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (r_.has("validation")) validate(o, probes);
     for (const auto& m : o.metrics)
-      log_ << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference, m.informational ? "info" : m.pass ? "pass" : "FAIL");
-    log_ << fmt::format("  {:.1f} s wall; drug_crossing.csv, drug_particles.csv, summary.json in {}\n", o.wall_seconds, out_);
+      log_ << fmt::format("  {}: {:.4g} vs {} -> {}\n", m.metric, m.value, m.reference,
+                          m.informational ? "info"
+                          : m.pass        ? "pass"
+                                          : "FAIL");
+    log_ << fmt::format("  {:.1f} s wall; drug_crossing.csv, drug_particles.csv, summary.json in {}\n", o.wall_seconds,
+                        out_);
     summarise(o, probes);
     return o;
   }
@@ -104,7 +114,8 @@ class DrugWalkRun {
     opt.case_file = w_.flow_case;
     opt.progress = false;
     opt.log = &log_;
-    log_ << fmt::format("flow: running {} to t = {:g} s (output in {})\n", w_.flow_case, scene->run.end_time, opt.out_dir);
+    log_ << fmt::format("flow: running {} to t = {:g} s (output in {})\n", w_.flow_case, scene->run.end_time,
+                        opt.out_dir);
     const RunOutcome o = run_scene<D>(*scene, opt);
     if (!o.completed) {  // the flow run's own failure, with its class
       const std::string why = "the flow case " + w_.flow_case + " stopped: " + o.error;
@@ -127,7 +138,8 @@ class DrugWalkRun {
   void walk(const Grains& grains, int trial, TrialResult& tr, std::size_t probes, std::size_t per_probe,
             std::size_t per_output, std::ofstream& snap, const Flow& flow) {
     auto x0 = starts<D>(w_, grains, trial);
-    fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box, w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
+    fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box,
+                                w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
     auto record = [&](std::size_t p) {
       const auto& x = drug.positions();
       std::size_t below = 0, inside = 0;
@@ -158,9 +170,10 @@ class DrugWalkRun {
       if (std::chrono::duration<double>(now - last).count() > 10.0 || p == probes) {
         last = now;
         const double spent = std::chrono::duration<double>(now - t0).count();
-        log_ << fmt::format("  trial {}/{}: t = {:.4g} s of {:.4g} s, {:.0f} below the plane ({:.1f} s wall, {:.0f} s left)\n", trial + 1,
-                            w_.trials, static_cast<double>(p) * w_.probe, w_.end, tr.below.back(), spent,
-                            spent * static_cast<double>(probes - p) / static_cast<double>(p));
+        log_ << fmt::format(
+            "  trial {}/{}: t = {:.4g} s of {:.4g} s, {:.0f} below the plane ({:.1f} s wall, {:.0f} s left)\n",
+            trial + 1, w_.trials, static_cast<double>(p) * w_.probe, w_.end, tr.below.back(), spent,
+            spent * static_cast<double>(probes - p) / static_cast<double>(p));
         log_.flush();
       }
     }
@@ -170,7 +183,8 @@ class DrugWalkRun {
 
   void write_matrix(const bodies::OverlappingGrains<D>& g) {
     std::ofstream m((std::filesystem::path(out_) / "matrix.csv").string());
-    m << fmt::format("# trial 1: {} overlapping grains of radius {:.6g} m (target porosity {:g})\n", g.centres().size(), g.radius(), w_.porosity);
+    m << fmt::format("# trial 1: {} overlapping grains of radius {:.6g} m (target porosity {:g})\n", g.centres().size(),
+                     g.radius(), w_.porosity);
     m << (D == 2 ? "x_m,y_m\n" : "x_m,y_m,z_m\n");
     for (const auto& c : g.centres()) {
       for (int a = 0; a < D; ++a) m << (a ? "," : "") << fmt::format("{:.6g}", c[a]);
@@ -190,18 +204,21 @@ class DrugWalkRun {
     for (const auto& t : results_) s += (t.below[p] - m) * (t.below[p] - m);
     return std::sqrt(s / static_cast<double>(results_.size() - 1));
   }
-  double concentration(double count) const { return count / static_cast<double>(w_.count) * *w_.dose / w_.volume_below; }
+  double concentration(double count) const {
+    return count / static_cast<double>(w_.count) * *w_.dose / w_.volume_below;
+  }
 
   void write_crossing(std::size_t probes) {
     std::ofstream c((std::filesystem::path(out_) / "drug_crossing.csv").string());
-    c << fmt::format("# drug particles below the plane {} = {:.6g} m; {} particles per trial, {} trials{}\n", D == 2 ? "y" : "z",
-                     w_.plane, w_.count, w_.trials,
-                     w_.dose ? fmt::format("; concentration = fraction x {:.4g} mol / {:.4g} m^3{}", *w_.dose, w_.volume_below,
-                                           w_.per_metre ? " (2D: per metre of thickness)" : "")
+    c << fmt::format("# drug particles below the plane {} = {:.6g} m; {} particles per trial, {} trials{}\n",
+                     D == 2 ? "y" : "z", w_.plane, w_.count, w_.trials,
+                     w_.dose ? fmt::format("; concentration = fraction x {:.4g} mol / {:.4g} m^3{}", *w_.dose,
+                                           w_.volume_below, w_.per_metre ? " (2D: per metre of thickness)" : "")
                              : "");
     c << "time_s";
     for (int k = 0; k < w_.trials; ++k) c << ",below_trial_" << k + 1;
-    c << ",mean_below,sd_below,mean_fraction,sd_fraction" << (w_.dose ? ",mean_concentration_mol_m3,sd_concentration_mol_m3" : "") << "\n";
+    c << ",mean_below,sd_below,mean_fraction,sd_fraction"
+      << (w_.dose ? ",mean_concentration_mol_m3,sd_concentration_mol_m3" : "") << "\n";
     const double n = static_cast<double>(w_.count);
     for (std::size_t p = 0; p <= probes; ++p) {
       c << fmt::format("{:.6g}", static_cast<double>(p) * w_.probe);
@@ -284,8 +301,8 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
     for (std::size_t p = per_output; p <= probes; p += per_output) {
       const double t = static_cast<double>(p) * w_.probe;
-      const double exact = slab_fraction_below(w_.region_lo[D - 1], w_.region_hi[D - 1], w_.box.lo[D - 1], w_.box.hi[D - 1],
-                                               w_.plane, w_.diffusivity * t);
+      const double exact = slab_fraction_below(w_.region_lo[D - 1], w_.region_hi[D - 1], w_.box.lo[D - 1],
+                                               w_.box.hi[D - 1], w_.plane, w_.diffusivity * t);
       const double measured = mean_at(p) / static_cast<double>(w_.count);
       const double sigma = std::sqrt(std::max(exact * (1.0 - exact), 1.0 / n_all) / n_all);
       o.metrics.push_back({fmt::format("fraction below the plane at {:.3g} s", t), measured,
@@ -298,7 +315,8 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     if (!w_.has_matrix) r_.fail("validation.type", "drug_walk_matrix needs drug_particles.matrix");
     for (int a = 0; a < D; ++a)
       if (!w_.box.periodic[static_cast<std::size_t>(a)] && a < D - 1)
-        r_.fail("domain.periodic", "drug_walk_matrix measures diffusion in an unbounded matrix: make the lateral axes periodic");
+        r_.fail("domain.periodic",
+                "drug_walk_matrix measures diffusion in an unbounded matrix: make the lateral axes periodic");
     // The long-time slope of the mean squared displacement over the second half of the run,
     // D_pore = d MSD / dt / (2 dim), times the porosity: the medium's effective diffusivity
     // (Fick's flux per total area). Hashin & Shtrikman's (1962) upper bound (Maxwell's formula for
@@ -318,19 +336,22 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     o.metrics.push_back({"effective diffusivity D_e / D (porosity x pore value)", d_eff,
                          fmt::format("Hashin-Shtrikman bound {:.4f} at porosity {:.3f}", bound, eps), noise,
                          d_eff <= bound + noise && d_eff > 0.0});
-    MetricRow tort{"tortuosity factor D / D_pore", 1.0 / d_pore, "reported (pore-space diffusion slowed by the grains)", 0.0, true};
+    MetricRow tort{"tortuosity factor D / D_pore", 1.0 / d_pore, "reported (pore-space diffusion slowed by the grains)",
+                   0.0, true};
     tort.informational = true;
     o.metrics.push_back(tort);
     std::size_t inside = 0;
     for (const auto& t : results_) inside = std::max(inside, t.inside_grains);
-    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none", 0.0, inside == 0});
-    o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity, fmt::format("target {:.3f}", w_.porosity), 0.02,
-                         std::abs(eps - w_.porosity) <= 0.02});
+    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside),
+                         "none", 0.0, inside == 0});
+    o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity,
+                         fmt::format("target {:.3f}", w_.porosity), 0.02, std::abs(eps - w_.porosity) <= 0.02});
     return;
   }
   if (type == "taylor_dispersion") {
     if (!flow_ || w_.has_matrix || w_.needle)
-      r_.fail("validation.type", "taylor_dispersion needs drug_particles.flow (a channel flow along x) and a start region");
+      r_.fail("validation.type",
+              "taylor_dispersion needs drug_particles.flow (a channel flow along x) and a start region");
     // Taylor-Aris dispersion in plane Poiseuille flow between walls at y = +-h: the axial spread
     // grows at D_eff = D [1 + (2/105) Pe^2], Pe = U h / D with U the mean velocity (Wooding 1960,
     // J. Fluid Mech. 7:501; Aris 1956), once t >> h^2 / D (the slowest cross-channel mode decays
@@ -347,7 +368,9 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     const double measured = (v2 - v1) / (2.0 * (t2 - t1)) / w_.diffusivity;
     const double settle = t1 * w_.diffusivity / (h * h);
     if (settle < 1.0)
-      r_.fail("time.end", fmt::format("a third of the run is {:.2g} h^2/D: run at least 3 h^2/D = {:.3g} s for Taylor's regime", settle, 3.0 * h * h / w_.diffusivity));
+      r_.fail("time.end",
+              fmt::format("a third of the run is {:.2g} h^2/D: run at least 3 h^2/D = {:.3g} s for Taylor's regime",
+                          settle, 3.0 * h * h / w_.diffusivity));
     // Statistics: a variance of n_all particles has relative SD sqrt(2 / n_all); the slope's is
     // that times v2 / (v2 - v1) (the two estimates are correlated, this bounds it); 4 of them.
     const double noise = 4.0 * std::sqrt(2.0 / n_all) * v2 / (v2 - v1);
@@ -365,14 +388,16 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     double eps = 0.0;
     for (const auto& t : results_) inside = std::max(inside, t.inside_grains), eps += t.porosity;
     eps /= results_.size();
-    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none", 0.0, inside == 0});
+    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside),
+                         "none", 0.0, inside == 0});
     if (w_.has_matrix)
-      o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity, fmt::format("target {:.3f}", w_.porosity), 0.02,
-                           std::abs(eps - w_.porosity) <= 0.02});
+      o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity,
+                           fmt::format("target {:.3f}", w_.porosity), 0.02, std::abs(eps - w_.porosity) <= 0.02});
     // The study's figures (reported next to ours, no pass criterion: see docs/porous.md for why
     // they differ).
     if (r_.has("validation.reference")) {
-      const auto path = (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
+      const auto path =
+          (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
       if (!file_exists(path)) r_.fail("validation.reference", "file not found: " + path);
       for (const auto& row : read_reference_csv(path)) {
         if (row.size() < 4) r_.fail("validation.reference", path + ": expected dimension,time_s,fraction_below,source");
@@ -380,7 +405,8 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
         const double t = std::stod(row[1]), study = std::stod(row[2]);
         if (t > w_.end * (1.0 + 1e-9)) continue;
         const std::size_t p = probe_at(t);
-        MetricRow m{fmt::format("fraction below the plane at {:.0f} s (mean of {})", t, w_.trials), mean_at(p) / w_.count,
+        MetricRow m{fmt::format("fraction below the plane at {:.0f} s (mean of {})", t, w_.trials),
+                    mean_at(p) / w_.count,
                     fmt::format("study {:.3f} ({}); ours sd {:.3f}", study, row[3], sd_at(p) / w_.count), 0.0, true};
         m.informational = true;
         o.metrics.push_back(m);
@@ -394,16 +420,20 @@ void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
     }
     return;
   }
-  r_.fail("validation.type", "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix, taylor_dispersion or microneedle");
+  r_.fail("validation.type",
+          "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix, taylor_dispersion or microneedle");
 }
 
 }  // namespace
 
 std::vector<ValidationType> drug_walk_validation_types() {
   return {{"drug_walk_erfc", "drug_walk", "drug particles diffusing from a slab against erfc with wall images"},
-          {"drug_walk_matrix", "drug_walk", "drug particles through a grain matrix: effective diffusivity under the Hashin-Shtrikman bound"},
-          {"taylor_dispersion", "drug_walk", "drug particles carried by an SPH channel flow against Taylor-Aris dispersion"},
-          {"microneedle", "drug_walk", "the microneedle study: drug crossing the depth plane, next to the dissertation's figures"}};
+          {"drug_walk_matrix", "drug_walk",
+           "drug particles through a grain matrix: effective diffusivity under the Hashin-Shtrikman bound"},
+          {"taylor_dispersion", "drug_walk",
+           "drug particles carried by an SPH channel flow against Taylor-Aris dispersion"},
+          {"microneedle", "drug_walk",
+           "the microneedle study: drug crossing the depth plane, next to the dissertation's figures"}};
 }
 
 RunOutcome run_drug_walk(const CaseReader& reader, const std::string& out_dir, std::ostream& log) {
@@ -424,23 +454,33 @@ int check_drug_walk(const CaseReader& reader, std::ostream& out) {
       const auto t1 = std::chrono::steady_clock::now();
       int steps = 0;
       while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 0.5 && steps < 100000) {
-        if (g) drug.advance(w.dt, *g);
-        else drug.advance(w.dt, fluid::NoGrains<D>{});
+        if (g)
+          drug.advance(w.dt, *g);
+        else
+          drug.advance(w.dt, fluid::NoGrains<D>{});
         ++steps;
       }
-      per_move = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / (steps * static_cast<double>(w.count));
-      out << fmt::format("setup {:.2f} s (matrix and starts of one trial)\n", std::chrono::duration<double>(t1 - start).count());
+      per_move = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() /
+                 (steps * static_cast<double>(w.count));
+      out << fmt::format("setup {:.2f} s (matrix and starts of one trial)\n",
+                         std::chrono::duration<double>(t1 - start).count());
     }
     const double steps = w.end / w.dt;
-    out << fmt::format("drug particles: {} per trial, {} trials; {} grains of radius {:.3g} m per trial\n", w.count, w.trials, grains, w.grain_radius);
-    out << fmt::format("step {:.4g} s ({:.3g} m rms per axis; diffusion limit {:.3g} s{}): {:.0f} steps per trial\n", w.dt,
-                       std::sqrt(2.0 * w.diffusivity * w.dt), w.diffusivity > 0 ? w.step_length * w.step_length / (2.0 * w.diffusivity) : 0.0,
-                       w.drift.norm() > 0 ? fmt::format(", drift {:.3g} m/s limit {:.3g} s", w.drift.norm(), w.step_length / w.drift.norm()) : "",
+    out << fmt::format("drug particles: {} per trial, {} trials; {} grains of radius {:.3g} m per trial\n", w.count,
+                       w.trials, grains, w.grain_radius);
+    out << fmt::format("step {:.4g} s ({:.3g} m rms per axis; diffusion limit {:.3g} s{}): {:.0f} steps per trial\n",
+                       w.dt, std::sqrt(2.0 * w.diffusivity * w.dt),
+                       w.diffusivity > 0 ? w.step_length * w.step_length / (2.0 * w.diffusivity) : 0.0,
+                       w.drift.norm() > 0 ? fmt::format(", drift {:.3g} m/s limit {:.3g} s", w.drift.norm(),
+                                                        w.step_length / w.drift.norm())
+                                          : "",
                        steps);
     if (w.force_drift > 0)
-      out << fmt::format("force per particle -> drift {:.4g} m/s (Einstein: {:.4g} molecules per particle)\n", w.force_drift, w.molecules);
+      out << fmt::format("force per particle -> drift {:.4g} m/s (Einstein: {:.4g} molecules per particle)\n",
+                         w.force_drift, w.molecules);
     const double seconds = per_move * steps * static_cast<double>(w.count) * w.trials;
-    out << fmt::format("measured {:.3g} ns per particle step: estimated {:.0f} s ({:.1f} min) for the run\n", per_move * 1e9, seconds, seconds / 60.0);
+    out << fmt::format("measured {:.3g} ns per particle step: estimated {:.0f} s ({:.1f} min) for the run\n",
+                       per_move * 1e9, seconds, seconds / 60.0);
     return 0;
   });
 }

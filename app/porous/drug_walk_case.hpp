@@ -43,7 +43,7 @@ struct Walk {
   double volume_below = 0.0;  // m^3 (2D: times drug_particles.thickness, or per metre)
   bool per_metre = false;
   double tolerance = 0.01;  // validation.tolerance
-  std::string flow_case;  // drug_particles.flow: a fluid case whose steady velocity carries the drug
+  std::string flow_case;    // drug_particles.flow: a fluid case whose steady velocity carries the drug
 };
 
 template <int D>
@@ -54,15 +54,20 @@ Walk<D> read_walk(const CaseReader& r) {
   for (int a = 0; a < D; ++a)
     if (!(w.box.hi[a] > w.box.lo[a])) r.fail("domain.max", "must exceed domain.min on every axis");
   for (int a : r.axes("domain.periodic")) w.box.periodic[static_cast<std::size_t>(a)] = true;
-  if (w.box.periodic[D - 1]) r.fail("domain.periodic", fmt::format("the depth axis ({}) cannot be periodic: the depth plane counts what crossed it", D == 2 ? "y" : "z"));
+  if (w.box.periodic[D - 1])
+    r.fail("domain.periodic",
+           fmt::format("the depth axis ({}) cannot be periodic: the depth plane counts what crossed it",
+                       D == 2 ? "y" : "z"));
   if (auto rc = r.optional_quantity("drug_particles.cylinder_radius")) {
     if (D != 3) r.fail("drug_particles.cylinder_radius", "a cylindrical container is 3D");
     w.box.cylinder_radius = *rc;
     w.box.cylinder_axis = 0.5 * (w.box.lo + w.box.hi);
     for (int a = 0; a < D - 1; ++a) {
-      if (w.box.periodic[static_cast<std::size_t>(a)]) r.fail("drug_particles.cylinder_radius", "the cylinder's lateral axes cannot be periodic");
+      if (w.box.periodic[static_cast<std::size_t>(a)])
+        r.fail("drug_particles.cylinder_radius", "the cylinder's lateral axes cannot be periodic");
       if (*rc > 0.5 * (w.box.hi[a] - w.box.lo[a]) * (1.0 + 1e-12))
-        r.fail("drug_particles.cylinder_radius", "is larger than half the domain's width: the cylinder (about the domain's centre) must fit in it");
+        r.fail("drug_particles.cylinder_radius",
+               "is larger than half the domain's width: the cylinder (about the domain's centre) must fit in it");
     }
   }
   w.diffusivity = r.quantity("drug_particles.diffusivity");
@@ -71,7 +76,8 @@ Walk<D> read_walk(const CaseReader& r) {
   w.seed = static_cast<std::uint64_t>(r.integer("drug_particles.seed"));
   w.plane = r.quantity("drug_particles.depth_plane");
   if (w.plane <= w.box.lo[D - 1] || w.plane >= w.box.hi[D - 1])
-    r.fail("drug_particles.depth_plane", fmt::format("must lie inside the domain's depth range ({:g} m, {:g} m)", w.box.lo[D - 1], w.box.hi[D - 1]));
+    r.fail("drug_particles.depth_plane",
+           fmt::format("must lie inside the domain's depth range ({:g} m, {:g} m)", w.box.lo[D - 1], w.box.hi[D - 1]));
   w.needle = read_needle<D>(r, "drug_particles");
   if (w.needle) {
     const auto& n = *w.needle;
@@ -91,7 +97,8 @@ Walk<D> read_walk(const CaseReader& r) {
       if (!(w.region_hi[a] > w.region_lo[a]) || w.region_lo[a] < w.box.lo[a] || w.region_hi[a] > w.box.hi[a])
         r.fail("drug_particles.region", "must be a box with max > min inside the domain");
   } else {
-    r.fail("drug_particles", "give where the drug starts: drug_particles.needle (a microneedle) or drug_particles.region (a box)");
+    r.fail("drug_particles",
+           "give where the drug starts: drug_particles.needle (a microneedle) or drug_particles.region (a box)");
   }
   if (r.has("drug_particles.matrix")) {
     w.has_matrix = true;
@@ -107,23 +114,28 @@ Walk<D> read_walk(const CaseReader& r) {
                          percolation, D == 2 ? "discs" : "spheres", D, D == 2 ? "0.32" : "0.03"));
     for (int a = 0; a < D; ++a)
       if (w.grain_radius * 4.0 > w.box.hi[a] - w.box.lo[a])
-        r.fail("drug_particles.matrix.grain_radius", "is over a quarter of the domain's width: the matrix would not be a medium");
+        r.fail("drug_particles.matrix.grain_radius",
+               "is over a quarter of the domain's width: the matrix would not be a medium");
   }
   if (auto f = r.optional_text("drug_particles.flow")) {
     w.flow_case = (std::filesystem::path(r.directory()) / *f).lexically_normal().string();
     if (!file_exists(w.flow_case)) r.fail("drug_particles.flow", "file not found: " + w.flow_case);
     if (w.has_matrix)
-      r.fail("drug_particles.flow", "drug particles in a flow reflect only at the walls: put no drug_particles.matrix (the flow case's obstacles are not seen)");
+      r.fail("drug_particles.flow",
+             "drug particles in a flow reflect only at the walls: put no drug_particles.matrix (the flow case's "
+             "obstacles are not seen)");
     // The flow case's own errors are reported against its file; here only that it fits.
     const CaseReader fr(w.flow_case);
-    if (fr.dimension() != D) r.fail("drug_particles.flow", fmt::format("is a {}D case; this one is {}D", fr.dimension(), D));
+    if (fr.dimension() != D)
+      r.fail("drug_particles.flow", fmt::format("is a {}D case; this one is {}D", fr.dimension(), D));
     if (fr.has("drug_particles") || fr.has("stretch") || !fr.has("domain"))
       r.fail("drug_particles.flow", "must be a fluid case with a `domain` (the box the drug moves in)");
     std::array<bool, D> periodic{};
     for (int a : fr.axes("domain.periodic")) periodic[static_cast<std::size_t>(a)] = true;
     const fluid::Vec<D> lo = to_vec<D>(fr.vector("domain.min")), hi = to_vec<D>(fr.vector("domain.max"));
     for (int a = 0; a < D; ++a)
-      if (std::abs(lo[a] - w.box.lo[a]) > 1e-9 * (hi[a] - lo[a]) || std::abs(hi[a] - w.box.hi[a]) > 1e-9 * (hi[a] - lo[a]) ||
+      if (std::abs(lo[a] - w.box.lo[a]) > 1e-9 * (hi[a] - lo[a]) ||
+          std::abs(hi[a] - w.box.hi[a]) > 1e-9 * (hi[a] - lo[a]) ||
           periodic[static_cast<std::size_t>(a)] != w.box.periodic[static_cast<std::size_t>(a)])
         r.fail("domain", "must be the flow case's domain (min, max, periodic): the drug moves in its fluid");
     if (fr.list_size("obstacles") > 0 || fr.has("porous_matrix"))
@@ -132,10 +144,12 @@ Walk<D> read_walk(const CaseReader& r) {
   w.dose = r.optional_quantity("drug_particles.dose");
   w.effective = r.optional_quantity("drug_particles.effective_concentration");
   if (w.effective && !w.dose)
-    r.fail("drug_particles.effective_concentration", "needs drug_particles.dose (the count becomes a concentration only through the dose)");
+    r.fail("drug_particles.effective_concentration",
+           "needs drug_particles.dose (the count becomes a concentration only through the dose)");
   const double height = w.plane - w.box.lo[D - 1];
   w.volume_below = height;
-  if (w.box.cylinder_radius) w.volume_below *= M_PI * *w.box.cylinder_radius * *w.box.cylinder_radius;
+  if (w.box.cylinder_radius)
+    w.volume_below *= M_PI * *w.box.cylinder_radius * *w.box.cylinder_radius;
   else
     for (int a = 0; a < D - 1; ++a) w.volume_below *= w.box.hi[a] - w.box.lo[a];
   if (auto t = r.optional_quantity("drug_particles.thickness")) {
@@ -148,10 +162,14 @@ Walk<D> read_walk(const CaseReader& r) {
   if (auto v = r.optional_vector("drug_particles.drift_velocity")) w.drift = to_vec<D>(*v);
   const double force = r.quantity("drug_particles.force_per_particle");
   if (force != 0.0) {
-    if (!w.dose) r.fail("drug_particles.force_per_particle", "needs drug_particles.dose: the molecules per particle set the drift a force gives");
-    if (!(w.diffusivity > 0.0)) r.fail("drug_particles.force_per_particle", "needs drug_particles.diffusivity > 0 (the mobility is D / k_B T)");
+    if (!w.dose)
+      r.fail("drug_particles.force_per_particle",
+             "needs drug_particles.dose: the molecules per particle set the drift a force gives");
+    if (!(w.diffusivity > 0.0))
+      r.fail("drug_particles.force_per_particle", "needs drug_particles.diffusivity > 0 (the mobility is D / k_B T)");
     w.molecules = *w.dose * kAvogadro / static_cast<double>(w.count);
-    w.force_drift = fluid::drift_from_force(force, w.diffusivity, w.molecules, r.quantity("drug_particles.temperature"));
+    w.force_drift =
+        fluid::drift_from_force(force, w.diffusivity, w.molecules, r.quantity("drug_particles.temperature"));
     w.drift[D - 1] -= w.force_drift;  // downward
   }
   if (!(w.diffusivity > 0.0) && w.drift.norm() == 0.0)
@@ -166,9 +184,12 @@ Walk<D> read_walk(const CaseReader& r) {
   // surface is accurate to O(step / radius)) or against the domain without grains.
   double smallest = 1e300;
   for (int a = 0; a < D; ++a) smallest = std::min(smallest, w.box.hi[a] - w.box.lo[a]);
-  w.step_length = r.optional_quantity("drug_particles.step_length").value_or(w.has_matrix ? 0.1 * w.grain_radius : 0.01 * smallest);
+  w.step_length =
+      r.optional_quantity("drug_particles.step_length").value_or(w.has_matrix ? 0.1 * w.grain_radius : 0.01 * smallest);
   if (w.has_matrix && w.step_length > 0.5 * w.grain_radius)
-    r.fail("drug_particles.step_length", fmt::format("is over half the grain radius ({:g} m): steps would jump through grains", 0.5 * w.grain_radius));
+    r.fail(
+        "drug_particles.step_length",
+        fmt::format("is over half the grain radius ({:g} m): steps would jump through grains", 0.5 * w.grain_radius));
   double dt = w.probe;
   if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.diffusivity));
   if (w.drift.norm() > 0.0) dt = std::min(dt, w.step_length / w.drift.norm());

@@ -18,7 +18,8 @@ inline double slab_fraction_below(double y1, double y2, double a, double b, doub
   auto mass = [&](double m) { return 0.5 * (std::erfc((a - m) / s) - std::erfc((p - m) / s)); };
   // 5-point Gauss-Legendre on 400 sub-intervals of the slab: far below the 1e-4 a test resolves.
   static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
-  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                              0.2369268850561891};
   const int pieces = 400;
   const double h = (y2 - y1) / pieces;
   double sum = 0.0;

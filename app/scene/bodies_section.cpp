@@ -21,8 +21,10 @@ void add_cells(Draft<3>& d, Scene<3>& S) {
   const fluid::Solver<3>* solver = S.solver.get();
   const double rho0 = d.model.rho0;
   std::function<fluid::Vec<3>(double)> drive;
-  if (!cells.cytoplasm) drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
-  auto body = std::make_unique<coupling::CellMarkers>("cells", std::move(cells.population), cells.time_step_safety, drive);
+  if (!cells.cytoplasm)
+    drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
+  auto body =
+      std::make_unique<coupling::CellMarkers>("cells", std::move(cells.population), cells.time_step_safety, drive);
   const auto seeds = body->seeds();
   CellsPart& part = *S.cells;
   for (std::size_t c = 0; c < body->count(); ++c) part.start_x.push_back(body->cell(c).measure().centroid.x() * 1e-6);
@@ -37,8 +39,9 @@ void note_matrix(const CaseReader& r, const Draft<D>& d, Scene<D>& S) {
     S.obstacles.grain_radius = matrix_grain_radius(r);
     S.obstacles.target_permeability = r.optional_quantity("porous_matrix.target_permeability");
     if (const auto K = S.obstacles.target_permeability)
-      S.notes.push_back(fmt::format("porous matrix calibrated to K = {:.4g} m^2: grain radius {:.4g} m (K/d^2 = {:.4g})", *K,
-                                    S.obstacles.grain_radius, *K / (4.0 * S.obstacles.grain_radius * S.obstacles.grain_radius)));
+      S.notes.push_back(
+          fmt::format("porous matrix calibrated to K = {:.4g} m^2: grain radius {:.4g} m (K/d^2 = {:.4g})", *K,
+                      S.obstacles.grain_radius, *K / (4.0 * S.obstacles.grain_radius * S.obstacles.grain_radius)));
   }
   if (geo.matrix_grains > 0) {
     double volume = 1.0;

@@ -23,10 +23,10 @@ template <int D>
 struct Draft {
   fluid::Model<D> model;
   Geometry<D> geometry;
-  double nu = 0.0;            // kinematic viscosity as run (m^2/s, over fluid.inertia_scale)
-  double background = 0.0;    // fluid.background_pressure (Pa)
-  std::vector<char> free_obstacle;       // by obstacle: motion: free
-  std::optional<CellsInFlow> cells;      // 3D: placed before the fluid, whose lattice they displace
+  double nu = 0.0;                   // kinematic viscosity as run (m^2/s, over fluid.inertia_scale)
+  double background = 0.0;           // fluid.background_pressure (Pa)
+  std::vector<char> free_obstacle;   // by obstacle: motion: free
+  std::optional<CellsInFlow> cells;  // 3D: placed before the fluid, whose lattice they displace
   // The hydrostatic start (fluid.hydrostatic_start under gravity): pressure rho0 g (surface - x . up).
   bool hydrostatic = false;
   double surface = 0.0;
@@ -44,24 +44,36 @@ struct Draft {
 };
 
 // Section readers, in the order build_scene calls them.
-RunSettings read_run_settings(const CaseReader& r);                                    // run_settings.cpp
-template <int D> void read_resolution(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // resolution.cpp
-template <int D> void read_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);       // fluid_section.cpp
-template <int D> void read_forcing(const CaseReader& r, Draft<D>& d, Scene<D>& S);     // forcing.cpp
-template <int D> void estimate_scales(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // flow_scales.cpp
-template <int D> void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // sound_speed.cpp
-template <int D> void read_methods(const CaseReader& r, Draft<D>& d);                  // methods_section.cpp
+RunSettings read_run_settings(const CaseReader& r);  // run_settings.cpp
+template <int D>
+void read_resolution(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // resolution.cpp
+template <int D>
+void read_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // fluid_section.cpp
+template <int D>
+void read_forcing(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // forcing.cpp
+template <int D>
+void estimate_scales(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // flow_scales.cpp
+template <int D>
+void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // sound_speed.cpp
+template <int D>
+void read_methods(const CaseReader& r, Draft<D>& d);  // methods_section.cpp
 // Rules where one key constrains another across sections, run once all sections are read.
-template <int D> void check_cross_section_rules(const CaseReader& r, const Draft<D>& d);  // rules.cpp
-template <int D> void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S);      // bodies_section.cpp
-template <int D> void place_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);      // fluid_placement.cpp
-template <int D> void place_solute(const CaseReader& r, Draft<D>& d, Scene<D>& S);     // solute_start.cpp
-template <int D> void add_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S);       // bodies_section.cpp
-std::optional<ValidationSpec> read_validation(const CaseReader& r);                    // run_settings.cpp
+template <int D>
+void check_cross_section_rules(const CaseReader& r, const Draft<D>& d);  // rules.cpp
+template <int D>
+void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // bodies_section.cpp
+template <int D>
+void place_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // fluid_placement.cpp
+template <int D>
+void place_solute(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // solute_start.cpp
+template <int D>
+void add_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S);      // bodies_section.cpp
+std::optional<ValidationSpec> read_validation(const CaseReader& r);  // run_settings.cpp
 
 // The lowest and highest value of x . direction over the corners of the box [lo, hi].
 template <int D>
-std::pair<double, double> extent_along(const fluid::Vec<D>& lo, const fluid::Vec<D>& hi, const fluid::Vec<D>& direction) {
+std::pair<double, double> extent_along(const fluid::Vec<D>& lo, const fluid::Vec<D>& hi,
+                                       const fluid::Vec<D>& direction) {
   double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
   for (int c = 0; c < (1 << D); ++c) {
     fluid::Vec<D> corner;

@@ -23,8 +23,8 @@ std::pair<double, std::string> driven_speed(const Draft<D>& d, double f, double 
   if (!u_steady) return {std::sqrt(f * length), "body force over the fluid extent, sqrt(F L)"};
   double u = *u_steady;
   std::string how = geo.vessel && geo.vessel->s0 > 0.0 ? "body force, peak speed at the throat by lubrication"
-                    : geo.conduit == Conduit::pipe   ? "body force in a pipe, F R^2/(4 nu)"
-                                                     : "body force in a channel, F L^2/(8 nu)";
+                    : geo.conduit == Conduit::pipe     ? "body force in a pipe, F R^2/(4 nu)"
+                                                       : "body force in a channel, F L^2/(8 nu)";
   if (m.body_force.periodic()) {
     const double omega = 2.0 * std::numbers::pi / m.body_force.period;
     // (The flow-rate controller's scale multiplies the mean as it does the peak.)
@@ -44,15 +44,17 @@ void check_inertia_scale(const CaseReader& r, const Draft<D>& d, Scene<D>& S) {
   if (!(d.nu > 0.0)) r.fail("fluid.inertia_scale", "needs a physical viscosity (inertia scaling is for creeping flow)");
   const double re = sc.velocity * sc.length / d.nu, bound = r.quantity("fluid.max_scaled_reynolds");
   if (re > bound)
-    r.fail("fluid.inertia_scale",
-           fmt::format("= {:g} lifts the Reynolds number U L / nu to {:.3g} (physical {:.3g}; U = {:.3g} m/s from the {}, "
-                       "L = {:.3g} m), above fluid.max_scaled_reynolds = {:g}: the flow would no longer be creeping; "
-                       "the largest factor allowed is {:.4g}",
-                       s_inertia, re, re / s_inertia, sc.velocity, sc.velocity_source, sc.length, bound,
-                       bound / (re / s_inertia)));
-  S.notes.push_back(fmt::format("inertia scaling {:g}: density {:.4g} kg/m^3, driving accelerations / {:g}; Reynolds "
-                                "{:.3g} (physical {:.3g})",
-                                s_inertia, d.model.rho0, s_inertia, re, re / s_inertia));
+    r.fail(
+        "fluid.inertia_scale",
+        fmt::format("= {:g} lifts the Reynolds number U L / nu to {:.3g} (physical {:.3g}; U = {:.3g} m/s from the {}, "
+                    "L = {:.3g} m), above fluid.max_scaled_reynolds = {:g}: the flow would no longer be creeping; "
+                    "the largest factor allowed is {:.4g}",
+                    s_inertia, re, re / s_inertia, sc.velocity, sc.velocity_source, sc.length, bound,
+                    bound / (re / s_inertia)));
+  S.notes.push_back(
+      fmt::format("inertia scaling {:g}: density {:.4g} kg/m^3, driving accelerations / {:g}; Reynolds "
+                  "{:.3g} (physical {:.3g})",
+                  s_inertia, d.model.rho0, s_inertia, re, re / s_inertia));
 }
 
 }  // namespace

@@ -20,12 +20,14 @@ void for_each_lattice_point(const CaseReader& r, const Geometry<D>& geo, double 
     const auto A = static_cast<std::size_t>(a);
     k0[A] = static_cast<long>(std::ceil((geo.region_lo[a] - geo.lattice_origin[a]) / dp - 0.5 - 1e-9));
     k1[A] = static_cast<long>(std::floor((geo.region_hi[a] - geo.lattice_origin[a]) / dp - 0.5 + 1e-9));
-    if (k1[A] < k0[A]) r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), dp));
+    if (k1[A] < k0[A])
+      r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), dp));
   }
   std::array<long, D> k = k0;
   for (bool more = true; more;) {
     fluid::Vec<D> x;
-    for (int a = 0; a < D; ++a) x[a] = geo.lattice_origin[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * dp;
+    for (int a = 0; a < D; ++a)
+      x[a] = geo.lattice_origin[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * dp;
     f(x);
     more = false;
     for (int a = 0; a < D; ++a) {
@@ -72,9 +74,9 @@ void place_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   S.layout.fluid_count = p.n_real;
   if constexpr (D == 3) {
     if (d.cells && d.cells->cytoplasm)
-      S.notes.push_back(fmt::format("cells: {} cytoplasm particles ({:g} Pa*s, viscosity ratio {:.3g}) inside the membranes",
-                                    d.cells->tag_cytoplasm(p), d.cells->cytoplasm_viscosity,
-                                    d.cells->cytoplasm_viscosity / d.mu()));
+      S.notes.push_back(
+          fmt::format("cells: {} cytoplasm particles ({:g} Pa*s, viscosity ratio {:.3g}) inside the membranes",
+                      d.cells->tag_cytoplasm(p), d.cells->cytoplasm_viscosity, d.cells->cytoplasm_viscosity / d.mu()));
   }
 }
 

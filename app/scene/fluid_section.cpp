@@ -32,12 +32,14 @@ std::string choose_viscosity_model(const CaseReader& r, fluid::Model<D>& m, Scen
   // Cells rotate and tank-tread: the same default, but the Morris form stays allowed (a cell's net
   // torque matters less than a rigid body's; the capillary shape is set by pressure and shear).
   if (r.has("cells") && !r.has("methods.viscosity") && m.viscosity == fluid::ViscosityModel::morris_1997) {
-    S.notes.push_back("methods.viscosity = monaghan_2005 (central laminar form, angular momentum conserved): the case has cells");
+    S.notes.push_back(
+        "methods.viscosity = monaghan_2005 (central laminar form, angular momentum conserved): the case has cells");
     m.viscosity = fluid::ViscosityModel::monaghan_2005;
     viscosity = "monaghan_2005";
   } else if (r.has("cells") && m.viscosity == fluid::ViscosityModel::morris_1997) {
-    S.notes.push_back("methods.viscosity = morris_1997 with cells: its pair force does not conserve angular momentum, which "
-                      "errs in the torques on rotating bodies (docs/coupling.md); monaghan_2005 does not");
+    S.notes.push_back(
+        "methods.viscosity = morris_1997 with cells: its pair force does not conserve angular momentum, which "
+        "errs in the torques on rotating bodies (docs/coupling.md); monaghan_2005 does not");
   }
   return viscosity;
 }
@@ -54,14 +56,17 @@ void read_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   const std::string viscosity = choose_viscosity_model(r, m, S);
   const auto nu_in = r.optional_quantity("fluid.kinematic_viscosity");
   const auto mu_in = r.optional_quantity("fluid.dynamic_viscosity");
-  if (nu_in && mu_in) r.fail("fluid.dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
+  if (nu_in && mu_in)
+    r.fail("fluid.dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
   d.nu = nu_in ? *nu_in / s_inertia : mu_in ? *mu_in / m.rho0 : 0.0;
   if (m.viscosity != fluid::ViscosityModel::artificial) {
     if (!nu_in && !mu_in)
-      r.fail("fluid", "methods.viscosity = " + viscosity + " needs fluid.kinematic_viscosity or fluid.dynamic_viscosity");
+      r.fail("fluid",
+             "methods.viscosity = " + viscosity + " needs fluid.kinematic_viscosity or fluid.dynamic_viscosity");
     if (d.nu == 0.0)
       r.fail(nu_in ? "fluid.kinematic_viscosity" : "fluid.dynamic_viscosity",
-             "is zero but methods.viscosity = " + viscosity + " is a physical viscosity; use artificial for inviscid flow");
+             "is zero but methods.viscosity = " + viscosity +
+                 " is a physical viscosity; use artificial for inviscid flow");
   } else if (nu_in || mu_in) {
     S.notes.push_back("methods.viscosity = artificial: the fluid viscosity given is not used by the momentum equation");
   }

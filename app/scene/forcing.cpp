@@ -28,7 +28,8 @@ void read_body_force(const CaseReader& r, fluid::Model<D>& m, double s_inertia) 
       r.fail("body_force.waveform", "contradicts body_force.mean / amplitude: give either the waveform or them");
     read_waveform(r, (std::filesystem::path(r.directory()) / *file).string(), m.body_force);
     for (double& v : m.body_force.table_value) v /= s_inertia;
-    const auto dir = r.has("body_force.direction") ? to_vec<D>(r.vector("body_force.direction")) : fluid::Vec<D>::Unit(0);
+    const auto dir =
+        r.has("body_force.direction") ? to_vec<D>(r.vector("body_force.direction")) : fluid::Vec<D>::Unit(0);
     if (!(dir.norm() > 0.0)) r.fail("body_force.direction", "must not be the zero vector");
     m.body_force.direction = dir.normalized();
   }
@@ -46,11 +47,13 @@ void check_cells_follow(const CaseReader& r, const Draft<D>& d, double K) {
   const double period = d.model.body_force.period;
   if (K > period / (10.0 * t_cell))
     r.fail("body_force.time_compression",
-           fmt::format("= {:g} runs the pulse with period {:.3g} s, under 10 times the cells' response time {:.3g} s ({}): "
-                       "the cells could not follow it; the largest factor is {:.4g}",
-                       K, period / K, t_cell,
-                       t_viscous >= t_elastic ? "membrane viscosity / shear modulus" : "plasma viscosity x cell diameter / shear modulus",
-                       period / (10.0 * t_cell)));
+           fmt::format(
+               "= {:g} runs the pulse with period {:.3g} s, under 10 times the cells' response time {:.3g} s ({}): "
+               "the cells could not follow it; the largest factor is {:.4g}",
+               K, period / K, t_cell,
+               t_viscous >= t_elastic ? "membrane viscosity / shear modulus"
+                                      : "plasma viscosity x cell diameter / shear modulus",
+               period / (10.0 * t_cell)));
 }
 
 // body_force.time_compression = K: the pulse runs with period T / K, refused where the flow (its
@@ -65,23 +68,27 @@ void compress_time(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
     r.fail("body_force.time_compression", "needs a pulsatile forcing (body_force.amplitude or a waveform) to compress");
   const double R = geo.vessel ? geo.vessel->radius : 0.5 * geo.gap;
   if (!std::isfinite(R) || !(d.nu > 0.0))
-    r.fail("body_force.time_compression", "needs a channel or pipe (a vessel, or walls on both sides of one axis) and "
-                                          "a viscosity: its error is that of the Womersley response");
+    r.fail("body_force.time_compression",
+           "needs a channel or pipe (a vessel, or walls on both sides of one axis) and "
+           "a viscosity: its error is that of the Womersley response");
   const double alpha = R * std::sqrt(2.0 * std::numbers::pi / m.body_force.period / d.nu);
   const double bound = r.quantity("body_force.max_compressed_womersley");
   if (alpha * std::sqrt(K) > bound)
-    r.fail("body_force.time_compression",
-           fmt::format("= {:g} raises the Womersley number from {:.3g} to {:.3g}, above body_force.max_compressed_womersley "
-                       "= {:g}: the flow would no longer be quasi-steady; {}",
-                       K, alpha, alpha * std::sqrt(K), bound,
-                       alpha < bound ? fmt::format("the largest factor allowed is {:.4g}", (bound / alpha) * (bound / alpha))
-                                     : std::string("this flow is not quasi-steady even uncompressed: no compression is allowed")));
+    r.fail(
+        "body_force.time_compression",
+        fmt::format(
+            "= {:g} raises the Womersley number from {:.3g} to {:.3g}, above body_force.max_compressed_womersley "
+            "= {:g}: the flow would no longer be quasi-steady; {}",
+            K, alpha, alpha * std::sqrt(K), bound,
+            alpha < bound ? fmt::format("the largest factor allowed is {:.4g}", (bound / alpha) * (bound / alpha))
+                          : std::string("this flow is not quasi-steady even uncompressed: no compression is allowed")));
   if (r.has("cells")) check_cells_follow(r, d, K);
   m.body_force.period /= K;
   for (double& t : m.body_force.table_time) t /= K;
   S.run.time_compression = K;
-  S.notes.push_back(fmt::format("time compression {:g}: the {:g} s pulse runs with period {:.4g} s (Womersley {:.3g} -> {:.3g})",
-                                K, S.run.physical_period, m.body_force.period, alpha, alpha * std::sqrt(K)));
+  S.notes.push_back(
+      fmt::format("time compression {:g}: the {:g} s pulse runs with period {:.4g} s (Womersley {:.3g} -> {:.3g})", K,
+                  S.run.physical_period, m.body_force.period, alpha, alpha * std::sqrt(K)));
 }
 
 template <int D>
@@ -95,7 +102,8 @@ void read_inlet_slab(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   m.body_force.slab_thickness = *thickness;
   if (d.geometry.domain.periodic[0]) m.body_force.slab_wrap = d.geometry.domain.hi[0] - d.geometry.domain.lo[0];
   if (m.body_force.slab_thickness < m.dp)
-    r.fail("body_force.slab_thickness", fmt::format("is under one particle spacing ({:g} m): no fluid would be driven", m.dp));
+    r.fail("body_force.slab_thickness",
+           fmt::format("is under one particle spacing ({:g} m): no fluid would be driven", m.dp));
   S.notes.push_back(fmt::format("body force acts only in the slab {:g} m <= x < {:g} m", m.body_force.slab_start,
                                 m.body_force.slab_start + m.body_force.slab_thickness));
 }
@@ -106,7 +114,8 @@ void read_flow_rate_target(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   if (!u) return;
   fluid::Model<D>& m = d.model;
   const Geometry<D>& geo = d.geometry;
-  if (!geo.vessel) r.fail("body_force.target_mean_velocity", "needs a vessel (the flow rate is measured through its lumen)");
+  if (!geo.vessel)
+    r.fail("body_force.target_mean_velocity", "needs a vessel (the flow rate is measured through its lumen)");
   const double shape_mean = m.body_force.shape_mean_x();
   if (!(shape_mean > 0.0))
     r.fail("body_force.target_mean_velocity", "needs a driving force with a positive mean along x to scale");
@@ -120,9 +129,10 @@ void read_flow_rate_target(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   m.body_force.scale = force / shape_mean;
   S.run.target_flow_rate = q;
   S.run.target_time_constant = v.radius * v.radius / d.nu;
-  S.notes.push_back(fmt::format("flow-rate target {:.4g} m^{}/s: driving force scaled by {:.4g} (mean {:.4g} m/s^2, "
-                                "lubrication estimate), then adjusted by feedback (time constant {:.3g} s)",
-                                q, D, m.body_force.scale, force, S.run.target_time_constant));
+  S.notes.push_back(
+      fmt::format("flow-rate target {:.4g} m^{}/s: driving force scaled by {:.4g} (mean {:.4g} m/s^2, "
+                  "lubrication estimate), then adjusted by feedback (time constant {:.3g} s)",
+                  q, D, m.body_force.scale, force, S.run.target_time_constant));
 }
 
 }  // namespace

@@ -22,28 +22,31 @@ void read_resolution(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
                        "neighbours (smoothing_ratio >= {:.3g} for this kernel)",
                        fluid::kernel_name(m.kernel), radius / m.dp, 2.0 / fluid::kernel_support(m.kernel)));
   const auto layers_given = r.optional_integer("particles.wall_layers");
-  S.layout.wall_layers = layers_given ? static_cast<int>(*layers_given) : static_cast<int>(std::ceil(radius / m.dp - 1e-9));
+  S.layout.wall_layers =
+      layers_given ? static_cast<int>(*layers_given) : static_cast<int>(std::ceil(radius / m.dp - 1e-9));
   if (layers_given && *layers_given * m.dp < radius - 0.5 * m.dp)
-    S.notes.push_back(fmt::format("particles.wall_layers = {} covers {:g} m, less than the kernel support {:g} m: "
-                                  "fluid next to walls sees a truncated kernel",
-                                  *layers_given, *layers_given * m.dp, radius));
+    S.notes.push_back(
+        fmt::format("particles.wall_layers = {} covers {:g} m, less than the kernel support {:g} m: "
+                    "fluid next to walls sees a truncated kernel",
+                    *layers_given, *layers_given * m.dp, radius));
   d.geometry = read_geometry<D>(r, m.dp, radius, S.layout.wall_layers);
   const Geometry<D>& geo = d.geometry;
   S.layout.conduit = geo.conduit;
   S.layout.gap = geo.gap;
   S.layout.vessel = geo.vessel;
   if (geo.vessel) {
-    const long bins = r.optional_integer("output.axial_bins")
-                          .value_or(std::max(4L, std::lround(geo.vessel->length / (2.0 * m.dp))));
+    const long bins =
+        r.optional_integer("output.axial_bins").value_or(std::max(4L, std::lround(geo.vessel->length / (2.0 * m.dp))));
     S.run.axial_bins = static_cast<int>(bins);
     S.run.reference_pressure = r.optional_quantity("vessel.reference_pressure");
   }
   const double grid_cells = ((geo.domain.hi - geo.domain.lo) / radius).prod();
-  if (grid_cells > 2e9) r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", grid_cells));
+  if (grid_cells > 2e9)
+    r.fail("particles.spacing", fmt::format("too fine for this domain: {:.3g} neighbour cells", grid_cells));
   if (geo.vessel && geo.vessel->s0 > 0.0)
-    S.notes.push_back(fmt::format("stenosis: s0 = {:.4g}, throat radius {:.4g} m of {:.4g} m, length {:.4g} m at x = {:.4g} m",
-                                  geo.vessel->s0, geo.vessel->throat_radius(), geo.vessel->radius,
-                                  geo.vessel->stenosis_length, geo.vessel->center));
+    S.notes.push_back(fmt::format(
+        "stenosis: s0 = {:.4g}, throat radius {:.4g} m of {:.4g} m, length {:.4g} m at x = {:.4g} m", geo.vessel->s0,
+        geo.vessel->throat_radius(), geo.vessel->radius, geo.vessel->stenosis_length, geo.vessel->center));
 }
 
 template void read_resolution<2>(const CaseReader&, Draft<2>&, Scene<2>&);

@@ -17,16 +17,19 @@ using Rule = void (*)(const CaseReader&, const Draft<D>&);
 template <int D>
 void artificial_viscosity_needs_alpha(const CaseReader& r, const Draft<D>& d) {
   if (d.model.viscosity == fluid::ViscosityModel::artificial && d.model.artificial_alpha == 0.0)
-    r.fail("methods.artificial_alpha", "is zero with methods.viscosity = artificial: the flow would have no viscosity at all");
+    r.fail("methods.artificial_alpha",
+           "is zero with methods.viscosity = artificial: the flow would have no viscosity at all");
 }
 
 template <int D>
 void implicit_viscosity_needs(const CaseReader& r, const Draft<D>& d) {
   const auto& m = d.model;
   if (m.implicit_viscosity && m.viscosity == fluid::ViscosityModel::artificial)
-    r.fail("methods.implicit_viscosity", "needs a laminar viscosity (methods.viscosity: morris_1997 or laminar_sps), not artificial");
+    r.fail("methods.implicit_viscosity",
+           "needs a laminar viscosity (methods.viscosity: morris_1997 or laminar_sps), not artificial");
   if (m.implicit_viscosity && m.integrator != fluid::IntegratorKind::symplectic)
-    r.fail("methods.implicit_viscosity", "needs methods.integrator: symplectic (the Verlet scheme lags its viscous term)");
+    r.fail("methods.implicit_viscosity",
+           "needs methods.integrator: symplectic (the Verlet scheme lags its viscous term)");
 }
 
 template <int D>
@@ -52,15 +55,18 @@ void free_obstacles_fit(const CaseReader& r, const Draft<D>& d) {
     if (!r.has(base + ".density")) r.fail(base + ".motion", "a free body needs its density (obstacles[].density)");
     const double ratio = r.quantity(base + ".density") / d.model.rho0;
     if (ratio < 0.1)
-      r.fail(base + ".density",
-             fmt::format("is {:.3g} of the fluid's density: below 0.1 the explicit fluid-body coupling is unstable (added "
-                         "mass: the body's response to the fluid's force outruns the fluid's, docs/coupling.md)",
-                         ratio));
+      r.fail(
+          base + ".density",
+          fmt::format("is {:.3g} of the fluid's density: below 0.1 the explicit fluid-body coupling is unstable (added "
+                      "mass: the body's response to the fluid's force outruns the fluid's, docs/coupling.md)",
+                      ratio));
     if (d.model.implicit_viscosity)
-      r.fail(base + ".motion", "free bodies need explicit viscosity (methods.implicit_viscosity: false): the coupling "
-                               "ledger and the body's force are taken from the explicit pair terms");
+      r.fail(base + ".motion",
+             "free bodies need explicit viscosity (methods.implicit_viscosity: false): the coupling "
+             "ledger and the body's force are taken from the explicit pair terms");
     if (r.choice("body_force.region") != "all")
-      r.fail(base + ".motion", "free bodies take the driving force on their volume, defined for body_force.region: all only");
+      r.fail(base + ".motion",
+             "free bodies take the driving force on their volume, defined for body_force.region: all only");
   }
 }
 
@@ -71,17 +77,20 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
   const auto& m = d.model;
   if (D == 2) r.fail("cells", "red blood cells are 3D bodies (Bullet soft bodies): give dimension: 3");
   if (m.implicit_viscosity)
-    r.fail("cells", "cells need explicit viscosity (methods.implicit_viscosity: false): the coupling ledger and the "
-                    "membrane loads are taken from the explicit pair terms");
+    r.fail("cells",
+           "cells need explicit viscosity (methods.implicit_viscosity: false): the coupling ledger and the "
+           "membrane loads are taken from the explicit pair terms");
   if (r.choice("body_force.region") != "all")
     r.fail("cells", "cells take the driving force on their volume, defined for body_force.region: all only");
   if (r.choice("cell.interior") != "cytoplasm") return;
   if (m.viscosity == fluid::ViscosityModel::artificial || m.viscosity == fluid::ViscosityModel::laminar_sps)
-    r.fail("cell.interior", "cytoplasm needs a laminar viscosity (methods.viscosity: monaghan_2005 or morris_1997): "
-                            "the cytoplasm's viscosity enters through it");
+    r.fail("cell.interior",
+           "cytoplasm needs a laminar viscosity (methods.viscosity: monaghan_2005 or morris_1997): "
+           "the cytoplasm's viscosity enters through it");
   if (m.wall_model == fluid::WallModel::adami_2012)
-    r.fail("cell.interior", "cytoplasm works with dynamic or repulsive walls: the Adami wall state would average the "
-                            "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
+    r.fail("cell.interior",
+           "cytoplasm works with dynamic or repulsive walls: the Adami wall state would average the "
+           "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ RunSettings read_run_settings(const CaseReader& r) {
   run.output_interval = r.optional_quantity("output.interval").value_or(run.end_time / 20.0);
   run.probe_interval = r.optional_quantity("output.probe_interval").value_or(run.output_interval / 10.0);
   if (run.output_interval > run.end_time) r.fail("output.interval", "is longer than time.end");
-  if (run.probe_interval > run.output_interval) r.fail("output.probe_interval", "must not be longer than output.interval");
+  if (run.probe_interval > run.output_interval)
+    r.fail("output.probe_interval", "must not be longer than output.interval");
   run.snapshots = r.boolean("output.snapshots");
   run.checkpoint_steps = r.integer("output.checkpoint_steps");
   run.checkpoint_wall_seconds = r.quantity("output.checkpoint_wall_time");

@@ -18,7 +18,8 @@ void place_solute(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   const fluid::Vec<D> hi = box ? to_vec<D>(r.vector("solute.region.max")) : fluid::Vec<D>::Zero();
   if (box)
     for (int a = 0; a < D; ++a)
-      if (!(hi[a] > lo[a])) r.fail("solute.region.max", fmt::format("must exceed solute.region.min along {}", axis_name(a)));
+      if (!(hi[a] > lo[a]))
+        r.fail("solute.region.max", fmt::format("must exceed solute.region.min along {}", axis_name(a)));
   SoluteStart st;
   st.inside = r.quantity("solute.initial");
   st.outside = r.quantity("solute.background");
@@ -38,7 +39,8 @@ void place_solute(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   st.depth_plane = r.optional_quantity("solute.depth_plane");
   st.dose = r.optional_quantity("solute.dose");
   st.effective = r.optional_quantity("solute.effective_concentration");
-  if (st.depth_plane && !needle) r.fail("solute.depth_plane", "counts drug particles, which start in solute.needle: give the needle");
+  if (st.depth_plane && !needle)
+    r.fail("solute.depth_plane", "counts drug particles, which start in solute.needle: give the needle");
   if (st.depth_plane && needle && *st.depth_plane >= needle->tip[D - 1])
     r.fail("solute.depth_plane", "must lie below the needle's tip");
   S.solute = st;

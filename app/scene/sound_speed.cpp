@@ -18,8 +18,9 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
   const double g = m.gravity.norm(), f = m.body_force.peak_magnitude(), nu = d.nu;
   const double scale = std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
   if (!(scale > 0.0))
-    r.fail("fluid.sound_speed", "cannot be chosen automatically: nothing drives a flow (no body force, gravity, "
-                                "moving wall or initial velocity); give fluid.sound_speed");
+    r.fail("fluid.sound_speed",
+           "cannot be chosen automatically: nothing drives a flow (no body force, gravity, "
+           "moving wall or initial velocity); give fluid.sound_speed");
   double c0 = 10.0 * scale;
   how = "10 max(U, sqrt(2 g H)), Eq. 3-19";
   // The pressure a body force builds through a stenosis must not compress the fluid by more than
@@ -30,8 +31,10 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
     const double c_pressure = std::sqrt(dp_range / (0.01 * m.rho0));
     if (c_pressure > c0) {
       c0 = c_pressure;
-      how = fmt::format("raised from 10 max(U, sqrt(2 g H)) so that the lubrication pressure range {:.3g} Pa "
-                        "changes the density by 1 %", dp_range);
+      how = fmt::format(
+          "raised from 10 max(U, sqrt(2 g H)) so that the lubrication pressure range {:.3g} Pa "
+          "changes the density by 1 %",
+          dp_range);
     }
   }
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
@@ -62,8 +65,10 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   }
   const double gamma = r.quantity("fluid.gamma");
   d.background = r.quantity("fluid.background_pressure");
-  if (r.choice("fluid.eos") == "tait") m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, d.background};
-  else m.eos = fluid::eos::Linear{m.rho0, m.c0, d.background};
+  if (r.choice("fluid.eos") == "tait")
+    m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, d.background};
+  else
+    m.eos = fluid::eos::Linear{m.rho0, m.c0, d.background};
 }
 
 template void choose_sound_speed<2>(const CaseReader&, Draft<2>&, Scene<2>&);

@@ -37,8 +37,9 @@ class BrinkmanChannel final : public Monitor<D> {
       K_ = *s.validation->permeability;
       cells_ = static_cast<int>(s.obstacles.bodies.size());
     } else {
-      throw InputError("validation: brinkman_channel needs `porous_medium`, or obstacles in the channel with "
-                               "validation.permeability (their K measured in a periodic cell)");
+      throw InputError(
+          "validation: brinkman_channel needs `porous_medium`, or obstacles in the channel with "
+          "validation.permeability (their K measured in a periodic cell)");
     }
     const auto& dom = s.solver->domain();
     yc_ = 0.5 * (dom.lo[1] + dom.hi[1]);
@@ -111,7 +112,8 @@ class BrinkmanChannel final : public Monitor<D> {
     }
     const double brinkman = brinkman_mean(l), e = std::abs(total / brinkman - 1.0);
     rows.push_back({"flow rate / Brinkman's (mu_eff = mu) - 1, " + da, e,
-                    fmt::format("Brinkman mean {:.4f} of the Darcy speed (measured {:.4f})", brinkman, total), tol_, e <= tol_});
+                    fmt::format("Brinkman mean {:.4f} of the Darcy speed (measured {:.4f})", brinkman, total), tol_,
+                    e <= tol_});
     // Brinkman's mean over a wall cell (0 .. 2h / cells from the wall), exact: with s = distance to
     // the wall, u = 1 - cosh((h - s)/l) / cosh(h/l).
     const double c = 2.0 * h_ / cells_;

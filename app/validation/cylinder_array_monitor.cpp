@@ -72,12 +72,13 @@ class CylinderArray final : public Monitor<D> {
     }
     if (s.validation->reference.empty()) throw InputError("validation: cylinder_array needs validation.reference");
     std::vector<std::pair<double, double>> table;
-    for (const auto& row : read_reference_csv(s.validation->reference)) table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
+    for (const auto& row : read_reference_csv(s.validation->reference))
+      table.emplace_back(std::stod(row.at(0)), std::stod(row.at(1)));
     const double key = darcy_ ? 1.0 - phi_ : phi_;  // porosity or solid fraction
     if (key < table.front().first || key > table.back().first)
       throw InputError(fmt::format("validation: {} {:.4g} outside the table ({:g}-{:g})",
-                                           darcy_ ? "porosity" : "solid fraction", key, table.front().first,
-                                           table.back().first));
+                                   darcy_ ? "porosity" : "solid fraction", key, table.front().first,
+                                   table.back().first));
     for (std::size_t k = 0; k + 1 < table.size(); ++k)
       if (key <= table[k + 1].first) {
         const double w = (key - table[k].first) / (table[k + 1].first - table[k].first);
@@ -96,7 +97,8 @@ class CylinderArray final : public Monitor<D> {
     // A free sphere (sphere_array with motion: free, pulled back by the total drive): the flux is
     // taken relative to it, in the frame where the array is at rest.
     fluid::Vec<D> frame = fluid::Vec<D>::Zero();
-    if (const auto* r = dynamic_cast<const coupling::RigidBodyMarkers<D>*>(s.coupling.bodies()[static_cast<std::size_t>(bodies_.front())].get())) {
+    if (const auto* r = dynamic_cast<const coupling::RigidBodyMarkers<D>*>(
+            s.coupling.bodies()[static_cast<std::size_t>(bodies_.front())].get())) {
       frame = r->velocity();
       body_speed_ = r->velocity().dot(dir_);
       free_ = true;
@@ -115,7 +117,8 @@ class CylinderArray final : public Monitor<D> {
   }
 
   std::vector<MetricRow> results() const override {
-    if (n_ == 0) return {{"superficial velocity", std::nan(""), "no samples in the last fifth of the run", tol_, false}};
+    if (n_ == 0)
+      return {{"superficial velocity", std::nan(""), "no samples in the last fifth of the run", tol_, false}};
     const double U = u_sum_ / n_;
     const double balance = std::abs(balance_sum_ / n_ - 1.0);
     if (darcy_) {
@@ -135,8 +138,8 @@ class CylinderArray final : public Monitor<D> {
       if (target_) {
         // A calibrated matrix (porous_matrix.target_permeability): the measured K against the target.
         const double e = std::abs(K / *target_ - 1.0);
-        rows.push_back({fmt::format("|K / target - 1| (target {:.4g} m^2)", *target_), e, "calibration: the target", tol_,
-                        e <= tol_});
+        rows.push_back({fmt::format("|K / target - 1| (target {:.4g} m^2)", *target_), e, "calibration: the target",
+                        tol_, e <= tol_});
       }
       return rows;
     }

@@ -88,7 +88,8 @@ class Hydrostatic final : public Monitor<D> {
   }
 
   std::vector<MetricRow> results() const override {
-    if (samples_ == 0) return {{"bottom wall pressure", std::nan(""), "no samples in the second half of the run", tol_, false}};
+    if (samples_ == 0)
+      return {{"bottom wall pressure", std::nan(""), "no samples in the second half of the run", tol_, false}};
     const double ns = static_cast<double>(samples_);
     const double p_hydro = rho0_ * g_ * H_;
     std::vector<MetricRow> rows;
@@ -103,7 +104,8 @@ class Hydrostatic final : public Monitor<D> {
     rows.push_back({fmt::format("wall pressure from force error (mean {:.5g} Pa)", mean), e_force,
                     fmt::format("rho0 g H = {:.5g} Pa", p_hydro), tol_, e_force <= tol_});
     const double noise = std::sqrt(std::max(0.0, force_pressure_sq_ / ns - mean * mean)) / p_hydro;
-    rows.push_back({"wall pressure noise (std in time / rho0 g H)", noise, "0 at rest", noise_tol_, noise <= noise_tol_});
+    rows.push_back(
+        {"wall pressure noise (std in time / rho0 g H)", noise, "0 at rest", noise_tol_, noise <= noise_tol_});
     const double f_err = std::abs(force_sum_ / ns / fluid_weight_ - 1.0);
     rows.push_back({fmt::format("wall force vs fluid weight error (mean {:.5g} N)", force_sum_ / ns), f_err,
                     fmt::format("M g = {:.5g} N", fluid_weight_), force_tol_, f_err <= force_tol_});

@@ -39,7 +39,8 @@ class JefferyRotation final : public Monitor<D> {
     if (s.layout.conduit != Conduit::channel || !(s.layout.gap > 0.0))
       throw InputError("validation: jeffery_rotation needs walls on y_min and y_max (a plane Couette cell)");
     gamma_ = (top - bottom) / s.layout.gap;
-    if (gamma_ == 0.0) throw InputError("validation: jeffery_rotation needs the walls to slide (walls[].velocity along x)");
+    if (gamma_ == 0.0)
+      throw InputError("validation: jeffery_rotation needs the walls to slide (walls[].velocity along x)");
     y0_ = body_->position()[1];
     for (const auto& o : s.obstacles.listed)
       if (o.free) radius_ = o.radius;
@@ -68,8 +69,8 @@ class JefferyRotation final : public Monitor<D> {
     MetricRow drift{"cross-stream drift of the centre / radius", drift_ / radius_, "0 by symmetry", 0.0, true};
     drift.informational = true;
     rows.push_back(drift);
-    MetricRow re{"particle Reynolds number gamma a^2 / nu", std::abs(gamma_) * radius_ * radius_ / nu_, "<< 1 (Stokes)", 0.0,
-                 true};
+    MetricRow re{"particle Reynolds number gamma a^2 / nu", std::abs(gamma_) * radius_ * radius_ / nu_, "<< 1 (Stokes)",
+                 0.0, true};
     re.informational = true;
     rows.push_back(re);
     return rows;

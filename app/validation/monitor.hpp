@@ -27,7 +27,8 @@ std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene);
 
 // The monitors, one file each.
 template <int D>
-std::unique_ptr<Monitor<D>> make_startup_channel_monitor(const Scene<D>& scene, bool couette);  // morris_1997_monitor.cpp
+std::unique_ptr<Monitor<D>> make_startup_channel_monitor(const Scene<D>& scene,
+                                                         bool couette);  // morris_1997_monitor.cpp
 template <int D>
 std::unique_ptr<Monitor<D>> make_hydrostatic_monitor(const Scene<D>& scene);  // hydrostatic_monitor.cpp
 template <int D>
@@ -35,7 +36,8 @@ std::unique_ptr<Monitor<D>> make_womersley_monitor(const Scene<D>& scene);  // w
 template <int D>
 std::unique_ptr<Monitor<D>> make_stenosis_monitor(const Scene<D>& scene);  // stenosis_monitor.cpp
 template <int D>
-std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene, bool darcy);  // cylinder_array_monitor.cpp
+std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene,
+                                                        bool darcy);  // cylinder_array_monitor.cpp
 template <int D>
 std::unique_ptr<Monitor<D>> make_sphere_array_monitor(const Scene<D>& scene);  // cylinder_array_monitor.cpp
 template <int D>

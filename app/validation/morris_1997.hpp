@@ -18,7 +18,7 @@ struct ReferenceRow {
   std::string flow;  // "poiseuille" or "couette"
   double t;          // s; +inf for the steady state
   double y_over_L;
-  double u;          // m/s
+  double u;  // m/s
 };
 // Reads the published table (comment lines starting with '#', then a header).
 std::vector<ReferenceRow> read_reference(const std::string& csv_path);

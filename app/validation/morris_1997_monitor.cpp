@@ -53,7 +53,8 @@ class StartupChannel final : public Monitor<D> {
   std::vector<double> sample_times() const override { return times_; }
 
   void sample(double t, Scene<D>& s) override {
-    const bool listed = std::any_of(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
+    const bool listed =
+        std::any_of(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
     const bool at_end = std::abs(t - end_) < 1e-9 * end_;
     if ((!listed && !at_end) || t == last_sampled_) return;
     last_sampled_ = t;
@@ -66,8 +67,9 @@ class StartupChannel final : public Monitor<D> {
       ue.push_back(exact(y, t));
     }
     const double err = morris1997::relative_l2(u, ue);
-    if (listed) rows_.push_back({fmt::format("L2 velocity error at t = {:g} s", t), err,
-                                 fmt::format("Morris 1997 series, t = {:g} s", t), transient_tol_, err <= transient_tol_});
+    if (listed)
+      rows_.push_back({fmt::format("L2 velocity error at t = {:g} s", t), err,
+                       fmt::format("Morris 1997 series, t = {:g} s", t), transient_tol_, err <= transient_tol_});
     // The steady row only once the slowest start-up mode, exp(-pi^2 nu t / L^2) (Poiseuille decays
     // faster), has fallen below a tenth of the tolerance; earlier the comparison would be meaningless.
     const double slowest = std::exp(-std::numbers::pi * std::numbers::pi * nu_ * t / (L_ * L_));
@@ -90,8 +92,8 @@ class StartupChannel final : public Monitor<D> {
       const double tau = couette_ ? rho_ * nu_ * V0_ / L_ : 0.5 * rho_ * F_ * L_;
       const double spread = n > 0 ? std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n))) / tau : std::nan("");
       if (kernel_walls_)
-        rows_.push_back({"wall pressure spread (RMS / wall shear stress)", spread, "uniform wall pressure",
-                         noise_tol_, spread <= noise_tol_});
+        rows_.push_back({"wall pressure spread (RMS / wall shear stress)", spread, "uniform wall pressure", noise_tol_,
+                         spread <= noise_tol_});
     }
   }
 

@@ -72,23 +72,28 @@ class RbcCapillary final : public Monitor<3> {
   }
 
   std::vector<MetricRow> results() const override {
-    if (n_ < 2) return {{"cell velocity / mean velocity", std::nan(""), "no samples in the last 30 % of the run", tol_, false}};
+    if (n_ < 2)
+      return {{"cell velocity / mean velocity", std::nan(""), "no samples in the last 30 % of the run", tol_, false}};
     std::vector<MetricRow> rows;
     const double ratio = u_cell_ / u_bulk_;
     // The row's value is the distance outside [1, 2] (0 inside): it passes at 0.
     const double outside = ratio < 1.0 ? 1.0 - ratio : ratio > 2.0 ? ratio - 2.0 : 0.0;
-    rows.push_back({fmt::format("cell velocity / mean velocity = {:.4g} (V = {:.4g} mm/s, U = {:.4g} mm/s); distance outside [1, 2]",
-                                ratio, 1e3 * u_cell_ / n_, 1e3 * u_bulk_ / n_),
-                    outside, "1 < V/U < 2 (a cell in the core of Poiseuille flow)", 0.0, outside == 0.0});
-    MetricRow speed{"V/U, cell velocity over bulk mean velocity (last 30 %)", ratio, "the value itself (for convergence studies)", 0.0, true};
+    rows.push_back(
+        {fmt::format(
+             "cell velocity / mean velocity = {:.4g} (V = {:.4g} mm/s, U = {:.4g} mm/s); distance outside [1, 2]",
+             ratio, 1e3 * u_cell_ / n_, 1e3 * u_bulk_ / n_),
+         outside, "1 < V/U < 2 (a cell in the core of Poiseuille flow)", 0.0, outside == 0.0});
+    MetricRow speed{"V/U, cell velocity over bulk mean velocity (last 30 %)", ratio,
+                    "the value itself (for convergence studies)", 0.0, true};
     speed.informational = true;
     rows.push_back(speed);
     // Pries et al. (1990) at the tube diameter and the discharge haematocrit H_D = V_cell V / (U A L).
     const double d_um = 2e6 * radius_, vc = cells_->cell(0).rest().volume() * 1e-18;
     const double hd = vc * (u_cell_ / n_) / ((u_bulk_ / n_) * std::numbers::pi * radius_ * radius_ * length_);
     const double fahraeus = hd + (1.0 - hd) * (1.0 + 1.7 * std::exp(-0.415 * d_um) - 0.6 * std::exp(-0.011 * d_um));
-    MetricRow pries{fmt::format("Fahraeus: V/U of the Pries et al. (1990) fit at D = {:.3g} um, H_D = {:.3f}", d_um, hd),
-                    1.0 / fahraeus, "in-vitro suspensions (a trend, not a bound)", 0.0, true};
+    MetricRow pries{
+        fmt::format("Fahraeus: V/U of the Pries et al. (1990) fit at D = {:.3g} um, H_D = {:.3f}", d_um, hd),
+        1.0 / fahraeus, "in-vitro suspensions (a trend, not a bound)", 0.0, true};
     pries.informational = true;
     rows.push_back(pries);
     const std::size_t half = axial_.size() / 2;
@@ -101,19 +106,23 @@ class RbcCapillary final : public Monitor<3> {
     first /= static_cast<double>(half);
     second /= static_cast<double>(axial_.size() - half);
     const double drift = std::abs(second / first - 1.0);
-    rows.push_back({fmt::format("steady shape: mean axial extent {:.4g} -> {:.4g} um, first vs second half of the last 30 %",
-                                1e6 * first, 1e6 * second),
-                    drift, "relative drift below the tolerance", tol_, drift <= tol_});
-    MetricRow range{"axial extent fluctuation over the last 30 %, (max - min) / mean", (hi - lo) / (0.5 * (first + second)),
-                    "drift and noise of the shape", 0.0, true};
+    rows.push_back(
+        {fmt::format("steady shape: mean axial extent {:.4g} -> {:.4g} um, first vs second half of the last 30 %",
+                     1e6 * first, 1e6 * second),
+         drift, "relative drift below the tolerance", tol_, drift <= tol_});
+    MetricRow range{"axial extent fluctuation over the last 30 %, (max - min) / mean",
+                    (hi - lo) / (0.5 * (first + second)), "drift and noise of the shape", 0.0, true};
     range.informational = true;
     rows.push_back(range);
     const bool centred = offset_ <= 0.1 * radius_;
     const bool round = std::abs(ey_ / ez_ - 1.0) <= 0.05;
-    MetricRow shape{fmt::format("shape: {} (centre off the axis {:.3g} R; extents y/z {:.3g}/{:.3g} um; axial {:.3g} um)",
-                                centred && round ? "parachute" : centred ? "centred, not axisymmetric" : "slipper (off the axis)",
-                                offset_ / radius_, 1e6 * ey_, 1e6 * ez_, 1e6 * axial_.back()),
-                    offset_ / radius_, "parachute or slipper (Secomb 1986; Fedosov et al. 2014)", 0.0, true};
+    MetricRow shape{
+        fmt::format("shape: {} (centre off the axis {:.3g} R; extents y/z {:.3g}/{:.3g} um; axial {:.3g} um)",
+                    centred && round ? "parachute"
+                    : centred        ? "centred, not axisymmetric"
+                                     : "slipper (off the axis)",
+                    offset_ / radius_, 1e6 * ey_, 1e6 * ez_, 1e6 * axial_.back()),
+        offset_ / radius_, "parachute or slipper (Secomb 1986; Fedosov et al. 2014)", 0.0, true};
     shape.informational = true;
     rows.push_back(shape);
     rows.push_back({"largest area change |A/A0 - 1|", area_, "membrane area conserved", 0.01, area_ <= 0.01});
@@ -136,8 +145,10 @@ class RbcCapillary final : public Monitor<3> {
 
 template <int D>
 std::unique_ptr<Monitor<D>> make_rbc_capillary_monitor(const Scene<D>& scene) {
-  if constexpr (D == 3) return std::make_unique<RbcCapillary>(scene);
-  else throw InputError("validation: rbc_capillary is a 3D case (cells are 3D bodies)");
+  if constexpr (D == 3)
+    return std::make_unique<RbcCapillary>(scene);
+  else
+    throw InputError("validation: rbc_capillary is a 3D case (cells are 3D bodies)");
 }
 
 template std::unique_ptr<Monitor<2>> make_rbc_capillary_monitor<2>(const Scene<2>&);

@@ -97,7 +97,8 @@ class RbcShear final : public Monitor<3> {
   std::vector<MetricRow> results() const override {
     std::size_t k0 = 0;
     while (k0 < times_.size() && times_[k0] < 0.4 * end_) ++k0;
-    if (times_.size() < k0 + 3) return {{"rbc_shear", std::nan(""), "too few samples in the last 60 % of the run", 0.0, false}};
+    if (times_.size() < k0 + 3)
+      return {{"rbc_shear", std::nan(""), "too few samples in the last 60 % of the run", 0.0, false}};
     const double dt = times_.back() - times_[k0];
     double lo = 1e300, hi = -1e300;
     for (std::size_t k = k0; k < theta_.size(); ++k) lo = std::min(lo, theta_[k]), hi = std::max(hi, theta_[k]);
@@ -107,25 +108,24 @@ class RbcShear final : public Monitor<3> {
     const double f = membrane_turn / dt / (2.0 * std::numbers::pi);
     const double ca = mu_ * std::abs(gamma_) * 3.91e-6 / shear_modulus_;
     std::vector<MetricRow> rows;
-    rows.push_back({fmt::format("regime: {} (over the last 60 %: inclination swept {:.0f} deg, membrane turned {:.0f} deg; "
-                                "shear rate {:.4g} 1/s{})",
-                                observed, (hi - lo) * 180.0 / std::numbers::pi, membrane_turn * 180.0 / std::numbers::pi,
-                                gamma_,
-                                modulus_scale_ != 1.0 ? fmt::format(", moduli x {:g}: as {:.4g} 1/s physically",
-                                                                    modulus_scale_, gamma_ / modulus_scale_)
-                                                      : std::string()),
-                    tumbling ? 1.0 : 0.0, "validation.regime: " + regime_, 0.0,
-                    regime_.empty() || regime_ == observed});
+    rows.push_back(
+        {fmt::format("regime: {} (over the last 60 %: inclination swept {:.0f} deg, membrane turned {:.0f} deg; "
+                     "shear rate {:.4g} 1/s{})",
+                     observed, (hi - lo) * 180.0 / std::numbers::pi, membrane_turn * 180.0 / std::numbers::pi, gamma_,
+                     modulus_scale_ != 1.0 ? fmt::format(", moduli x {:g}: as {:.4g} 1/s physically", modulus_scale_,
+                                                         gamma_ / modulus_scale_)
+                                           : std::string()),
+         tumbling ? 1.0 : 0.0, "validation.regime: " + regime_, 0.0, regime_.empty() || regime_ == observed});
     if (tumbling) {
       // The Jeffery orbit from the window's first inclination, at the rate that turns it as far as
       // the cell turned (cell_rotation.hpp): the measured period is Jeffery's over that factor.
       const double jeffery = 2.0 * std::numbers::pi * (aspect_ + 1.0 / aspect_) / std::abs(gamma_);
       const double k = jeffery_rate_factor(theta_[k0], theta_.back() - theta_[k0], dt, gamma_, aspect_);
       const double period = jeffery / k;
-      MetricRow r{fmt::format("tumbling period {:.4g} s = {:.3g} / gamma (Jeffery orbit fitted over the window)", period,
-                              period * std::abs(gamma_)),
-                  period / jeffery, fmt::format("Jeffery 1922, oblate r = {:.3f}: {:.4g} s (ratio)", aspect_, jeffery), 0.0,
-                  true};
+      MetricRow r{fmt::format("tumbling period {:.4g} s = {:.3g} / gamma (Jeffery orbit fitted over the window)",
+                              period, period * std::abs(gamma_)),
+                  period / jeffery, fmt::format("Jeffery 1922, oblate r = {:.3f}: {:.4g} s (ratio)", aspect_, jeffery),
+                  0.0, true};
       r.informational = true;
       rows.push_back(r);
     }
@@ -133,7 +133,8 @@ class RbcShear final : public Monitor<3> {
                  "tank-treading ~0.03-0.1 (Fischer 2007); a rigid body: its tumbling rate", 0.0, true};
     fm.informational = true;
     rows.push_back(fm);
-    MetricRow c{fmt::format("capillary number mu gamma a / mu_s (a = 3.91 um, mu_s = {:.4g} N/m)", shear_modulus_), ca, "-", 0.0, true};
+    MetricRow c{fmt::format("capillary number mu gamma a / mu_s (a = 3.91 um, mu_s = {:.4g} N/m)", shear_modulus_), ca,
+                "-", 0.0, true};
     c.informational = true;
     rows.push_back(c);
     return rows;
@@ -150,9 +151,12 @@ class RbcShear final : public Monitor<3> {
 }  // namespace
 
 template <int D>
-std::unique_ptr<Monitor<D>> make_rbc_shear_monitor(const Scene<D>& scene, const std::string& regime, double modulus_scale) {
-  if constexpr (D == 3) return std::make_unique<RbcShear>(scene, regime, modulus_scale);
-  else throw InputError("validation: rbc_shear is a 3D case (cells are 3D bodies)");
+std::unique_ptr<Monitor<D>> make_rbc_shear_monitor(const Scene<D>& scene, const std::string& regime,
+                                                   double modulus_scale) {
+  if constexpr (D == 3)
+    return std::make_unique<RbcShear>(scene, regime, modulus_scale);
+  else
+    throw InputError("validation: rbc_shear is a 3D case (cells are 3D bodies)");
 }
 
 template std::unique_ptr<Monitor<2>> make_rbc_shear_monitor<2>(const Scene<2>&, const std::string&, double);

@@ -62,24 +62,24 @@ class StenosisLubrication final : public Monitor<D> {
     const double e_q = std::abs(q / q_stokes - 1.0), e_dp = std::abs(excess / excess_stokes - 1.0);
     const double D0 = 2.0 * v_.radius, area = D == 2 ? D0 : std::numbers::pi * v_.radius * v_.radius;
     const double U = q / area, Re = rho_ * U * D0 / mu_;
-    MetricRow long_wave{fmt::format("long-wave law alone (classical lubrication): flow rate {:+.2f} %, excess {:+.2f} % off it",
-                                    100.0 * (q / q_lub - 1.0), 100.0 * (excess / excess_lub - 1.0)),
-                        std::abs(q / q_lub - 1.0), fmt::format("Q_lub = {:.5g}, excess {:.5g} Pa", q_lub, excess_lub), 0.0,
-                        true};
+    MetricRow long_wave{
+        fmt::format("long-wave law alone (classical lubrication): flow rate {:+.2f} %, excess {:+.2f} % off it",
+                    100.0 * (q / q_lub - 1.0), 100.0 * (excess / excess_lub - 1.0)),
+        std::abs(q / q_lub - 1.0), fmt::format("Q_lub = {:.5g}, excess {:.5g} Pa", q_lub, excess_lub), 0.0, true};
     long_wave.informational = true;
     MetricRow truncation{"the Stokes estimate's last (4th-order) term, share of the resistance",
                          std::abs(terms_.order4) / terms_.total(),
                          fmt::format("2nd-order term {:.3g}", terms_.order2 / terms_.total()), 0.0, true};
     truncation.informational = true;
-    return {
-        {fmt::format("flow rate steady over the last fifth (drift, Re = {:.3g})", Re), drift, "steady", 0.2 * tol_,
-         drift <= 0.2 * tol_},
-        {fmt::format("flow rate vs Stokes (lubrication to 4th order in the slope; Q = {:.5g})", q), e_q,
-         fmt::format("Q_S = {:.5g}", q_stokes), tol_, e_q <= tol_},
-        {fmt::format("stenosis excess pressure drop vs Stokes ({:.5g} Pa, {:.4g} rho U^2)", excess, excess / (rho_ * U * U)),
-         e_dp, fmt::format("Stokes estimate {:.5g} Pa", excess_stokes), tol_, e_dp <= tol_},
-        long_wave,
-        truncation};
+    return {{fmt::format("flow rate steady over the last fifth (drift, Re = {:.3g})", Re), drift, "steady", 0.2 * tol_,
+             drift <= 0.2 * tol_},
+            {fmt::format("flow rate vs Stokes (lubrication to 4th order in the slope; Q = {:.5g})", q), e_q,
+             fmt::format("Q_S = {:.5g}", q_stokes), tol_, e_q <= tol_},
+            {fmt::format("stenosis excess pressure drop vs Stokes ({:.5g} Pa, {:.4g} rho U^2)", excess,
+                         excess / (rho_ * U * U)),
+             e_dp, fmt::format("Stokes estimate {:.5g} Pa", excess_stokes), tol_, e_dp <= tol_},
+            long_wave,
+            truncation};
   }
 
  private:

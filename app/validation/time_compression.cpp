@@ -9,13 +9,13 @@ namespace hemosph::app::compression {
 namespace {
 
 using cd = std::complex<double>;
-constexpr int kPhases = 180;   // samples of the cycle for the max over phase
-constexpr int kRadii = 41;     // profile points over [0, 1]
+constexpr int kPhases = 180;  // samples of the cycle for the max over phase
+constexpr int kRadii = 41;    // profile points over [0, 1]
 constexpr double kMaxAlpha = 20.0;
 
 struct Signals {
-  std::vector<double> flow, shear;               // [phase]
-  std::vector<std::vector<double>> profile;      // [phase][radius]
+  std::vector<double> flow, shear;           // [phase]
+  std::vector<std::vector<double>> profile;  // [phase][radius]
 };
 
 Signals signals(womersley::Geometry g, double alpha, const Waveform& w, double K) {
@@ -44,7 +44,8 @@ Signals signals(womersley::Geometry g, double alpha, const Waveform& w, double K
       const cd rot = w.harmonics[n] * std::polar(1.0, static_cast<double>(n + 1) * wt);
       q += std::real(zq[n] * rot);
       t += std::real(zt[n] * rot);
-      for (int k = 0; k < kRadii; ++k) u[static_cast<std::size_t>(k)] += std::real(zu[n][static_cast<std::size_t>(k)] * rot);
+      for (int k = 0; k < kRadii; ++k)
+        u[static_cast<std::size_t>(k)] += std::real(zu[n][static_cast<std::size_t>(k)] * rot);
     }
     s.flow[static_cast<std::size_t>(p)] = q;
     s.shear[static_cast<std::size_t>(p)] = t;
@@ -111,7 +112,8 @@ Error compression_error(womersley::Geometry g, double alpha, const Waveform& w, 
 double largest_factor(womersley::Geometry g, double alpha, const Waveform& w, double target, double K_max) {
   // The Bessel series of womersley.cpp is accurate to alpha ~ 20: compress no further than that
   // for the highest harmonic (far beyond any quasi-steady flow anyway).
-  K_max = std::min(K_max, std::pow(kMaxAlpha / alpha, 2) / static_cast<double>(std::max<std::size_t>(1, w.harmonics.size())));
+  K_max = std::min(K_max,
+                   std::pow(kMaxAlpha / alpha, 2) / static_cast<double>(std::max<std::size_t>(1, w.harmonics.size())));
   if (K_max <= 1.0) return 1.0;
   if (compression_error(g, alpha, w, K_max).max() < target) return K_max;
   // The error grows with K (the response drifts from quasi-steady): bisect on log K.

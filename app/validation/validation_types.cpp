@@ -5,7 +5,8 @@ namespace hemosph::app {
 
 std::vector<ValidationType> validation_types() {
   std::vector<ValidationType> all = flow_validation_types();
-  for (auto more : {stretch_validation_types(), drug_walk_validation_types()}) all.insert(all.end(), more.begin(), more.end());
+  for (auto more : {stretch_validation_types(), drug_walk_validation_types()})
+    all.insert(all.end(), more.begin(), more.end());
   return all;
 }
 

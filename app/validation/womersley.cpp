@@ -26,7 +26,7 @@ cd bessel(int n, cd z) {
 }
 
 const cd kI{0.0, 1.0};
-cd sqrt_i() { return std::polar(1.0, std::numbers::pi / 4.0); }        // sqrt(i)
+cd sqrt_i() { return std::polar(1.0, std::numbers::pi / 4.0); }                // sqrt(i)
 cd i_three_halves() { return std::polar(1.0, 3.0 * std::numbers::pi / 4.0); }  // i^(3/2)
 
 Geometry geometry_of(const std::string& s) { return s == "pipe" ? Geometry::pipe : Geometry::channel; }
@@ -69,14 +69,16 @@ cd wall_shear_stress(Geometry g, double alpha) {
 std::vector<ProfileRow> read_profiles(const std::string& csv) {
   std::vector<ProfileRow> out;
   for (const auto& c : read_reference_csv(csv))
-    out.push_back({geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
+    out.push_back(
+        {geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
   return out;
 }
 
 std::vector<IntegralRow> read_integrals(const std::string& csv) {
   std::vector<IntegralRow> out;
   for (const auto& c : read_reference_csv(csv))
-    out.push_back({geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
+    out.push_back(
+        {geometry_of(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)), std::stod(c.at(3)), std::stod(c.at(4))});
   return out;
 }
 

@@ -29,8 +29,9 @@ class WomersleyMonitor final : public Monitor<D> {
   explicit WomersleyMonitor(const Scene<D>& s) {
     const auto& m = s.solver->model();
     if (s.layout.conduit == Conduit::none || (s.layout.vessel && s.layout.vessel->s0 > 0.0))
-      throw InputError("validation: womersley needs a straight channel or pipe (a vessel without stenosis, or "
-                               "walls on both sides of one axis)");
+      throw InputError(
+          "validation: womersley needs a straight channel or pipe (a vessel without stenosis, or "
+          "walls on both sides of one axis)");
     geometry_ = s.layout.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
     if (!s.layout.vessel && geometry_ == womersley::Geometry::channel) {
       // A box channel: walls on y_min / y_max, flow along x.
@@ -78,7 +79,8 @@ class WomersleyMonitor final : public Monitor<D> {
     const double A = force_amp_ * rho_, mu = nu_ * rho_;
     const bool pipe = geometry_ == womersley::Geometry::pipe;
     const double U = pipe ? A * half_ * half_ / (4.0 * mu) : A * half_ * half_ / (2.0 * mu);
-    const cd forcing = std::polar(1.0, phase_ - 0.5 * std::numbers::pi);  // sin(wt + phase) = Re{e^{i(wt + phase - pi/2)}}
+    const cd forcing =
+        std::polar(1.0, phase_ - 0.5 * std::numbers::pi);  // sin(wt + phase) = Re{e^{i(wt + phase - pi/2)}}
     const cd rot = std::polar(1.0, omega_ * t);
     const double steady_centre = force_mean_ * rho_ / A * U;  // steady part scales like the amplitude part
     double centre_sum = 0.0, centre_n = 0.0, flux = 0.0, err2 = 0.0, ref2 = 0.0;
@@ -87,8 +89,8 @@ class WomersleyMonitor final : public Monitor<D> {
       if (!p.is_fluid(i)) continue;
       const double rho_pos = pipe ? p.position[i].tail(D - 1).norm() : std::abs(p.position[i][1] - centre_);
       const double x = std::min(rho_pos / half_, 1.0);
-      const double exact = U * (std::real(womersley::velocity(geometry_, alpha_, x) * forcing * rot)) +
-                           steady_centre * (1.0 - x * x);
+      const double exact =
+          U * (std::real(womersley::velocity(geometry_, alpha_, x) * forcing * rot)) + steady_centre * (1.0 - x * x);
       const double u = p.velocity[i][0];
       err2 += (u - exact) * (u - exact);
       ref2 += exact * exact;
@@ -107,7 +109,8 @@ class WomersleyMonitor final : public Monitor<D> {
     // layer is the wall model's noise.
     double ws = 0.0, wsq = 0.0, wn = 0.0;
     for (std::size_t i = 0; i < p.n_real; ++i)
-      if (!p.is_fluid(i) && p.wall_distance[i] < 0.5 * dp_ * 1.000001) ws += p.pressure[i], wsq += p.pressure[i] * p.pressure[i], wn += 1.0;
+      if (!p.is_fluid(i) && p.wall_distance[i] < 0.5 * dp_ * 1.000001)
+        ws += p.pressure[i], wsq += p.pressure[i] * p.pressure[i], wn += 1.0;
     if (wn > 0) wall_spread2_ += std::max(0.0, wsq / wn - (ws / wn) * (ws / wn));
     const double wall_area = pipe ? 2.0 * std::numbers::pi * half_ * length_ : 2.0 * length_;  // per depth in 2D
     if (centre_n > 0) centre_z_ = centre_exact / centre_n;
@@ -124,7 +127,8 @@ class WomersleyMonitor final : public Monitor<D> {
     const bool pipe = geometry_ == womersley::Geometry::pipe;
     const cd forcing = std::polar(1.0, phase_ - 0.5 * std::numbers::pi);
     const double U = pipe ? A * half_ * half_ / (4.0 * mu) : A * half_ * half_ / (2.0 * mu);
-    const double Q = pipe ? std::numbers::pi * A * std::pow(half_, 4) / (8.0 * mu) : 2.0 * A * std::pow(half_, 3) / (3.0 * mu);
+    const double Q =
+        pipe ? std::numbers::pi * A * std::pow(half_, 4) / (8.0 * mu) : 2.0 * A * std::pow(half_, 3) / (3.0 * mu);
     const double tau = pipe ? 0.5 * A * half_ : A * half_;
     // The measured samples' first Fourier coefficient: s(t) = Re{c e^{i omega t}} + mean.
     auto coefficient = [&](auto pick, bool force = false) {
@@ -142,14 +146,15 @@ class WomersleyMonitor final : public Monitor<D> {
       rows.push_back({fmt::format("{} phase error, deg", what), std::abs(phase), "Womersley phase", phase_tol_,
                       std::abs(phase) <= phase_tol_});
     };
-    compare("centre-line velocity", coefficient([](const Sample& s) { return s.centre; }) / U,
-            centre_z_ * forcing);
-    compare("flow rate", coefficient([](const Sample& s) { return s.flux; }) / Q, womersley::flow_rate(geometry_, alpha_) * forcing);
+    compare("centre-line velocity", coefficient([](const Sample& s) { return s.centre; }) / U, centre_z_ * forcing);
+    compare("flow rate", coefficient([](const Sample& s) { return s.flux; }) / Q,
+            womersley::flow_rate(geometry_, alpha_) * forcing);
     // The wall force comes from the last evaluation of the step (its midpoint): its own time.
     compare("wall shear stress", coefficient([](const Sample& s) { return s.wss; }, true) / tau,
             womersley::wall_shear_stress(geometry_, alpha_) * forcing);
     const double e = profile_error_ / profile_ref_;
-    rows.push_back({"velocity profile L2 error, worst of 24 phases", e, "Womersley profile", 2.0 * tol_, e <= 2.0 * tol_});
+    rows.push_back(
+        {"velocity profile L2 error, worst of 24 phases", e, "Womersley profile", 2.0 * tol_, e <= 2.0 * tol_});
     if (kernel_walls_) {
       const double spread = std::sqrt(wall_spread2_ / static_cast<double>(samples_.size())) / tau;
       rows.push_back({"wall pressure spread (RMS over the first layer / A R/2 or A h)", spread, "uniform wall pressure",

@@ -114,7 +114,8 @@ std::size_t CellContact::add_forces(const Positions& x, const std::vector<int>& 
 }
 
 void CellContact::set_periodic_x(double length) {
-  if (!(length >= 3.0 * rc_)) throw std::invalid_argument("CellContact: the periodic length must hold three contact ranges");
+  if (!(length >= 3.0 * rc_))
+    throw std::invalid_argument("CellContact: the periodic length must hold three contact ranges");
   period_x_ = length;
 }
 

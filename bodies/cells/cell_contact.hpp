@@ -2,13 +2,12 @@
 // Contact between cells and with a vessel wall: a short-range repulsion between membrane nodes,
 // U = k (rc - r)^2 / 2 for r < rc, between nodes of different cells, and against a cylindrical
 // wall (distance from the wall surface, whose radius may vary along the axis: a stenosed vessel), in
-// space that may be periodic along x (minimum image, for cells in a periodic vessel segment). Chosen over Bullet's collision detection because every
-// cell lives in a world of its own (they advance in parallel), because a force (not Bullet's
-// velocity-level contact projection) enters the coupling's force ledger and conserves momentum
-// pair by pair, and because it is smooth, so it does not limit the explicit step more than the
-// membrane does. The same kind of repulsion between cells is used by Fedosov et al. (2011, PNAS
-// 108:11772) and Lanotte et al. (2016) with DPD and lattice-Boltzmann fluids.
-// Nodes are binned with a spatial hash of cell size rc (O(N) per evaluation).
+// space that may be periodic along x (minimum image, for cells in a periodic vessel segment). Chosen over Bullet's
+// collision detection because every cell lives in a world of its own (they advance in parallel), because a force (not
+// Bullet's velocity-level contact projection) enters the coupling's force ledger and conserves momentum pair by pair,
+// and because it is smooth, so it does not limit the explicit step more than the membrane does. The same kind of
+// repulsion between cells is used by Fedosov et al. (2011, PNAS 108:11772) and Lanotte et al. (2016) with DPD and
+// lattice-Boltzmann fluids. Nodes are binned with a spatial hash of cell size rc (O(N) per evaluation).
 #pragma once
 #include <functional>
 #include <optional>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bodies/cells/cell_population.hpp"
 
-#include <Eigen/Geometry>
 #include <omp.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <map>
@@ -23,8 +23,8 @@ double Lumen::volume() const {
   return v;
 }
 
-PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed,
-                            double gap, int attempts) {
+PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed, double gap,
+                            int attempts) {
   PlacementResult out;
   const double vcell = rest.volume();
   out.wanted = static_cast<int>(std::lround(haematocrit * lumen.volume() / vcell));

@@ -34,15 +34,15 @@ struct Lumen {
 
 struct PlacementResult {
   std::vector<CellPlacement> cells;
-  int wanted = 0;          // cells for the target haematocrit
+  int wanted = 0;            // cells for the target haematocrit
   double haematocrit = 0.0;  // achieved: cells * cell volume / lumen volume
-  std::string error;       // non-empty when fewer than `wanted` could be placed
+  std::string error;         // non-empty when fewer than `wanted` could be placed
 };
 
 // Places round(Ht V_lumen / V_cell) cells, every node at least `gap` (um) from other cells' nodes
 // and from the wall. Gives up after `attempts` tries per cell.
-PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed,
-                            double gap, int attempts = 2000);
+PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed, double gap,
+                            int attempts = 2000);
 
 class CellPopulation {
  public:
@@ -55,7 +55,7 @@ class CellPopulation {
   const RedBloodCell& cell(std::size_t i) const { return *cells_[i]; }
   // External forces per node of cell i (nN; the fluid writes them), added to the contact forces.
   Positions& external_load(std::size_t i) { return external_[i]; }
-  Positions positions() const;                  // all nodes, cell after cell
+  Positions positions() const;  // all nodes, cell after cell
   const std::vector<int>& cell_of_node() const { return cell_of_; }
   std::vector<std::array<int, 3>> triangles() const;  // of all cells, indexing positions()
   std::size_t contact_pairs() const { return contact_pairs_; }

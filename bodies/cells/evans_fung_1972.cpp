@@ -27,12 +27,12 @@ double squared_half_thickness_ds(const EvansFungShape& f, double s) {
 MembraneMesh geodesic_sphere(int f) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   const std::array<Eigen::Vector3d, 12> ico = {
-      Eigen::Vector3d(-1, g, 0), Eigen::Vector3d(1, g, 0),   Eigen::Vector3d(-1, -g, 0), Eigen::Vector3d(1, -g, 0),
-      Eigen::Vector3d(0, -1, g), Eigen::Vector3d(0, 1, g),   Eigen::Vector3d(0, -1, -g), Eigen::Vector3d(0, 1, -g),
-      Eigen::Vector3d(g, 0, -1), Eigen::Vector3d(g, 0, 1),   Eigen::Vector3d(-g, 0, -1), Eigen::Vector3d(-g, 0, 1)};
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      Eigen::Vector3d(-1, g, 0), Eigen::Vector3d(1, g, 0), Eigen::Vector3d(-1, -g, 0), Eigen::Vector3d(1, -g, 0),
+      Eigen::Vector3d(0, -1, g), Eigen::Vector3d(0, 1, g), Eigen::Vector3d(0, -1, -g), Eigen::Vector3d(0, 1, -g),
+      Eigen::Vector3d(g, 0, -1), Eigen::Vector3d(g, 0, 1), Eigen::Vector3d(-g, 0, -1), Eigen::Vector3d(-g, 0, 1)};
+  const int faces[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                             {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                            {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   MembraneMesh m;
   // Shared points are found by their position, rounded: lattice points of neighbouring faces
   // coincide exactly up to round-off.

@@ -12,7 +12,7 @@
 namespace hemosph::bodies {
 
 struct EvansFungShape {
-  double radius = 3.91;  // R0, um
+  double radius = 3.91;                     // R0, um
   double c0 = 0.81, c1 = 7.83, c2 = -4.39;  // um
 
   // Half thickness at distance r from the axis (0 outside the disc).

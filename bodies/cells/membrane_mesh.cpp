@@ -43,8 +43,7 @@ double MembraneMesh::area() const {
 double MembraneMesh::volume() const {
   const Eigen::Vector3d c = centroid();
   double v = 0.0;
-  for (const auto& t : triangles)
-    v += (vertices[t[0]] - c).dot((vertices[t[1]] - c).cross(vertices[t[2]] - c)) / 6.0;
+  for (const auto& t : triangles) v += (vertices[t[0]] - c).dot((vertices[t[1]] - c).cross(vertices[t[2]] - c)) / 6.0;
   return v;
 }
 

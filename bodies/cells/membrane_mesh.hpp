@@ -32,6 +32,7 @@ struct MembraneMesh {
 // Generalised winding number about x of the mesh's triangles placed at `positions` (the mesh's
 // vertices as they move): 1 inside the closed surface, 0 outside (Jacobson et al. 2013, from the
 // solid angles of Van Oosterom & Strackee 1983).
-double winding_number(const std::vector<Eigen::Vector3d>& positions, const MembraneMesh& mesh, const Eigen::Vector3d& x);
+double winding_number(const std::vector<Eigen::Vector3d>& positions, const MembraneMesh& mesh,
+                      const Eigen::Vector3d& x);
 
 }  // namespace hemosph::bodies

@@ -8,14 +8,14 @@
 
 namespace hemosph::bodies::cell_units {
 
-inline constexpr double length = 1e6;        // m -> um
-inline constexpr double time = 1e6;          // s -> us
-inline constexpr double mass = 1e15;         // kg -> pg
-inline constexpr double force = 1e9;         // N -> nN
-inline constexpr double stiffness = 1e3;     // N/m -> nN/um
-inline constexpr double energy = 1e15;       // J -> nN um
-inline constexpr double pressure = 1e-3;     // Pa -> nN/um^2
+inline constexpr double length = 1e6;             // m -> um
+inline constexpr double time = 1e6;               // s -> us
+inline constexpr double mass = 1e15;              // kg -> pg
+inline constexpr double force = 1e9;              // N -> nN
+inline constexpr double stiffness = 1e3;          // N/m -> nN/um
+inline constexpr double energy = 1e15;            // J -> nN um
+inline constexpr double pressure = 1e-3;          // Pa -> nN/um^2
 inline constexpr double surface_viscosity = 1e9;  // N s/m -> nN us/um
-inline constexpr double velocity = 1.0;      // m/s -> um/us
+inline constexpr double velocity = 1.0;           // m/s -> um/us
 
 }  // namespace hemosph::bodies::cell_units

@@ -40,8 +40,8 @@ StretchPoint OpticalTweezers::equilibrate(double force) {
     const CellMeasures now = cell_.measure();
     p.relaxation_time = t + steps * dt_;
     if (!std::isfinite(now.axial)) break;
-    const bool settled = std::abs(now.axial - last.axial) < s_.tolerance &&
-                         std::abs(now.transverse - last.transverse) < s_.tolerance;
+    const bool settled =
+        std::abs(now.axial - last.axial) < s_.tolerance && std::abs(now.transverse - last.transverse) < s_.tolerance;
     last = now;
     if (settled) {
       p.converged = true;

@@ -68,7 +68,8 @@ RedBloodCell::RedBloodCell(const MembraneMesh& rest, const MembraneModel& model,
   // Node masses: the cell's mass shared by area (a third of each adjacent triangle).
   std::vector<double> area_share(n, 0.0);
   for (const auto& t : rest_.triangles) {
-    const double a = 0.5 * (rest_.vertices[t[1]] - rest_.vertices[t[0]]).cross(rest_.vertices[t[2]] - rest_.vertices[t[0]]).norm();
+    const double a =
+        0.5 * (rest_.vertices[t[1]] - rest_.vertices[t[0]]).cross(rest_.vertices[t[2]] - rest_.vertices[t[0]]).norm();
     for (int k : t) area_share[k] += a / 3.0;
   }
   const double total_area = rest_.area();

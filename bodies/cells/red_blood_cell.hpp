@@ -29,24 +29,24 @@ class NodeLoad;
 
 // Physical parameters, SI. Defaults: a healthy human cell (docs/cells.md gives the sources).
 struct MembraneModel {
-  double shear_modulus = 6.3e-6;            // mu0, N/m (5-10 uN/m measured; Fedosov et al. 2010 use 6.3)
-  double max_extension = 2.2;               // lmax / l0 of the WLC springs (Fedosov et al. 2010)
-  double power_exponent = 2.0;              // m of the POW term
-  double bending_modulus = 2.0e-19;         // kappa, J
-  double area_modulus_global = 5.0e-3;      // ka, N/m
-  double area_modulus_local = 1.0e-4;       // kd, N/m
-  double volume_modulus = 5.0e3;            // kv, Pa
-  double membrane_viscosity = 0.0;          // eta_m, N s/m (surface viscosity); 0 = off
-  double mass = 1.0e-13;                    // kg, the cell with the cytoplasm it carries
+  double shear_modulus = 6.3e-6;        // mu0, N/m (5-10 uN/m measured; Fedosov et al. 2010 use 6.3)
+  double max_extension = 2.2;           // lmax / l0 of the WLC springs (Fedosov et al. 2010)
+  double power_exponent = 2.0;          // m of the POW term
+  double bending_modulus = 2.0e-19;     // kappa, J
+  double area_modulus_global = 5.0e-3;  // ka, N/m
+  double area_modulus_local = 1.0e-4;   // kd, N/m
+  double volume_modulus = 5.0e3;        // kv, Pa
+  double membrane_viscosity = 0.0;      // eta_m, N s/m (surface viscosity); 0 = off
+  double mass = 1.0e-13;                // kg, the cell with the cytoplasm it carries
 };
 
 struct CellMeasures {
-  Eigen::Vector3d centroid;  // um
-  double axial = 0.0;        // extent along the measuring axis, um
-  double transverse = 0.0;   // largest extent across it, um
+  Eigen::Vector3d centroid;        // um
+  double axial = 0.0;              // extent along the measuring axis, um
+  double transverse = 0.0;         // largest extent across it, um
   double deformation_index = 0.0;  // (L - B) / (L + B) from the inertia ellipsoid's long/short in-plane axes
   double area_ratio = 1.0, volume_ratio = 1.0;  // to the resting cell
-  double max_strain = 0.0;   // max edge l / l0 - 1
+  double max_strain = 0.0;                      // max edge l / l0 - 1
 };
 
 class RedBloodCell {
@@ -68,7 +68,7 @@ class RedBloodCell {
   // Moves every node to x (um), e.g. from a checkpoint; velocities are left as they are.
   void set_positions(const Positions& x);
   double node_mass(std::size_t i) const;  // pg
-  Positions& load();             // external force per node, nN (persists until changed)
+  Positions& load();                      // external force per node, nN (persists until changed)
   // Dynamic relaxation for quasi-static problems: drag rate c (1/us), 0 = off.
   void set_relaxation_drag(double rate);
   // Membrane viscosity eta_m (N s/m, SI), edge dashpots gamma = 4 eta_m / sqrt(3); 0 = off.

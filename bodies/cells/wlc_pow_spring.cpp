@@ -50,7 +50,8 @@ double WlcPowSpring::add_forces(const Positions& x, Positions& f, bool want_ener
     const Spring& s = springs_[k];
     if (want_energy) {
       const double xr = std::min(l / s.lm, 0.99);
-      u += s.a * s.lm / 4.0 * (3.0 * xr * xr - 2.0 * xr * xr * xr) / (1.0 - xr) + s.kp / ((m_ - 1.0) * power(l, m_ - 1.0));
+      u += s.a * s.lm / 4.0 * (3.0 * xr * xr - 2.0 * xr * xr * xr) / (1.0 - xr) +
+           s.kp / ((m_ - 1.0) * power(l, m_ - 1.0));
     }
     const Eigen::Vector3d fi = (tension(k, l) / l) * r;  // pulls i toward j when stretched
     f[i] += fi;

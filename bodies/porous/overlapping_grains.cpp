@@ -10,7 +10,8 @@ namespace hemosph::bodies {
 
 template <int D>
 OverlappingGrains<D>::OverlappingGrains(const Vec& lo, const Vec& hi, std::array<bool, D> periodic, double porosity,
-                                        double radius, std::uint64_t seed, const std::function<bool(const Vec&)>& keep_out)
+                                        double radius, std::uint64_t seed,
+                                        const std::function<bool(const Vec&)>& keep_out)
     : lo_(lo), hi_(hi), inner_lo_(lo), inner_hi_(hi), periodic_(periodic), radius_(radius) {
   if (!(porosity > 0.0 && porosity <= 1.0)) throw std::invalid_argument("porosity must be in (0, 1]");
   if (!(radius > 0.0)) throw std::invalid_argument("grain radius must be > 0");
@@ -45,7 +46,8 @@ OverlappingGrains<D>::OverlappingGrains(const Vec& lo, const Vec& hi, std::array
   for (std::size_t k = 0; k < centres_.size(); ++k) {
     std::array<long, D> c{};
     for (int a = 0; a < D; ++a)
-      c[a] = std::clamp(static_cast<long>((centres_[k][a] - lo_[a]) / (hi_[a] - lo_[a]) * cells_[a]), 0L, cells_[a] - 1);
+      c[a] =
+          std::clamp(static_cast<long>((centres_[k][a] - lo_[a]) / (hi_[a] - lo_[a]) * cells_[a]), 0L, cells_[a] - 1);
     cell[k] = cell_of(c);
     ++start_[cell[k] + 1];
   }
@@ -85,8 +87,10 @@ int OverlappingGrains<D>::find(const Vec& x) const {
     bool valid = true;
     for (int a = 0; a < D; ++a) {
       c[a] = home[a] + d[a];
-      if (periodic_[a]) c[a] = ((c[a] % cells_[a]) + cells_[a]) % cells_[a];
-      else if (c[a] < 0 || c[a] >= cells_[a]) valid = false;
+      if (periodic_[a])
+        c[a] = ((c[a] % cells_[a]) + cells_[a]) % cells_[a];
+      else if (c[a] < 0 || c[a] >= cells_[a])
+        valid = false;
     }
     // Fewer than 3 cells along a periodic axis: the wrapped neighbours repeat; harmless for a
     // yes/no query.

@@ -77,7 +77,8 @@ void RigidBody::state(double* out) const {
   const btTransform& t = bt_->body->getCenterOfMassTransform();
   const btQuaternion q = t.getRotation();
   const btVector3 x = t.getOrigin(), v = bt_->body->getLinearVelocity(), w = bt_->body->getAngularVelocity();
-  const double s[kStateSize] = {x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
+  const double s[kStateSize] = {x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w(),
+                                v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
   for (int k = 0; k < kStateSize; ++k) out[k] = s[k];
 }
 

@@ -16,11 +16,11 @@
 namespace hemosph::bodies {
 
 struct RigidBodySpec {
-  double mass = 1.0;                                          // kg (2D: kg per metre of depth)
-  Eigen::Vector3d inertia = Eigen::Vector3d::Ones();          // principal moments, kg m^2
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // of the centre of mass, m
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();         // m/s
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); // rad/s
+  double mass = 1.0;                                           // kg (2D: kg per metre of depth)
+  Eigen::Vector3d inertia = Eigen::Vector3d::Ones();           // principal moments, kg m^2
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // of the centre of mass, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          // m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s
   bool planar = false;
 };
 

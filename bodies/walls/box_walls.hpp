@@ -44,8 +44,10 @@ void fill_box_walls(std::vector<Wall<D>>& walls, const std::vector<BoxFace>& fac
       if (k[a] < 0 || k[a] >= n[a]) {
         outside = true;
         const int w = wall_of_face(a, k[a] >= n[a]);
-        if (w < 0) all_walled = false;
-        else if (owner < 0 || w < owner) owner = w;
+        if (w < 0)
+          all_walled = false;
+        else if (owner < 0 || w < owner)
+          owner = w;
       }
     }
     if (outside && all_walled) {

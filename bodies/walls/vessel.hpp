@@ -24,10 +24,10 @@
 namespace hemosph::bodies {
 
 struct VesselProfile {
-  double radius = 1.0;    // R0
-  double length = 1.0;    // periodic length L
-  double s0 = 0.0;        // stenosis severity; 0: straight
-  double center = 0.5;    // xc
+  double radius = 1.0;           // R0
+  double length = 1.0;           // periodic length L
+  double s0 = 0.0;               // stenosis severity; 0: straight
+  double center = 0.5;           // xc
   double stenosis_length = 1.0;  // Ls
 
   double R(double x) const {
@@ -114,8 +114,7 @@ std::vector<WallParticle<D>> vessel_wall(const VesselProfile& v, double dp, int 
     for (std::size_t j = 0; j < curve.size(); ++j) {
       const auto [x, rho, nx, nrho] = curve[j];
       if constexpr (D == 2) {
-        for (double side : {1.0, -1.0})
-          out.push_back({Vector<D>(x, side * rho), Vector<D>(nx, side * nrho), depth});
+        for (double side : {1.0, -1.0}) out.push_back({Vector<D>(x, side * rho), Vector<D>(nx, side * nrho), depth});
       } else {
         const int ring = std::max(3, static_cast<int>(std::lround(2.0 * std::numbers::pi * rho / dp)));
         const double stagger = (j + static_cast<std::size_t>(k)) % 2 ? 0.5 : 0.0;

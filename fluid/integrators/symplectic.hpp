@@ -57,10 +57,11 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
       const Vec<D> v_half = p.velocity[i];
       if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
       p.velocity[i] = p.velocity0[i] + dt * p.acceleration[i];
-      p.position[i] = p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
+      p.position[i] =
+          p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
       if (m.shifting)
-        p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], p.velocity[i].norm(), m.h,
-                                            dt, m.shifting_A, m.shifting_free_surface);
+        p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], p.velocity[i].norm(),
+                                            m.h, dt, m.shifting_A, m.shifting_free_surface);
     } else {
       p.position[i] = p.position0[i] + dt * p.position_rate[i];
       if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];

@@ -34,7 +34,8 @@ void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
       if (m.shifting)
         p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], v_n.norm(), m.h, dt,
                                             m.shifting_A, m.shifting_free_surface);
-      p.velocity[i] = euler ? Vec<D>(v_n + dt * p.acceleration[i]) : Vec<D>(p.velocity0[i] + 2.0 * dt * p.acceleration[i]);
+      p.velocity[i] =
+          euler ? Vec<D>(v_n + dt * p.acceleration[i]) : Vec<D>(p.velocity0[i] + 2.0 * dt * p.acceleration[i]);
     } else {
       p.position[i] += dt * p.position_rate[i];
     }

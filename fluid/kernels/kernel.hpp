@@ -9,8 +9,8 @@
 #include <tuple>
 #include <variant>
 
-#include "fluid/vec.hpp"
 #include <vector>
+#include "fluid/vec.hpp"
 
 #include "fluid/kernels/cubic_spline.hpp"
 #include "fluid/kernels/gaussian.hpp"
@@ -28,7 +28,7 @@ class Kernel {
       : h_(h), inv_h_(1.0 / h), radius_(Shape::support * h), norm_(Shape::sigma(D) / std::pow(h, D)) {}
 
   double h() const { return h_; }
-  double radius() const { return radius_; }          // support radius k h
+  double radius() const { return radius_; }  // support radius k h
   double value(double r) const { return norm_ * Shape::w(r * inv_h_); }
   double derivative(double r) const { return norm_ * inv_h_ * Shape::dw(r * inv_h_); }  // dW/dr
   // grad_i W_ij = gradient_factor(r) * (x_i - x_j) = (dW/dr / r) (x_i - x_j). Shapes that can give
@@ -55,13 +55,13 @@ inline std::optional<KernelShape> kernel_by_name(std::string_view name) {
     if (name == decltype(shape)::name) found = shape;
   };
   std::apply([&](auto... s) { (try_one(s), ...); },
-             std::tuple<kernels::CubicSpline, kernels::Quartic, kernels::Quintic, kernels::Lucy,
-                        kernels::Gaussian, kernels::WendlandC2>{});
+             std::tuple<kernels::CubicSpline, kernels::Quartic, kernels::Quintic, kernels::Lucy, kernels::Gaussian,
+                        kernels::WendlandC2>{});
   return found;
 }
 
 inline std::vector<std::string> kernel_names() {
-  return {kernels::CubicSpline::name, kernels::Quartic::name, kernels::Quintic::name,
+  return {kernels::CubicSpline::name, kernels::Quartic::name,  kernels::Quintic::name,
           kernels::Lucy::name,        kernels::Gaussian::name, kernels::WendlandC2::name};
 }
 

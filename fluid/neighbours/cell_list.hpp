@@ -74,7 +74,8 @@ class CellList {
       const std::uint32_t from = k == 0 ? 0u : cell(k - 1) + 1, to = cell(k);
       for (std::uint32_t c = from; c <= to; ++c) cell_start_[c] = static_cast<std::uint32_t>(k);
     }
-    for (std::uint32_t c = n == 0 ? 0u : cell(ni - 1) + 1; c <= n_cells_; ++c) cell_start_[c] = static_cast<std::uint32_t>(n);
+    for (std::uint32_t c = n == 0 ? 0u : cell(ni - 1) + 1; c <= n_cells_; ++c)
+      cell_start_[c] = static_cast<std::uint32_t>(n);
     return std::nullopt;
   }
 

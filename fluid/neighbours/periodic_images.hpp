@@ -20,7 +20,8 @@ void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double ra
     if (!domain.periodic[a]) continue;
     const double L = domain.hi[a] - domain.lo[a];
     if (L < radius)
-      throw std::invalid_argument("periodic length along axis " + std::to_string(a) + " is shorter than the kernel support");
+      throw std::invalid_argument("periodic length along axis " + std::to_string(a) +
+                                  " is shorter than the kernel support");
     const std::size_t candidates = p.n_total;
     const std::size_t first = p.n_total - p.n_real;
     std::vector<std::uint32_t> sources;

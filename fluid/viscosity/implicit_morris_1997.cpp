@@ -114,8 +114,8 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
         const double rr = std::sqrt(r2);
         const double wf = W.value(rr);
         const double r_dot_gradW = r.dot(W.gradient_factor(rr) * r);
-        double g = -p.mass[f] * morris_coefficient(p.viscosity[w], p.viscosity[f], inv_rho_w / p.density[f], r_dot_gradW,
-                                                   1.0 / (r2 + eta2));
+        double g = -p.mass[f] * morris_coefficient(p.viscosity[w], p.viscosity[f], inv_rho_w / p.density[f],
+                                                   r_dot_gradW, 1.0 / (r2 + eta2));
         if (!adami_) {  // r = x_w - x_f: the fluid's distance from the wall surface is -r . n - depth
           const double d_fluid = -r.dot(p.wall_normal[w]) - p.wall_distance[w];
           g *= morris_noslip_beta(d_fluid, p.wall_distance[w], m.noslip_beta_max);
@@ -156,8 +156,8 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
         if (j == i) return;
         const double rr = std::sqrt(r2);
         const double r_dot_gradW = r.dot(W.gradient_factor(rr) * r);
-        const double k =
-            -p.mass[j] * morris_coefficient(mu_i, p.viscosity[j], inv_rho_i / p.density[j], r_dot_gradW, 1.0 / (r2 + eta2));
+        const double k = -p.mass[j] * morris_coefficient(mu_i, p.viscosity[j], inv_rho_i / p.density[j], r_dot_gradW,
+                                                         1.0 / (r2 + eta2));
         if (p.is_fluid(j)) {
           diag += k;
           row.add(row_of_[source(j)], -k);

@@ -33,8 +33,8 @@
 namespace hemosph::fluid::viscosity {
 
 struct ImplicitSolveStats {
-  int iterations = 0;        // Krylov iterations of the component that needed most
-  double residual = 0.0;     // largest |A v - b| / max_d |b_d| over the components
+  int iterations = 0;     // Krylov iterations of the component that needed most
+  double residual = 0.0;  // largest |A v - b| / max_d |b_d| over the components
   bool converged = true;
 };
 
@@ -63,9 +63,9 @@ class ImplicitMorris {
 
  private:
   struct WallEntry {
-    int row;          // fluid unknown
-    double c;         // Adami weight c_wf
-    double g;         // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
+    int row;   // fluid unknown
+    double c;  // Adami weight c_wf
+    double g;  // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
   };
   template <class Shape>
   void assemble_with(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
@@ -73,10 +73,10 @@ class ImplicitMorris {
   Matrix A_;
   Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w
   std::vector<std::uint32_t> row_particle_;
-  std::vector<int> row_of_;                            // fluid row of each real particle, -1 for walls
-  std::vector<std::uint32_t> wall_particle_;           // real boundary particles
-  std::vector<int> wall_of_;                           // wall slot of each real particle, -1 for fluid
-  std::vector<std::int64_t> wall_start_;               // CSR of the walls' fluid neighbours
+  std::vector<int> row_of_;                   // fluid row of each real particle, -1 for walls
+  std::vector<std::uint32_t> wall_particle_;  // real boundary particles
+  std::vector<int> wall_of_;                  // wall slot of each real particle, -1 for fluid
+  std::vector<std::int64_t> wall_start_;      // CSR of the walls' fluid neighbours
   std::vector<WallEntry> wall_entries_;
   double dt_ = 0.0;
   bool adami_ = false;

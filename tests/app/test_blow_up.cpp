@@ -34,7 +34,8 @@ RunOutcome run_2d(const CaseReader& r, const fs::path& dir) {
 }
 
 fs::path scratch() {
-  return fs::temp_directory_path() / "hemosph_test_blow_up" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return fs::temp_directory_path() / "hemosph_test_blow_up" /
+         ::testing::UnitTest::GetInstance()->current_test_info()->name();
 }
 
 // What a stopped run must leave: probe rows, a summary that says stopped with the error, frames.
@@ -89,7 +90,8 @@ TEST(BlowUp, FluidFallingThroughAMissingFloorIsLocated) {
 }
 
 TEST(BlowUp, CollapsingStepLimitStops) {
-  const CaseReader r(kCavity, {"particles.spacing=40 um", "time.end=2 ms", "output.interval=1 ms", "checks.dt_floor=0.99"});
+  const CaseReader r(kCavity,
+                     {"particles.spacing=40 um", "time.end=2 ms", "output.interval=1 ms", "checks.dt_floor=0.99"});
   const auto o = run_2d(r, scratch());
   ASSERT_FALSE(o.completed);
   EXPECT_NE(o.error.find("time step collapsed"), std::string::npos) << o.error;
@@ -103,7 +105,8 @@ TEST(BlowUp, AnOutputThatCannotBeWrittenStopsTheRunAndSaysWhich) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::create_symlink("/dev/full", dir / "probes.csv");
-  auto scene = build_scene<2>(CaseReader(kCavity, {"particles.spacing=40 um", "time.end=2 ms", "output.interval=1 ms"}));
+  auto scene =
+      build_scene<2>(CaseReader(kCavity, {"particles.spacing=40 um", "time.end=2 ms", "output.interval=1 ms"}));
   RunOptions opt;
   opt.out_dir = dir.string();
   opt.progress = false;

@@ -75,9 +75,10 @@ TEST(CaseErrors, MissingFile) {
 }
 
 TEST(CaseErrors, SetOverridesAreValidatedAndLocated) {
-  const std::string text = "dimension: 2\ndomain: {min: [0, 0], max: [1 mm, 1 mm], periodic: [x]}\n"
-                           "particles: {spacing: 50 um}\nfluid: {kinematic_viscosity: 1.0e-6 m^2/s}\n"
-                           "body_force: {mean: [1.0e-4 m/s^2, 0]}\nwalls: [{side: y_min}, {side: y_max}]\ntime: {end: 0.1 s}\n";
+  const std::string text =
+      "dimension: 2\ndomain: {min: [0, 0], max: [1 mm, 1 mm], periodic: [x]}\n"
+      "particles: {spacing: 50 um}\nfluid: {kinematic_viscosity: 1.0e-6 m^2/s}\n"
+      "body_force: {mean: [1.0e-4 m/s^2, 0]}\nwalls: [{side: y_min}, {side: y_max}]\ntime: {end: 0.1 s}\n";
   EXPECT_NO_THROW(CaseReader::from_string(text, "inline.yaml"));
   try {
     CaseReader::from_string(text, "inline.yaml", {"particles.spacing=-1 um"});
@@ -92,11 +93,13 @@ TEST(CaseErrors, SetOverridesAreValidatedAndLocated) {
   } catch (const CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
   }
-  const CaseReader r = CaseReader::from_string(text, "inline.yaml", {"particles.spacing=25 um", "walls[1].velocity=[1 mm/s, 0]"});
+  const CaseReader r =
+      CaseReader::from_string(text, "inline.yaml", {"particles.spacing=25 um", "walls[1].velocity=[1 mm/s, 0]"});
   EXPECT_DOUBLE_EQ(r.quantity("particles.spacing"), 25e-6);
   EXPECT_DOUBLE_EQ(r.vector("walls[1].velocity")[0], 1e-3);
   // A key of a section the file lacks: the section is created (the case has no checks or methods).
-  const CaseReader r2 = CaseReader::from_string(text, "inline.yaml", {"checks.density_band=0.3", "methods.implicit_viscosity=true"});
+  const CaseReader r2 =
+      CaseReader::from_string(text, "inline.yaml", {"checks.density_band=0.3", "methods.implicit_viscosity=true"});
   EXPECT_DOUBLE_EQ(r2.quantity("checks.density_band"), 0.3);
   EXPECT_TRUE(r2.boolean("methods.implicit_viscosity"));
 }

@@ -62,9 +62,9 @@ output: {interval: 0.04 s, probe_interval: 0.01 s}
     for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
     rows.push_back(v);
   }
-  ASSERT_GE(rows.size(), 12u);             // t = 0 and every 10 ms
-  EXPECT_EQ(rows.front()[1], 0.0);         // none below the plane at the start
-  EXPECT_GT(rows.back()[1], 0.0);          // the flow carried the tip below the plane (6 at the end, measured)
+  ASSERT_GE(rows.size(), 12u);      // t = 0 and every 10 ms
+  EXPECT_EQ(rows.front()[1], 0.0);  // none below the plane at the start
+  EXPECT_GT(rows.back()[1], 0.0);   // the flow carried the tip below the plane (6 at the end, measured)
   for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_GE(rows[k][1], rows[k - 1][1]);  // a rigid descent: never fewer
   // Concentration = fraction * dose / V_below, V_below = 0.35 mm x 0.4 mm (per metre of depth).
   const double expected = rows.back()[2] * 1e-10 / (0.35e-3 * 0.4e-3);

@@ -26,9 +26,13 @@ std::string channel(double s) {
        "domain: {min: [0, 0], max: [0.1 mm, 0.2 mm], periodic: [x]}\n"
        "walls: [{side: y_min}, {side: y_max}]\n"
        "particles: {spacing: 10 um}\n"
-       "fluid: {density: 1000 kg/m^3, kinematic_viscosity: 1.0e-6 m^2/s, inertia_scale: " << s << "}\n"
+       "fluid: {density: 1000 kg/m^3, kinematic_viscosity: 1.0e-6 m^2/s, inertia_scale: "
+    << s
+    << "}\n"
        "body_force: {mean: [0.02 m/s^2, 0]}\n"
-       "time: {end: " << 7 * 4.053e-3 * s << " s}\n"
+       "time: {end: "
+    << 7 * 4.053e-3 * s
+    << " s}\n"
        "output: {snapshots: false}\n";
   return c.str();
 }
@@ -77,11 +81,11 @@ TEST(InertiaScale, SceneScalesDensityAndDrivingButNotStresses) {
 }
 
 TEST(InertiaScale, SteadyChannelFlowUnchanged) {
-  const double exact_u = 0.02 * 0.2e-3 * 0.2e-3 / (8.0 * 1e-6);   // f H^2 / (8 nu)
-  const double exact_tau = 1000.0 * 0.02 * 0.2e-3 / 2.0;           // rho f H / 2
+  const double exact_u = 0.02 * 0.2e-3 * 0.2e-3 / (8.0 * 1e-6);  // f H^2 / (8 nu)
+  const double exact_tau = 1000.0 * 0.02 * 0.2e-3 / 2.0;         // rho f H / 2
   const Steady a = run_channel(1.0), b = run_channel(4.0);
-  std::printf("  u_max %.6g / %.6g m/s (exact %.6g), wall stress %.6g / %.6g Pa (exact %.6g)\n", a.u_max, b.u_max, exact_u,
-              a.wall_stress, b.wall_stress, exact_tau);
+  std::printf("  u_max %.6g / %.6g m/s (exact %.6g), wall stress %.6g / %.6g Pa (exact %.6g)\n", a.u_max, b.u_max,
+              exact_u, a.wall_stress, b.wall_stress, exact_tau);
   // The centreline speed carries this coarse channel's own discretisation error (20 spacings, dynamic
   // walls: 2.7 % high, the same at both s; it is not what this test is about): 5 % checks that both
   // runs reached the right steady flow. The wall stress is the force balance of the steady state,

@@ -14,8 +14,8 @@
 
 #include "app/case/reader.hpp"
 #include "app/run_loop.hpp"
-#include "app/validation/reference_csv.hpp"
 #include "app/scene.hpp"
+#include "app/validation/reference_csv.hpp"
 
 using namespace hemosph::app;
 namespace fs = std::filesystem;
@@ -75,7 +75,8 @@ TEST(Output, XdmfReferencesMatchTheHdf5File) {
 
   const hid_t file = H5Fopen((dir / "snapshots.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
-  const std::regex item(R"re(<DataItem Dimensions="(\d+)( (\d+))?" NumberType="(\w+)" Precision="(\d)" Format="HDF">snapshots\.h5:([^<]+)</DataItem>)re");
+  const std::regex item(
+      R"re(<DataItem Dimensions="(\d+)( (\d+))?" NumberType="(\w+)" Precision="(\d)" Format="HDF">snapshots\.h5:([^<]+)</DataItem>)re");
   std::size_t items = 0, geometries = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator(); ++it) {
     const auto& m = *it;

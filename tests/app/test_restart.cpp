@@ -86,7 +86,8 @@ const std::string kCases = HEMOSPH_SOURCE_DIR "/cases/";
 
 TEST(Restart, CavityContinuesBitForBit) {
   expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
-                             {"particles.spacing=40 um", "output.interval=1 ms", "output.probe_interval=0.25 ms"}, 4e-3);
+                             {"particles.spacing=40 um", "output.interval=1 ms", "output.probe_interval=0.25 ms"},
+                             4e-3);
 }
 
 TEST(Restart, ImplicitViscosityContinuesBitForBit) {
@@ -130,7 +131,8 @@ TEST(Restart, BrokenCheckpointsAreRefused) {
   const fs::path dir = scratch("broken");
   const std::string case_file = kCases + "examples/lid_driven_cavity_2d.yaml";
   (void)run<2>(case_file, {"particles.spacing=40 um", "output.interval=0.5 ms"}, 1e-3, dir);
-  (void)run<2>(case_file, {"particles.spacing=40 um", "output.interval=0.5 ms"}, 2e-3, dir, (dir / "checkpoint.h5").string());
+  (void)run<2>(case_file, {"particles.spacing=40 um", "output.interval=0.5 ms"}, 2e-3, dir,
+               (dir / "checkpoint.h5").string());
   auto message = [&](const fs::path& file) {
     const CaseReader r(case_file, {"particles.spacing=40 um"});
     auto scene = build_scene<2>(r);
@@ -149,7 +151,8 @@ TEST(Restart, BrokenCheckpointsAreRefused) {
   EXPECT_NE(message(dir / "truncated.h5").find("truncated.h5"), std::string::npos) << message(dir / "truncated.h5");
   EXPECT_EQ(message(dir / "truncated.h5").find("accepted"), std::string::npos);
   // Foreign: an HDF5 file that is not a checkpoint (the snapshots), and a text file.
-  EXPECT_NE(message(dir / "snapshots.h5").find("not a hemosph checkpoint"), std::string::npos) << message(dir / "snapshots.h5");
+  EXPECT_NE(message(dir / "snapshots.h5").find("not a hemosph checkpoint"), std::string::npos)
+      << message(dir / "snapshots.h5");
   EXPECT_NE(message(dir / "probes.csv").find("not an HDF5 file"), std::string::npos) << message(dir / "probes.csv");
   EXPECT_NE(message(dir / "missing.h5").find("not found"), std::string::npos);
   // Another case: other particle count.

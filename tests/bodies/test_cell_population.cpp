@@ -3,8 +3,8 @@
 // and keep cells apart, and a parallel step identical to the serial one.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <omp.h>
+#include <Eigen/Geometry>
 
 #include <random>
 
@@ -163,7 +163,7 @@ TEST(CellPopulation, TwoCellsPushedTogetherStayApartAndParallelIsSerial) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     hb::CellPopulation pop(mesh252(), hb::MembraneModel{}, pl, hb::CellContact(0.3, 0.1));
-    for (auto& f : pop.external_load(0)) f = Eigen::Vector3d(0, 0, 2e-4);   // 0.2 pN per node toward the other
+    for (auto& f : pop.external_load(0)) f = Eigen::Vector3d(0, 0, 2e-4);  // 0.2 pN per node toward the other
     for (auto& f : pop.external_load(1)) f = Eigen::Vector3d(0, 0, -2e-4);
     pop.cell(0).set_relaxation_drag(0.05);
     pop.cell(1).set_relaxation_drag(0.05);
@@ -172,7 +172,8 @@ TEST(CellPopulation, TwoCellsPushedTogetherStayApartAndParallelIsSerial) {
     const auto x = pop.positions();
     EXPECT_GT(hb::CellContact::min_separation(x, pop.cell_of_node(), 1.0), 0.05);
     EXPECT_GT(pop.contact_pairs(), 0u);
-    if (threads == 1) final1 = x;
+    if (threads == 1)
+      final1 = x;
     else
       for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ((x[i] - final1[i]).norm(), 0.0);
   }

@@ -11,9 +11,9 @@
 #include "app/validate.hpp"
 
 TEST(RbcStretchCase, QuickVariantPassesEveryRow) {
-  const auto r = hemosph::app::run_validation_case(
-      HEMOSPH_SOURCE_DIR "/cases/cells/rbc_stretch.yaml", false,
-      (std::filesystem::temp_directory_path() / "hemosph_test_rbc_stretch").string());
+  const auto r =
+      hemosph::app::run_validation_case(HEMOSPH_SOURCE_DIR "/cases/cells/rbc_stretch.yaml", false,
+                                        (std::filesystem::temp_directory_path() / "hemosph_test_rbc_stretch").string());
   ASSERT_TRUE(r.error.empty()) << r.error;
   // 13 force levels x (D_A, D_T) + 2 RMS reports + area, volume, modulus, convergence + recovery, mass scaling.
   ASSERT_EQ(r.rows.size(), 13u * 2 + 2 + 4 + 2);

@@ -65,7 +65,8 @@ TEST(RedBloodCell, RigidMotionIsNotDamped) {
   // iterate is a sum of central pair impulses): round-off only.
   hb::MembraneModel model;
   model.membrane_viscosity = 1e-6;
-  hb::RedBloodCell cell(mesh252(), model, Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
+  hb::RedBloodCell cell(mesh252(), model,
+                        Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
                         Eigen::Vector3d(5, -2, 1));
   const Eigen::Vector3d V(0.01, -0.02, 0.005);  // um/us (cm/s)
   const Eigen::Vector3d omega(0, 0, 2e-4);      // rad/us: 200 rad/s, tank-treading rates of shear flow

@@ -17,8 +17,6 @@
 
 namespace hemosph::test {
 
-
-
 struct CellBox {
   std::unique_ptr<fluid::Solver<3>> solver;
   coupling::CouplingLayer<3> layer;
@@ -30,7 +28,7 @@ struct CellBox {
 // spacing of ~0.55 um, about dp (with 252 vertices, ~0.78 um, fluid leaked through the gaps: ten
 // particles in 200 steps).
 inline std::unique_ptr<CellBox> make_cell_box(fluid::ViscosityModel visc, double safety = 1.0, int frequency = 7,
-                                       unsigned seed = 7) {
+                                              unsigned seed = 7) {
   using namespace hemosph::fluid;
   Model<3> m;
   m.dp = 0.5e-6;

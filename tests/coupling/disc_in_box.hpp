@@ -16,12 +16,12 @@
 namespace hemosph::test {
 
 struct DiscBoxSpec {
-  int n = 32;                  // box of n x n spacings
-  double radius = 0.45;        // disc radius (m), 4.5 spacings
+  int n = 32;            // box of n x n spacings
+  double radius = 0.45;  // disc radius (m), 4.5 spacings
   fluid::Vec<2> centre = fluid::Vec<2>(1.6, 1.6);
-  double density_ratio = 1.0;  // disc / fluid
-  double jitter = 0.0;         // of the fluid lattice, in spacings
-  double speed = 0.0;          // scale of random fluid velocities (m/s)
+  double density_ratio = 1.0;                     // disc / fluid
+  double jitter = 0.0;                            // of the fluid lattice, in spacings
+  double speed = 0.0;                             // scale of random fluid velocities (m/s)
   fluid::Vec<2> uniform = fluid::Vec<2>::Zero();  // velocity of everything (fluid and disc)
   double disc_angular_velocity = 0.0;
   fluid::ViscosityModel viscosity = fluid::ViscosityModel::morris_1997;

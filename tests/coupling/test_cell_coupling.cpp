@@ -9,9 +9,9 @@
 #include "tests/coupling/cell_in_box.hpp"
 
 using namespace hemosph;
+using hemosph::bodies::winding_number;
 using hemosph::test::coupled_step;
 using hemosph::test::make_cell_box;
-using hemosph::bodies::winding_number;
 
 TEST(CellCoupling, ActionEqualsReactionOnTheMembrane) {
   for (auto visc : {fluid::ViscosityModel::morris_1997, fluid::ViscosityModel::monaghan_2005}) {
@@ -65,7 +65,6 @@ TEST(CellCoupling, NoFluidParticleCrossesTheMembrane) {
       for (const auto& q : v) nearest = std::min(nearest, (q - x).norm());
       if (nearest > 0.25 * 0.5) ++inside;
     }
-
   }
   EXPECT_EQ(inside, 0) << "fluid particles found inside the membrane over " << checks << " checks";
 }

@@ -44,7 +44,8 @@ TEST(Coupling, ActionEqualsReactionForEveryPairType) {
       ASSERT_TRUE(L.has_fluid_side);
       EXPECT_GT(L.magnitude, 0.0) << "wall model " << static_cast<int>(wall) << " viscosity " << static_cast<int>(visc);
       // Round-off of sums of ~1e3 terms of mixed sign: 1e-13 of the summed magnitudes is ~500 ulp.
-      EXPECT_LT(L.residual(), 1e-13) << "wall model " << static_cast<int>(wall) << " viscosity " << static_cast<int>(visc);
+      EXPECT_LT(L.residual(), 1e-13) << "wall model " << static_cast<int>(wall) << " viscosity "
+                                     << static_cast<int>(visc);
       EXPECT_LT(L.max_residual, 1e-13);
     }
 }
@@ -116,7 +117,7 @@ TEST(Coupling, BodyAtRestStaysAtRest) {
 // Galilean invariance: fluid and disc in uniform motion are the rest state seen from a moving frame:
 // the net force on the disc is the rest state's and its velocity stays the uniform one.
 TEST(Coupling, ComovingBodyInUniformFlowFeelsNoNetForce) {
-  DiscBoxSpec rest;  // centred on a lattice cell corner: the marker set is symmetric, zero net force
+  DiscBoxSpec rest;                // centred on a lattice cell corner: the marker set is symmetric, zero net force
   rest.background_pressure = 1e4;  // Pa: the markers carry a pressure load whose net is zero
   DiscBoxSpec moving = rest;
   moving.uniform = fluid::Vec<2>(0.7, 0.4);

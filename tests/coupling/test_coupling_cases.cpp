@@ -6,8 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
@@ -40,10 +40,10 @@ TEST(CouplingCases, TorqueOnSpinningDiscIsTheRotlets) {
   const auto block = yaml.find("\nvalidation:");
   ASSERT_NE(block, std::string::npos);
   yaml.erase(block + 1);  // the validation block is the file's last
-  const auto r = hemosph::app::CaseReader::from_string(yaml, "jeffery_disc_spinning.yaml",
-                                                       {"particles.spacing=15.625um", "obstacles[0].density=1e12kg/m^3",
-                                                        "fluid.initial_shear_rate=0 s^-1", "walls[0].velocity=[0, 0]",
-                                                        "walls[1].velocity=[0, 0]", "fluid.sound_speed=0.1 m/s"});
+  const auto r = hemosph::app::CaseReader::from_string(
+      yaml, "jeffery_disc_spinning.yaml",
+      {"particles.spacing=15.625um", "obstacles[0].density=1e12kg/m^3", "fluid.initial_shear_rate=0 s^-1",
+       "walls[0].velocity=[0, 0]", "walls[1].velocity=[0, 0]", "fluid.sound_speed=0.1 m/s"});
   auto s = hemosph::app::build_scene<2>(r);
   auto& p = s->solver->particles();
   auto& disc = s->coupling.body(s->obstacles.bodies.front());

@@ -55,12 +55,13 @@ void expect_momentum_conserved(ViscosityModel visc, IntegratorKind integ) {
   auto s = periodic_box<D>(visc, integ, 11);
   const Vec<D> P0 = total_momentum(s->particles());
   double scale = 0.0;  // sum |m v|: the size of the terms that cancel
-  for (std::size_t i = 0; i < s->particles().n_real; ++i) scale += s->particles().mass[i] * s->particles().velocity[i].norm();
+  for (std::size_t i = 0; i < s->particles().n_real; ++i)
+    scale += s->particles().mass[i] * s->particles().velocity[i].norm();
   for (int step = 0; step < 200; ++step) s->advance(1e9);
   const Vec<D> P = total_momentum(s->particles());
   // Each step adds round-off of order 1e-16 of the summed pair forces; 200 steps stay far below 1e-11.
-  EXPECT_LT((P - P0).norm(), 1e-11 * scale) << "viscosity " << static_cast<int>(visc) << " integrator "
-                                             << static_cast<int>(integ) << " " << D << "D";
+  EXPECT_LT((P - P0).norm(), 1e-11 * scale)
+      << "viscosity " << static_cast<int>(visc) << " integrator " << static_cast<int>(integ) << " " << D << "D";
   EXPECT_GT(s->time(), 0.0);
 }
 

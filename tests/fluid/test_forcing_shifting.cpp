@@ -35,10 +35,10 @@ TEST(Forcing, TabulatedWaveformRepeatsAndInterpolates) {
   f.direction = Vec<3>(0, 1, 0);
   EXPECT_TRUE(f.periodic());
   EXPECT_NEAR(f.at(0.1)[1], 1.0, 1e-14);
-  EXPECT_NEAR(f.at(0.25)[1], 2.5, 1e-14);       // between 0.1 and 0.4
-  EXPECT_NEAR(f.at(0.5)[1], 1.0, 1e-14);        // between 0.4 and 0.6
-  EXPECT_NEAR(f.at(0.85)[1], -0.5, 1e-14);      // 0.6 -> 1.1 (next period's first point): -2 + 0.25/0.5 * 3
-  EXPECT_NEAR(f.at(0.05)[1], 0.7, 1e-14);       // before the first point: from (-0.4, -2) to (0.1, 1), 0.9 of the way
+  EXPECT_NEAR(f.at(0.25)[1], 2.5, 1e-14);   // between 0.1 and 0.4
+  EXPECT_NEAR(f.at(0.5)[1], 1.0, 1e-14);    // between 0.4 and 0.6
+  EXPECT_NEAR(f.at(0.85)[1], -0.5, 1e-14);  // 0.6 -> 1.1 (next period's first point): -2 + 0.25/0.5 * 3
+  EXPECT_NEAR(f.at(0.05)[1], 0.7, 1e-14);   // before the first point: from (-0.4, -2) to (0.1, 1), 0.9 of the way
   EXPECT_NEAR(f.at(3.25)[1], f.at(0.25)[1], 1e-12);  // repeated with the period
   EXPECT_NEAR(f.at(0.25)[0], 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(f.peak_magnitude(), 4.0);

@@ -35,9 +35,11 @@ std::vector<std::string> seeds() {
 }
 
 const std::vector<std::string> kTokens = {
-    ":", "[", "]", "{", "}", "- ", "\n", "\n  ", "  ", "#", "&a ", "*a", "!!binary ", "<<: ", "'", "\"", ",", "~",
-    "nan", "inf", "-inf", "1e308", "-1e308", "1e-320", "0", "-1", "99999999999999999999", "0x1F", "true", "null",
-    " um", " mm/s", " m^2/s", " kg/m^3", " deg", " %", " mmHg", " Pa*s", " 1/0", "e", "..", "\t", "\x00", "\xff\xfe"};
+    ":",     "[",     "]",    "{",         "}",      "- ",     "\n",      "\n  ",    "  ",
+    "#",     "&a ",   "*a",   "!!binary ", "<<: ",   "'",      "\"",      ",",       "~",
+    "nan",   "inf",   "-inf", "1e308",     "-1e308", "1e-320", "0",       "-1",      "99999999999999999999",
+    "0x1F",  "true",  "null", " um",       " mm/s",  " m^2/s", " kg/m^3", " deg",    " %",
+    " mmHg", " Pa*s", " 1/0", "e",         "..",     "\t",     "\x00",    "\xff\xfe"};
 
 std::string mutate(const std::vector<std::string>& pool, std::mt19937_64& rng) {
   std::string s = pool[rng() % pool.size()];
@@ -103,6 +105,7 @@ TEST(HostileInput, MutatedWaveformsGiveCaseErrorsOnly) {
     const std::string bytes = mutate(pool, rng);
     std::string unexpected;
     ASSERT_TRUE(hemosph::fuzz::load_waveform_bytes(bytes, dir, unexpected))
-        << "waveform mutant " << k << " escaped with: " << unexpected << "\n---\n" << bytes;
+        << "waveform mutant " << k << " escaped with: " << unexpected << "\n---\n"
+        << bytes;
   }
 }

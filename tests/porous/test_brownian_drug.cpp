@@ -40,7 +40,7 @@ TEST(BrownianDrug, FreeSpaceMeanAndVarianceAreExact) {
   V2 var = V2::Zero();
   for (const auto& x : drug.positions()) var += (x - mean).cwiseProduct(x - mean);
   var /= n - 1;
-  const double sigma_mean = std::sqrt(2.0 * D * t / n);       // standard error of the mean
+  const double sigma_mean = std::sqrt(2.0 * D * t / n);             // standard error of the mean
   const double sigma_var = 2.0 * D * t * std::sqrt(2.0 / (n - 1));  // of a Gaussian's sample variance
   for (int a = 0; a < 2; ++a) {
     // 4 standard errors: a correct walk fails about once in 16 000 runs (and the seed is fixed).

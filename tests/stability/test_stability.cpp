@@ -60,8 +60,9 @@ TEST(Stability, ExplicitViscosityJustInsideItsLimitRunsAndMatches) {
 TEST(Stability, ExplicitViscosityJustOutsideIsStoppedNamingTheFactor) {
   for (const char* integrator : {"symplectic", "verlet"}) {
     SCOPED_TRACE(integrator);
-    const auto o = run_case("poiseuille_2d.yaml",
-                            with(with(kPoiseuille, std::string("methods.integrator=") + integrator), "time.cfl_viscous=0.6"));
+    const auto o =
+        run_case("poiseuille_2d.yaml",
+                 with(with(kPoiseuille, std::string("methods.integrator=") + integrator), "time.cfl_viscous=0.6"));
     ASSERT_FALSE(o.completed);
     EXPECT_NE(o.error.find("step"), std::string::npos) << o.error;
     // Symplectic: caught by the growth check, which names the factor; Verlet: caught earlier by the
@@ -100,8 +101,8 @@ TEST(Stability, VerletAcousticFactorInsideAndOutside) {
 // 2371; stable over 3000 steps at 1.0x and 1.5x). The fluid step held to the membrane's stable step
 // (CellMarkers::max_step, the `coupling` limit) runs.
 TEST(Stability, StiffMembraneCouplingFailsAboveItsStepAndRunsAtIt) {
-  const std::vector<std::string> sets = {"particles.spacing=1um", "cell.vertices=252", "cell.modulus_scale=100",
-                                         "validation.regime=tumbling", "time.end=36us", "output.interval=12us",
+  const std::vector<std::string> sets = {"particles.spacing=1um",      "cell.vertices=252", "cell.modulus_scale=100",
+                                         "validation.regime=tumbling", "time.end=36us",     "output.interval=12us",
                                          "output.probe_interval=12us"};
   const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/cells/rbc_shear.yaml", sets);
   {  // outside: the fluid's own limit, past the layer's cap (coupled_step without it)
@@ -126,7 +127,8 @@ TEST(Stability, StiffMembraneCouplingFailsAboveItsStepAndRunsAtIt) {
         if (!(std::abs(p.density[i] / rho0 - 1.0) < 0.2)) failed_at = k;
       }
     }
-    std::printf("  stepped at %.3g s (coupling limit %.3g s): density out of band at step %d\n", solver.time() / (failed_at + 1), cap, failed_at);
+    std::printf("  stepped at %.3g s (coupling limit %.3g s): density out of band at step %d\n",
+                solver.time() / (failed_at + 1), cap, failed_at);
     EXPECT_GE(failed_at, 0) << "the stiff membrane stepped at the fluid's limit stayed stable over 600 steps";
   }
   // inside: the run loop with the coupling limit, over more steps than the failure took.

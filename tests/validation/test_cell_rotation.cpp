@@ -21,9 +21,11 @@ TEST(CellRotation, JefferyOrbitTurnsOnceAroundPerPeriod) {
     const double gamma = 1000.0, T = 2.0 * std::numbers::pi * (r + 1.0 / r) / gamma;
     for (double theta0 : {0.0, 45.0 * kDeg, 100.0 * kDeg}) {
       // RK4 with 2000 steps over an orbit whose rate varies 1 / r^2 = 3-25 fold: 1e-7 rad.
-      EXPECT_NEAR(jeffery_inclination(theta0, T, gamma, r), theta0 - 2.0 * std::numbers::pi, 1e-7) << r << " " << theta0;
+      EXPECT_NEAR(jeffery_inclination(theta0, T, gamma, r), theta0 - 2.0 * std::numbers::pi, 1e-7)
+          << r << " " << theta0;
       // Half a period: the axis on its starting line again (the orbit is symmetric under theta + pi).
-      EXPECT_NEAR(jeffery_inclination(theta0, 0.5 * T, gamma, r), theta0 - std::numbers::pi, 1e-7) << r << " " << theta0;
+      EXPECT_NEAR(jeffery_inclination(theta0, 0.5 * T, gamma, r), theta0 - std::numbers::pi, 1e-7)
+          << r << " " << theta0;
     }
     // The slow phase (long axis along the flow) at rate gamma r^2 / (1 + r^2): a small step from 0.
     const double t = 1e-3 * T;
@@ -47,5 +49,5 @@ TEST(CellRotation, RegimeFromShapeAndMembraneTurns) {
   EXPECT_EQ(rotation_regime(116.0 * kDeg, 118.0 * kDeg), "tumbling");
   EXPECT_EQ(rotation_regime(11.0 * kDeg, 250.0 * kDeg), "tank-treading");
   EXPECT_EQ(rotation_regime(40.0 * kDeg, 200.0 * kDeg), "tank-treading");  // swinging widely, still slipping
-  EXPECT_EQ(rotation_regime(5.0 * kDeg, 10.0 * kDeg), "undetermined");    // too short a window to tell
+  EXPECT_EQ(rotation_regime(5.0 * kDeg, 10.0 * kDeg), "undetermined");     // too short a window to tell
 }

@@ -5,9 +5,9 @@
 // lattice case of Morris et al. (1997). Rows: drag, permeability (reported), force balance.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
-#include <filesystem>
 
 #include "quick_case.hpp"
 

@@ -95,7 +95,8 @@ TEST(ImplicitViscosity, ConservesMomentumWithPerParticleViscosity) {
       auto s = periodic_box<D>(D == 2 ? 12 : 7, 5, 1e-13);
       const Vec<D> P0 = total_momentum(s->particles());
       double scale = 0.0;
-      for (std::size_t i = 0; i < s->particles().n_real; ++i) scale += s->particles().mass[i] * s->particles().velocity[i].norm();
+      for (std::size_t i = 0; i < s->particles().n_real; ++i)
+        scale += s->particles().mass[i] * s->particles().velocity[i].norm();
       for (int k = 0; k < 30; ++k) s->advance(1e9);
       EXPECT_GT(s->total_iterations(), 30u);  // the solves did work
       // The Krylov residual (1e-13 of the right-hand side) bounds what a solve can leak: far below 1e-9.
@@ -105,8 +106,10 @@ TEST(ImplicitViscosity, ConservesMomentumWithPerParticleViscosity) {
       for (std::size_t i = 0; i < s->particles().n_real; ++i) e += s->particles().velocity[i].squaredNorm();
       EXPECT_LT(std::sqrt(e / static_cast<double>(s->particles().n_real)), 0.3e-3 * std::sqrt(double(D))) << D << "D";
     };
-    if (dim == 2) run.template operator()<2>();
-    else run.template operator()<3>();
+    if (dim == 2)
+      run.template operator()<2>();
+    else
+      run.template operator()<3>();
   }
 }
 
@@ -140,8 +143,8 @@ TEST(ImplicitViscosity, WallOperators) {
   // Adami walls: the extrapolated no-slip velocity couples fluid particles through the wall; the
   // matrix is not symmetric but strictly diagonally dominant row by row.
   {
-    auto scene = stepped_case<2>("poiseuille_2d_implicit_10x",
-                                 {"particles.spacing=50 um", "methods.wall_model=adami_2012"});
+    auto scene =
+        stepped_case<2>("poiseuille_2d_implicit_10x", {"particles.spacing=50 um", "methods.wall_model=adami_2012"});
     const auto& op = scene->solver->implicit_viscosity();
     ASSERT_FALSE(op.symmetric());
     const Eigen::MatrixXd A = Eigen::MatrixXd(op.matrix());
@@ -162,7 +165,9 @@ TEST(ImplicitViscosity, PoiseuilleAdamiWalls10xQuickCasePasses) {
   expect_quick_case_passes("poiseuille_2d_implicit_10x", 16, {"methods.wall_model=adami_2012"});
 }
 TEST(ImplicitViscosity, Poiseuille100xQuickCasePasses) { expect_quick_case_passes("poiseuille_2d_implicit_100x", 16); }
-TEST(ImplicitViscosity, WomersleyAlpha3At10xQuickCasePasses) { expect_quick_case_passes("womersley_channel_implicit_10x", 16); }
+TEST(ImplicitViscosity, WomersleyAlpha3At10xQuickCasePasses) {
+  expect_quick_case_passes("womersley_channel_implicit_10x", 16);
+}
 TEST(ImplicitViscosity, WomersleyAlpha05At100xQuickCasePasses) {
   expect_quick_case_passes("womersley_channel_lowalpha_implicit_100x", 16);
 }

@@ -39,7 +39,8 @@ TEST(Morris1997, SeriesReproducesThePublishedTable) {
   int outliers = 0;
   for (const auto& r : rows) {
     const double y = r.y_over_L * L;
-    const double u = r.flow == "poiseuille" ? morris1997::poiseuille(y, r.t, L, F, nu) : morris1997::couette(y, r.t, L, V0, nu);
+    const double u =
+        r.flow == "poiseuille" ? morris1997::poiseuille(y, r.t, L, F, nu) : morris1997::couette(y, r.t, L, V0, nu);
     // The table has 8 significant digits: every row agrees to 2e-8 u_max but one, Couette at
     // t = 0.0225 s, y/L = 0.5, listed as 4.605104e-07 where the series (summed to 1e-18) gives
     // 4.605531e-07, a difference of 1.7e-6 u_max that looks like a transcription slip in the table.
@@ -70,7 +71,8 @@ TEST(Morris1997, PoiseuilleConvergesAtSecondOrder) {
     ASSERT_TRUE(r.error.empty()) << r.error;
     double e = std::nan("");
     for (const auto& row : r.rows)
-      if (row.metric.find("t = 0.225 s") != std::string::npos && row.metric.find("steady") == std::string::npos) e = row.value;
+      if (row.metric.find("t = 0.225 s") != std::string::npos && row.metric.find("steady") == std::string::npos)
+        e = row.value;
     ASSERT_TRUE(std::isfinite(e));
     errors.push_back(e);
   }

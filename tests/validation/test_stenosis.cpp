@@ -12,9 +12,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "tests/validation/quick_case.hpp"
 #include "app/validation/lubrication.hpp"
 #include "app/validation/reference_csv.hpp"
+#include "tests/validation/quick_case.hpp"
 
 using namespace hemosph;
 
@@ -57,7 +57,6 @@ TEST(Stenosis, LubricationIntegralMatchesThePublishedTable) {
     EXPECT_NEAR(app::lubrication::tube_excess_coefficient(v) / published, 1.0, 2e-6) << r[0] << " % at Re " << Re;
   }
 }
-
 
 // The slope expansion of the Stokes flow (lubrication.hpp) against the two exact Stokes flows of a
 // straight-walled vessel: the wedge of half-angle a (Jeffery-Hamel at Re = 0: -dp/dr on the axis

@@ -26,12 +26,15 @@ std::map<std::string, double> last_row(const std::string& path) {
   std::string line, header, last;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (header.empty()) header = line;
-    else last = line;
+    if (header.empty())
+      header = line;
+    else
+      last = line;
   }
   std::map<std::string, double> row;
   std::stringstream h(header), v(last);
-  for (std::string name, value; std::getline(h, name, ',') && std::getline(v, value, ',');) row[name] = std::stod(value);
+  for (std::string name, value; std::getline(h, name, ',') && std::getline(v, value, ',');)
+    row[name] = std::stod(value);
   return row;
 }
 
@@ -58,7 +61,8 @@ Result run_case(const std::string& name) {
   const double dx = v.length / scene->run.axial_bins;
   const double from = row.at("peak_wall_pressure_x_m"), to = v.length - 0.5 * dx, n = 4000;
   double resistance = 0.0;
-  for (int k = 0; k < n; ++k) resistance += app::lubrication::resistance(v.R(from + (k + 0.5) * (to - from) / n), mu, true);
+  for (int k = 0; k < n; ++k)
+    resistance += app::lubrication::resistance(v.R(from + (k + 0.5) * (to - from) / n), mu, true);
   resistance *= (to - from) / n;
   // The outlet bin's mean pressure is held at the reference pressure by the probes.
   return {row.at("flow_rate"), row.at("peak_wall_pressure_Pa") - *scene->run.reference_pressure,
@@ -70,8 +74,8 @@ Result run_case(const std::string& name) {
 TEST(Vessels, StenosisQuickCasesCarryTheLubricationPressureDrop) {
   const Result r25 = run_case("stenosis_25_quick"), r75 = run_case("stenosis_75_quick");
   for (const auto& [name, r] : {std::pair{"25 %", r25}, std::pair{"75 %", r75}}) {
-    std::printf("  %s: Q = %.4g (target %.4g), peak wall pressure %.4g Pa above the outlet, lubrication %.4g Pa\n", name,
-                r.flow_rate, r.target, r.peak_above_outlet, r.expected_drop);
+    std::printf("  %s: Q = %.4g (target %.4g), peak wall pressure %.4g Pa above the outlet, lubrication %.4g Pa\n",
+                name, r.flow_rate, r.target, r.peak_above_outlet, r.expected_drop);
     // The controller starts at t = R0^2/nu = 0.34 ms from a lubrication feed-forward that is 14 % off
     // at R0/5 (the 75 % throat holds 2.5 particles); by 2 ms it is within 4 % (measured 0.03 % and 3.7 %).
     EXPECT_NEAR(r.flow_rate / r.target, 1.0, 0.05) << name;

@@ -38,7 +38,8 @@ TEST(Womersley, FlowRateAndWallShearMatchThePublishedTable) {
   const auto rows = read_integrals(kRef + "womersley_flowrate_wss.csv");
   ASSERT_GT(rows.size(), 200u);
   for (const auto& r : rows) {
-    ASSERT_NEAR(at_phase(flow_rate(r.geometry, r.alpha), r.phase_deg), r.flow_rate, 2e-7) << r.alpha << " " << r.phase_deg;
+    ASSERT_NEAR(at_phase(flow_rate(r.geometry, r.alpha), r.phase_deg), r.flow_rate, 2e-7)
+        << r.alpha << " " << r.phase_deg;
     ASSERT_NEAR(at_phase(wall_shear_stress(r.geometry, r.alpha), r.phase_deg), r.wall_shear_stress, 2e-7)
         << r.alpha << " " << r.phase_deg;
   }
