@@ -379,9 +379,7 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
         validate_map(node[i], fmt::format("{}[{}]", path, i));
       }
       return;
-    case ValueKind::quantity:
-      parse_one(scalar_or_fail(expected_text(s)));
-      return;
+    case ValueKind::quantity: parse_one(scalar_or_fail(expected_text(s))); return;
     case ValueKind::vector:
       if (node.IsScalar() && parse_quantity(node.Scalar(), nullptr) &&
           parse_quantity(node.Scalar(), nullptr)->value == 0.0)
@@ -413,9 +411,7 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
         fail(path, fmt::format("unknown name '{}'; allowed: {}", t, fmt::join(s.choices, ", ")));
       return;
     }
-    case ValueKind::text:
-      scalar_or_fail("text");
-      return;
+    case ValueKind::text: scalar_or_fail("text"); return;
     case ValueKind::axes: {
       if (node.IsNull()) return;
       if (!node.IsSequence()) fail(path, "expected a list of axes such as [x] or [x, z], got " + show(node));

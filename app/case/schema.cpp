@@ -83,64 +83,40 @@ KeySpec optional(KeySpec k) {
   return k;
 }
 
+// The table, one key per line (kept out of clang-format).
+// clang-format off
 std::vector<KeySpec> build_schema() {
   using fluid::kDensityDiffusions, fluid::kDensityModels, fluid::kIntegrators, fluid::kViscosityModels;
   const std::vector<std::string> sides = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
   std::vector<KeySpec> s;
-  s.push_back(
-      computed(simple("name", ValueKind::text, "", "Case name used in outputs."), "the file name without .yaml"));
+  s.push_back(computed(simple("name", ValueKind::text, "", "Case name used in outputs."), "the file name without .yaml"));
   s.push_back(optional(simple("description", ValueKind::text, "", "What the case is for (free text).")));
   s.push_back(range(simple("dimension", ValueKind::integer, "", "Spatial dimension: 2 or 3."), 2, 3));
 
-  s.push_back(optional(section("domain",
-                               "The box the fluid lives in. Walls are built outside it, on the faces listed in "
-                               "`walls`. Give this or `vessel`.")));
+  s.push_back(optional(section("domain", "The box the fluid lives in. Walls are built outside it, on the faces listed in `walls`. Give this or `vessel`.")));
   s.push_back(vector("domain.min", dim::length, "m", "", "Lower corner of the domain."));
   s.push_back(vector("domain.max", dim::length, "m", "", "Upper corner of the domain."));
   s.push_back(simple("domain.periodic", ValueKind::axes, "[]", "Periodic axes, e.g. [x] (section 4.5.3)."));
 
-  s.push_back(optional(section("vessel",
-                               "A vessel along x, periodic (instead of `domain` and `walls`): a plane channel between "
-                               "walls at y = +-R(x) (2D) or a tube of radius R(x) (3D), filled with fluid.")));
+  s.push_back(optional(section("vessel", "A vessel along x, periodic (instead of `domain` and `walls`): a plane channel between walls at y = +-R(x) (2D) or a tube of radius R(x) (3D), filled with fluid.")));
   s.push_back(choice("vessel.shape", {"channel", "tube"}, "", "channel (2D) or tube (3D)."));
-  s.push_back(
-      positive(quantity("vessel.radius", dim::length, "m", "", "R0: half-width of the channel, radius of the tube.")));
-  s.push_back(positive(
-      quantity("vessel.length", dim::length, "m", "", "Periodic length along x (a whole number of spacings).")));
-  s.push_back(optional(section("vessel.stenosis",
-                               "Cosine stenosis R(x) = R0 [1 - s0 (1 + cos(2 pi (x - xc)/Ls))] over |x - xc| <= Ls/2 "
-                               "(Varghese et al. 2007). Give one of area_reduction, diameter_reduction, s0.")));
-  s.push_back(optional(range(
-      quantity("vessel.stenosis.area_reduction", dim::none, "", "",
-               "Cross-section reduction at the throat (e.g. 75 %): of the disc in a tube, of the width in a channel."),
-      0.0, 0.99)));
-  s.push_back(optional(range(
-      quantity("vessel.stenosis.diameter_reduction", dim::none, "", "", "Diameter reduction at the throat, 2 s0."), 0.0,
-      0.99)));
-  s.push_back(optional(range(
-      quantity("vessel.stenosis.s0", dim::none, "", "", "Severity s0 (throat radius R0 (1 - 2 s0))."), 0.0, 0.495)));
-  s.push_back(computed(positive(quantity("vessel.stenosis.length", dim::length, "m", "", "Stenosis length Ls.")),
-                       "4 vessel.radius (2 diameters, as Varghese et al.)"));
-  s.push_back(
-      computed(quantity("vessel.stenosis.center", dim::length, "m", "", "Throat position xc."), "vessel.length / 2"));
-  s.push_back(optional(quantity("vessel.reference_pressure", dim::pressure, "Pa", "",
-                                "Absolute pressure of the outlet (the last axial bin) for reported wall pressures, "
-                                "e.g. 30 mmHg; without it pressures are relative (WCSPH).")));
+  s.push_back(positive(quantity("vessel.radius", dim::length, "m", "", "R0: half-width of the channel, radius of the tube.")));
+  s.push_back(positive(quantity("vessel.length", dim::length, "m", "", "Periodic length along x (a whole number of spacings).")));
+  s.push_back(optional(section("vessel.stenosis", "Cosine stenosis R(x) = R0 [1 - s0 (1 + cos(2 pi (x - xc)/Ls))] over |x - xc| <= Ls/2 (Varghese et al. 2007). Give one of area_reduction, diameter_reduction, s0.")));
+  s.push_back(optional(range(quantity("vessel.stenosis.area_reduction", dim::none, "", "", "Cross-section reduction at the throat (e.g. 75 %): of the disc in a tube, of the width in a channel."), 0.0, 0.99)));
+  s.push_back(optional(range(quantity("vessel.stenosis.diameter_reduction", dim::none, "", "", "Diameter reduction at the throat, 2 s0."), 0.0, 0.99)));
+  s.push_back(optional(range(quantity("vessel.stenosis.s0", dim::none, "", "", "Severity s0 (throat radius R0 (1 - 2 s0))."), 0.0, 0.495)));
+  s.push_back(computed(positive(quantity("vessel.stenosis.length", dim::length, "m", "", "Stenosis length Ls.")), "4 vessel.radius (2 diameters, as Varghese et al.)"));
+  s.push_back(computed(quantity("vessel.stenosis.center", dim::length, "m", "", "Throat position xc."), "vessel.length / 2"));
+  s.push_back(optional(quantity("vessel.reference_pressure", dim::pressure, "Pa", "", "Absolute pressure of the outlet (the last axial bin) for reported wall pressures, e.g. 30 mmHg; without it pressures are relative (WCSPH).")));
 
   s.push_back(section("particles", "Resolution and kernel."));
   s.push_back(positive(quantity("particles.spacing", dim::length, "m", "", "Initial particle spacing dp.")));
-  s.push_back(range(quantity("particles.smoothing_ratio", dim::none, "", "1.3", "Smoothing length over spacing, h/dp."),
-                    0.5, 5.0));
-  s.push_back(range(simple("particles.max_count", ValueKind::integer, "20000000",
-                           "Refuse a case whose spacing would make more particles than this (a guard against a "
-                           "mistyped unit exhausting the memory)."),
-                    1, 2000000000));
-  s.push_back(choice("particles.kernel", fluid::kernel_names(), "wendland_c2",
-                     "Smoothing kernel (Eq. 2-19..2-24, Wendland C2)."));
-  s.push_back(computed(
-      range(simple("particles.wall_layers", ValueKind::integer, "", "Layers of boundary particles behind each wall."),
-            1, 20),
-      "ceil(kernel support / dp), enough to cover the support"));
+  s.push_back(range(quantity("particles.smoothing_ratio", dim::none, "", "1.3", "Smoothing length over spacing, h/dp."), 0.5, 5.0));
+  s.push_back(range(simple("particles.max_count", ValueKind::integer, "20000000", "Refuse a case whose spacing would make more particles than this (a guard against a mistyped unit exhausting the memory)."), 1, 2000000000));
+  s.push_back(choice("particles.kernel", fluid::kernel_names(), "wendland_c2", "Smoothing kernel (Eq. 2-19..2-24, Wendland C2)."));
+  s.push_back(computed(range(simple("particles.wall_layers", ValueKind::integer, "", "Layers of boundary particles behind each wall."), 1, 20),
+                       "ceil(kernel support / dp), enough to cover the support"));
 
   s.push_back(section("fluid", "The fluid's properties and initial state."));
   s.push_back(positive(quantity("fluid.density", dim::density, "kg/m^3", "1000 kg/m^3", "Rest density rho0.")));
@@ -149,534 +125,210 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(non_negative(quantity("fluid.dynamic_viscosity", dim::dynamic_viscosity, "Pa*s", "",
                                              "Dynamic viscosity mu; give this or kinematic_viscosity."))));
   s.push_back(computed(positive(quantity("fluid.sound_speed", dim::velocity, "m/s", "", "Artificial sound speed c0.")),
-                       "10 max(U, sqrt(2 g H)), the lower bound of Eq. 3-19 with the velocity scale U of `hemosph "
-                       "check`; with a laminar viscosity raised to where the acoustic step equals the viscous one if "
-                       "that is faster (it costs no steps)"));
-  s.push_back(
-      choice("fluid.eos", {"tait", "linear"}, "tait", "Equation of state: Tait (Eq. 3-15) or linear (Eq. 3-17)."));
+                       "10 max(U, sqrt(2 g H)), the lower bound of Eq. 3-19 with the velocity scale U of `hemosph check`; with a laminar viscosity raised to where the acoustic step equals the viscous one if that is faster (it costs no steps)"));
+  s.push_back(choice("fluid.eos", {"tait", "linear"}, "tait", "Equation of state: Tait (Eq. 3-15) or linear (Eq. 3-17)."));
   s.push_back(range(quantity("fluid.gamma", dim::none, "", "7", "Tait exponent."), 1.0, 10.0));
-  s.push_back(quantity("fluid.background_pressure", dim::pressure, "Pa", "0 Pa",
-                       "Added to the EOS pressure (reporting absolute pressure; Morris's p = c^2 rho is c0^2 rho0)."));
-  s.push_back(
-      range(quantity("fluid.inertia_scale", dim::none, "", "1",
-                     "Inertia scaling s for creeping flows: the fluid's density and every cell's mass are multiplied "
-                     "by s and the body force and gravity (accelerations) divided by it, so viscous stresses, pressure "
-                     "gradients, cell mechanics and time stay physical while the Reynolds and Womersley numbers grow "
-                     "by s and sqrt(s); the explicit viscous step grows by s. Valid while the scaled Reynolds number "
-                     "stays below fluid.max_scaled_reynolds (the flow remains Stokes flow; docs/coupling.md)."),
-            1.0, 1e6));
-  s.push_back(
-      range(quantity("fluid.max_scaled_reynolds", dim::none, "", "0.1",
-                     "Largest Reynolds number (by `hemosph check`'s flow scales) that fluid.inertia_scale may reach."),
-            1e-6, 10.0));
+  s.push_back(quantity("fluid.background_pressure", dim::pressure, "Pa", "0 Pa", "Added to the EOS pressure (reporting absolute pressure; Morris's p = c^2 rho is c0^2 rho0)."));
+  s.push_back(range(quantity("fluid.inertia_scale", dim::none, "", "1", "Inertia scaling s for creeping flows: the fluid's density and every cell's mass are multiplied by s and the body force and gravity (accelerations) divided by it, so viscous stresses, pressure gradients, cell mechanics and time stay physical while the Reynolds and Womersley numbers grow by s and sqrt(s); the explicit viscous step grows by s. Valid while the scaled Reynolds number stays below fluid.max_scaled_reynolds (the flow remains Stokes flow; docs/coupling.md)."), 1.0, 1e6));
+  s.push_back(range(quantity("fluid.max_scaled_reynolds", dim::none, "", "0.1", "Largest Reynolds number (by `hemosph check`'s flow scales) that fluid.inertia_scale may reach."), 1e-6, 10.0));
   s.push_back(section("fluid.region", "Box filled with fluid on the lattice; default: the whole domain."));
-  s.push_back(
-      computed(vector("fluid.region.min", dim::length, "m", "", "Lower corner of the fluid block."), "domain.min"));
-  s.push_back(
-      computed(vector("fluid.region.max", dim::length, "m", "", "Upper corner of the fluid block."), "domain.max"));
+  s.push_back(computed(vector("fluid.region.min", dim::length, "m", "", "Lower corner of the fluid block."), "domain.min"));
+  s.push_back(computed(vector("fluid.region.max", dim::length, "m", "", "Upper corner of the fluid block."), "domain.max"));
   s.push_back(vector("fluid.initial_velocity", dim::velocity, "m/s", "0", "Initial velocity of all fluid."));
-  s.push_back(quantity("fluid.initial_shear_rate", Dimension{{0, 0, -1, 0, 0}}, "s^-1", "0 s^-1",
-                       "Initial simple shear added to the initial velocity: u_x += rate (y - y_c), y_c the middle of "
-                       "the fluid region along y (start a Couette flow at its steady profile)."));
-  s.push_back(simple("fluid.hydrostatic_start", ValueKind::boolean, "true",
-                     "Start with the hydrostatic density of the fluid column under gravity."));
+  s.push_back(quantity("fluid.initial_shear_rate", Dimension{{0, 0, -1, 0, 0}}, "s^-1", "0 s^-1", "Initial simple shear added to the initial velocity: u_x += rate (y - y_c), y_c the middle of the fluid region along y (start a Couette flow at its steady profile)."));
+  s.push_back(simple("fluid.hydrostatic_start", ValueKind::boolean, "true", "Start with the hydrostatic density of the fluid column under gravity."));
 
-  s.push_back(
-      vector("gravity", dim::acceleration, "m/s^2", "0", "Gravity (conservative; balanced by hydrostatic pressure)."));
+  s.push_back(vector("gravity", dim::acceleration, "m/s^2", "0", "Gravity (conservative; balanced by hydrostatic pressure)."));
   constexpr Dimension kMolar{{-3, 0, 0, 1, 0}};
-  s.push_back(
-      optional(section("solute",
-                       "A solute (a drug) carried by the fluid particles, with molecular diffusion dC/dt = D lap C "
-                       "(Cleary & Monaghan 1999); walls exchange none. Written to the snapshots as `solute`.")));
-  s.push_back(
-      non_negative(quantity("solute.diffusivity", dim::kinematic_viscosity, "m^2/s", "0 m^2/s",
-                            "Molecular diffusivity D (lidocaine in skin: 1.38e-8 m^2/s, dissertation Table 3-1).")));
-  s.push_back(
-      non_negative(quantity("solute.initial", kMolar, "mol/m^3", "0 mol/m^3",
-                            "Initial concentration inside solute.region (42.67 mol/m^3 at the needle, Table 3-1).")));
-  s.push_back(
-      non_negative(quantity("solute.background", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration elsewhere.")));
-  s.push_back(
-      optional(section("solute.region", "Box of the initial concentration; default: all fluid (or the needle).")));
+  s.push_back(optional(section("solute", "A solute (a drug) carried by the fluid particles, with molecular diffusion dC/dt = D lap C (Cleary & Monaghan 1999); walls exchange none. Written to the snapshots as `solute`.")));
+  s.push_back(non_negative(quantity("solute.diffusivity", dim::kinematic_viscosity, "m^2/s", "0 m^2/s", "Molecular diffusivity D (lidocaine in skin: 1.38e-8 m^2/s, dissertation Table 3-1).")));
+  s.push_back(non_negative(quantity("solute.initial", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration inside solute.region (42.67 mol/m^3 at the needle, Table 3-1).")));
+  s.push_back(non_negative(quantity("solute.background", kMolar, "mol/m^3", "0 mol/m^3", "Initial concentration elsewhere.")));
+  s.push_back(optional(section("solute.region", "Box of the initial concentration; default: all fluid (or the needle).")));
   s.push_back(vector("solute.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("solute.region.max", dim::length, "m", "", "Upper corner."));
-  s.push_back(
-      optional(section("solute.needle",
-                       "A microneedle holding the drug (instead of solute.region): a cone (3D) or triangle (2D) with "
-                       "its tip at `tip` and its base `length` above it along +y (2D) or +z (3D). The fluid particles "
-                       "inside start at solute.initial and are the drug particles counted by solute.depth_plane; "
-                       "porous-matrix grains are kept out of it (the needle displaced the tissue).")));
+  s.push_back(optional(section("solute.needle", "A microneedle holding the drug (instead of solute.region): a cone (3D) or triangle (2D) with its tip at `tip` and its base `length` above it along +y (2D) or +z (3D). The fluid particles inside start at solute.initial and are the drug particles counted by solute.depth_plane; porous-matrix grains are kept out of it (the needle displaced the tissue).")));
   s.push_back(vector("solute.needle.tip", dim::length, "m", "", "Position of the tip."));
-  s.push_back(positive(quantity("solute.needle.length", dim::length, "m", "600 um",
-                                "Needle length (600 um in the dissertation, 3.2.1).")));
-  s.push_back(positive(
-      quantity("solute.needle.base_diameter", dim::length, "m", "400 um", "Diameter (2D: width) of the base.")));
-  s.push_back(optional(
-      quantity("solute.depth_plane", dim::length, "m", "",
-               "Height (y in 2D, z in 3D) of a plane below the needle, e.g. the dermis-fat interface 2 mm under the "
-               "skin surface: drug_crossing.csv counts the drug particles below it at every probe.")));
-  s.push_back(
-      optional(positive(quantity("solute.dose", Dimension{{0, 0, 0, 1, 0}}, "mol", "",
-                                 "Drug in the needle (1.072e-9 mol in the study): shared by the drug particles, it "
-                                 "turns the count below the plane into a concentration there."))));
-  s.push_back(optional(positive(quantity("solute.effective_concentration", kMolar, "mol/m^3", "",
-                                         "Minimum effective concentration below the plane (0.004267 mol/m^3, Table "
-                                         "3-1): the summary reports when it is first reached."))));
+  s.push_back(positive(quantity("solute.needle.length", dim::length, "m", "600 um", "Needle length (600 um in the dissertation, 3.2.1).")));
+  s.push_back(positive(quantity("solute.needle.base_diameter", dim::length, "m", "400 um", "Diameter (2D: width) of the base.")));
+  s.push_back(optional(quantity("solute.depth_plane", dim::length, "m", "", "Height (y in 2D, z in 3D) of a plane below the needle, e.g. the dermis-fat interface 2 mm under the skin surface: drug_crossing.csv counts the drug particles below it at every probe.")));
+  s.push_back(optional(positive(quantity("solute.dose", Dimension{{0, 0, 0, 1, 0}}, "mol", "", "Drug in the needle (1.072e-9 mol in the study): shared by the drug particles, it turns the count below the plane into a concentration there."))));
+  s.push_back(optional(positive(quantity("solute.effective_concentration", kMolar, "mol/m^3", "", "Minimum effective concentration below the plane (0.004267 mol/m^3, Table 3-1): the summary reports when it is first reached."))));
 
-  s.push_back(
-      section("body_force", "Driving body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase)."));
-  s.push_back(
-      vector("body_force.mean", dim::acceleration, "m/s^2", "0", "Mean part (a pressure gradient over density)."));
+  s.push_back(section("body_force", "Driving body force per unit mass f(t) = mean + amplitude sin(2 pi t / period + phase)."));
+  s.push_back(vector("body_force.mean", dim::acceleration, "m/s^2", "0", "Mean part (a pressure gradient over density)."));
   s.push_back(vector("body_force.amplitude", dim::acceleration, "m/s^2", "0", "Oscillating part."));
   s.push_back(positive(quantity("body_force.period", dim::time, "s", "0.8 s", "Period T (one heartbeat).")));
   s.push_back(quantity("body_force.phase", dim::none, "rad", "0", "Phase (rad, or deg with unit)."));
-  s.push_back(range(quantity("body_force.time_compression", dim::none, "", "1",
-                             "Run the pulse K times faster: the simulated period is period / K (time.end and output "
-                             "intervals are simulated time; probes add the physical time K t). For quasi-steady flow "
-                             "only: `hemosph check` prints the largest K for 1 % and 5 % error."),
-                    1.0, 1e6));
-  s.push_back(positive(quantity("body_force.max_compressed_womersley", dim::none, "", "0.5",
-                                "Bound on the compressed Womersley number R sqrt(K omega / nu) (R: vessel radius or "
-                                "half the gap); a larger one is refused.")));
-  s.push_back(optional(simple("body_force.waveform", ValueKind::text, "",
-                              "CSV file (relative to the case) of time (s) and acceleration (m/s^2) over one period, "
-                              "repeated with `period`, along `direction`; replaces mean and amplitude.")));
-  s.push_back(vector("body_force.direction", dim::none, "", "[1, 0, 0]",
-                     "Unit direction of the tabulated waveform (normalised)."));
-  s.push_back(choice("body_force.region", {"all", "inlet_slab"}, "all",
-                     "Where the driving force acts: on all fluid, or only in a slab across the x axis (the "
-                     "dissertation drives from the inlet, 4.1 item 4)."));
-  s.push_back(optional(
-      positive(quantity("body_force.target_mean_velocity", dim::velocity, "m/s", "",
-                        "Vessels: scale the driving force so that the mean velocity over the unobstructed "
-                        "cross-section, Q / (pi R0^2) or q / (2 R0), follows this value times f(t)/mean f (start from "
-                        "the lubrication estimate, then integral feedback on the viscous time R0^2/nu)."))));
+  s.push_back(range(quantity("body_force.time_compression", dim::none, "", "1", "Run the pulse K times faster: the simulated period is period / K (time.end and output intervals are simulated time; probes add the physical time K t). For quasi-steady flow only: `hemosph check` prints the largest K for 1 % and 5 % error."), 1.0, 1e6));
+  s.push_back(positive(quantity("body_force.max_compressed_womersley", dim::none, "", "0.5", "Bound on the compressed Womersley number R sqrt(K omega / nu) (R: vessel radius or half the gap); a larger one is refused.")));
+  s.push_back(optional(simple("body_force.waveform", ValueKind::text, "", "CSV file (relative to the case) of time (s) and acceleration (m/s^2) over one period, repeated with `period`, along `direction`; replaces mean and amplitude.")));
+  s.push_back(vector("body_force.direction", dim::none, "", "[1, 0, 0]", "Unit direction of the tabulated waveform (normalised)."));
+  s.push_back(choice("body_force.region", {"all", "inlet_slab"}, "all", "Where the driving force acts: on all fluid, or only in a slab across the x axis (the dissertation drives from the inlet, 4.1 item 4)."));
+  s.push_back(optional(positive(quantity("body_force.target_mean_velocity", dim::velocity, "m/s", "", "Vessels: scale the driving force so that the mean velocity over the unobstructed cross-section, Q / (pi R0^2) or q / (2 R0), follows this value times f(t)/mean f (start from the lubrication estimate, then integral feedback on the viscous time R0^2/nu)."))));
   s.push_back(quantity("body_force.slab_start", dim::length, "m", "0", "Start of the inlet slab along x."));
-  s.push_back(optional(positive(quantity("body_force.slab_thickness", dim::length, "m", "",
-                                         "Thickness of the inlet slab along x (required with region: inlet_slab)."))));
+  s.push_back(optional(positive(quantity("body_force.slab_thickness", dim::length, "m", "", "Thickness of the inlet slab along x (required with region: inlet_slab)."))));
 
-  s.push_back(simple("obstacles", ValueKind::list, "[]",
-                     "Solid bodies inside the domain (with `domain`): discs (2D) or spheres (3D) whose surface is a "
-                     "shell of boundary particles on the fluid lattice, fixed (e.g. one cylinder per periodic cell for "
-                     "flow through an array) or free (a Bullet rigid body moved by the fluid's force and torque). "
-                     "Periodic images are taken: an obstacle may straddle a periodic boundary."));
+  s.push_back(simple("obstacles", ValueKind::list, "[]", "Solid bodies inside the domain (with `domain`): discs (2D) or spheres (3D) whose surface is a shell of boundary particles on the fluid lattice, fixed (e.g. one cylinder per periodic cell for flow through an array) or free (a Bullet rigid body moved by the fluid's force and torque). Periodic images are taken: an obstacle may straddle a periodic boundary."));
   s.push_back(vector("obstacles[].center", dim::length, "m", "", "Centre."));
   s.push_back(positive(quantity("obstacles[].radius", dim::length, "m", "", "Radius.")));
   s.push_back(computed(simple("obstacles[].name", ValueKind::text, "", "Name in probes and summaries."), "obstacle_N"));
-  s.push_back(choice("obstacles[].motion", {"fixed", "free"}, "fixed",
-                     "fixed: a wall that never moves (the force on it is reported); free: a rigid body (Bullet "
-                     "btRigidBody) moved by the fluid's force and torque, in 2D in the plane (docs/coupling.md)."));
-  s.push_back(optional(
-      positive(quantity("obstacles[].density", dim::density, "kg/m^3", "",
-                        "Density of a free body (required with motion: free). At least 0.1 of the fluid's: lighter "
-                        "bodies make the explicit coupling unstable (added mass, docs/coupling.md)."))));
+  s.push_back(choice("obstacles[].motion", {"fixed", "free"}, "fixed", "fixed: a wall that never moves (the force on it is reported); free: a rigid body (Bullet btRigidBody) moved by the fluid's force and torque, in 2D in the plane (docs/coupling.md)."));
+  s.push_back(optional(positive(quantity("obstacles[].density", dim::density, "kg/m^3", "", "Density of a free body (required with motion: free). At least 0.1 of the fluid's: lighter bodies make the explicit coupling unstable (added mass, docs/coupling.md)."))));
   s.push_back(vector("obstacles[].velocity", dim::velocity, "m/s", "0", "Initial velocity of a free body."));
-  s.push_back(vector("obstacles[].acceleration", dim::acceleration, "m/s^2", "0",
-                     "Applied force on a free body per unit of its mass (e.g. the excess weight of a settling sphere, "
-                     "balanced by an opposite body force on the fluid in a periodic box). The driving body_force acts "
-                     "on a free body's volume too, as the pressure gradient it stands for: rho_fluid V f(t)."));
-  s.push_back(
-      optional(section("porous_matrix",
-                       "A fixed porous matrix (with `domain`): grains (discs in 2D, spheres in 3D) of boundary "
-                       "particles at a target porosity, placed at random (seeded) or on a jittered lattice, with a "
-                       "resolved gap between grains so that the fluid passes (one body, `porous_matrix`).")));
-  s.push_back(range(quantity("porous_matrix.porosity", dim::none, "", "0.5",
-                             "Target porosity: fluid volume fraction of the matrix region (the grains take the rest)."),
-                    0.05, 0.99));
-  s.push_back(computed(positive(quantity("porous_matrix.grain_radius", dim::length, "m", "",
-                                         "Grain radius (at least 2 particle spacings).")),
-                       "from porous_matrix.target_permeability"));
-  s.push_back(optional(positive(
-      quantity("porous_matrix.target_permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "",
-               "Calibrate the matrix to this Darcy permeability K (instead of grain_radius): the grain diameter is d = "
-               "sqrt(K / k) with k = permeability_factor, the matrix's K/d^2 at this porosity and layout (K scales "
-               "with d^2 at fixed porosity and layout: Stokes flow is geometrically similar)."))));
-  s.push_back(optional(
-      positive(quantity("porous_matrix.permeability_factor", dim::none, "", "",
-                        "k = K/d^2 of this layout at this porosity, as a darcy_permeability run reports it; default "
-                        "Kozeny-Carman eps^3 / (180 (1 - eps)^2), a first guess that a measurement replaces."))));
-  s.push_back(computed(positive(quantity("porous_matrix.gap", dim::length, "m", "",
-                                         "Smallest surface-to-surface gap between grains (at least 2 spacings; a "
-                                         "throat of a spacing or two is sealed by the boundary particles' kernel).")),
-                       "4 particle spacings"));
-  s.push_back(
-      choice("porous_matrix.layout", {"random", "jittered_lattice", "lattice"}, "jittered_lattice",
-             "random: random sequential addition (jams at low porosity with resolved gaps); jittered_lattice: a "
-             "square/cubic lattice with every grain displaced at random within the gap; lattice: no displacement."));
-  s.push_back(
-      simple("porous_matrix.seed", ValueKind::integer, "1", "Random seed of the placement (same seed, same matrix)."));
+  s.push_back(vector("obstacles[].acceleration", dim::acceleration, "m/s^2", "0", "Applied force on a free body per unit of its mass (e.g. the excess weight of a settling sphere, balanced by an opposite body force on the fluid in a periodic box). The driving body_force acts on a free body's volume too, as the pressure gradient it stands for: rho_fluid V f(t)."));
+  s.push_back(optional(section("porous_matrix", "A fixed porous matrix (with `domain`): grains (discs in 2D, spheres in 3D) of boundary particles at a target porosity, placed at random (seeded) or on a jittered lattice, with a resolved gap between grains so that the fluid passes (one body, `porous_matrix`).")));
+  s.push_back(range(quantity("porous_matrix.porosity", dim::none, "", "0.5", "Target porosity: fluid volume fraction of the matrix region (the grains take the rest)."), 0.05, 0.99));
+  s.push_back(computed(positive(quantity("porous_matrix.grain_radius", dim::length, "m", "", "Grain radius (at least 2 particle spacings).")), "from porous_matrix.target_permeability"));
+  s.push_back(optional(positive(quantity("porous_matrix.target_permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "", "Calibrate the matrix to this Darcy permeability K (instead of grain_radius): the grain diameter is d = sqrt(K / k) with k = permeability_factor, the matrix's K/d^2 at this porosity and layout (K scales with d^2 at fixed porosity and layout: Stokes flow is geometrically similar)."))));
+  s.push_back(optional(positive(quantity("porous_matrix.permeability_factor", dim::none, "", "", "k = K/d^2 of this layout at this porosity, as a darcy_permeability run reports it; default Kozeny-Carman eps^3 / (180 (1 - eps)^2), a first guess that a measurement replaces."))));
+  s.push_back(computed(positive(quantity("porous_matrix.gap", dim::length, "m", "", "Smallest surface-to-surface gap between grains (at least 2 spacings; a throat of a spacing or two is sealed by the boundary particles' kernel).")), "4 particle spacings"));
+  s.push_back(choice("porous_matrix.layout", {"random", "jittered_lattice", "lattice"}, "jittered_lattice", "random: random sequential addition (jams at low porosity with resolved gaps); jittered_lattice: a square/cubic lattice with every grain displaced at random within the gap; lattice: no displacement."));
+  s.push_back(simple("porous_matrix.seed", ValueKind::integer, "1", "Random seed of the placement (same seed, same matrix)."));
   s.push_back(optional(section("porous_matrix.region", "Box holding the matrix; default: the whole domain.")));
   s.push_back(vector("porous_matrix.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("porous_matrix.region.max", dim::length, "m", "", "Upper corner."));
-  s.push_back(
-      optional(section("porous_medium",
-                       "A porous medium as a continuum (Darcy-Brinkman): inside its region the fluid feels the Darcy "
-                       "drag -(mu/K) v, with the fluid's own viscous term as the Brinkman term. For media whose pores "
-                       "cannot be resolved; K of a resolved matrix comes from the darcy_permeability measurement.")));
-  s.push_back(positive(quantity("porous_medium.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "",
-                                "Darcy permeability K (skin: 1e-17 m^2, Table 3-1).")));
+  s.push_back(optional(section("porous_medium", "A porous medium as a continuum (Darcy-Brinkman): inside its region the fluid feels the Darcy drag -(mu/K) v, with the fluid's own viscous term as the Brinkman term. For media whose pores cannot be resolved; K of a resolved matrix comes from the darcy_permeability measurement.")));
+  s.push_back(positive(quantity("porous_medium.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "", "Darcy permeability K (skin: 1e-17 m^2, Table 3-1).")));
   s.push_back(optional(section("porous_medium.region", "Box of the medium; default: all fluid.")));
   s.push_back(vector("porous_medium.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("porous_medium.region.max", dim::length, "m", "", "Upper corner."));
   s.push_back(simple("walls", ValueKind::list, "[]", "Walls of dynamic boundary particles on faces of the domain."));
   s.push_back(choice("walls[].side", sides, "", "The domain face the wall covers."));
-  s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0",
-                     "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the "
-                     "particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
+  s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
   s.push_back(computed(simple("walls[].name", ValueKind::text, "", "Name in probes and summaries."), "the side"));
 
   s.push_back(section("methods", "Numerical methods, by name."));
-  s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "",
-                              "Viscosity model: artificial (Eq. 3-9), morris_1997 (laminar, Eq. 3-11), laminar_sps "
-                              "(Eq. 3-11 + SPS, Eq. 3-13/3-14), monaghan_2005 (laminar in the central form, "
-                              "angular-momentum conserving: needed where free bodies rotate)."),
-                       "morris_1997; monaghan_2005 with free obstacles"));
-  s.push_back(non_negative(
-      quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
+  s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model: artificial (Eq. 3-9), morris_1997 (laminar, Eq. 3-11), laminar_sps (Eq. 3-11 + SPS, Eq. 3-13/3-14), monaghan_2005 (laminar in the central form, angular-momentum conserving: needed where free bodies rotate)."), "morris_1997; monaghan_2005 with free obstacles"));
+  s.push_back(non_negative(quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
   s.push_back(choice("methods.density", names_of(kDensityModels), "continuity", "Density evolution."));
-  s.push_back(
-      choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term."));
+  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term."));
   s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
   s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
   s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator."));
-  s.push_back(choice("methods.shifting", {"none", "lind_2012"}, "none",
-                     "Particle shifting (Fickian form of Lind et al. 2012, Eq. 4-9..4-14)."));
-  s.push_back(
-      range(quantity("methods.shifting_coefficient", dim::none, "", "2", "A of Eq. 4-14 (1..6 proposed)."), 0.0, 10.0));
-  s.push_back(simple("methods.shifting_free_surface", ValueKind::boolean, "true",
-                     "Free-surface correction of the shift, Eq. 4-15..4-17."));
-  s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic",
-                     "How walls act on the fluid (docs/wall_models.md compares them)."));
-  s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "",
-                                         "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")),
-                       "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
-  s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02",
-                                "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));
-  s.push_back(computed(
-      positive(quantity("methods.lj_range", dim::length, "m", "",
-                        "r0 of the Lennard-Jones walls (Eq. 4-18; Eq. 3-7 for the porous matrix's points): the force "
-                        "acts on fluid closer than r0 to a first-layer wall particle. At most the kernel support.")),
-      "particles.spacing"));
+  s.push_back(choice("methods.shifting", {"none", "lind_2012"}, "none", "Particle shifting (Fickian form of Lind et al. 2012, Eq. 4-9..4-14)."));
+  s.push_back(range(quantity("methods.shifting_coefficient", dim::none, "", "2", "A of Eq. 4-14 (1..6 proposed)."), 0.0, 10.0));
+  s.push_back(simple("methods.shifting_free_surface", ValueKind::boolean, "true", "Free-surface correction of the shift, Eq. 4-15..4-17."));
+  s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them)."));
+  s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "", "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")), "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
+  s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02", "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));
+  s.push_back(computed(positive(quantity("methods.lj_range", dim::length, "m", "", "r0 of the Lennard-Jones walls (Eq. 4-18; Eq. 3-7 for the porous matrix's points): the force acts on fluid closer than r0 to a first-layer wall particle. At most the kernel support.")), "particles.spacing"));
   s.push_back(range(quantity("methods.lj_p1", dim::none, "", "12", "Repulsive exponent p1 of Eq. 4-18."), 2.0, 24.0));
-  s.push_back(
-      range(quantity("methods.lj_p2", dim::none, "", "4", "Attractive exponent p2 of Eq. 4-18 (Eq. 3-7 uses 6)."), 1.0,
-            12.0));
-  s.push_back(
-      range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."),
-            1, 100000));
-  s.push_back(range(quantity("methods.noslip_beta_max", dim::none, "", "10",
-                             "Cap of the no-slip factor beta = 1 + d_wall/d_fluid (Morris et al. 1997; their 1.5 clips "
-                             "the first wall layer and lets the fluid slip)."),
-                    1.0, 100.0));
-  s.push_back(range(quantity("methods.viscosity_eta2", dim::none, "", "0.001",
-                             "eta^2/h^2, the guard against r -> 0 in the laminar viscosity (Eq. 3-11 uses 0.01, which "
-                             "biases the viscosity low by 0.6-3.7 %)."),
-                    0.0, 0.1));
-  s.push_back(
-      simple("methods.implicit_viscosity", ValueKind::boolean, "false",
-             "Take the laminar viscosity backward-Euler (Morris operator solved by CG, or BiCGSTAB with adami_2012 "
-             "walls): no viscous step limit. Needs a laminar viscosity and the symplectic integrator."));
-  s.push_back(range(quantity("methods.implicit_tolerance", dim::none, "", "1e-8",
-                             "Relative residual at which the implicit viscosity solve stops."),
-                    1e-14, 1e-2));
-  s.push_back(range(simple("methods.implicit_max_iterations", ValueKind::integer, "2000",
-                           "Krylov iterations allowed per solve; more stops the run with an error."),
-                    1, 1000000));
-  s.push_back(simple("methods.boundary_density_floor", ValueKind::boolean, "true",
-                     "Keep wall-particle density >= rho0 (no suction into walls)."));
+  s.push_back(range(quantity("methods.lj_p2", dim::none, "", "4", "Attractive exponent p2 of Eq. 4-18 (Eq. 3-7 uses 6)."), 1.0, 12.0));
+  s.push_back(range(simple("methods.verlet_reset_steps", ValueKind::integer, "40", "Steps between the Euler steps of Verlet."), 1, 100000));
+  s.push_back(range(quantity("methods.noslip_beta_max", dim::none, "", "10", "Cap of the no-slip factor beta = 1 + d_wall/d_fluid (Morris et al. 1997; their 1.5 clips the first wall layer and lets the fluid slip)."), 1.0, 100.0));
+  s.push_back(range(quantity("methods.viscosity_eta2", dim::none, "", "0.001", "eta^2/h^2, the guard against r -> 0 in the laminar viscosity (Eq. 3-11 uses 0.01, which biases the viscosity low by 0.6-3.7 %)."), 0.0, 0.1));
+  s.push_back(simple("methods.implicit_viscosity", ValueKind::boolean, "false", "Take the laminar viscosity backward-Euler (Morris operator solved by CG, or BiCGSTAB with adami_2012 walls): no viscous step limit. Needs a laminar viscosity and the symplectic integrator."));
+  s.push_back(range(quantity("methods.implicit_tolerance", dim::none, "", "1e-8", "Relative residual at which the implicit viscosity solve stops."), 1e-14, 1e-2));
+  s.push_back(range(simple("methods.implicit_max_iterations", ValueKind::integer, "2000", "Krylov iterations allowed per solve; more stops the run with an error."), 1, 1000000));
+  s.push_back(simple("methods.boundary_density_floor", ValueKind::boolean, "true", "Keep wall-particle density >= rho0 (no suction into walls)."));
 
   s.push_back(section("time", "Time span and step control."));
   s.push_back(positive(quantity("time.end", dim::time, "s", "", "Simulated end time.")));
   s.push_back(range(quantity("time.cfl_acoustic", dim::none, "", "0.4", "lambda_1 of Eq. 4-4."), 1e-4, 1.0));
   s.push_back(range(quantity("time.cfl_force", dim::none, "", "0.25", "lambda_2 of Eq. 4-4."), 1e-4, 1.0));
-  s.push_back(range(quantity("time.cfl_viscous", dim::none, "", "0.125", "Factor of the viscous limit dt <= c h^2/nu."),
-                    1e-4, 1.0));
-  s.push_back(computed(positive(quantity("time.max_step", dim::time, "s", "", "Upper bound on the time step.")),
-                       "none: the stability limits alone"));
-  s.push_back(
-      non_negative(simple("time.max_steps", ValueKind::integer, "0", "Stop after this many steps (0: no limit).")));
+  s.push_back(range(quantity("time.cfl_viscous", dim::none, "", "0.125", "Factor of the viscous limit dt <= c h^2/nu."), 1e-4, 1.0));
+  s.push_back(computed(positive(quantity("time.max_step", dim::time, "s", "", "Upper bound on the time step.")), "none: the stability limits alone"));
+  s.push_back(non_negative(simple("time.max_steps", ValueKind::integer, "0", "Stop after this many steps (0: no limit).")));
 
   s.push_back(section("output", "What is written and how often."));
-  s.push_back(
-      computed(positive(quantity("output.interval", dim::time, "s", "", "Snapshot interval.")), "time.end / 20"));
-  s.push_back(computed(positive(quantity("output.probe_interval", dim::time, "s", "", "Probe (CSV) interval.")),
-                       "output.interval / 10"));
+  s.push_back(computed(positive(quantity("output.interval", dim::time, "s", "", "Snapshot interval.")), "time.end / 20"));
+  s.push_back(computed(positive(quantity("output.probe_interval", dim::time, "s", "", "Probe (CSV) interval.")), "output.interval / 10"));
   s.push_back(simple("output.snapshots", ValueKind::boolean, "true", "Write HDF5/XDMF snapshots."));
-  s.push_back(non_negative(simple("output.checkpoint_steps", ValueKind::integer, "0",
-                                  "Write checkpoint.h5 every this many steps (0: by wall time only). One is always "
-                                  "written at the end and on SIGINT/SIGTERM.")));
-  s.push_back(non_negative(quantity("output.checkpoint_wall_time", dim::time, "s", "30 min",
-                                    "Write checkpoint.h5 every this much wall-clock time (0: off).")));
-  s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "",
-                                    "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."),
-                             1, 10000),
-                       "vessel.length / (2 dp), at least 4"));
+  s.push_back(non_negative(simple("output.checkpoint_steps", ValueKind::integer, "0", "Write checkpoint.h5 every this many steps (0: by wall time only). One is always written at the end and on SIGINT/SIGTERM.")));
+  s.push_back(non_negative(quantity("output.checkpoint_wall_time", dim::time, "s", "30 min", "Write checkpoint.h5 every this much wall-clock time (0: off).")));
+  s.push_back(computed(range(simple("output.axial_bins", ValueKind::integer, "", "Axial bins of the vessel probes (vessel.csv, wall_profile.csv)."), 1, 10000), "vessel.length / (2 dp), at least 4"));
   s.push_back(section("checks", "Blow-up detection: conditions that stop a run with a message."));
-  s.push_back(
-      range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4,
-            10.0));
-  s.push_back(range(quantity("checks.growth_factor", dim::none, "", "1.3",
-                             "Stop if the fastest fluid particle speeds up by more than this factor (and faster than a "
-                             "start from rest, ((n)/(n-1))^3 at step n) in each of checks.growth_steps consecutive "
-                             "steps, or 100x within 10 steps: the geometric growth of a numerical instability, caught "
-                             "before it reaches NaN. A physical flow changes by a small fraction per step."),
-                    1.01, 100.0));
-  s.push_back(
-      range(simple("checks.growth_steps", ValueKind::integer, "6", "Consecutive steps of growth that stop the run."), 2,
-            1000));
-  s.push_back(range(quantity("checks.dt_floor", dim::none, "", "1e-4",
-                             "Stop if the stability limit of the step falls below this fraction of its value at the "
-                             "start (an instability feeding on itself)."),
-                    0.0, 1.0));
+  s.push_back(range(quantity("checks.density_band", dim::none, "", "0.2", "Stop if any density leaves rho0 (1 +- band)."), 1e-4, 10.0));
+  s.push_back(range(quantity("checks.growth_factor", dim::none, "", "1.3", "Stop if the fastest fluid particle speeds up by more than this factor (and faster than a start from rest, ((n)/(n-1))^3 at step n) in each of checks.growth_steps consecutive steps, or 100x within 10 steps: the geometric growth of a numerical instability, caught before it reaches NaN. A physical flow changes by a small fraction per step."), 1.01, 100.0));
+  s.push_back(range(simple("checks.growth_steps", ValueKind::integer, "6", "Consecutive steps of growth that stop the run."), 2, 1000));
+  s.push_back(range(quantity("checks.dt_floor", dim::none, "", "1e-4", "Stop if the stability limit of the step falls below this fraction of its value at the start (an instability feeding on itself)."), 0.0, 1.0));
 
   // Red blood cells (bodies/cells; docs/cells.md): the membrane model, and the cell-only
   // optical-tweezers experiment.
   constexpr Dimension kStiffness{{0, 1, -2, 0, 0}}, kEnergy{{2, 1, -2, 0, 0}}, kSurfaceViscosity{{0, 1, -1, 0, 0}},
       kRate{{0, 0, -1, 0, 0}};
-  s.push_back(optional(section("cell",
-                               "A red blood cell: Evans-Fung resting shape as a Bullet soft body with the membrane "
-                               "model of Fedosov et al. (2010). All moduli physical.")));
-  s.push_back(range(simple("cell.vertices", ValueKind::integer, "500",
-                           "Membrane mesh resolution: the geodesic mesh with the nearest vertex count is used (252, "
-                           "492, 1002, 1962, ...)."),
-                    42, 20000));
-  s.push_back(range(quantity("cell.shear_modulus", kStiffness, "N/m", "5.5 uN/m",
-                             "In-plane shear modulus mu0 of the spectrin network (measured 5-10 uN/m); sets the "
-                             "WLC-POW spring constants."),
-                    1e-7, 1e-3));
-  s.push_back(range(
-      quantity("cell.max_extension", dim::none, "", "2.2",
-               "Maximum extension lmax / l0 of the worm-like-chain springs (strain hardening sets in as l -> lmax)."),
-      1.05, 10.0));
-  s.push_back(range(quantity("cell.power_exponent", dim::none, "", "2",
-                             "Exponent m of the POW repulsion that makes each spring force-free at its rest length."),
-                    1.01, 6.0));
-  s.push_back(range(quantity("cell.bending_modulus", kEnergy, "J", "2e-19 J",
-                             "Helfrich bending modulus kappa (dihedral bending, kb = 2 kappa / sqrt(3))."),
-                    0.0, 1e-16));
-  s.push_back(range(quantity("cell.area_modulus_global", kStiffness, "N/m", "5 mN/m",
-                             "Global area-conservation modulus ka (penalty on the total area)."),
-                    0.0, 10.0));
-  s.push_back(range(quantity("cell.area_modulus_local", kStiffness, "N/m", "0.1 mN/m",
-                             "Local area-conservation modulus kd (penalty per triangle)."),
-                    0.0, 10.0));
-  s.push_back(range(quantity("cell.volume_modulus", dim::pressure, "Pa", "5 kPa",
-                             "Volume-conservation modulus kv (a pressure per relative volume change)."),
-                    0.0, 1e8));
-  s.push_back(range(quantity("cell.membrane_viscosity", kSurfaceViscosity, "N*s/m", "0 N*s/m",
-                             "Membrane (surface) viscosity eta_m, edge dashpots gamma = 4 eta_m / sqrt(3); measured "
-                             "about 0.5-1.5e-6 N s/m. 0 = off."),
-                    0.0, 1e-3));
-  s.push_back(
-      range(quantity("cell.modulus_scale", dim::none, "", "1",
-                     "Capillary-number similarity k: every elastic modulus (shear, bending, area, volume) times k. In "
-                     "Stokes flow a cell's motion depends on the capillary number mu gamma a / mu_s and the strain "
-                     "gamma t: with the flow's rates times k as well (e.g. the shear rate), the run reproduces the "
-                     "cell at 1/k of those rates, k times faster (membrane viscosity and fluid viscosity unchanged). "
-                     "For the low-shear regime, whose physical periods are seconds; keep the Reynolds number small."),
-            1e-3, 1e6));
-  s.push_back(positive(quantity("cell.mass", dim::mass, "kg", "100 pg",
-                                "Mass of the cell with the cytoplasm it carries, shared over the nodes by area.")));
-  s.push_back(choice(
-      "cell.interior", {"empty", "cytoplasm"}, "empty",
-      "Cells in a fluid: `empty` leaves the interior without particles (the node masses carry the cytoplasm, volume "
-      "conservation holds the shape; viscosity ratio 0); `cytoplasm` fills it with fluid particles of "
-      "cell.cytoplasm_viscosity that interact with the membrane but not with the plasma outside (the inner flow's "
-      "dissipation: tank-treading, the tumbling transition). docs/coupling.md says which scenes need which."));
-  s.push_back(positive(quantity("cell.cytoplasm_viscosity", dim::dynamic_viscosity, "Pa*s", "6 mPa*s",
-                                "Dynamic viscosity of the cytoplasm (cell.interior: cytoplasm); haemoglobin solution "
-                                "at 37 C, about 5 times plasma (Cokelet & Meiselman 1968).")));
-  s.push_back(computed(positive(quantity("cell.time_step", dim::time, "s", "", "Membrane time step.")),
-                       "half the explicit stability limit of the membrane at rest"));
+  s.push_back(optional(section("cell", "A red blood cell: Evans-Fung resting shape as a Bullet soft body with the membrane model of Fedosov et al. (2010). All moduli physical.")));
+  s.push_back(range(simple("cell.vertices", ValueKind::integer, "500", "Membrane mesh resolution: the geodesic mesh with the nearest vertex count is used (252, 492, 1002, 1962, ...)."), 42, 20000));
+  s.push_back(range(quantity("cell.shear_modulus", kStiffness, "N/m", "5.5 uN/m", "In-plane shear modulus mu0 of the spectrin network (measured 5-10 uN/m); sets the WLC-POW spring constants."), 1e-7, 1e-3));
+  s.push_back(range(quantity("cell.max_extension", dim::none, "", "2.2", "Maximum extension lmax / l0 of the worm-like-chain springs (strain hardening sets in as l -> lmax)."), 1.05, 10.0));
+  s.push_back(range(quantity("cell.power_exponent", dim::none, "", "2", "Exponent m of the POW repulsion that makes each spring force-free at its rest length."), 1.01, 6.0));
+  s.push_back(range(quantity("cell.bending_modulus", kEnergy, "J", "2e-19 J", "Helfrich bending modulus kappa (dihedral bending, kb = 2 kappa / sqrt(3))."), 0.0, 1e-16));
+  s.push_back(range(quantity("cell.area_modulus_global", kStiffness, "N/m", "5 mN/m", "Global area-conservation modulus ka (penalty on the total area)."), 0.0, 10.0));
+  s.push_back(range(quantity("cell.area_modulus_local", kStiffness, "N/m", "0.1 mN/m", "Local area-conservation modulus kd (penalty per triangle)."), 0.0, 10.0));
+  s.push_back(range(quantity("cell.volume_modulus", dim::pressure, "Pa", "5 kPa", "Volume-conservation modulus kv (a pressure per relative volume change)."), 0.0, 1e8));
+  s.push_back(range(quantity("cell.membrane_viscosity", kSurfaceViscosity, "N*s/m", "0 N*s/m", "Membrane (surface) viscosity eta_m, edge dashpots gamma = 4 eta_m / sqrt(3); measured about 0.5-1.5e-6 N s/m. 0 = off."), 0.0, 1e-3));
+  s.push_back(range(quantity("cell.modulus_scale", dim::none, "", "1", "Capillary-number similarity k: every elastic modulus (shear, bending, area, volume) times k. In Stokes flow a cell's motion depends on the capillary number mu gamma a / mu_s and the strain gamma t: with the flow's rates times k as well (e.g. the shear rate), the run reproduces the cell at 1/k of those rates, k times faster (membrane viscosity and fluid viscosity unchanged). For the low-shear regime, whose physical periods are seconds; keep the Reynolds number small."), 1e-3, 1e6));
+  s.push_back(positive(quantity("cell.mass", dim::mass, "kg", "100 pg", "Mass of the cell with the cytoplasm it carries, shared over the nodes by area.")));
+  s.push_back(choice("cell.interior", {"empty", "cytoplasm"}, "empty", "Cells in a fluid: `empty` leaves the interior without particles (the node masses carry the cytoplasm, volume conservation holds the shape; viscosity ratio 0); `cytoplasm` fills it with fluid particles of cell.cytoplasm_viscosity that interact with the membrane but not with the plasma outside (the inner flow's dissipation: tank-treading, the tumbling transition). docs/coupling.md says which scenes need which."));
+  s.push_back(positive(quantity("cell.cytoplasm_viscosity", dim::dynamic_viscosity, "Pa*s", "6 mPa*s", "Dynamic viscosity of the cytoplasm (cell.interior: cytoplasm); haemoglobin solution at 37 C, about 5 times plasma (Cokelet & Meiselman 1968).")));
+  s.push_back(computed(positive(quantity("cell.time_step", dim::time, "s", "", "Membrane time step.")), "half the explicit stability limit of the membrane at rest"));
 
-  s.push_back(optional(section(
-      "cells",
-      "Red blood cells in the fluid (3D): each a Bullet soft body with the `cell` membrane model, two-way coupled to "
-      "the fluid by the coupling layer (membrane vertices as moving boundary particles, the fluid's force on each "
-      "vertex as its load; docs/coupling.md). Placed by hand (cells.at) or at a haematocrit in a vessel's lumen.")));
-  s.push_back(simple("cells.at", ValueKind::list, "[]",
-                     "Cells placed by hand: centre and the direction of the resting disc's symmetry axis."));
+  s.push_back(optional(section("cells", "Red blood cells in the fluid (3D): each a Bullet soft body with the `cell` membrane model, two-way coupled to the fluid by the coupling layer (membrane vertices as moving boundary particles, the fluid's force on each vertex as its load; docs/coupling.md). Placed by hand (cells.at) or at a haematocrit in a vessel's lumen.")));
+  s.push_back(simple("cells.at", ValueKind::list, "[]", "Cells placed by hand: centre and the direction of the resting disc's symmetry axis."));
   s.push_back(vector("cells.at[].center", dim::length, "m", "", "Centre of the cell."));
-  s.push_back(optional(
-      vector("cells.at[].axis", dim::none, "", "", "Symmetry axis of the resting disc (default z), normalised.")));
-  s.push_back(optional(range(
-      quantity(
-          "cells.haematocrit", dim::none, "", "",
-          "Place cells at random (uniform orientations, seeded, no overlap) at this volume fraction of the vessel's "
-          "narrowest cylinder (vessel cases); random addition jams near 0.2 in a lumen two cell diameters wide."),
-      1e-6, 0.6)));
+  s.push_back(optional(vector("cells.at[].axis", dim::none, "", "", "Symmetry axis of the resting disc (default z), normalised.")));
+  s.push_back(optional(range(quantity("cells.haematocrit", dim::none, "", "", "Place cells at random (uniform orientations, seeded, no overlap) at this volume fraction of the vessel's narrowest cylinder (vessel cases); random addition jams near 0.2 in a lumen two cell diameters wide."), 1e-6, 0.6)));
   s.push_back(simple("cells.seed", ValueKind::integer, "1", "Seed of the random placement."));
-  s.push_back(computed(
-      positive(quantity("cells.gap", dim::length, "m", "",
-                        "Smallest distance at placement between nodes of different cells, and from the wall.")),
-      "one particle spacing"));
-  s.push_back(positive(quantity("cells.contact_range", dim::length, "m", "0.3 um",
-                                "Range rc of the contact repulsion between nodes of different cells and against the "
-                                "vessel wall, U = k (rc - r)^2 / 2.")));
-  s.push_back(positive(
-      quantity("cells.contact_stiffness", kStiffness, "N/m", "0.1 mN/m", "Stiffness k of the contact repulsion.")));
-  s.push_back(range(quantity("cells.time_step_safety", dim::none, "", "1",
-                             "Fraction of the membranes' stable explicit step used for the Bullet sub-steps inside "
-                             "each fluid step (their number is chosen from it every step)."),
-                    1e-3, 1.0));
-  s.push_back(optional(
-      section("drug_particles",
-              "Drug particles (with `domain`, `time`, `output`; no fluid sections: a flow comes from "
-              "drug_particles.flow's own case): clusters of drug molecules that leave a microneedle (or a box) and "
-              "random-walk through the pore space of a fixed matrix of overlapping grains, or ride a fluid case's "
-              "flow, the Lagrangian form of advection-diffusion (fluid/brownian_drug.hpp). Without a flow: transport "
-              "at low Peclet number, where the interstitial flow need not be solved (docs/porous.md). Writes "
-              "drug_crossing.csv (particles below the depth plane per trial, ensemble mean and standard deviation).")));
-  s.push_back(range(simple("drug_particles.count", ValueKind::integer, "1200",
-                           "Drug particles per trial (1200 in the dissertation's 2D study, about 8000 in 3D)."),
-                    1, 10000000));
-  s.push_back(
-      positive(quantity("drug_particles.diffusivity", dim::kinematic_viscosity, "m^2/s", "1.38e-8 m^2/s",
-                        "Diffusivity of the drug in the pore liquid (1.38e-8 m^2/s, dissertation Table 3-1).")));
-  s.push_back(optional(section("drug_particles.needle",
-                               "The microneedle the drug starts in: a cone (3D) or triangle (2D) with its tip at `tip` "
-                               "and its base `length` above it along +y (2D) or +z (3D); the particles start uniformly "
-                               "inside it and grains are kept out of it (the needle displaced the tissue).")));
+  s.push_back(computed(positive(quantity("cells.gap", dim::length, "m", "", "Smallest distance at placement between nodes of different cells, and from the wall.")), "one particle spacing"));
+  s.push_back(positive(quantity("cells.contact_range", dim::length, "m", "0.3 um", "Range rc of the contact repulsion between nodes of different cells and against the vessel wall, U = k (rc - r)^2 / 2.")));
+  s.push_back(positive(quantity("cells.contact_stiffness", kStiffness, "N/m", "0.1 mN/m", "Stiffness k of the contact repulsion.")));
+  s.push_back(range(quantity("cells.time_step_safety", dim::none, "", "1", "Fraction of the membranes' stable explicit step used for the Bullet sub-steps inside each fluid step (their number is chosen from it every step)."), 1e-3, 1.0));
+  s.push_back(optional(section("drug_particles", "Drug particles (with `domain`, `time`, `output`; no fluid sections: a flow comes from drug_particles.flow's own case): clusters of drug molecules that leave a microneedle (or a box) and random-walk through the pore space of a fixed matrix of overlapping grains, or ride a fluid case's flow, the Lagrangian form of advection-diffusion (fluid/brownian_drug.hpp). Without a flow: transport at low Peclet number, where the interstitial flow need not be solved (docs/porous.md). Writes drug_crossing.csv (particles below the depth plane per trial, ensemble mean and standard deviation).")));
+  s.push_back(range(simple("drug_particles.count", ValueKind::integer, "1200", "Drug particles per trial (1200 in the dissertation's 2D study, about 8000 in 3D)."), 1, 10000000));
+  s.push_back(positive(quantity("drug_particles.diffusivity", dim::kinematic_viscosity, "m^2/s", "1.38e-8 m^2/s", "Diffusivity of the drug in the pore liquid (1.38e-8 m^2/s, dissertation Table 3-1).")));
+  s.push_back(optional(section("drug_particles.needle", "The microneedle the drug starts in: a cone (3D) or triangle (2D) with its tip at `tip` and its base `length` above it along +y (2D) or +z (3D); the particles start uniformly inside it and grains are kept out of it (the needle displaced the tissue).")));
   s.push_back(vector("drug_particles.needle.tip", dim::length, "m", "", "Position of the tip."));
-  s.push_back(positive(quantity("drug_particles.needle.length", dim::length, "m", "600 um",
-                                "Needle length (600 um in the dissertation, 3.2.1).")));
-  s.push_back(positive(quantity("drug_particles.needle.base_diameter", dim::length, "m", "400 um",
-                                "Diameter (2D: width) of the base.")));
-  s.push_back(
-      optional(section("drug_particles.region", "A box the particles start in uniformly (instead of the needle).")));
+  s.push_back(positive(quantity("drug_particles.needle.length", dim::length, "m", "600 um", "Needle length (600 um in the dissertation, 3.2.1).")));
+  s.push_back(positive(quantity("drug_particles.needle.base_diameter", dim::length, "m", "400 um", "Diameter (2D: width) of the base.")));
+  s.push_back(optional(section("drug_particles.region", "A box the particles start in uniformly (instead of the needle).")));
   s.push_back(vector("drug_particles.region.min", dim::length, "m", "", "Lower corner."));
   s.push_back(vector("drug_particles.region.max", dim::length, "m", "", "Upper corner."));
-  s.push_back(quantity("drug_particles.depth_plane", dim::length, "m", "",
-                       "Height (y in 2D, z in 3D) of the plane whose crossing is counted, e.g. the dermis-fat "
-                       "interface 2 mm under the skin surface."));
-  s.push_back(optional(positive(
-      quantity("drug_particles.dose", Dimension{{0, 0, 0, 1, 0}}, "mol", "",
-               "Drug in the needle (1.072e-9 mol in the study), shared by the particles: turns the count below the "
-               "plane into a concentration there, and sets the molecules per particle for force_per_particle."))));
-  s.push_back(optional(positive(quantity("drug_particles.effective_concentration", kMolar, "mol/m^3", "",
-                                         "Minimum effective concentration below the plane (0.004267 mol/m^3, Table "
-                                         "3-1): the summary reports when the ensemble mean first reaches it."))));
-  s.push_back(optional(
-      positive(quantity("drug_particles.thickness", dim::length, "m", "",
-                        "2D only: the out-of-plane thickness that turns the area below the plane into a volume for the "
-                        "concentration; without it, concentrations are per metre of thickness."))));
-  s.push_back(quantity("drug_particles.force_per_particle", dim::force, "N", "0 N",
-                       "Downward force on each particle (0.0005 N in the 2D study): it drifts a cluster of n molecules "
-                       "at F D / (n k_B T) (Einstein), n = dose N_A / count."));
-  s.push_back(positive(quantity("drug_particles.temperature", Dimension{{0, 0, 0, 0, 1}}, "K", "310 K",
-                                "Temperature of the Einstein mobility (body temperature).")));
-  s.push_back(
-      optional(vector("drug_particles.drift_velocity", dim::velocity, "m/s", "",
-                      "Uniform drift of the particles relative to the grains (what a steady force on them gives; the "
-                      "grains block it, so in a matrix its mean is reduced like the diffusivity). Not the interstitial "
-                      "flow, which follows the pores: for a flow use drug_particles.flow.")));
-  s.push_back(
-      optional(positive(quantity("drug_particles.cylinder_radius", dim::length, "m", "",
-                                 "3D: a cylindrical container of this radius about the vertical axis through the "
-                                 "domain's centre (the study's 2.5 mm), its wall reflecting like the box's."))));
-  s.push_back(
-      optional(simple("drug_particles.flow", ValueKind::text, "",
-                      "A fluid case (relative to this file) run first to its end: its velocity, SPH-interpolated onto "
-                      "a grid at half its particle spacing and frozen, carries the drug particles (a steady flow: the "
-                      "same fluid solver moves the drug). Its domain must be this case's `domain`; no obstacles.")));
-  s.push_back(
-      optional(section("drug_particles.matrix",
-                       "The fixed porous matrix: overlapping grains (discs/spheres) at independent random centres (the "
-                       "Boolean model; porosity exp(-n v)), the particles reflected at their surfaces.")));
-  s.push_back(range(quantity("drug_particles.matrix.porosity", dim::none, "", "0.5",
-                             "Target porosity (0.5 for the dermis, Table 3-1); at least 0.35 in 2D and 0.05 in 3D (the "
-                             "pore space must percolate)."),
-                    0.05, 1.0));
-  s.push_back(positive(quantity("drug_particles.matrix.grain_radius", dim::length, "m", "",
-                                "Grain radius: sets the pore size (and so the ensemble spread), not the effective "
-                                "diffusivity at a given porosity.")));
-  s.push_back(simple("drug_particles.matrix.seed", ValueKind::integer, "1",
-                     "Seed of trial 1's matrix; trial k uses seed + k - 1."));
-  s.push_back(range(simple("drug_particles.trials", ValueKind::integer, "1",
-                           "Trials (ensemble members), each with its own matrix and walk: the crossing curve's mean "
-                           "and standard deviation."),
-                    1, 1000));
-  s.push_back(simple("drug_particles.seed", ValueKind::integer, "1",
-                     "Seed of the walk and the start positions (trial k: seed + k - 1)."));
-  s.push_back(computed(
-      positive(quantity(
-          "drug_particles.step_length", dim::length, "m", "",
-          "RMS step per axis, sqrt(2 D dt) (or the drift per step, if larger): the time step follows from it.")),
-      "0.1 grain radius; without grains 1/100 of the domain's smallest side"));
+  s.push_back(quantity("drug_particles.depth_plane", dim::length, "m", "", "Height (y in 2D, z in 3D) of the plane whose crossing is counted, e.g. the dermis-fat interface 2 mm under the skin surface."));
+  s.push_back(optional(positive(quantity("drug_particles.dose", Dimension{{0, 0, 0, 1, 0}}, "mol", "", "Drug in the needle (1.072e-9 mol in the study), shared by the particles: turns the count below the plane into a concentration there, and sets the molecules per particle for force_per_particle."))));
+  s.push_back(optional(positive(quantity("drug_particles.effective_concentration", kMolar, "mol/m^3", "", "Minimum effective concentration below the plane (0.004267 mol/m^3, Table 3-1): the summary reports when the ensemble mean first reaches it."))));
+  s.push_back(optional(positive(quantity("drug_particles.thickness", dim::length, "m", "", "2D only: the out-of-plane thickness that turns the area below the plane into a volume for the concentration; without it, concentrations are per metre of thickness."))));
+  s.push_back(quantity("drug_particles.force_per_particle", dim::force, "N", "0 N", "Downward force on each particle (0.0005 N in the 2D study): it drifts a cluster of n molecules at F D / (n k_B T) (Einstein), n = dose N_A / count."));
+  s.push_back(positive(quantity("drug_particles.temperature", Dimension{{0, 0, 0, 0, 1}}, "K", "310 K", "Temperature of the Einstein mobility (body temperature).")));
+  s.push_back(optional(vector("drug_particles.drift_velocity", dim::velocity, "m/s", "", "Uniform drift of the particles relative to the grains (what a steady force on them gives; the grains block it, so in a matrix its mean is reduced like the diffusivity). Not the interstitial flow, which follows the pores: for a flow use drug_particles.flow.")));
+  s.push_back(optional(positive(quantity("drug_particles.cylinder_radius", dim::length, "m", "", "3D: a cylindrical container of this radius about the vertical axis through the domain's centre (the study's 2.5 mm), its wall reflecting like the box's."))));
+  s.push_back(optional(simple("drug_particles.flow", ValueKind::text, "", "A fluid case (relative to this file) run first to its end: its velocity, SPH-interpolated onto a grid at half its particle spacing and frozen, carries the drug particles (a steady flow: the same fluid solver moves the drug). Its domain must be this case's `domain`; no obstacles.")));
+  s.push_back(optional(section("drug_particles.matrix", "The fixed porous matrix: overlapping grains (discs/spheres) at independent random centres (the Boolean model; porosity exp(-n v)), the particles reflected at their surfaces.")));
+  s.push_back(range(quantity("drug_particles.matrix.porosity", dim::none, "", "0.5", "Target porosity (0.5 for the dermis, Table 3-1); at least 0.35 in 2D and 0.05 in 3D (the pore space must percolate)."), 0.05, 1.0));
+  s.push_back(positive(quantity("drug_particles.matrix.grain_radius", dim::length, "m", "", "Grain radius: sets the pore size (and so the ensemble spread), not the effective diffusivity at a given porosity.")));
+  s.push_back(simple("drug_particles.matrix.seed", ValueKind::integer, "1", "Seed of trial 1's matrix; trial k uses seed + k - 1."));
+  s.push_back(range(simple("drug_particles.trials", ValueKind::integer, "1", "Trials (ensemble members), each with its own matrix and walk: the crossing curve's mean and standard deviation."), 1, 1000));
+  s.push_back(simple("drug_particles.seed", ValueKind::integer, "1", "Seed of the walk and the start positions (trial k: seed + k - 1)."));
+  s.push_back(computed(positive(quantity("drug_particles.step_length", dim::length, "m", "", "RMS step per axis, sqrt(2 D dt) (or the drift per step, if larger): the time step follows from it.")), "0.1 grain radius; without grains 1/100 of the domain's smallest side"));
 
-  s.push_back(optional(section("stretch",
-                               "Optical-tweezers stretching of one cell (Mills et al. 2004): no fluid. Equal and "
-                               "opposite forces on the nodes of a contact patch at each end of the rim, quasi-static "
-                               "equilibrium at each force level (dynamic relaxation).")));
-  s.push_back(simple("stretch.forces", ValueKind::text, "",
-                     "CSV file (relative to the case) whose first column `force_pN` lists the force levels (force on "
-                     "each bead), e.g. the measured data set."));
-  s.push_back(positive(quantity(
-      "stretch.contact_diameter", dim::length, "m", "2 um",
-      "Diameter of the bead contact patch: nodes within half of it from the rim's end point carry the force.")));
-  s.push_back(positive(quantity("stretch.drag_rate", kRate, "s^-1", "2e5 s^-1",
-                                "Dynamic-relaxation drag c (force -c m v on every node): a numerical device; the "
-                                "equilibria do not depend on it.")));
-  s.push_back(
-      positive(quantity("stretch.tolerance", dim::length, "m", "0.1 nm",
-                        "Equilibrium reached when both diameters change by less than this over 50 us of relaxation.")));
-  s.push_back(positive(quantity(
-      "stretch.max_relaxation", dim::time, "s", "50 ms",
-      "Relaxation time allowed per force level; a level that has not settled by then is reported unconverged.")));
-  s.push_back(simple("stretch.release", ValueKind::boolean, "false",
-                     "After the last level: remove the load and follow the shape recovery (needs "
-                     "cell.membrane_viscosity > 0); reports the recovery time constant."));
-  s.push_back(
-      positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
+  s.push_back(optional(section("stretch", "Optical-tweezers stretching of one cell (Mills et al. 2004): no fluid. Equal and opposite forces on the nodes of a contact patch at each end of the rim, quasi-static equilibrium at each force level (dynamic relaxation).")));
+  s.push_back(simple("stretch.forces", ValueKind::text, "", "CSV file (relative to the case) whose first column `force_pN` lists the force levels (force on each bead), e.g. the measured data set."));
+  s.push_back(positive(quantity("stretch.contact_diameter", dim::length, "m", "2 um", "Diameter of the bead contact patch: nodes within half of it from the rim's end point carry the force.")));
+  s.push_back(positive(quantity("stretch.drag_rate", kRate, "s^-1", "2e5 s^-1", "Dynamic-relaxation drag c (force -c m v on every node): a numerical device; the equilibria do not depend on it.")));
+  s.push_back(positive(quantity("stretch.tolerance", dim::length, "m", "0.1 nm", "Equilibrium reached when both diameters change by less than this over 50 us of relaxation.")));
+  s.push_back(positive(quantity("stretch.max_relaxation", dim::time, "s", "50 ms", "Relaxation time allowed per force level; a level that has not settled by then is reported unconverged.")));
+  s.push_back(simple("stretch.release", ValueKind::boolean, "false", "After the last level: remove the load and follow the shape recovery (needs cell.membrane_viscosity > 0); reports the recovery time constant."));
+  s.push_back(positive(quantity("stretch.release_time", dim::time, "s", "0.6 s", "How long the recovery is followed.")));
 
-  s.push_back(
-      optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
-  s.push_back(choice("validation.type", validation_type_names(), "",
-                     "Which check (docs/validation.md); each experiment runs its own types."));
-  s.push_back(optional(
-      simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
-  s.push_back(optional(simple("validation.reference_b", ValueKind::text, "",
-                              "Second reference data file (rbc_stretch: the other digitisation of the same experiment; "
-                              "the pass band is the union of both data sets' error bars).")));
-  s.push_back(
-      positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
-  s.push_back(
-      optional(positive(quantity("validation.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "",
-                                 "brinkman_channel with a resolved matrix (obstacles) in the channel: the matrix's "
-                                 "Darcy permeability as measured in a periodic cell of it (cylinder_array / "
-                                 "darcy_permeability), the K of the Brinkman profile it is compared with."))));
-  s.push_back(
-      optional(positive(quantity("validation.darcy_tolerance", dim::none, "", "",
-                                 "brinkman_channel with a resolved matrix: tolerance of the row comparing the core "
-                                 "cells with Darcy's law at validation.permeability; default: tolerance."))));
-  s.push_back(optional(positive(
-      quantity("validation.force_tolerance", dim::none, "", "",
-               "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
-  s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "",
-                                         "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), "
-                                         "0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
-  s.push_back(
-      optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "",
-                                 "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
-  s.push_back(optional(choice("validation.regime", {"tumbling", "tank-treading"}, "",
-                              "rbc_shear: the regime the cell must show (without it the regime is reported only).")));
-  s.push_back(optional(positive(
-      quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
-  s.push_back(optional(simple(
-      "validation.baseline", ValueKind::text, "",
-      "Another validation case (relative to this file), run at this case's particle spacing, whose rows this case must "
-      "match within baseline_ratio: e.g. an implicit-viscosity run against the explicit one at the same resolution.")));
-  s.push_back(range(quantity("validation.baseline_ratio", dim::none, "", "1.5",
-                             "Largest allowed ratio of this case's error to the baseline's, row by row (an error below "
-                             "a tenth of the row's tolerance always passes)."),
-                    1.0, 100.0));
-  s.push_back(simple("validation.full_only", ValueKind::boolean, "false",
-                     "Run only with `hemosph validate --full` (a case with no short variant)."));
-  s.push_back(optional(
-      simple("validation.quick", ValueKind::overrides, "",
-             "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
+  s.push_back(optional(section("validation", "Makes the case a validation case: metrics against a reference, pass/fail.")));
+  s.push_back(choice("validation.type", validation_type_names(), "", "Which check (docs/validation.md); each experiment runs its own types."));
+  s.push_back(optional(simple("validation.reference", ValueKind::text, "", "Reference data file (relative to the case file).")));
+  s.push_back(optional(simple("validation.reference_b", ValueKind::text, "", "Second reference data file (rbc_stretch: the other digitisation of the same experiment; the pass band is the union of both data sets' error bars).")));
+  s.push_back(positive(quantity("validation.tolerance", dim::none, "", "0.01", "Pass when the relative error is below this.")));
+  s.push_back(optional(positive(quantity("validation.permeability", Dimension{{2, 0, 0, 0, 0}}, "m^2", "", "brinkman_channel with a resolved matrix (obstacles) in the channel: the matrix's Darcy permeability as measured in a periodic cell of it (cylinder_array / darcy_permeability), the K of the Brinkman profile it is compared with."))));
+  s.push_back(optional(positive(quantity("validation.darcy_tolerance", dim::none, "", "", "brinkman_channel with a resolved matrix: tolerance of the row comparing the core cells with Darcy's law at validation.permeability; default: tolerance."))));
+  s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
+  s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
+  s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
+  s.push_back(optional(choice("validation.regime", {"tumbling", "tank-treading"}, "", "rbc_shear: the regime the cell must show (without it the regime is reported only).")));
+  s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));
+  s.push_back(optional(simple("validation.baseline", ValueKind::text, "", "Another validation case (relative to this file), run at this case's particle spacing, whose rows this case must match within baseline_ratio: e.g. an implicit-viscosity run against the explicit one at the same resolution.")));
+  s.push_back(range(quantity("validation.baseline_ratio", dim::none, "", "1.5", "Largest allowed ratio of this case's error to the baseline's, row by row (an error below a tenth of the row's tolerance always passes)."), 1.0, 100.0));
+  s.push_back(simple("validation.full_only", ValueKind::boolean, "false", "Run only with `hemosph validate --full` (a case with no short variant)."));
+  s.push_back(optional(simple("validation.quick", ValueKind::overrides, "", "Overrides (key.path: value) of the fast variant used by the test suite and plain `hemosph validate`.")));
   return s;
 }
+// clang-format on
 
 }  // namespace
 
@@ -710,36 +362,16 @@ std::string schema_markdown() {
   for (const auto& k : case_schema()) {
     std::string type;
     switch (k.kind) {
-      case ValueKind::section:
-        type = "section";
-        break;
-      case ValueKind::list:
-        type = "list of sections";
-        break;
-      case ValueKind::quantity:
-        type = "quantity";
-        break;
-      case ValueKind::vector:
-        type = "vector";
-        break;
-      case ValueKind::integer:
-        type = "integer";
-        break;
-      case ValueKind::boolean:
-        type = "boolean";
-        break;
-      case ValueKind::choice:
-        type = "one of";
-        break;
-      case ValueKind::text:
-        type = "text";
-        break;
-      case ValueKind::axes:
-        type = "axes";
-        break;
-      case ValueKind::overrides:
-        type = "map key.path: value";
-        break;
+      case ValueKind::section: type = "section"; break;
+      case ValueKind::list: type = "list of sections"; break;
+      case ValueKind::quantity: type = "quantity"; break;
+      case ValueKind::vector: type = "vector"; break;
+      case ValueKind::integer: type = "integer"; break;
+      case ValueKind::boolean: type = "boolean"; break;
+      case ValueKind::choice: type = "one of"; break;
+      case ValueKind::text: type = "text"; break;
+      case ValueKind::axes: type = "axes"; break;
+      case ValueKind::overrides: type = "map key.path: value"; break;
     }
     if (k.kind == ValueKind::choice) {
       type += ":";

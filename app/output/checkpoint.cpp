@@ -21,14 +21,10 @@ constexpr int kVersion = 2;  // 2: observers' states in /observers (1: the vesse
 
 hid_t hdf5_type(fluid::ElementType t) {
   switch (t) {
-    case fluid::ElementType::f64:
-      return H5T_NATIVE_DOUBLE;
-    case fluid::ElementType::u8:
-      return H5T_NATIVE_UINT8;
-    case fluid::ElementType::u32:
-      return H5T_NATIVE_UINT32;
-    case fluid::ElementType::i32:
-      return H5T_NATIVE_INT32;
+    case fluid::ElementType::f64: return H5T_NATIVE_DOUBLE;
+    case fluid::ElementType::u8: return H5T_NATIVE_UINT8;
+    case fluid::ElementType::u32: return H5T_NATIVE_UINT32;
+    case fluid::ElementType::i32: return H5T_NATIVE_INT32;
   }
   return H5T_NATIVE_DOUBLE;
 }

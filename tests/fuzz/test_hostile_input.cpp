@@ -58,9 +58,7 @@ std::string mutate(const std::vector<std::string>& pool, std::mt19937_64& rng) {
         s.insert(at, s.substr(at, 1 + rng() % 32));
         break;
       case 3:  // insert a token
-      case 4:
-        s.insert(at, kTokens[rng() % kTokens.size()]);
-        break;
+      case 4: s.insert(at, kTokens[rng() % kTokens.size()]); break;
       case 5: {  // splice the tail of another file
         const std::string& o = pool[rng() % pool.size()];
         if (!o.empty()) s = s.substr(0, at) + o.substr(rng() % o.size());
