@@ -5,7 +5,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <variant>
 
@@ -22,7 +21,7 @@ namespace {
 // A fluid scene of 2 or 3 dimensions, built (and so checked) when the experiment is made.
 class FlowExperiment final : public Experiment {
  public:
-  explicit FlowExperiment(const CaseReader& r) : Experiment(case_name(r)), reader_(r) {
+  explicit FlowExperiment(const CaseReader& r) : Experiment(r.case_name()), reader_(r) {
     with_dimension(r.dimension(), [&]<int D>() { scene_ = build_scene<D>(r); });
   }
   int check(std::ostream& out) override {
@@ -42,7 +41,7 @@ template <RunOutcome (*Run)(const CaseReader&, const std::string&, std::ostream&
           int (*Check)(const CaseReader&, std::ostream&)>
 class DriverExperiment final : public Experiment {
  public:
-  explicit DriverExperiment(const CaseReader& r) : Experiment(case_name(r)), reader_(r) {}
+  explicit DriverExperiment(const CaseReader& r) : Experiment(r.case_name()), reader_(r) {}
   int check(std::ostream& out) override { return Check(reader_, out); }
   RunOutcome run(const RunOptions& options) override {
     if (!options.restart.empty())
@@ -73,10 +72,6 @@ const std::vector<ExperimentKind>& experiment_kinds() {
       {"flow", "", "a fluid scene: SPH fluid, walls, obstacles, cells", make<FlowExperiment>},
   };
   return kinds;
-}
-
-std::string case_name(const CaseReader& r) {
-  return r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
 }
 
 std::unique_ptr<Experiment> make_experiment(const CaseReader& r) {

@@ -46,7 +46,5 @@ struct ExperimentKind {
 const std::vector<ExperimentKind>& experiment_kinds();
 // The experiment of a case (the reader must outlive it). Throws CaseError for a bad case.
 std::unique_ptr<Experiment> make_experiment(const CaseReader& reader);
-// The case's name: its `name` key, or the file's stem.
-std::string case_name(const CaseReader& reader);
 
 }  // namespace hemosph::app

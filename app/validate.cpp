@@ -24,7 +24,7 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
   if (!full) {
     const CaseReader plain(case_file);
     if (plain.boolean("validation.full_only")) {
-      result.case_name = case_name(plain);
+      result.case_name = plain.case_name();
       result.skipped = true;
       return result;
     }

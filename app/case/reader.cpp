@@ -144,6 +144,10 @@ CaseReader::CaseReader(std::string file, YAML::Node root, const std::vector<std:
   validate();
 }
 
+std::string CaseReader::case_name() const {
+  return optional_text("name").value_or(std::filesystem::path(file_).stem().string());
+}
+
 std::string CaseReader::directory() const {
   const auto parent = std::filesystem::path(file_).parent_path();
   return parent.empty() ? std::string(".") : parent.string();

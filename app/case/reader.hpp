@@ -28,6 +28,8 @@ class CaseReader {
                                 const std::vector<std::string>& sets = {});
 
   const std::string& file() const { return file_; }
+  // The case's name: its `name` key, or the file's stem (outputs go to runs/NAME).
+  std::string case_name() const;
   std::string directory() const;
   int dimension() const { return dimension_; }
 

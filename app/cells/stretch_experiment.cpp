@@ -108,8 +108,7 @@ int check_stretch_experiment(const CaseReader& r, std::ostream& out) {
   const double relax = 2000.0;
   const double estimate =
       forces.size() * relax / dt * per_step + (r.boolean("stretch.release") ? 20000 * 3 * per_step : 0.0);
-  out << fmt::format("case {} ({}): optical-tweezers stretching, no fluid\n",
-                     r.optional_text("name").value_or("rbc_stretch"), r.file());
+  out << fmt::format("case {} ({}): optical-tweezers stretching, no fluid\n", r.case_name(), r.file());
   out << fmt::format("cell: {} vertices, {} triangles, area {:.2f} um^2, volume {:.2f} um^3, edges {:.3f}-{:.3f} um\n",
                      mesh.vertices.size(), mesh.triangles.size(), mesh.area(), mesh.volume(), mesh.edge_lengths().min,
                      mesh.edge_lengths().max);
@@ -377,7 +376,7 @@ class StretchExperiment {
     log << fmt::format("  {:.1f} s wall; stretch.csv, cells.xdmf, summary.json in {}\n", o.wall_seconds, out_dir);
 
     nlohmann::json j;
-    j["case"] = r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
+    j["case"] = r.case_name();
     j["case_file"] = r.file();
     j["experiment"] = "stretch";
     j["vertices"] = mesh.vertices.size();

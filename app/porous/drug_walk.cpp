@@ -239,7 +239,7 @@ class DrugWalkRun {
 
   void summarise(RunOutcome& o, std::size_t probes) {
     nlohmann::json j;
-    j["case"] = r_.optional_text("name").value_or(std::filesystem::path(r_.file()).stem().string());
+    j["case"] = r_.case_name();
     j["case_file"] = r_.file();
     j["experiment"] = "drug_walk";
     j["particles_per_trial"] = w_.count;

@@ -9,7 +9,7 @@ namespace hemosph::app::scene {
 
 RunSettings read_run_settings(const CaseReader& r) {
   RunSettings run;
-  run.name = r.optional_text("name").value_or(std::filesystem::path(r.file()).stem().string());
+  run.name = r.case_name();
   run.end_time = r.quantity("time.end");
   run.output_interval = r.optional_quantity("output.interval").value_or(run.end_time / 20.0);
   run.probe_interval = r.optional_quantity("output.probe_interval").value_or(run.output_interval / 10.0);
