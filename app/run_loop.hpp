@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `hemosph run`: drives a scene to its end time, landing exactly on output, probe and validation
-// times; shows progress on stderr; writes snapshots, probes and summary.json; stops cleanly with a
+// `hemosph run` of a flow case: drives a scene to its end time, landing exactly on output, probe
+// and validation times, with the scene's observers acting after each step (app/observers/); shows
+// progress on stderr; writes snapshots, probes and summary.json; stops cleanly with a
 // located message when the run blows up (frames and probes already written stay readable). Writes
 // checkpoints (output/checkpoint.hpp) on a step or wall-time schedule, at the end and when
 // interrupted, and continues from one (RunOptions::restart) appending to the same files.

@@ -31,7 +31,7 @@ void write_checkpoint(const std::string& dir, const Scene<D>& scene, const LoopS
 
 // Restores the particle fields, the solver's clock and the force scale into a scene built from
 // the same case, and returns the loop state and the solver grid through the arguments. Throws
-// std::runtime_error naming the file and what does not match (not a checkpoint, truncated, another
+// CheckpointError (exit 4) naming the file and what does not match (not a checkpoint, truncated, another
 // case, another particle count).
 template <int D>
 LoopState read_checkpoint(const std::string& file, Scene<D>& scene, typename fluid::Solver<D>::Grid& grid);

@@ -20,8 +20,8 @@ class Monitor {
   virtual std::vector<MetricRow> results() const = 0;
 };
 
-// The monitor for the scene's validation block (nullptr without one). Throws CaseError-style
-// std::runtime_error when the case does not fit the validation type.
+// The monitor for the scene's validation block (nullptr without one). Throws InputError when the
+// case does not fit the validation type (build_scene reports it as an error of validation.type).
 template <int D>
 std::unique_ptr<Monitor<D>> make_monitor(const Scene<D>& scene);
 
