@@ -3,15 +3,16 @@
 # The guard of a refactor that must not change results: run every shipped case's quick variant
 # with one hemosph binary, then with another, and compare what they wrote, bit for bit.
 #
-#   tools/same_results.py run BINARY OUT      # every quick case into OUT/ (about 15 min on 2 cores)
+#   tools/same_results.py run BINARY OUT      # every quick case into OUT/ (about 30 min on 2 cores)
+#   tools/same_results.py run BINARY OUT --runs-only   # the short runs only (a few minutes)
 #   tools/same_results.py diff OUT_A OUT_B    # exit 0 when every result is identical
 #   tools/same_results.py diff OUT_A OUT_B --checkpoint-layout-changed
 #                                             # a change that moves checkpoint attributes: compare
 #                                             # the checkpoints' shared content only, list the rest
 #
 # What runs: `hemosph validate` (the quick variants of cases/validation, cases/cells and
-# cases/porous), the vessels' *_quick.yaml cases, the examples shortened, and `hemosph check` of
-# every case file. What is compared: every CSV byte for byte, every HDF5 dataset and attribute
+# cases/porous), the vessels' *_quick.yaml cases, the examples shortened (and with one method
+# changed each, so that every pair term and wall model runs), and `hemosph check` of every case file. What is compared: every CSV byte for byte, every HDF5 dataset and attribute
 # exactly, summary.json without the figures of the machine (wall time, rates, stage times, the case
 # file's path), and the check reports without their timed estimates.
 import json
@@ -36,9 +37,32 @@ SHORT_RUNS = [
      ["particles.spacing=25um", "time.end=40ms", "output.interval=10ms"]),
     ("dam_break_3d", "cases/examples/dam_break_3d.yaml", ["time.end=20ms", "output.interval=10ms"]),
 ]
+# Every pair term and wall model of the fluid, including those no shipped case uses: the cavity
+# (walls all round, a sliding lid) and the dam break (a free surface) with one method changed each.
+CAVITY = ("cases/examples/lid_driven_cavity_2d.yaml", ["particles.spacing=25um", "time.end=10ms",
+                                                      "output.interval=5ms"])
+DAM = ("cases/examples/dam_break_3d.yaml", ["time.end=20ms", "output.interval=10ms"])
+METHOD_VARIANTS = [
+    ("cavity_dynamic", CAVITY, ["methods.wall_model=dynamic"]),
+    ("cavity_dynamic_artificial", CAVITY, ["methods.wall_model=dynamic", "methods.viscosity=artificial",
+                                           "methods.artificial_alpha=0.1"]),
+    ("cavity_lennard_jones", CAVITY, ["methods.wall_model=lennard_jones"]),
+    ("cavity_monaghan_repulsive", CAVITY, ["methods.wall_model=monaghan_repulsive"]),
+    ("cavity_laminar_sps", CAVITY, ["methods.viscosity=laminar_sps"]),
+    ("cavity_monaghan_2005", CAVITY, ["methods.viscosity=monaghan_2005"]),
+    ("cavity_xsph", CAVITY, ["methods.xsph=0.05"]),
+    ("cavity_summation_molteni", CAVITY, ["methods.density=summation",
+                                          "methods.density_diffusion=molteni_colagrossi_2009"]),
+    ("cavity_verlet", CAVITY, ["methods.integrator=verlet"]),
+    ("cavity_implicit", CAVITY, ["methods.implicit_viscosity=true"]),
+    ("dam_break_shifting", DAM, ["methods.shifting=lind_2012"]),
+    ("dam_break_xsph_eta2", DAM, ["methods.xsph=0.5", "methods.viscosity=morris_1997", "methods.viscosity_eta2=0.01",
+                                  "fluid.kinematic_viscosity=1e-6 m^2/s"]),
+]
+SHORT_RUNS += [(name, case, base + extra) for name, (case, base), extra in METHOD_VARIANTS]
 
 
-def run(binary, out):
+def run(binary, out, short_only=False):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
@@ -52,6 +76,8 @@ def run(binary, out):
             rc = subprocess.call(args, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
         (out / "runs" / name / "exit_status").write_text(f"{rc}\n")
         print(f"{name}: exit {rc}", flush=True)
+    if short_only:
+        return
     checks = out / "checks"
     checks.mkdir(exist_ok=True)
     for case in sorted(ROOT.glob("cases/*/*.yaml")):
@@ -167,10 +193,11 @@ def diff(a, b, checkpoint_layout_changed=False):
 if __name__ == "__main__":
     args = [x for x in sys.argv[1:] if not x.startswith("--")]
     flags = [x for x in sys.argv[1:] if x.startswith("--")]
-    if len(args) != 3 or args[0] not in ("run", "diff") or set(flags) - {"--checkpoint-layout-changed"}:
-        print("usage: same_results.py run BINARY OUT | diff OUT_A OUT_B [--checkpoint-layout-changed]", file=sys.stderr)
+    if len(args) != 3 or args[0] not in ("run", "diff") or set(flags) - {"--checkpoint-layout-changed", "--runs-only"}:
+        print("usage: same_results.py run BINARY OUT [--runs-only] | diff OUT_A OUT_B [--checkpoint-layout-changed]",
+              file=sys.stderr)
         sys.exit(2)
     if args[0] == "run":
-        run(os.path.abspath(args[1]), args[2])
+        run(os.path.abspath(args[1]), args[2], "--runs-only" in flags)
     else:
         sys.exit(diff(args[1], args[2], "--checkpoint-layout-changed" in flags))
