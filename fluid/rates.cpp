@@ -1,20 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/rates.hpp"
-#include "fluid/darcy_brinkman.hpp"
 #include "fluid/parallel.hpp"
-#include "fluid/solute_diffusion.hpp"
 
 #include <cmath>
 
 #include "fluid/boundary/adami_2012.hpp"
-#include "fluid/boundary/repulsive_walls.hpp"
-#include "fluid/density/fourtakas_2019.hpp"
-#include "fluid/density/molteni_colagrossi_2009.hpp"
+#include "fluid/pair_terms/body_force.hpp"
+#include "fluid/pair_terms/term_set.hpp"
 #include "fluid/viscosity/monaghan_1992.hpp"
-#include "fluid/viscosity/monaghan_2005_central.hpp"
-#include "fluid/viscosity/morris_1997.hpp"
 #include "fluid/viscosity/sps_dalrymple_rogers_2006.hpp"
-#include "fluid/xsph.hpp"
 
 namespace hemosph::fluid {
 namespace {
@@ -77,44 +71,26 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
   p.refresh_images(p.sps_stress);
 }
 
-// Whether an evaluation needs only the plain terms: continuity or summation, pressure, artificial or
-// Morris viscosity, density diffusion, dynamic walls; none of shifting diagnostics, XSPH, SPS, solute,
-// ledger tracking, compartments, the central viscous form or the Adami and repulsive walls.
-// main_pass<true> is
-// compiled with those branches removed (the benchmark scene and most vessel cases take it).
-template <int D>
-bool plain_terms(const Model<D>& m) {
-  return m.wall_model == WallModel::dynamic && m.viscosity != ViscosityModel::laminar_sps &&
-         m.viscosity != ViscosityModel::monaghan_2005 && m.xsph_epsilon == 0.0 && !m.shifting && !m.concentration &&
-         !m.solute && !m.track_boundary_force && !m.compartments;
+// Calls each term's optional hook.
+template <class T, class... A>
+void start_term(const T& t, A&&... a) {
+  if constexpr (requires { t.start(a...); }) t.start(a...);
+}
+template <class T, int D>
+void before_pair(const T& t, pair_terms::Sums<D>& s) {
+  if constexpr (requires { t.before_pair(s); }) t.before_pair(s);
+}
+template <class T, int D>
+void finish_term(const T& t, const pair_terms::Self<D>& a, const pair_terms::Sums<D>& s, ParticleSet<D>& p) {
+  if constexpr (requires { t.finish(a, s, p); }) t.finish(a, s, p);
 }
 
-template <bool Plain, class Shape, int D>
-RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
-                     double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool with_laminar) {
-  const double h = model.h;
-  const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
-  const double delta_h_c0 = model.delta * h * model.c0;
-  const double eta2 = model.viscosity_eta2 * h * h;
-  const bool hydrostatic_correction =
-      model.diffusion == DensityDiffusion::fourtakas_2019 && model.gravity.squaredNorm() > 0.0;
-  const double inv_c0_squared = 1.0 / (model.c0 * model.c0);
-  const Vec<D> drive = model.body_force.at(time);
-  const bool artificial = model.viscosity == ViscosityModel::artificial;
-  const bool laminar = !artificial && with_laminar;
-  // With Plain every feature outside plain_terms() is a compile-time false.
-  const bool sps = !Plain && model.viscosity == ViscosityModel::laminar_sps;
-  const bool xsph = !Plain && model.xsph_epsilon != 0.0;
-  const bool diagnose = !Plain && (model.shifting || model.concentration);
-  const bool continuity = model.density == DensityModel::continuity;
-  const bool solute = !Plain && model.solute;
-  const bool track = !Plain && model.track_boundary_force;
-  const bool central = !Plain && model.viscosity == ViscosityModel::monaghan_2005;
-  const bool split = !Plain && model.compartments;  // plasma and cytoplasm do not see each other
-  // Wall pairs: with kernel walls (dynamic, Adami) the wall particles enter continuity, pressure and
-  // artificial viscosity like fluid; with repulsive walls only their own force and the viscosity.
-  const bool walls_in_kernel = Plain || kernel_walls(model.wall_model);
-  const bool adami = !Plain && model.wall_model == WallModel::adami_2012;
+// The pair loop: for each particle of the run, the pair terms of its term set over its neighbours
+// (fluid/pair_terms/), then the body forces, the time-step figures and the terms' results.
+template <class Filter, class... Terms, class Shape, int D>
+RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+                     const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
+                     const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
   const auto n = static_cast<std::int64_t>(p.n_real);
   const auto n_all = static_cast<std::int64_t>(p.n_total);
   ws.inv_density.resize(p.n_total);
@@ -125,144 +101,78 @@ RatesStats main_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     ws.inv_density[j] = 1.0 / p.density[j];
     ws.pressure_over_density2[j] = p.pressure[j] * ws.inv_density[j] * ws.inv_density[j];
   }
-  const double* inv_rho = ws.inv_density.data();
-  const double* p_rho2 = ws.pressure_over_density2.data();
+  const pair_terms::Env<Kernel<Shape, D>, D> env{p, ws.inv_density.data(), ws.pressure_over_density2.data(),
+                                                 viscous_velocity, W};
+  const double h = model.h;
+  const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
   const bool parallel = parallel_pairs(p, model);
 
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0;
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c) reduction(+ : pairs) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    const bool fi = p.is_fluid(i);
-    const Vec<D> xi = p.position[i], vi = p.velocity[i], vvi = viscous_velocity[i];
-    const double rho_i = p.density[i], mu_i = p.viscosity[i];
-    const double p_over_rho2_i = p_rho2[i], inv_rho_i = inv_rho[i];
-    Vec<D> acc = Vec<D>::Zero(), xsph_sum = Vec<D>::Zero(), grad_c = Vec<D>::Zero(), acc_boundary = Vec<D>::Zero();
-    double divergence = 0.0, conc = fi ? p.mass[i] * inv_rho_i * W.value(0.0) : 0.0;
-    double drho = 0.0, mu_max_i = 0.0, dsolute = 0.0;
-    const double c_i = solute ? p.solute[i] : 0.0;
+    pair_terms::Self<D> a;
+    a.i = static_cast<std::size_t>(ii);
+    const std::size_t i = a.i;
+    a.fluid = p.is_fluid(i);
+    a.x = p.position[i];
+    a.v = p.velocity[i];
+    a.vv = viscous_velocity[i];
+    a.rho = p.density[i];
+    a.mu = p.viscosity[i];
+    a.p_over_rho2 = env.p_rho2[i];
+    a.inv_rho = env.inv_rho[i];
+    pair_terms::Sums<D> s;
+    std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
     std::uint64_t pairs_i = 0;
 
-    cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+    cells.for_each_neighbour(a.x, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i) return;
-      const bool fj = p.is_fluid(j);
-      if (!fi && !fj) return;                                                 // wall-wall pairs carry nothing
-      if (split && fi && fj && p.compartment[i] != p.compartment[j]) return;  // across a membrane
+      pair_terms::Pair<D> b;
+      b.j = j;
+      b.fluid = p.is_fluid(j);
+      if (!a.fluid && !b.fluid) return;  // wall-wall pairs carry nothing
+      if (set.filter.skip(p, i, j, a.fluid, b.fluid)) return;
       ++pairs_i;
-      const double rr = std::sqrt(r2);
-      const Vec<D> gradW = W.gradient_factor(rr) * r;
-      const double r_dot_gradW = r.dot(gradW);
-      const Vec<D> vij = vi - p.velocity[j];
-      const double m_j = p.mass[j];
-      const double inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
-
-      const bool wall_pair = fi != fj;
-      const Vec<D> acc_before = acc;  // for the ledger's record of the boundary pairs' share
-      // A wall particle's velocity is that of its surface, which the viscous (no-slip) term sees;
-      // continuity and artificial viscosity take the particle's own motion (position_rate), zero
-      // for a surface sliding in place: a sliding lid must not compress the fluid at its ends.
-      const Vec<D> v_kin =
-          wall_pair ? (fi ? Vec<D>(vi - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : vij;
-      const double v_dot_r = v_kin.dot(r);
-      const double mu_ij = viscosity::monaghan_mu(h, v_dot_r, inv_r2_eta2);
-      if (!wall_pair || walls_in_kernel) {
-        // Continuity, Eq. 2-43, with density diffusion between fluid particles.
-        drho += m_j * v_kin.dot(gradW);
-        if (!wall_pair && model.diffusion != DensityDiffusion::none) {
-          double drho_ji = p.density[j] - rho_i;
-          if (hydrostatic_correction)
-            drho_ji -= density::hydrostatic_density_difference<D>(model.rho0, inv_c0_squared, model.gravity, r);
-          drho += density::diffusion_term(delta_h_c0, drho_ji, r_dot_gradW, inv_r2_eta2, m_j * inv_rho[j]);
-        }
-        // Symmetric pressure gradient, Eq. 2-47.
-        acc -= (m_j * (p_over_rho2_i + p_rho2[j])) * gradW;
-        mu_max_i = std::max(mu_max_i, std::abs(mu_ij));
-        if (artificial) {
-          const double pi_ij =
-              viscosity::monaghan_pi(model.artificial_alpha, model.c0, mu_ij, v_dot_r, 0.5 * (rho_i + p.density[j]));
-          acc -= (m_j * pi_ij) * gradW;
-        }
-      } else {
-        // Repulsive walls: the first wall layer pushes the fluid; equal and opposite on the wall.
-        const std::size_t b = fi ? j : i;
-        if (p.wall_distance[b] < model.dp) {
-          const Vec<D> x_fw = fi ? r : Vec<D>(-r);
-          const Vec<D> a_fluid =
-              model.wall_model == WallModel::lennard_jones
-                  ? boundary::lennard_jones<D>(x_fw, r2, model.lj_range > 0.0 ? model.lj_range : model.dp,
-                                               model.lj_strength, model.lj_p1, model.lj_p2)
-                  : boundary::monaghan_repulsion<D>(x_fw, p.wall_normal[b], p.wall_distance[b], h, model.dp, model.c0,
-                                                    model.repulsive_coefficient);
-          if (fi)
-            acc += a_fluid;
-          else
-            acc -= (m_j / p.mass[i]) * a_fluid;
-        }
-      }
-      if (laminar) {
-        Vec<D> v_visc;
-        if (!wall_pair) {
-          v_visc = vvi - viscous_velocity[j];
-        } else if (adami) {  // the wall's extrapolated no-slip velocity (Adami et al. 2012)
-          v_visc = fi ? Vec<D>(vvi - p.noslip_velocity[j]) : Vec<D>(p.noslip_velocity[i] - viscous_velocity[j]);
-        } else {  // no-slip of Morris et al. (1997): extrapolate the fluid velocity through the wall surface
-          v_visc = vvi - viscous_velocity[j];
-          const std::size_t b = fi ? j : i;
-          const Vec<D> x_fluid_minus_wall = fi ? r : Vec<D>(-r);
-          const double d_fluid = x_fluid_minus_wall.dot(p.wall_normal[b]) - p.wall_distance[b];
-          v_visc *= viscosity::morris_noslip_beta(d_fluid, p.wall_distance[b], model.noslip_beta_max);
-        }
-        const double inv_r2_visc = eta2 == eta2_monaghan ? inv_r2_eta2 : 1.0 / (r2 + eta2);
-        if (central)
-          acc += (m_j * viscosity::central_coefficient<D>(mu_i, p.viscosity[j], inv_rho_i * inv_rho[j], inv_r2_visc) *
-                  v_visc.dot(r)) *
-                 gradW;
-        else
-          acc += (m_j * viscosity::morris_coefficient(mu_i, p.viscosity[j], inv_rho_i * inv_rho[j], r_dot_gradW,
-                                                      inv_r2_visc)) *
-                 v_visc;
-      }
-      if (sps && fi && fj)
-        acc +=
-            m_j * ((p.sps_stress[i] * (inv_rho_i * inv_rho_i) + p.sps_stress[j] * (inv_rho[j] * inv_rho[j])) * gradW);
-      if (solute && fi && fj) {
-        const double inv_r2_visc = eta2 == eta2_monaghan ? inv_r2_eta2 : 1.0 / (r2 + eta2);
-        dsolute += solute::laplacian_term(m_j * inv_rho[j], c_i, p.solute[j], r_dot_gradW, inv_r2_visc);
-      }
-      if (track && wall_pair) acc_boundary += acc - acc_before;
-      if (xsph && fi && fj) xsph_sum -= xsph_weight(model.xsph_epsilon, m_j, rho_i, p.density[j], W.value(rr)) * vij;
-      if (diagnose && fi) {  // Eq. 4-11, 4-15 and the kernel sum, walls included
-        const double V_j = m_j * inv_rho[j];
-        grad_c += V_j * gradW;
-        divergence -= V_j * r_dot_gradW;
-        conc += V_j * W.value(rr);
-      }
+      b.wall = a.fluid != b.fluid;
+      b.kernel = set.filter.kernel(b.wall);
+      b.r = r;
+      b.r2 = r2;
+      b.rr = std::sqrt(r2);
+      b.gradW = W.gradient_factor(b.rr) * r;
+      b.r_dot_gradW = r.dot(b.gradW);
+      b.vij = a.v - p.velocity[j];
+      b.m_j = p.mass[j];
+      b.inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
+      b.v_kin =
+          b.wall ? (a.fluid ? Vec<D>(a.v - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : b.vij;
+      b.v_dot_r = b.v_kin.dot(r);
+      b.mu_ij = viscosity::monaghan_mu(h, b.v_dot_r, b.inv_r2_eta2);
+      if (b.kernel) s.mu_max = std::max(s.mu_max, std::abs(b.mu_ij));
+      std::apply([&](const auto&... t) { (before_pair(t, s), ...); }, set.terms);
+      std::apply([&](const auto&... t) { (t.pair(env, a, b, s), ...); }, set.terms);
     });
 
     pairs += pairs_i;
-    if (fi) {
-      acc += model.gravity;
-      if (model.inverse_permeability > 0.0 && in_box<D>(xi, model.porous_lo, model.porous_hi))
-        acc += darcy_drag<D>(vi, mu_i / rho_i, model.inverse_permeability);
-      if (model.body_force.applies(xi)) acc += drive;
-      max_acc = std::max(max_acc, acc.norm());
-      max_mu = std::max(max_mu, mu_max_i);
-      max_nu = std::max(max_nu, mu_i / rho_i);
-      max_c = std::max(max_c, eos_sound_speed(model.eos, rho_i));
-      p.position_rate[i] = vi + xsph_sum;
+    if (a.fluid) {
+      body_force.add(a, s.acc);
+      max_acc = std::max(max_acc, s.acc.norm());
+      max_mu = std::max(max_mu, s.mu_max);
+      max_nu = std::max(max_nu, a.mu / a.rho);
+      max_c = std::max(max_c, eos_sound_speed(model.eos, a.rho));
+      p.position_rate[i] = a.v + s.xsph;
     }  // a wall's position_rate is its body's: the owner sets it
-    p.acceleration[i] = acc;
-    if (track) p.boundary_acceleration[i] = fi ? acc_boundary : Vec<D>::Zero();
-    p.density_rate[i] = continuity ? drho : 0.0;
-    if (solute) p.solute_rate[i] = fi ? model.solute_diffusivity * dsolute : 0.0;
-    if (model.shifting) {
-      p.concentration_gradient[i] = grad_c;
-      p.position_divergence[i] = fi ? divergence : static_cast<double>(D);
-    }
-    if (diagnose) p.concentration[i] = fi ? conc : 1.0;
+    p.acceleration[i] = s.acc;
+    std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
   }
   return RatesStats{max_acc, max_mu, max_c, max_nu, pairs};
+}
+
+template <class Set, class Shape, int D>
+RatesStats run_pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+                         double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool laminar) {
+  const Set set = pair_terms::MakeSet<Set, D>::make(model, laminar);
+  return pair_loop(p, cells, model, W, set, pair_terms::BodyForce<D>(model, time), viscous_velocity, ws);
 }
 
 }  // namespace
@@ -280,8 +190,10 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
           boundary::adami_2012_wall_state(p, cells, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
                                           model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
-        if (plain_terms(model)) return main_pass<true>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
-        return main_pass<false>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
+        if (pair_terms::plain_terms_suffice(model))
+          return run_pair_loop<pair_terms::PlainTerms<D>>(p, cells, model, W, time, viscous_velocity, workspace,
+                                                          laminar);
+        return run_pair_loop<pair_terms::AllTerms<D>>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
       },
       model.kernel);
 }

@@ -10,6 +10,7 @@
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
 #include "fluid/neighbours/periodic_images.hpp"
+#include "fluid/pair_terms/term_set.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/simulation_error.hpp"
 
@@ -33,17 +34,8 @@ std::string describe(const ParticleSet<D>& p, std::size_t i) {
 
 template <int D>
 Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d_(domain) {
-  p_.sps_stress.set_active(m_.viscosity == ViscosityModel::laminar_sps);
-  p_.noslip_velocity.set_active(m_.wall_model == WallModel::adami_2012);
-  p_.concentration_gradient.set_active(m_.shifting);
-  p_.position_divergence.set_active(m_.shifting);
-  p_.concentration.set_active(m_.shifting || m_.concentration);
+  pair_terms::activate_fields(m_, p_);  // the optional fields the model's pair terms use
   p_.viscous_acceleration.set_active(m_.implicit_viscosity);
-  p_.solute.set_active(m_.solute);
-  p_.solute_rate.set_active(m_.solute);
-  p_.solute0.set_active(m_.solute);
-  p_.boundary_acceleration.set_active(m_.track_boundary_force);
-  p_.compartment.set_active(m_.compartments);
   if (m_.compartments &&
       (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps || m_.wall_model == WallModel::adami_2012))
     throw std::invalid_argument(

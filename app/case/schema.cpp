@@ -19,6 +19,13 @@ std::vector<std::string> names_of(const Table& t) {
   for (const auto& c : t) out.emplace_back(c.name);
   return out;
 }
+// "name (meaning), name (meaning)": a choice's description from the table that defines it.
+template <class Table>
+std::string meanings_of(const Table& t) {
+  std::string out;
+  for (const auto& c : t) out += (out.empty() ? "" : "; ") + std::string(c.name) + ": " + std::string(c.meaning);
+  return out;
+}
 
 KeySpec section(std::string path, std::string meaning) {
   KeySpec k;
@@ -199,17 +206,17 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(simple("walls[].name", ValueKind::text, "", "Name in probes and summaries."), "the side"));
 
   s.push_back(section("methods", "Numerical methods, by name."));
-  s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model: artificial (Eq. 3-9), morris_1997 (laminar, Eq. 3-11), laminar_sps (Eq. 3-11 + SPS, Eq. 3-13/3-14), monaghan_2005 (laminar in the central form, angular-momentum conserving: needed where free bodies rotate)."), "morris_1997; monaghan_2005 with free obstacles"));
+  s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model. " + meanings_of(kViscosityModels) + "."), "morris_1997; monaghan_2005 with free obstacles"));
   s.push_back(non_negative(quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
-  s.push_back(choice("methods.density", names_of(kDensityModels), "continuity", "Density evolution."));
-  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term."));
+  s.push_back(choice("methods.density", names_of(kDensityModels), "continuity", "Density evolution. " + meanings_of(kDensityModels) + "."));
+  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term. " + meanings_of(kDensityDiffusions) + "."));
   s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
   s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
-  s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator."));
+  s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator. " + meanings_of(kIntegrators) + "."));
   s.push_back(choice("methods.shifting", {"none", "lind_2012"}, "none", "Particle shifting (Fickian form of Lind et al. 2012, Eq. 4-9..4-14)."));
   s.push_back(range(quantity("methods.shifting_coefficient", dim::none, "", "2", "A of Eq. 4-14 (1..6 proposed)."), 0.0, 10.0));
   s.push_back(simple("methods.shifting_free_surface", ValueKind::boolean, "true", "Free-surface correction of the shift, Eq. 4-15..4-17."));
-  s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them)."));
+  s.push_back(choice("methods.wall_model", names_of(fluid::kWallModels), "dynamic", "How walls act on the fluid (docs/wall_models.md compares them). " + meanings_of(fluid::kWallModels) + "."));
   s.push_back(computed(positive(quantity("methods.lj_strength", dim::velocity_squared, "m^2/s^2", "", "D of the Lennard-Jones walls (Eq. 4-18), a squared speed.")), "c0^2/40 (= 5 g H at the sound speed of Eq. 3-19, Monaghan 1994)"));
   s.push_back(positive(quantity("methods.repulsive_coefficient", dim::none, "", "0.02", "beta = coefficient c0^2 / y of Monaghan's repulsive walls (Eq. 4-19..4-21).")));
   s.push_back(computed(positive(quantity("methods.lj_range", dim::length, "m", "", "r0 of the Lennard-Jones walls (Eq. 4-18; Eq. 3-7 for the porous matrix's points): the force acts on fluid closer than r0 to a first-layer wall particle. At most the kernel support.")), "particles.spacing"));

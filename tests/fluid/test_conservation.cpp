@@ -67,16 +67,14 @@ void expect_momentum_conserved(ViscosityModel visc, IntegratorKind integ) {
 
 }  // namespace
 
+// Every viscosity model of the name table (a new one is covered without editing this file).
 TEST(Conservation, MomentumInPeriodicBox2D) {
-  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps,
-                 ViscosityModel::monaghan_2005})
-    for (auto i : {IntegratorKind::symplectic, IntegratorKind::verlet}) expect_momentum_conserved<2>(v, i);
+  for (const auto& v : kViscosityModels)
+    for (const auto& i : kIntegrators) expect_momentum_conserved<2>(v.value, i.value);
 }
 
 TEST(Conservation, MomentumInPeriodicBox3D) {
-  for (auto v : {ViscosityModel::artificial, ViscosityModel::morris_1997, ViscosityModel::laminar_sps,
-                 ViscosityModel::monaghan_2005})
-    expect_momentum_conserved<3>(v, IntegratorKind::symplectic);
+  for (const auto& v : kViscosityModels) expect_momentum_conserved<3>(v.value, IntegratorKind::symplectic);
 }
 
 namespace {

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// Continuity equation, dissertation Eq. 2-43: drho_i/dt = sum_j m_j v_ij . grad_i W_ij, over the
+// kernel pairs (wall particles of kernel walls included, with their own motion as v_j). It also
+// writes the density rate of the evaluation, the sum of every term that added to drho (the density
+// diffusion); with the density by summation (Eq. 2-38) the rate is zero.
+#pragma once
+#include "fluid/model.hpp"
+#include "fluid/pair_terms/pair.hpp"
+
+namespace hemosph::fluid::pair_terms {
+
+template <int D>
+struct Continuity {
+  bool rate = true;  // false: DensityModel::summation, the density is not integrated
+
+  explicit Continuity(const Model<D>& m) : rate(m.density == DensityModel::continuity) {}
+
+  template <class E>
+  void pair(const E&, const Self<D>&, const Pair<D>& b, Sums<D>& s) const {
+    if (b.kernel) s.drho += b.m_j * b.v_kin.dot(b.gradW);
+  }
+  void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
+    p.density_rate[a.i] = rate ? s.drho : 0.0;
+  }
+};
+
+}  // namespace hemosph::fluid::pair_terms

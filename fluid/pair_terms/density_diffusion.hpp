@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Density diffusion between fluid particles: the delta-SPH term of Molteni & Colagrossi (2009)
+// (fluid/density/molteni_colagrossi_2009.hpp), and with gravity the hydrostatic part removed
+// (Fourtakas et al. 2019, fluid/density/fourtakas_2019.hpp).
+#pragma once
+#include "fluid/density/fourtakas_2019.hpp"
+#include "fluid/density/molteni_colagrossi_2009.hpp"
+#include "fluid/model.hpp"
+#include "fluid/pair_terms/pair.hpp"
+
+namespace hemosph::fluid::pair_terms {
+
+template <int D>
+struct DensityDiffusionTerm {
+  bool on;
+  bool hydrostatic;  // Fourtakas's correction (it needs gravity)
+  double delta_h_c0, rho0, inv_c0_squared;
+  Vec<D> gravity;
+
+  explicit DensityDiffusionTerm(const Model<D>& m)
+      : on(m.diffusion != DensityDiffusion::none),
+        hydrostatic(m.diffusion == DensityDiffusion::fourtakas_2019 && m.gravity.squaredNorm() > 0.0),
+        delta_h_c0(m.delta * m.h * m.c0),
+        rho0(m.rho0),
+        inv_c0_squared(1.0 / (m.c0 * m.c0)),
+        gravity(m.gravity) {}
+
+  template <class E>
+  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
+    if (!on || !b.kernel || b.wall) return;
+    double drho_ji = e.p.density[b.j] - a.rho;
+    if (hydrostatic) drho_ji -= density::hydrostatic_density_difference<D>(rho0, inv_c0_squared, gravity, b.r);
+    s.drho += density::diffusion_term(delta_h_c0, drho_ji, b.r_dot_gradW, b.inv_r2_eta2, b.m_j * e.inv_rho[b.j]);
+  }
+};
+
+}  // namespace hemosph::fluid::pair_terms

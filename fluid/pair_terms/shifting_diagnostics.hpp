@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// The sums particle shifting (Lind et al. 2012, fluid/shifting_lind_2012.hpp) and the void
+// diagnostics need, over a fluid particle's neighbours, walls included: the concentration gradient
+// grad C_i = sum_j V_j grad_i W_ij (Eq. 4-11), the divergence of position
+// div r_i = -sum_j V_j r_ij . grad_i W_ij (Eq. 4-15), and the kernel sum C_i = sum_j V_j W_ij with
+// the particle's own entry (1 inside uniform fluid, lower in voids and at free surfaces).
+#pragma once
+#include "fluid/model.hpp"
+#include "fluid/pair_terms/pair.hpp"
+
+namespace hemosph::fluid::pair_terms {
+
+template <int D>
+struct ShiftingDiagnostics {
+  bool shifting;  // the gradient and divergence (Model::shifting)
+  bool on;        // any of the three (shifting or Model::concentration)
+
+  explicit ShiftingDiagnostics(const Model<D>& m) : shifting(m.shifting), on(m.shifting || m.concentration) {}
+
+  static void activate(const Model<D>& m, ParticleSet<D>& p) {
+    p.concentration_gradient.set_active(m.shifting);
+    p.position_divergence.set_active(m.shifting);
+    p.concentration.set_active(m.shifting || m.concentration);
+  }
+
+  template <class E>
+  void start(const E& e, const Self<D>& a, Sums<D>& s) const {
+    s.conc = a.fluid ? e.p.mass[a.i] * a.inv_rho * e.W.value(0.0) : 0.0;
+  }
+  template <class E>
+  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
+    if (!on || !a.fluid) return;
+    const double V_j = b.m_j * e.inv_rho[b.j];
+    s.grad_c += V_j * b.gradW;
+    s.divergence -= V_j * b.r_dot_gradW;
+    s.conc += V_j * e.W.value(b.rr);
+  }
+  void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
+    if (shifting) {
+      p.concentration_gradient[a.i] = s.grad_c;
+      p.position_divergence[a.i] = a.fluid ? s.divergence : static_cast<double>(D);
+    }
+    if (on) p.concentration[a.i] = a.fluid ? s.conc : 1.0;
+  }
+};
+
+}  // namespace hemosph::fluid::pair_terms
