@@ -5,12 +5,14 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
 
 #include "app/case/vectors.hpp"
 #include "bodies/walls/box_walls.hpp"
+#include "fluid/multi_index.hpp"
 
 namespace hemosph::app {
 namespace {
@@ -128,19 +130,14 @@ std::vector<fluid::Vec<D>> porous_matrix_centres(const CaseReader& r, const flui
                                                  "{:.3g} m: raise the porosity or shrink the grains",
                                                  spacing, 2.0 * R + gap));
   const double jitter = layout == "jittered_lattice" ? 0.5 * (spacing - 2.0 * R - gap) / std::sqrt(double(D)) : 0.0;
-  std::array<long, D> k{};
-  for (;;) {
+  std::array<long, D> k{}, first{}, last{};
+  for (int a = 0; a < D; ++a) last[a] = n[a] - 1;
+  do {
     fluid::Vec<D> x;
     for (int a = 0; a < D; ++a)
       x[a] = lo[a] + (static_cast<double>(k[a]) + 0.5) * (hi[a] - lo[a]) / n[a] + jitter * (2.0 * u(rng) - 1.0);
     c.push_back(x);
-    int a = 0;
-    for (; a < D; ++a) {
-      if (++k[a] < n[a]) break;
-      k[a] = 0;
-    }
-    if (a == D) break;
-  }
+  } while (fluid::next_index(k, first, last));
   return c;
 }
 
@@ -178,11 +175,10 @@ std::optional<Needle<D>> read_needle(const CaseReader& r, const std::string& sec
 
 namespace {
 
+// The listed obstacles (`obstacles`), each its own wall.
 template <int D>
-void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
-  std::vector<Grain<D>> grains;
+void read_listed_obstacles(const CaseReader& r, Geometry<D>& g, double dp, std::vector<Grain<D>>& grains) {
   const auto& dom = g.domain;
-  auto offset = [dom](const fluid::Vec<D>& d) { return periodic_offset<D>(dom, d); };
   for (std::size_t k = 0; k < r.list_size("obstacles"); ++k) {
     const std::string base = fmt::format("obstacles[{}]", k);
     Grain<D> o{to_vec<D>(r.vector(base + ".center")), r.quantity(base + ".radius"), static_cast<int>(g.walls.size())};
@@ -194,7 +190,7 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
         r.fail(base + ".radius",
                fmt::format("reaches outside the domain along the non-periodic axis {}", axis_name(a)));
     for (const auto& other : grains)
-      if (offset(o.c - other.c).norm() < o.R + other.R + 2.0 * dp)
+      if (periodic_offset<D>(dom, o.c - other.c).norm() < o.R + other.R + 2.0 * dp)
         r.fail(base + ".center",
                "overlaps (or nearly touches) an earlier obstacle: keep at least 2 spacings between them");
     bodies::Wall<D> wall;
@@ -203,55 +199,49 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
     g.walls.push_back(std::move(wall));
     grains.push_back(o);
   }
-  if (r.has("porous_matrix")) {
-    const double R = matrix_grain_radius(r);
-    if (R < 2.0 * dp)
-      r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
-    const double gap = r.optional_quantity("porous_matrix.gap").value_or(4.0 * dp);
-    if (gap < 2.0 * dp)
-      r.fail("porous_matrix.gap",
-             fmt::format("({:g} m) is under 2 particle spacings: the boundary particles would seal "
-                         "the pore throats",
-                         gap));
-    const fluid::Vec<D> lo =
-        r.has("porous_matrix.region.min") ? to_vec<D>(r.vector("porous_matrix.region.min")) : dom.lo;
-    const fluid::Vec<D> hi =
-        r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
-    const double phi = r.quantity("porous_matrix.porosity");
-    const int wall = static_cast<int>(g.walls.size());
-    const auto needle = read_needle<D>(r, "solute");
-    std::size_t in_needle = 0;
-    for (const auto& c : porous_matrix_centres<D>(r, dom, R, gap, 1.0 - phi, lo, hi)) {
-      if (needle && needle->contains(c, R + dp)) {  // the needle displaced the tissue
-        ++in_needle;
-        continue;
-      }
-      for (const auto& other : grains)
-        if (offset(c - other.c).norm() < R + other.R + 2.0 * dp)
-          r.fail("porous_matrix", "a grain overlaps a listed obstacle: keep obstacles out of the matrix region");
-      grains.push_back({c, R, wall});
-    }
-    (void)in_needle;
-    bodies::Wall<D> w;
-    w.name = "porous_matrix";
-    g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
-    g.walls.push_back(std::move(w));
-    g.matrix_grains = grains.size() - r.list_size("obstacles");
+}
+
+// The grains of a porous matrix (`porous_matrix`), one wall for all of them; none where a needle
+// displaced the tissue.
+template <int D>
+void read_matrix_grains(const CaseReader& r, Geometry<D>& g, double dp, std::vector<Grain<D>>& grains) {
+  const auto& dom = g.domain;
+  const double R = matrix_grain_radius(r);
+  if (R < 2.0 * dp)
+    r.fail("porous_matrix.grain_radius", fmt::format("is under 2 particle spacings ({:g} m)", 2.0 * dp));
+  const double gap = r.optional_quantity("porous_matrix.gap").value_or(4.0 * dp);
+  if (gap < 2.0 * dp)
+    r.fail(
+        "porous_matrix.gap",
+        fmt::format("({:g} m) is under 2 particle spacings: the boundary particles would seal the pore throats", gap));
+  const fluid::Vec<D> lo = r.has("porous_matrix.region.min") ? to_vec<D>(r.vector("porous_matrix.region.min")) : dom.lo;
+  const fluid::Vec<D> hi = r.has("porous_matrix.region.max") ? to_vec<D>(r.vector("porous_matrix.region.max")) : dom.hi;
+  const double phi = r.quantity("porous_matrix.porosity");
+  const int wall = static_cast<int>(g.walls.size());
+  const auto needle = read_needle<D>(r, "solute");
+  const std::size_t listed = grains.size();
+  for (const auto& c : porous_matrix_centres<D>(r, dom, R, gap, 1.0 - phi, lo, hi)) {
+    if (needle && needle->contains(c, R + dp)) continue;  // the needle displaced the tissue
+    for (std::size_t k = 0; k < listed; ++k)
+      if (periodic_offset<D>(dom, c - grains[k].c).norm() < R + grains[k].R + 2.0 * dp)
+        r.fail("porous_matrix", "a grain overlaps a listed obstacle: keep obstacles out of the matrix region");
+    grains.push_back({c, R, wall});
   }
-  if (grains.empty()) return;
-  // Lattice points -> particles of the grain they lie in (within `layers` spacings of its surface).
-  std::array<long, D> n{};
-  for (int a = 0; a < D; ++a) n[a] = std::lround((dom.hi[a] - dom.lo[a]) / dp);
-  const double reach = [&] {
-    double m = 0.0;
-    for (const auto& o : grains) m = std::max(m, o.R);
-    return m;
-  }();
-  // Grains binned on a coarse grid so each lattice point looks at a few.
+  bodies::Wall<D> w;
+  w.name = "porous_matrix";
+  g.obstacle_walls.push_back(static_cast<int>(g.walls.size()));
+  g.walls.push_back(std::move(w));
+  g.matrix_grains = grains.size() - listed;
+}
+
+// Which grain holds a point (-1: none), the grains binned on a coarse grid so that each point looks
+// at a few. Holds everything by value: the fluid test (Geometry::holds_fluid) keeps it.
+template <int D>
+std::function<int(const fluid::Vec<D>&)> grain_locator(const std::vector<Grain<D>>& grains,
+                                                       const fluid::Domain<D>& dom) {
+  double reach = 0.0;
+  for (const auto& o : grains) reach = std::max(reach, o.R);
   const double bin = 2.0 * reach;
-  std::map<std::array<long, D>, std::vector<int>> bins;
-  // Everything the fluid test (g.holds_fluid, called after this function returns) uses is
-  // captured by value.
   auto bin_of = [bin, lo = dom.lo](const fluid::Vec<D>& x) {
     std::array<long, D> b{};
     for (int a = 0; a < D; ++a) b[a] = static_cast<long>(std::floor((x[a] - lo[a]) / bin));
@@ -259,12 +249,13 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
   };
   std::array<long, D> nb{};
   for (int a = 0; a < D; ++a) nb[a] = std::max(1L, static_cast<long>(std::ceil((dom.hi[a] - dom.lo[a]) / bin)));
+  std::map<std::array<long, D>, std::vector<int>> bins;
   for (std::size_t k = 0; k < grains.size(); ++k) bins[bin_of(grains[k].c)].push_back(static_cast<int>(k));
-  auto grain_at = [bin_of, nb, bins, grains, dom](const fluid::Vec<D>& x) -> int {
+  return [bin_of, nb, bins, grains, dom](const fluid::Vec<D>& x) -> int {
     const auto b = bin_of(x);
     std::array<long, D> d{};
-    for (int a = 0; a < D; ++a) d[a] = -1;
-    for (;;) {
+    d.fill(-1);
+    do {
       std::array<long, D> q{};
       for (int a = 0; a < D; ++a) {
         q[a] = b[a] + d[a];
@@ -276,33 +267,34 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
           if (periodic_offset<D>(dom, x - grains[static_cast<std::size_t>(k)].c).norm() <
               grains[static_cast<std::size_t>(k)].R)
             return k;
-      int a = 0;
-      for (; a < D; ++a) {
-        if (++d[a] <= 1) break;
-        d[a] = -1;
-      }
-      if (a == D) return -1;
-    }
+    } while (fluid::next_offset(d));
+    return -1;
   };
-  std::array<long, D> idx{};
-  for (;;) {
+}
+
+template <int D>
+void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
+  std::vector<Grain<D>> grains;
+  read_listed_obstacles(r, g, dp, grains);
+  if (r.has("porous_matrix")) read_matrix_grains(r, g, dp, grains);
+  if (grains.empty()) return;
+  const auto& dom = g.domain;
+  const auto grain_at = grain_locator(grains, dom);
+  // Lattice points -> particles of the grain they lie in (within `layers` spacings of its surface).
+  std::array<long, D> idx{}, first{}, last{};
+  for (int a = 0; a < D; ++a) last[a] = std::lround((dom.hi[a] - dom.lo[a]) / dp) - 1;
+  do {
     fluid::Vec<D> x;
     for (int a = 0; a < D; ++a) x[a] = g.lattice_origin[a] + (static_cast<double>(idx[a]) + 0.5) * dp;
     const int k = grain_at(x);
     if (k >= 0) {
       const auto& o = grains[static_cast<std::size_t>(k)];
-      const fluid::Vec<D> d = offset(x - o.c);
+      const fluid::Vec<D> d = periodic_offset<D>(dom, x - o.c);
       const double dist = d.norm();
       if (o.R - dist < layers * dp && dist > 0.0)
         g.walls[static_cast<std::size_t>(o.wall)].particles.push_back({x, d / dist, o.R - dist});
     }
-    int a = 0;
-    for (; a < D; ++a) {
-      if (++idx[a] < n[a]) break;
-      idx[a] = 0;
-    }
-    if (a == D) break;
-  }
+  } while (fluid::next_index(idx, first, last));
   auto previous = g.holds_fluid;
   g.holds_fluid = [previous, grain_at](const fluid::Vec<D>& x) { return grain_at(x) < 0 && previous(x); };
   g.solid_volume = 0.0;

@@ -31,15 +31,8 @@ double median_seconds(int repeats, F&& f) {
   return t[t.size() / 2];
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int repeats = 5, steps = 200;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
-  }
-  const hb::MembraneModel model;
+// One cell alone, one thread, at each mesh resolution (with and without membrane viscosity).
+void single_cells(const hb::MembraneModel& model, int repeats, int steps) {
   fmt::print("one cell, one thread ({} steps, median of {}):\n", steps, repeats);
   fmt::print("{:>9} {:>10} {:>12} {:>14} {:>16}\n", "vertices", "dt (us)", "ms/step", "us/node-step",
              "ms/step eta_m on");
@@ -65,11 +58,13 @@ int main(int argc, char** argv) {
     fmt::print("{:>9} {:>10.3f} {:>12.4f} {:>14.4f} {:>16.3f}\n", mesh.vertices.size(), dt, 1e3 * t / steps,
                1e6 * t / steps / mesh.vertices.size(), 1e3 * tv / vsteps);
   }
+}
 
+// Populations with contact, on one and two threads.
+void populations(const hb::MembraneModel& model, const hb::MembraneMesh& mesh, int repeats, int steps) {
   fmt::print("\npopulations of 492-vertex cells with contact (range 0.3 um), vessel R = 10 um, haematocrit 0.15:\n");
   fmt::print("{:>6} {:>8} {:>12} {:>12} {:>10} {:>14} {:>28}\n", "cells", "threads", "ms/step", "ms/cell-step",
              "speed-up", "contact pairs", "split gather/contact/cells %");
-  const hb::MembraneMesh mesh = hb::make_evans_fung_mesh(7);
   for (int n : {20, 100}) {
     hb::Lumen lumen;
     lumen.radius = 10.0;
@@ -96,23 +91,39 @@ int main(int argc, char** argv) {
                  100 * w / sum);
     }
   }
-  // In the coupled solver the membrane sub-steps inside one fluid step with the fluid and contact
-  // forces held (coupling issue): the gather and contact stages are paid once per fluid step.
-  {
-    hb::Lumen lumen;
-    lumen.radius = 10.0;
-    lumen.length = 100 * mesh.volume() / (0.15 * 3.14159265 * 100.0);
-    const auto placed = hb::place_cells(mesh, lumen, 0.15, 12345, 0.2);
-    omp_set_num_threads(2);
-    hb::CellPopulation pop(mesh, model, placed.cells, hb::CellContact(0.3, 0.1));
-    const double dt = pop.stable_time_step();
-    const int sub = 5, s = std::max(4, steps / 50);
-    pop.step(dt * sub, sub);
-    const double t = median_seconds(repeats, [&] {
-      for (int k = 0; k < s; ++k) pop.step(dt * sub, sub);
-    });
-    fmt::print("{:>6} {:>8} {:>12.3f} per membrane step with {} sub-steps per contact update\n", pop.size(), 2,
-               1e3 * t / (s * sub), sub);
+}
+
+// In the coupled solver the membrane sub-steps inside one fluid step with the fluid and contact
+// forces held (coupling issue): the gather and contact stages are paid once per fluid step.
+void sub_stepped(const hb::MembraneModel& model, const hb::MembraneMesh& mesh, int repeats, int steps) {
+  hb::Lumen lumen;
+  lumen.radius = 10.0;
+  lumen.length = 100 * mesh.volume() / (0.15 * 3.14159265 * 100.0);
+  const auto placed = hb::place_cells(mesh, lumen, 0.15, 12345, 0.2);
+  omp_set_num_threads(2);
+  hb::CellPopulation pop(mesh, model, placed.cells, hb::CellContact(0.3, 0.1));
+  const double dt = pop.stable_time_step();
+  const int sub = 5, s = std::max(4, steps / 50);
+  pop.step(dt * sub, sub);
+  const double t = median_seconds(repeats, [&] {
+    for (int k = 0; k < s; ++k) pop.step(dt * sub, sub);
+  });
+  fmt::print("{:>6} {:>8} {:>12.3f} per membrane step with {} sub-steps per contact update\n", pop.size(), 2,
+             1e3 * t / (s * sub), sub);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 5, steps = 200;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
   }
+  const hb::MembraneModel model;
+  single_cells(model, repeats, steps);
+  const hb::MembraneMesh mesh = hb::make_evans_fung_mesh(7);
+  populations(model, mesh, repeats, steps);
+  sub_stepped(model, mesh, repeats, steps);
   return 0;
 }

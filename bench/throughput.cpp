@@ -81,41 +81,86 @@ time: {{end: 1 s}}
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::vector<double> counts;
   std::vector<int> threads;
   int steps = 20, repeats = 3;
-  std::string scene_name = "channel", csv_path;
+  std::string scene = "channel", csv_path;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--steps" && k + 1 < argc)
-      steps = std::atoi(argv[++k]);
+      o.steps = std::atoi(argv[++k]);
     else if (a == "--repeats" && k + 1 < argc)
-      repeats = std::atoi(argv[++k]);
+      o.repeats = std::atoi(argv[++k]);
     else if (a == "--scene" && k + 1 < argc)
-      scene_name = argv[++k];
+      o.scene = argv[++k];
     else if (a == "--csv" && k + 1 < argc)
-      csv_path = argv[++k];
+      o.csv_path = argv[++k];
     else if (a == "--threads") {
-      while (k + 1 < argc && argv[k + 1][0] != '-') threads.push_back(std::atoi(argv[++k]));
+      while (k + 1 < argc && argv[k + 1][0] != '-') o.threads.push_back(std::atoi(argv[++k]));
     } else
-      counts.push_back(std::atof(a.c_str()));
+      o.counts.push_back(std::atof(a.c_str()));
   }
-  if (counts.empty()) counts = {25000, 100000};
-  if (threads.empty()) threads = {1, omp_get_num_procs()};
-  if (scene_name != "channel" && scene_name != "dam_break") {
-    fmt::print(stderr, "unknown --scene {} (allowed: channel, dam_break)\n", scene_name);
+  if (o.counts.empty()) o.counts = {25000, 100000};
+  if (o.threads.empty()) o.threads = {1, omp_get_num_procs()};
+  return o;
+}
+
+// One row of the table: particle-steps/s of the repeats (sorted), pairs/s, neighbours per particle
+// and the stage shares.
+struct Row {
+  std::size_t particles = 0;
+  std::vector<double> rates;
+  double pairs_per_s = 0.0, neighbours = 0.0, neighbour_share = 0.0, rates_share = 0.0, integrate_share = 0.0;
+  double median() const { return rates[rates.size() / 2]; }
+};
+
+Row measure(app::Scene<3>& scene, int steps, int repeats) {
+  auto& solver = *scene.solver;
+  solver.initialize();
+  for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up
+  Row row;
+  row.particles = solver.particles().n_real;
+  const auto st0 = solver.stage_seconds();
+  const auto pairs0 = solver.pair_interactions();
+  double total_wall = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) solver.advance(1e9);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    total_wall += wall;
+    row.rates.push_back(static_cast<double>(row.particles) * steps / wall);
+  }
+  std::sort(row.rates.begin(), row.rates.end());
+  const auto& st = solver.stage_seconds();
+  const double nb = st.neighbours - st0.neighbours, ra = st.rates - st0.rates, in = st.integrate - st0.integrate;
+  const double sum = nb + ra + in;
+  const double pairs = static_cast<double>(solver.pair_interactions() - pairs0);
+  row.pairs_per_s = pairs / total_wall;
+  row.neighbours = pairs / (2.0 * steps * repeats * static_cast<double>(row.particles));
+  row.neighbour_share = nb / sum, row.rates_share = ra / sum, row.integrate_share = in / sum;
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  if (o.scene != "channel" && o.scene != "dam_break") {
+    fmt::print(stderr, "unknown --scene {} (allowed: channel, dam_break)\n", o.scene);
     return 2;
   }
-  fmt::print("scene: {}\n", scene_name);
+  fmt::print("scene: {}\n", o.scene);
   std::FILE* csv = nullptr;
-  if (!csv_path.empty()) {
-    const bool fresh = !std::filesystem::exists(csv_path);
-    csv = std::fopen(csv_path.c_str(), "a");
+  if (!o.csv_path.empty()) {
+    const bool fresh = !std::filesystem::exists(o.csv_path);
+    csv = std::fopen(o.csv_path.c_str(), "a");
     if (!csv) {
-      fmt::print(stderr, "cannot open {} for writing\n", csv_path);
+      fmt::print(stderr, "cannot open {} for writing\n", o.csv_path);
       return 2;
     }
     if (fresh)
@@ -130,40 +175,19 @@ int main(int argc, char** argv) {
   const double rss0 = peak_rss_bytes();
   fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8}\n", "particles", "threads",
              "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part");
-  for (double target : counts) {
-    for (int t : threads) {
+  for (double target : o.counts) {
+    for (int t : o.threads) {
       omp_set_num_threads(t);
-      auto scene = scene_name == "dam_break" ? dam_break(target) : channel(target);
-      auto& solver = *scene->solver;
-      solver.initialize();
-      for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up
-      std::vector<double> rates;
-      const auto st0 = solver.stage_seconds();
-      const auto pairs0 = solver.pair_interactions();
-      double total_wall = 0.0;
-      for (int r = 0; r < repeats; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
-        for (int s = 0; s < steps; ++s) solver.advance(1e9);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        total_wall += wall;
-        rates.push_back(static_cast<double>(solver.particles().n_real) * steps / wall);
-      }
-      std::sort(rates.begin(), rates.end());
-      const auto& st = solver.stage_seconds();
-      const double nb = st.neighbours - st0.neighbours, ra = st.rates - st0.rates, in = st.integrate - st0.integrate;
-      const double sum = nb + ra + in;
-      const double pairs = static_cast<double>(solver.pair_interactions() - pairs0);
+      auto scene = o.scene == "dam_break" ? dam_break(target) : channel(target);
+      const Row row = measure(*scene, o.steps, o.repeats);
+      const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
       fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f}\n",
-                 solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(), pairs / total_wall,
-                 pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)), 100 * nb / sum,
-                 100 * ra / sum, 100 * in / sum,
-                 (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
+                 row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
+                 100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes);
       if (csv) {
-        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", scene_name,
-                   solver.particles().n_real, t, rates[rates.size() / 2], rates.front(), rates.back(),
-                   pairs / total_wall, pairs / (2.0 * steps * repeats * static_cast<double>(solver.particles().n_real)),
-                   nb / sum, ra / sum, in / sum,
-                   (peak_rss_bytes() - rss0) / static_cast<double>(solver.particles().n_real));
+        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", o.scene,
+                   row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
+                   row.neighbour_share, row.rates_share, row.integrate_share, bytes);
         std::fflush(csv);
       }
     }

@@ -13,6 +13,7 @@
 
 #include "fluid/domain.hpp"
 #include "fluid/kernels/kernel.hpp"
+#include "fluid/multi_index.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::fluid {
@@ -98,9 +99,9 @@ class SampledVelocity {
       for (int a = 0; a < D; ++a) x[a] = lo_[a] + static_cast<double>(c[a]) * step_[a];
       Vec<D> num = Vec<D>::Zero();
       double den = 0.0;
-      std::array<long, D> d{};
-      for (int a = 0; a < D; ++a) d[a] = -span[a];
-      for (;;) {
+      std::array<long, D> d{}, first{};
+      for (int a = 0; a < D; ++a) d[a] = first[a] = -span[a];
+      do {
         std::array<long, D> b{};
         bool valid = true;
         for (int a = 0; a < D; ++a) {
@@ -121,13 +122,7 @@ class SampledVelocity {
             num += w * p.velocity[j];
             den += w;
           }
-        int a = 0;
-        for (; a < D; ++a) {
-          if (++d[a] <= span[a]) break;
-          d[a] = -span[a];
-        }
-        if (a == D) break;
-      }
+      } while (next_index(d, first, span));
       u_[static_cast<std::size_t>(k)] = den > 0.0 ? Vec<D>(num / den) : Vec<D>::Zero();
     }
   }

@@ -348,26 +348,52 @@ void CaseReader::validate_map(const YAML::Node& map, const std::string& prefix) 
   }
 }
 
+void CaseReader::check_range(double v, const std::string& shown, const KeySpec& s, const std::string& path) const {
+  if (s.lower && (s.lower_inclusive ? v < *s.lower : v <= *s.lower))
+    fail(path, fmt::format("must be {} {:g} {}, got {}", s.lower_inclusive ? ">=" : ">", *s.lower, s.unit, shown));
+  if (s.upper && (s.upper_inclusive ? v > *s.upper : v >= *s.upper))
+    fail(path, fmt::format("must be {} {:g} {}, got {}", s.upper_inclusive ? "<=" : "<", *s.upper, s.unit, shown));
+}
+
+void CaseReader::check_quantity(const std::string& text, const KeySpec& s, const std::string& path) const {
+  std::string err;
+  const auto q = parse_quantity(text, &err);
+  if (!q) fail(path, "expected " + expected_text(s) + ", got '" + text + "': " + err);
+  if (!q->dimension.dimensionless() && q->dimension != s.dimension)
+    fail(path, fmt::format("the unit of '{}' is a {} ({}); expected {}", text, dimension_name(q->dimension),
+                           q->dimension.to_string(), expected_text(s)));
+  check_range(q->value, "'" + text + "'", s, path);
+}
+
+void CaseReader::validate_vector(const YAML::Node& node, const KeySpec& s, const std::string& path) const {
+  if (node.IsScalar() && parse_quantity(node.Scalar(), nullptr) && parse_quantity(node.Scalar(), nullptr)->value == 0.0)
+    return;  // 0: the zero vector
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(dimension_))
+    fail(path, fmt::format("expected a list of {} values (dimension {}), each {}, got {}", dimension_, dimension_,
+                           expected_text(s), node.IsSequence() ? std::to_string(node.size()) + " values" : show(node)));
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar()) fail(path, "each entry must be a number with unit, got " + show(node[i]));
+    check_quantity(node[i].Scalar(), s, path);
+  }
+}
+
+void CaseReader::validate_axes(const YAML::Node& node, const std::string& path) const {
+  if (node.IsNull()) return;
+  if (!node.IsSequence()) fail(path, "expected a list of axes such as [x] or [x, z], got " + show(node));
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string t = node[i].IsScalar() ? node[i].Scalar() : "";
+    const std::string allowed = dimension_ == 2 ? "x, y" : "x, y, z";
+    if (t.size() != 1 || t[0] < 'x' || t[0] >= 'x' + dimension_)
+      fail(path, fmt::format("unknown axis {}; allowed in {}D: {}", show(node[i]), dimension_, allowed));
+    if (!seen.insert(t).second) fail(path, "axis '" + t + "' is listed twice");
+  }
+}
+
 void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const std::string& path) {
   auto scalar_or_fail = [&](const std::string& what) {
     if (!node.IsScalar()) fail(path, "expected " + what + ", got " + show(node));
     return node.Scalar();
-  };
-  auto check_range = [&](double v, const std::string& shown) {
-    if (s.lower && (s.lower_inclusive ? v < *s.lower : v <= *s.lower))
-      fail(path, fmt::format("must be {} {:g} {}, got {}", s.lower_inclusive ? ">=" : ">", *s.lower, s.unit, shown));
-    if (s.upper && (s.upper_inclusive ? v > *s.upper : v >= *s.upper))
-      fail(path, fmt::format("must be {} {:g} {}, got {}", s.upper_inclusive ? "<=" : "<", *s.upper, s.unit, shown));
-  };
-  auto parse_one = [&](const std::string& text) {
-    std::string err;
-    const auto q = parse_quantity(text, &err);
-    if (!q) fail(path, "expected " + expected_text(s) + ", got '" + text + "': " + err);
-    if (!q->dimension.dimensionless() && q->dimension != s.dimension)
-      fail(path, fmt::format("the unit of '{}' is a {} ({}); expected {}", text, dimension_name(q->dimension),
-                             q->dimension.to_string(), expected_text(s)));
-    check_range(q->value, "'" + text + "'");
-    return q->value;
   };
   switch (s.kind) {
     case ValueKind::section:
@@ -383,25 +409,13 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
         validate_map(node[i], fmt::format("{}[{}]", path, i));
       }
       return;
-    case ValueKind::quantity: parse_one(scalar_or_fail(expected_text(s))); return;
-    case ValueKind::vector:
-      if (node.IsScalar() && parse_quantity(node.Scalar(), nullptr) &&
-          parse_quantity(node.Scalar(), nullptr)->value == 0.0)
-        return;  // 0: the zero vector
-      if (!node.IsSequence() || node.size() != static_cast<std::size_t>(dimension_))
-        fail(path,
-             fmt::format("expected a list of {} values (dimension {}), each {}, got {}", dimension_, dimension_,
-                         expected_text(s), node.IsSequence() ? std::to_string(node.size()) + " values" : show(node)));
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        if (!node[i].IsScalar()) fail(path, "each entry must be a number with unit, got " + show(node[i]));
-        parse_one(node[i].Scalar());
-      }
-      return;
+    case ValueKind::quantity: check_quantity(scalar_or_fail(expected_text(s)), s, path); return;
+    case ValueKind::vector: validate_vector(node, s, path); return;
     case ValueKind::integer: {
       const std::string t = scalar_or_fail("an integer");
       const auto v = parse_integer(t);
       if (!v) fail(path, "expected an integer, got '" + t + "'");
-      check_range(static_cast<double>(*v), "'" + t + "'");
+      check_range(static_cast<double>(*v), "'" + t + "'", s, path);
       return;
     }
     case ValueKind::boolean: {
@@ -416,19 +430,7 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
       return;
     }
     case ValueKind::text: scalar_or_fail("text"); return;
-    case ValueKind::axes: {
-      if (node.IsNull()) return;
-      if (!node.IsSequence()) fail(path, "expected a list of axes such as [x] or [x, z], got " + show(node));
-      std::set<std::string> seen;
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        const std::string t = node[i].IsScalar() ? node[i].Scalar() : "";
-        const std::string allowed = dimension_ == 2 ? "x, y" : "x, y, z";
-        if (t.size() != 1 || t[0] < 'x' || t[0] >= 'x' + dimension_)
-          fail(path, fmt::format("unknown axis {}; allowed in {}D: {}", show(node[i]), dimension_, allowed));
-        if (!seen.insert(t).second) fail(path, "axis '" + t + "' is listed twice");
-      }
-      return;
-    }
+    case ValueKind::axes: validate_axes(node, path); return;
     case ValueKind::overrides:
       if (!node.IsMap()) fail(path, "expected a map of key.path: value, got " + show(node));
       for (auto it = node.begin(); it != node.end(); ++it)

@@ -59,6 +59,10 @@ class CaseReader {
   void validate();
   void validate_map(const YAML::Node& map, const std::string& prefix);
   void validate_value(const YAML::Node& node, const KeySpec& spec, const std::string& path);
+  void validate_vector(const YAML::Node& node, const KeySpec& spec, const std::string& path) const;
+  void validate_axes(const YAML::Node& node, const std::string& path) const;
+  void check_quantity(const std::string& text, const KeySpec& spec, const std::string& path) const;
+  void check_range(double v, const std::string& shown, const KeySpec& spec, const std::string& path) const;
   YAML::Node lookup(const std::string& path) const;  // invalid node if absent
   const KeySpec& spec(const std::string& path) const;
   YAML::Node value_or_default(const std::string& path) const;

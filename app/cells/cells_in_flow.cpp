@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <functional>
 
 #include "app/case/vectors.hpp"
 #include "app/cells/cell_model.hpp"
@@ -68,35 +69,15 @@ bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
   return !cytoplasm && inside(x_m) >= 0;
 }
 
-CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
-  CellsInFlow out;
-  if (!r.has("cell"))
-    r.fail("cells", "needs the membrane model: give the `cell` section (its keys all have defaults: `cell: {}`)");
-  bodies::MembraneModel model = read_membrane_model(r);
-  model.mass *= inertia_scale;
-  const bodies::MembraneMesh mesh = read_cell_mesh(r);
-  const double gap = r.optional_quantity("cells.gap").value_or(dp) / kUm;
-  const auto& dom = geo.domain;
-  out.period_x = dom.periodic[0] ? (dom.hi[0] - dom.lo[0]) / kUm : 0.0;
+namespace {
 
-  // Where the lumen's wall is, seen by the cells (um): the vessel's radius profile.
-  std::optional<bodies::CylinderWall> wall;
-  if (geo.vessel) {
-    bodies::CylinderWall w;
-    w.radius = geo.vessel->radius / kUm;
-    const bodies::VesselProfile v = *geo.vessel;
-    if (v.s0 > 0.0) w.radius_at = [v](double s_um) { return v.R(s_um * kUm) / kUm; };
-    wall = w;
-  }
-
+// Cells placed by hand (cells.at): inside the fluid, clear of the vessel wall and of the
+// non-periodic sides of the domain (um).
+std::vector<bodies::CellPlacement> listed_placements(const CaseReader& r, const bodies::MembraneMesh& mesh,
+                                                     const std::optional<bodies::CylinderWall>& wall,
+                                                     const fluid::Domain<3>& dom, double gap) {
   std::vector<bodies::CellPlacement> placements;
-  const std::size_t listed = r.list_size("cells.at");
-  const bool by_haematocrit = r.has("cells.haematocrit");
-  if (listed > 0 && by_haematocrit)
-    r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
-  if (listed == 0 && !by_haematocrit)
-    r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
-  for (std::size_t k = 0; k < listed; ++k) {
+  for (std::size_t k = 0; k < r.list_size("cells.at"); ++k) {
     const std::string base = fmt::format("cells.at[{}]", k);
     bodies::CellPlacement pl;
     const auto c = r.vector(base + ".center");
@@ -105,7 +86,6 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
     if (auto a = r.optional_vector(base + ".axis")) axis = Eigen::Vector3d((*a)[0], (*a)[1], (*a)[2]);
     if (!(axis.norm() > 0.0)) r.fail(base + ".axis", "must not be the zero vector");
     pl.rotation = orientation(axis);
-    // Inside the fluid: clear of the vessel wall, inside the non-periodic sides of the domain.
     for (const auto& v0 : mesh.vertices) {
       const Eigen::Vector3d x = pl.rotation * v0 + pl.centre;
       if (wall && std::hypot(x.y(), x.z()) > wall->at(x.x()) - gap)
@@ -127,29 +107,83 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
     }
     placements.push_back(pl);
   }
-  if (by_haematocrit) {
-    if (!geo.vessel)
-      r.fail("cells.haematocrit", "places cells in a vessel's lumen: it needs a `vessel` (give cells.at otherwise)");
-    bodies::Lumen lumen;
-    lumen.x0 = 0.0;
-    lumen.length = geo.vessel->length / kUm;
-    lumen.radius = geo.vessel->radius / kUm;
-    if (geo.vessel->s0 > 0.0) {
-      const bodies::VesselProfile v = *geo.vessel;
-      lumen.radius_at = [v](double x_um) { return v.R(x_um * kUm) / kUm; };
-    }
-    const double ht = r.quantity("cells.haematocrit");
-    const auto placed = bodies::place_cells(mesh, lumen, ht, static_cast<unsigned>(r.integer("cells.seed")), gap);
-    if (!placed.error.empty()) r.fail("cells.haematocrit", placed.error);
-    if (placed.cells.empty())
-      r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)",
-                                              ht, mesh.volume(), lumen.volume()));
-    placements = placed.cells;
-    out.notes.push_back(
-        fmt::format("cells: {} placed at random (seed {}) in the lumen ({:.4g} um^3), haematocrit {:.3f} "
-                    "({:.3f} asked)",
-                    placements.size(), r.integer("cells.seed"), lumen.volume(), placed.haematocrit, ht));
+  return placements;
+}
+
+// The vessel's radius profile in um (none for a straight tube).
+std::function<double(double)> radius_profile_um(const bodies::VesselProfile& v) {
+  if (!(v.s0 > 0.0)) return {};
+  return [v](double x_um) { return v.R(x_um * kUm) / kUm; };
+}
+
+// Cells packed at random into the vessel's lumen at a haematocrit (cells.haematocrit).
+std::vector<bodies::CellPlacement> packed_placements(const CaseReader& r, const Geometry<3>& geo,
+                                                     const bodies::MembraneMesh& mesh, double gap,
+                                                     std::vector<std::string>& notes) {
+  if (!geo.vessel)
+    r.fail("cells.haematocrit", "places cells in a vessel's lumen: it needs a `vessel` (give cells.at otherwise)");
+  bodies::Lumen lumen;
+  lumen.x0 = 0.0;
+  lumen.length = geo.vessel->length / kUm;
+  lumen.radius = geo.vessel->radius / kUm;
+  if (auto profile = radius_profile_um(*geo.vessel)) lumen.radius_at = profile;
+  const double ht = r.quantity("cells.haematocrit");
+  const auto placed = bodies::place_cells(mesh, lumen, ht, static_cast<unsigned>(r.integer("cells.seed")), gap);
+  if (!placed.error.empty()) r.fail("cells.haematocrit", placed.error);
+  if (placed.cells.empty())
+    r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)", ht,
+                                            mesh.volume(), lumen.volume()));
+  notes.push_back(
+      fmt::format("cells: {} placed at random (seed {}) in the lumen ({:.4g} um^3), haematocrit {:.3f} "
+                  "({:.3f} asked)",
+                  placed.cells.size(), r.integer("cells.seed"), lumen.volume(), placed.haematocrit, ht));
+  return placed.cells;
+}
+
+// The longest membrane edge (um); refused over 1.5 particle spacings, where fluid leaks between the
+// markers.
+double checked_membrane_edge(const CaseReader& r, const bodies::MembraneMesh& mesh, double dp) {
+  double edge = 0.0;
+  for (const auto& t : mesh.triangles)
+    for (int e = 0; e < 3; ++e) edge = std::max(edge, (mesh.vertices[t[e]] - mesh.vertices[t[(e + 1) % 3]]).norm());
+  if (edge * kUm > 1.5 * dp)
+    r.fail("cell.vertices",
+           fmt::format("gives membrane edges up to {:.3g} um, over 1.5 particle spacings ({:.3g} um): fluid "
+                       "leaks between the markers (measured at 1.9 spacings, docs/coupling.md); use more "
+                       "vertices or a coarser spacing",
+                       edge, 1.5 * dp / kUm));
+  return edge;
+}
+
+}  // namespace
+
+CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
+  CellsInFlow out;
+  if (!r.has("cell"))
+    r.fail("cells", "needs the membrane model: give the `cell` section (its keys all have defaults: `cell: {}`)");
+  bodies::MembraneModel model = read_membrane_model(r);
+  model.mass *= inertia_scale;
+  const bodies::MembraneMesh mesh = read_cell_mesh(r);
+  const double gap = r.optional_quantity("cells.gap").value_or(dp) / kUm;
+  const auto& dom = geo.domain;
+  out.period_x = dom.periodic[0] ? (dom.hi[0] - dom.lo[0]) / kUm : 0.0;
+
+  // Where the lumen's wall is, seen by the cells (um): the vessel's radius profile.
+  std::optional<bodies::CylinderWall> wall;
+  if (geo.vessel) {
+    bodies::CylinderWall w;
+    w.radius = geo.vessel->radius / kUm;
+    if (auto profile = radius_profile_um(*geo.vessel)) w.radius_at = profile;
+    wall = w;
   }
+
+  const bool listed = r.list_size("cells.at") > 0, by_haematocrit = r.has("cells.haematocrit");
+  if (listed && by_haematocrit)
+    r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
+  if (!listed && !by_haematocrit)
+    r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
+  const std::vector<bodies::CellPlacement> placements =
+      by_haematocrit ? packed_placements(r, geo, mesh, gap, out.notes) : listed_placements(r, mesh, wall, dom, gap);
 
   bodies::CellContact contact(r.quantity("cells.contact_range") / kUm,
                               r.quantity("cells.contact_stiffness") * 1e3);  // N/m -> nN/um
@@ -168,15 +202,7 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
     out.lo.push_back(lo.array() - out.clearance);
     out.hi.push_back(hi.array() + out.clearance);
   }
-  double edge = 0.0;
-  for (const auto& t : mesh.triangles)
-    for (int e = 0; e < 3; ++e) edge = std::max(edge, (mesh.vertices[t[e]] - mesh.vertices[t[(e + 1) % 3]]).norm());
-  if (edge * kUm > 1.5 * dp)
-    r.fail("cell.vertices",
-           fmt::format("gives membrane edges up to {:.3g} um, over 1.5 particle spacings ({:.3g} um): fluid "
-                       "leaks between the markers (measured at 1.9 spacings, docs/coupling.md); use more "
-                       "vertices or a coarser spacing",
-                       edge, 1.5 * dp / kUm));
+  const double edge = checked_membrane_edge(r, mesh, dp);
   out.notes.push_back(fmt::format(
       "cells: {} red blood cells of {} vertices (edges up to {:.3g} um, spacing {:.3g} um), mass {:.4g} pg{}",
       out.population->size(), mesh.vertices.size(), edge, dp / kUm, model.mass / 1e-15,

@@ -131,22 +131,24 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
   fs::rename(tmp, path);
 }
 
-template <int D>
-LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::Solver<D>::Grid& grid) {
-  if (!file_exists(file)) throw CheckpointError(file + ": checkpoint not found");
-  H5E_auto2_t old_func = nullptr;
-  void* old_data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not the library's stack dumps
-  struct Restore {
-    H5E_auto2_t f;
-    void* d;
-    ~Restore() { H5Eset_auto2(H5E_DEFAULT, f, d); }
-  } restore{old_func, old_data};
+namespace {
 
-  h5::Handle h{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
-  if (h.id < 0) throw CheckpointError(file + ": not an HDF5 file, or truncated (cannot open it)");
-  const hid_t root = h.id;
+// Silences HDF5's own error stack while it lives: the reader reports in its own words.
+struct QuietHdf5Errors {
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  QuietHdf5Errors() {
+    H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
+  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
+};
+
+// That the file is a checkpoint of this version, dimension, particle count and case; returns the count.
+template <int D>
+unsigned long long check_identity(hid_t root, const std::string& file, const Scene<D>& s) {
   int version = 0;
   if (!h5::read_attribute(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, &version))
     throw CheckpointError(file + ": an HDF5 file but not a hemosph checkpoint");
@@ -154,31 +156,27 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     throw CheckpointError(fmt::format("{}: checkpoint version {} (this hemosph reads {})", file, version, kVersion));
   const int dim = read_attr<int>(root, "dimension", H5T_NATIVE_INT, file);
   if (dim != D) throw CheckpointError(fmt::format("{}: a {}D checkpoint for a {}D case", file, dim, D));
-  auto& solver = *s.solver;
-  auto& p = solver.particles();
   const auto n = read_attr<unsigned long long>(root, "particles", H5T_NATIVE_ULLONG, file);
-  if (n != p.n_real)
+  const std::size_t n_real = s.solver->particles().n_real;
+  if (n != n_real)
     throw CheckpointError(
         fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
                     "other parameters",
-                    file, n, p.n_real));
-  {
-    h5::Handle set{H5Dopen2(root, "case_name", H5P_DEFAULT), H5Dclose};
-    if (set.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (case_name missing)");
-    h5::Handle space{H5Dget_space(set.id), H5Sclose};
-    std::vector<char> name(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id)));
-    H5Dread(set.id, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, name.data());
-    const std::string case_name(name.begin(), name.end());
-    if (case_name != s.run.name)
-      throw CheckpointError(fmt::format("{}: a checkpoint of case '{}', not of '{}'", file, case_name, s.run.name));
-  }
-  auto read_vector = [&](const char* name, fluid::Vec<D>& v) {
-    h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
-    if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
-  };
-  read_vector("grid_lo", grid.lo);
-  read_vector("grid_hi", grid.hi);
+                    file, n, n_real));
+  h5::Handle set{H5Dopen2(root, "case_name", H5P_DEFAULT), H5Dclose};
+  if (set.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (case_name missing)");
+  h5::Handle space{H5Dget_space(set.id), H5Sclose};
+  std::vector<char> name(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id)));
+  H5Dread(set.id, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, name.data());
+  const std::string case_name(name.begin(), name.end());
+  if (case_name != s.run.name)
+    throw CheckpointError(fmt::format("{}: a checkpoint of case '{}', not of '{}'", file, case_name, s.run.name));
+  return n;
+}
+
+// Every active checkpoint field of the particles, each with n values per component.
+template <int D>
+void read_fields(hid_t root, const std::string& file, fluid::ParticleSet<D>& p, unsigned long long n) {
   h5::Handle fields{H5Gopen2(root, "fields", H5P_DEFAULT), H5Gclose};
   if (fields.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (/fields missing)");
   for (fluid::FieldBase* f : p.registry.fields()) {
@@ -194,6 +192,11 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     if (H5Dread(set.id, hdf5_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
       throw CheckpointError(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
   }
+}
+
+// The state of every body that has one (cells, free bodies), restored into the coupling layer.
+template <int D>
+void read_body_states(hid_t root, const std::string& file, Scene<D>& s) {
   for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b) {
     std::vector<double> state = s.coupling.bodies()[b]->state();
     if (state.empty()) continue;
@@ -208,6 +211,28 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
       throw CheckpointError(file + ": " + e.what());
     }
   }
+}
+
+}  // namespace
+
+template <int D>
+LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::Solver<D>::Grid& grid) {
+  if (!file_exists(file)) throw CheckpointError(file + ": checkpoint not found");
+  const QuietHdf5Errors quiet;
+  h5::Handle h{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (h.id < 0) throw CheckpointError(file + ": not an HDF5 file, or truncated (cannot open it)");
+  const hid_t root = h.id;
+  const unsigned long long n = check_identity(root, file, s);
+  auto read_vector = [&](const char* name, fluid::Vec<D>& v) {
+    h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
+    if (set.id < 0 || H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
+  };
+  read_vector("grid_lo", grid.lo);
+  read_vector("grid_hi", grid.hi);
+  auto& solver = *s.solver;
+  read_fields(root, file, solver.particles(), n);
+  read_body_states(root, file, s);
   solver.restore_clock(read_attr<double>(root, "time", H5T_NATIVE_DOUBLE, file),
                        read_attr<unsigned long long>(root, "step", H5T_NATIVE_ULLONG, file),
                        read_attr<unsigned long long>(root, "particle_steps", H5T_NATIVE_ULLONG, file),

@@ -236,6 +236,10 @@ class DrugWalkRun {
   }
 
   void validate(RunOutcome& o, std::size_t probes);
+  void validate_erfc(RunOutcome& o, std::size_t probes);
+  void validate_matrix(RunOutcome& o, std::size_t probes);
+  void validate_taylor(RunOutcome& o, std::size_t probes);
+  void validate_microneedle(RunOutcome& o, std::size_t probes);
 
   void summarise(RunOutcome& o, std::size_t probes) {
     nlohmann::json j;
@@ -291,137 +295,146 @@ class DrugWalkRun {
 template <int D>
 void DrugWalkRun<D>::validate(RunOutcome& o, std::size_t probes) {
   const std::string type = r_.choice("validation.type");
+  if (type == "drug_walk_erfc") return validate_erfc(o, probes);
+  if (type == "drug_walk_matrix") return validate_matrix(o, probes);
+  if (type == "taylor_dispersion") return validate_taylor(o, probes);
+  if (type == "microneedle") return validate_microneedle(o, probes);
+  r_.fail("validation.type",
+          "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix, taylor_dispersion or microneedle");
+}
+
+template <int D>
+void DrugWalkRun<D>::validate_erfc(RunOutcome& o, std::size_t probes) {
   const double n_all = static_cast<double>(w_.count) * w_.trials;
-  if (type == "drug_walk_erfc") {
-    if (w_.has_matrix || w_.needle || w_.drift.norm() > 0.0)
-      r_.fail("validation.type", "drug_walk_erfc is a slab (drug_particles.region) diffusing without grains or drift");
-    // Every output time: the fraction below the plane against the exact solution; tolerance 4
-    // binomial standard deviations of the fraction of n_all independent particles (a false alarm
-    // about once in 16 000 rows).
-    const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
-    for (std::size_t p = per_output; p <= probes; p += per_output) {
-      const double t = static_cast<double>(p) * w_.probe;
-      const double exact = slab_fraction_below(w_.region_lo[D - 1], w_.region_hi[D - 1], w_.box.lo[D - 1],
-                                               w_.box.hi[D - 1], w_.plane, w_.diffusivity * t);
-      const double measured = mean_at(p) / static_cast<double>(w_.count);
-      const double sigma = std::sqrt(std::max(exact * (1.0 - exact), 1.0 / n_all) / n_all);
-      o.metrics.push_back({fmt::format("fraction below the plane at {:.3g} s", t), measured,
-                           fmt::format("exact {:.4f} (erfc + wall images)", exact), 4.0 * sigma,
-                           std::abs(measured - exact) <= 4.0 * sigma});
-    }
-    return;
+  if (w_.has_matrix || w_.needle || w_.drift.norm() > 0.0)
+    r_.fail("validation.type", "drug_walk_erfc is a slab (drug_particles.region) diffusing without grains or drift");
+  // Every output time: the fraction below the plane against the exact solution; tolerance 4
+  // binomial standard deviations of the fraction of n_all independent particles (a false alarm
+  // about once in 16 000 rows).
+  const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
+  for (std::size_t p = per_output; p <= probes; p += per_output) {
+    const double t = static_cast<double>(p) * w_.probe;
+    const double exact = slab_fraction_below(w_.region_lo[D - 1], w_.region_hi[D - 1], w_.box.lo[D - 1],
+                                             w_.box.hi[D - 1], w_.plane, w_.diffusivity * t);
+    const double measured = mean_at(p) / static_cast<double>(w_.count);
+    const double sigma = std::sqrt(std::max(exact * (1.0 - exact), 1.0 / n_all) / n_all);
+    o.metrics.push_back({fmt::format("fraction below the plane at {:.3g} s", t), measured,
+                         fmt::format("exact {:.4f} (erfc + wall images)", exact), 4.0 * sigma,
+                         std::abs(measured - exact) <= 4.0 * sigma});
   }
-  if (type == "drug_walk_matrix") {
-    if (!w_.has_matrix) r_.fail("validation.type", "drug_walk_matrix needs drug_particles.matrix");
-    for (int a = 0; a < D; ++a)
-      if (!w_.box.periodic[static_cast<std::size_t>(a)] && a < D - 1)
-        r_.fail("domain.periodic",
-                "drug_walk_matrix measures diffusion in an unbounded matrix: make the lateral axes periodic");
-    // The long-time slope of the mean squared displacement over the second half of the run,
-    // D_pore = d MSD / dt / (2 dim), times the porosity: the medium's effective diffusivity
-    // (Fick's flux per total area). Hashin & Shtrikman's (1962) upper bound (Maxwell's formula for
-    // insulating grains) holds for every isotropic medium at that porosity.
-    double msd_end = 0.0, msd_half = 0.0, eps = 0.0;
-    const std::size_t half = probes / 2;
-    for (const auto& t : results_) msd_end += t.msd[probes], msd_half += t.msd[half], eps += t.porosity;
-    msd_end /= results_.size(), msd_half /= results_.size(), eps /= results_.size();
-    const double span = static_cast<double>(probes - half) * w_.probe;
-    const double d_pore = (msd_end - msd_half) / (2.0 * D * span) / w_.diffusivity;
-    const double f = 1.0 - eps;
-    const double bound = D == 2 ? (1.0 - f) / (1.0 + f) : 2.0 * (1.0 - f) / (2.0 + f);
-    const double d_eff = eps * d_pore;
-    // Statistical error of the slope: the MSD of n_all particles has relative SD ~ sqrt(2 / (dim
-    // n_all)); the difference of two such estimates roughly doubles it. Three of them.
-    const double noise = 3.0 * 2.0 * std::sqrt(2.0 / (D * n_all)) * msd_end / (msd_end - msd_half) * d_eff;
-    o.metrics.push_back({"effective diffusivity D_e / D (porosity x pore value)", d_eff,
-                         fmt::format("Hashin-Shtrikman bound {:.4f} at porosity {:.3f}", bound, eps), noise,
-                         d_eff <= bound + noise && d_eff > 0.0});
-    MetricRow tort{"tortuosity factor D / D_pore", 1.0 / d_pore, "reported (pore-space diffusion slowed by the grains)",
-                   0.0, true};
-    tort.informational = true;
-    o.metrics.push_back(tort);
-    std::size_t inside = 0;
-    for (const auto& t : results_) inside = std::max(inside, t.inside_grains);
-    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside),
-                         "none", 0.0, inside == 0});
+}
+
+template <int D>
+void DrugWalkRun<D>::validate_matrix(RunOutcome& o, std::size_t probes) {
+  const double n_all = static_cast<double>(w_.count) * w_.trials;
+  if (!w_.has_matrix) r_.fail("validation.type", "drug_walk_matrix needs drug_particles.matrix");
+  for (int a = 0; a < D; ++a)
+    if (!w_.box.periodic[static_cast<std::size_t>(a)] && a < D - 1)
+      r_.fail("domain.periodic",
+              "drug_walk_matrix measures diffusion in an unbounded matrix: make the lateral axes periodic");
+  // The long-time slope of the mean squared displacement over the second half of the run,
+  // D_pore = d MSD / dt / (2 dim), times the porosity: the medium's effective diffusivity
+  // (Fick's flux per total area). Hashin & Shtrikman's (1962) upper bound (Maxwell's formula for
+  // insulating grains) holds for every isotropic medium at that porosity.
+  double msd_end = 0.0, msd_half = 0.0, eps = 0.0;
+  const std::size_t half = probes / 2;
+  for (const auto& t : results_) msd_end += t.msd[probes], msd_half += t.msd[half], eps += t.porosity;
+  msd_end /= results_.size(), msd_half /= results_.size(), eps /= results_.size();
+  const double span = static_cast<double>(probes - half) * w_.probe;
+  const double d_pore = (msd_end - msd_half) / (2.0 * D * span) / w_.diffusivity;
+  const double f = 1.0 - eps;
+  const double bound = D == 2 ? (1.0 - f) / (1.0 + f) : 2.0 * (1.0 - f) / (2.0 + f);
+  const double d_eff = eps * d_pore;
+  // Statistical error of the slope: the MSD of n_all particles has relative SD ~ sqrt(2 / (dim
+  // n_all)); the difference of two such estimates roughly doubles it. Three of them.
+  const double noise = 3.0 * 2.0 * std::sqrt(2.0 / (D * n_all)) * msd_end / (msd_end - msd_half) * d_eff;
+  o.metrics.push_back({"effective diffusivity D_e / D (porosity x pore value)", d_eff,
+                       fmt::format("Hashin-Shtrikman bound {:.4f} at porosity {:.3f}", bound, eps), noise,
+                       d_eff <= bound + noise && d_eff > 0.0});
+  MetricRow tort{"tortuosity factor D / D_pore", 1.0 / d_pore, "reported (pore-space diffusion slowed by the grains)",
+                 0.0, true};
+  tort.informational = true;
+  o.metrics.push_back(tort);
+  std::size_t inside = 0;
+  for (const auto& t : results_) inside = std::max(inside, t.inside_grains);
+  o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none",
+                       0.0, inside == 0});
+  o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity,
+                       fmt::format("target {:.3f}", w_.porosity), 0.02, std::abs(eps - w_.porosity) <= 0.02});
+}
+
+template <int D>
+void DrugWalkRun<D>::validate_taylor(RunOutcome& o, std::size_t probes) {
+  const double n_all = static_cast<double>(w_.count) * w_.trials;
+  if (!flow_ || w_.has_matrix || w_.needle)
+    r_.fail("validation.type",
+            "taylor_dispersion needs drug_particles.flow (a channel flow along x) and a start region");
+  // Taylor-Aris dispersion in plane Poiseuille flow between walls at y = +-h: the axial spread
+  // grows at D_eff = D [1 + (2/105) Pe^2], Pe = U h / D with U the mean velocity (Wooding 1960,
+  // J. Fluid Mech. 7:501; Aris 1956), once t >> h^2 / D (the slowest cross-channel mode decays
+  // on 4 h^2 / (pi^2 D)). Measured: the slope of the variance of the axial displacement between a
+  // third of the run and its end.
+  const double h = 0.5 * (w_.box.hi[1] - w_.box.lo[1]);
+  const double pe = mean_flow_ * h / w_.diffusivity;
+  const double exact = 1.0 + 2.0 / 105.0 * pe * pe;
+  const std::size_t first = probes / 3;
+  const double t1 = static_cast<double>(first) * w_.probe, t2 = static_cast<double>(probes) * w_.probe;
+  double v1 = 0.0, v2 = 0.0;
+  for (const auto& t : results_) v1 += t.var_x[first], v2 += t.var_x[probes];
+  v1 /= results_.size(), v2 /= results_.size();
+  const double measured = (v2 - v1) / (2.0 * (t2 - t1)) / w_.diffusivity;
+  const double settle = t1 * w_.diffusivity / (h * h);
+  if (settle < 1.0)
+    r_.fail("time.end",
+            fmt::format("a third of the run is {:.2g} h^2/D: run at least 3 h^2/D = {:.3g} s for Taylor's regime",
+                        settle, 3.0 * h * h / w_.diffusivity));
+  // Statistics: a variance of n_all particles has relative SD sqrt(2 / n_all); the slope's is
+  // that times v2 / (v2 - v1) (the two estimates are correlated, this bounds it); 4 of them.
+  const double noise = 4.0 * std::sqrt(2.0 / n_all) * v2 / (v2 - v1);
+  const double e = std::abs(measured / exact - 1.0);
+  const double tol = std::max(w_.tolerance, noise);
+  o.metrics.push_back({fmt::format("D_eff / D, Pe = U h / D = {:.3g}", pe), measured,
+                       fmt::format("Taylor-Aris 1 + 2 Pe^2/105 = {:.4g}", exact), tol * exact, e <= tol});
+  MetricRow m{"mean flow velocity (m/s) from the fluid case", mean_flow_, "the SPH channel flow, frozen", 0.0, true};
+  m.informational = true;
+  o.metrics.push_back(m);
+}
+
+template <int D>
+void DrugWalkRun<D>::validate_microneedle(RunOutcome& o, std::size_t probes) {
+  std::size_t inside = 0;
+  double eps = 0.0;
+  for (const auto& t : results_) inside = std::max(inside, t.inside_grains), eps += t.porosity;
+  eps /= results_.size();
+  o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside), "none",
+                       0.0, inside == 0});
+  if (w_.has_matrix)
     o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity,
                          fmt::format("target {:.3f}", w_.porosity), 0.02, std::abs(eps - w_.porosity) <= 0.02});
-    return;
-  }
-  if (type == "taylor_dispersion") {
-    if (!flow_ || w_.has_matrix || w_.needle)
-      r_.fail("validation.type",
-              "taylor_dispersion needs drug_particles.flow (a channel flow along x) and a start region");
-    // Taylor-Aris dispersion in plane Poiseuille flow between walls at y = +-h: the axial spread
-    // grows at D_eff = D [1 + (2/105) Pe^2], Pe = U h / D with U the mean velocity (Wooding 1960,
-    // J. Fluid Mech. 7:501; Aris 1956), once t >> h^2 / D (the slowest cross-channel mode decays
-    // on 4 h^2 / (pi^2 D)). Measured: the slope of the variance of the axial displacement between a
-    // third of the run and its end.
-    const double h = 0.5 * (w_.box.hi[1] - w_.box.lo[1]);
-    const double pe = mean_flow_ * h / w_.diffusivity;
-    const double exact = 1.0 + 2.0 / 105.0 * pe * pe;
-    const std::size_t first = probes / 3;
-    const double t1 = static_cast<double>(first) * w_.probe, t2 = static_cast<double>(probes) * w_.probe;
-    double v1 = 0.0, v2 = 0.0;
-    for (const auto& t : results_) v1 += t.var_x[first], v2 += t.var_x[probes];
-    v1 /= results_.size(), v2 /= results_.size();
-    const double measured = (v2 - v1) / (2.0 * (t2 - t1)) / w_.diffusivity;
-    const double settle = t1 * w_.diffusivity / (h * h);
-    if (settle < 1.0)
-      r_.fail("time.end",
-              fmt::format("a third of the run is {:.2g} h^2/D: run at least 3 h^2/D = {:.3g} s for Taylor's regime",
-                          settle, 3.0 * h * h / w_.diffusivity));
-    // Statistics: a variance of n_all particles has relative SD sqrt(2 / n_all); the slope's is
-    // that times v2 / (v2 - v1) (the two estimates are correlated, this bounds it); 4 of them.
-    const double noise = 4.0 * std::sqrt(2.0 / n_all) * v2 / (v2 - v1);
-    const double e = std::abs(measured / exact - 1.0);
-    const double tol = std::max(w_.tolerance, noise);
-    o.metrics.push_back({fmt::format("D_eff / D, Pe = U h / D = {:.3g}", pe), measured,
-                         fmt::format("Taylor-Aris 1 + 2 Pe^2/105 = {:.4g}", exact), tol * exact, e <= tol});
-    MetricRow m{"mean flow velocity (m/s) from the fluid case", mean_flow_, "the SPH channel flow, frozen", 0.0, true};
-    m.informational = true;
-    o.metrics.push_back(m);
-    return;
-  }
-  if (type == "microneedle") {
-    std::size_t inside = 0;
-    double eps = 0.0;
-    for (const auto& t : results_) inside = std::max(inside, t.inside_grains), eps += t.porosity;
-    eps /= results_.size();
-    o.metrics.push_back({"drug particles inside a grain (largest count at a probe)", static_cast<double>(inside),
-                         "none", 0.0, inside == 0});
-    if (w_.has_matrix)
-      o.metrics.push_back({"matrix porosity (sampled) - target", eps - w_.porosity,
-                           fmt::format("target {:.3f}", w_.porosity), 0.02, std::abs(eps - w_.porosity) <= 0.02});
-    // The study's figures (reported next to ours, no pass criterion: see docs/porous.md for why
-    // they differ).
-    if (r_.has("validation.reference")) {
-      const auto path =
-          (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
-      if (!file_exists(path)) r_.fail("validation.reference", "file not found: " + path);
-      for (const auto& row : read_reference_csv(path)) {
-        if (row.size() < 4) r_.fail("validation.reference", path + ": expected dimension,time_s,fraction_below,source");
-        if (std::stoi(row[0]) != D) continue;
-        const double t = std::stod(row[1]), study = std::stod(row[2]);
-        if (t > w_.end * (1.0 + 1e-9)) continue;
-        const std::size_t p = probe_at(t);
-        MetricRow m{fmt::format("fraction below the plane at {:.0f} s (mean of {})", t, w_.trials),
-                    mean_at(p) / w_.count,
-                    fmt::format("study {:.3f} ({}); ours sd {:.3f}", study, row[3], sd_at(p) / w_.count), 0.0, true};
-        m.informational = true;
-        o.metrics.push_back(m);
-      }
-    }
-    if (w_.dose && w_.effective) {
-      MetricRow m{"concentration below the plane at the end (mol/m^3)", concentration(mean_at(probes)),
-                  fmt::format("minimum effective {:.4g}", *w_.effective), 0.0, true};
+  // The study's figures (reported next to ours, no pass criterion: see docs/porous.md for why
+  // they differ).
+  if (r_.has("validation.reference")) {
+    const auto path =
+        (std::filesystem::path(r_.directory()) / r_.text("validation.reference")).lexically_normal().string();
+    if (!file_exists(path)) r_.fail("validation.reference", "file not found: " + path);
+    for (const auto& row : read_reference_csv(path)) {
+      if (row.size() < 4) r_.fail("validation.reference", path + ": expected dimension,time_s,fraction_below,source");
+      if (std::stoi(row[0]) != D) continue;
+      const double t = std::stod(row[1]), study = std::stod(row[2]);
+      if (t > w_.end * (1.0 + 1e-9)) continue;
+      const std::size_t p = probe_at(t);
+      MetricRow m{fmt::format("fraction below the plane at {:.0f} s (mean of {})", t, w_.trials), mean_at(p) / w_.count,
+                  fmt::format("study {:.3f} ({}); ours sd {:.3f}", study, row[3], sd_at(p) / w_.count), 0.0, true};
       m.informational = true;
       o.metrics.push_back(m);
     }
-    return;
   }
-  r_.fail("validation.type",
-          "a drug_particles case validates as drug_walk_erfc, drug_walk_matrix, taylor_dispersion or microneedle");
+  if (w_.dose && w_.effective) {
+    MetricRow m{"concentration below the plane at the end (mol/m^3)", concentration(mean_at(probes)),
+                fmt::format("minimum effective {:.4g}", *w_.effective), 0.0, true};
+    m.informational = true;
+    o.metrics.push_back(m);
+  }
 }
 
 }  // namespace

@@ -46,9 +46,11 @@ struct Walk {
   std::string flow_case;    // drug_particles.flow: a fluid case whose steady velocity carries the drug
 };
 
+namespace walk_sections {
+
+// The box the drug moves in (domain; a cylindrical container inside it).
 template <int D>
-Walk<D> read_walk(const CaseReader& r) {
-  Walk<D> w;
+void read_box(const CaseReader& r, Walk<D>& w) {
   w.box.lo = to_vec<D>(r.vector("domain.min"));
   w.box.hi = to_vec<D>(r.vector("domain.max"));
   for (int a = 0; a < D; ++a)
@@ -70,6 +72,11 @@ Walk<D> read_walk(const CaseReader& r) {
                "is larger than half the domain's width: the cylinder (about the domain's centre) must fit in it");
     }
   }
+}
+
+// The ensemble: diffusivity, count, trials, seed, and the depth plane that counts crossings.
+template <int D>
+void read_particles(const CaseReader& r, Walk<D>& w) {
   w.diffusivity = r.quantity("drug_particles.diffusivity");
   w.count = static_cast<std::size_t>(r.integer("drug_particles.count"));
   w.trials = static_cast<int>(r.integer("drug_particles.trials"));
@@ -78,6 +85,11 @@ Walk<D> read_walk(const CaseReader& r) {
   if (w.plane <= w.box.lo[D - 1] || w.plane >= w.box.hi[D - 1])
     r.fail("drug_particles.depth_plane",
            fmt::format("must lie inside the domain's depth range ({:g} m, {:g} m)", w.box.lo[D - 1], w.box.hi[D - 1]));
+}
+
+// Where the drug starts: a microneedle or a box.
+template <int D>
+void read_start(const CaseReader& r, Walk<D>& w) {
   w.needle = read_needle<D>(r, "drug_particles");
   if (w.needle) {
     const auto& n = *w.needle;
@@ -100,6 +112,11 @@ Walk<D> read_walk(const CaseReader& r) {
     r.fail("drug_particles",
            "give where the drug starts: drug_particles.needle (a microneedle) or drug_particles.region (a box)");
   }
+}
+
+// The porous matrix of overlapping grains (the dermis), if any.
+template <int D>
+void read_matrix(const CaseReader& r, Walk<D>& w) {
   if (r.has("drug_particles.matrix")) {
     w.has_matrix = true;
     w.porosity = r.quantity("drug_particles.matrix.porosity");
@@ -117,6 +134,11 @@ Walk<D> read_walk(const CaseReader& r) {
         r.fail("drug_particles.matrix.grain_radius",
                "is over a quarter of the domain's width: the matrix would not be a medium");
   }
+}
+
+// A flow case whose fluid carries the drug (drug_particles.flow), and that it fits this case.
+template <int D>
+void read_flow(const CaseReader& r, Walk<D>& w) {
   if (auto f = r.optional_text("drug_particles.flow")) {
     w.flow_case = (std::filesystem::path(r.directory()) / *f).lexically_normal().string();
     if (!file_exists(w.flow_case)) r.fail("drug_particles.flow", "file not found: " + w.flow_case);
@@ -141,6 +163,11 @@ Walk<D> read_walk(const CaseReader& r) {
     if (fr.list_size("obstacles") > 0 || fr.has("porous_matrix"))
       r.fail("drug_particles.flow", "a flow with obstacles is not supported: the drug particles would not see them");
   }
+}
+
+// The dose and the volume below the plane that turn a count into a concentration.
+template <int D>
+void read_dose(const CaseReader& r, Walk<D>& w) {
   w.dose = r.optional_quantity("drug_particles.dose");
   w.effective = r.optional_quantity("drug_particles.effective_concentration");
   if (w.effective && !w.dose)
@@ -158,7 +185,11 @@ Walk<D> read_walk(const CaseReader& r) {
   } else if (D == 2) {
     w.per_metre = true;
   }
-  // Drift: a uniform drift (drift_velocity) and the force on each cluster (Einstein).
+}
+
+// Drift: a uniform drift (drift_velocity) and the force on each cluster (Einstein).
+template <int D>
+void read_drift(const CaseReader& r, Walk<D>& w) {
   if (auto v = r.optional_vector("drug_particles.drift_velocity")) w.drift = to_vec<D>(*v);
   const double force = r.quantity("drug_particles.force_per_particle");
   if (force != 0.0) {
@@ -174,6 +205,11 @@ Walk<D> read_walk(const CaseReader& r) {
   }
   if (!(w.diffusivity > 0.0) && w.drift.norm() == 0.0)
     r.fail("drug_particles.diffusivity", "is 0 and nothing drifts the particles: they would not move");
+}
+
+// Times, the tolerance of the validation, and the step of the walk.
+template <int D>
+void read_times(const CaseReader& r, Walk<D>& w) {
   w.tolerance = r.quantity("validation.tolerance");
   w.end = r.quantity("time.end");
   w.interval = r.optional_quantity("output.interval").value_or(w.end / 20.0);
@@ -194,6 +230,22 @@ Walk<D> read_walk(const CaseReader& r) {
   if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.diffusivity));
   if (w.drift.norm() > 0.0) dt = std::min(dt, w.step_length / w.drift.norm());
   w.dt = w.probe / std::ceil(w.probe / dt * (1.0 - 1e-12));
+}
+
+}  // namespace walk_sections
+
+template <int D>
+Walk<D> read_walk(const CaseReader& r) {
+  using namespace walk_sections;
+  Walk<D> w;
+  read_box(r, w);
+  read_particles(r, w);
+  read_start(r, w);
+  read_matrix(r, w);
+  read_flow(r, w);
+  read_dose(r, w);
+  read_drift(r, w);
+  read_times(r, w);
   return w;
 }
 

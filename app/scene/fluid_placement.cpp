@@ -8,6 +8,7 @@
 
 #include "app/case/vectors.hpp"
 #include "app/scene/draft.hpp"
+#include "fluid/multi_index.hpp"
 
 namespace hemosph::app::scene {
 namespace {
@@ -24,20 +25,12 @@ void for_each_lattice_point(const CaseReader& r, const Geometry<D>& geo, double 
       r.fail("fluid.region", fmt::format("holds no lattice point along {} at spacing {:g} m", axis_name(a), dp));
   }
   std::array<long, D> k = k0;
-  for (bool more = true; more;) {
+  do {
     fluid::Vec<D> x;
     for (int a = 0; a < D; ++a)
       x[a] = geo.lattice_origin[a] + (static_cast<double>(k[static_cast<std::size_t>(a)]) + 0.5) * dp;
     f(x);
-    more = false;
-    for (int a = 0; a < D; ++a) {
-      if (++k[static_cast<std::size_t>(a)] <= k1[static_cast<std::size_t>(a)]) {
-        more = true;
-        break;
-      }
-      k[static_cast<std::size_t>(a)] = k0[static_cast<std::size_t>(a)];
-    }
-  }
+  } while (fluid::next_index(k, k0, k1));
 }
 
 }  // namespace

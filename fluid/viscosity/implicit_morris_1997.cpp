@@ -64,21 +64,34 @@ class RowAccumulator {
 
 }  // namespace
 
+// The source particle of a neighbour index (a periodic image's, or itself).
 template <int D>
-void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
-  std::visit([&](auto shape) { assemble_with<decltype(shape)>(p, cells, m, dt); }, m.kernel);
+std::size_t source_of(const ParticleSet<D>& p, std::uint32_t j) {
+  return j < p.n_real ? j : p.image_source[j - p.n_real];
 }
 
 template <int D>
-template <class Shape>
-void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
-  const Kernel<Shape, D> W(m.h);
-  const double eta2 = m.viscosity_eta2 * m.h * m.h;
+void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
   dt_ = dt;
   adami_ = m.wall_model == WallModel::adami_2012;
-  const std::size_t n_real = p.n_real;
-  auto source = [&](std::uint32_t j) -> std::size_t { return j < n_real ? j : p.image_source[j - n_real]; };
+  number_unknowns(p);
+  const int T = row_particle_.size() * 64 > kParallelParticleLoop ? thread_count() : 1;
+  std::visit(
+      [&](auto shape) {
+        using Shape = decltype(shape);
+        assemble_walls<Shape>(p, cells, m, T);
+        RowBuffers rows(static_cast<std::size_t>(T));
+        std::vector<int> row_count(row_particle_.size(), 0);
+        assemble_rows<Shape>(p, cells, m, dt, T, rows, row_count);
+        set_matrix(rows, row_count, T);
+      },
+      m.kernel);
+}
 
+// One unknown (row) per real fluid particle, one wall slot per real boundary particle.
+template <int D>
+void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
+  const std::size_t n_real = p.n_real;
   row_of_.assign(n_real, -1);
   wall_of_.assign(n_real, -1);
   row_particle_.clear();
@@ -92,9 +105,14 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
       wall_particle_.push_back(static_cast<std::uint32_t>(i));
     }
   }
-  const std::size_t n_rows = row_particle_.size(), n_walls = wall_particle_.size();
-  const int T = n_rows * 64 > kParallelParticleLoop ? thread_count() : 1;
+}
 
+template <int D>
+template <class Shape>
+void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, int T) {
+  const Kernel<Shape, D> W(m.h);
+  const double eta2 = m.viscosity_eta2 * m.h * m.h;
+  const std::size_t n_walls = wall_particle_.size();
   // Pass 1, walls: the fluid each sees, with the Adami weights c_wf of the no-slip extrapolation
   // and the coefficients g_wf = m_f k_wf (times beta on dynamic walls) of the reaction.
   std::vector<std::vector<WallEntry>> wall_buf(static_cast<std::size_t>(T));
@@ -121,7 +139,7 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
           g *= morris_noslip_beta(d_fluid, p.wall_distance[w], m.noslip_beta_max);
         }
         sum_w += wf;
-        buf.push_back({row_of_[source(f)], wf, g});
+        buf.push_back({row_of_[source_of(p, f)], wf, g});
       });
       for (std::size_t q = first; q < buf.size(); ++q) buf[q].c = sum_w > 0.0 ? buf[q].c / sum_w : 0.0;
       wall_count[k] = static_cast<std::int64_t>(buf.size() - first);
@@ -136,10 +154,16 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
       std::copy(wall_buf[static_cast<std::size_t>(t)].begin(), wall_buf[static_cast<std::size_t>(t)].end(),
                 wall_entries_.begin() + wall_start_[b]);
   }
+}
 
+template <int D>
+template <class Shape>
+void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+                                      int T, RowBuffers& row_buf, std::vector<int>& row_count) {
+  const Kernel<Shape, D> W(m.h);
+  const double eta2 = m.viscosity_eta2 * m.h * m.h;
+  const std::size_t n_rows = row_particle_.size();
   // Pass 2, fluid rows: A_ii = m_i (1 + dt sum_j k_ij), A_ij = -dt m_i k_ij, Adami fill-in.
-  std::vector<std::vector<std::pair<int, double>>> row_buf(static_cast<std::size_t>(T));
-  std::vector<int> row_count(n_rows, 0);
   wall_rhs_.setZero(static_cast<Eigen::Index>(n_rows), D);
 #pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
   for (int t = 0; t < T; ++t) {
@@ -160,11 +184,11 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
                                                          1.0 / (r2 + eta2));
         if (p.is_fluid(j)) {
           diag += k;
-          row.add(row_of_[source(j)], -k);
+          row.add(row_of_[source_of(p, j)], -k);
           return;
         }
         if (!adami_) {
-          const std::size_t w = source(j);
+          const std::size_t w = source_of(p, j);
           const double d_fluid = r.dot(p.wall_normal[j]) - p.wall_distance[j];
           const double kb = k * morris_noslip_beta(d_fluid, p.wall_distance[w], m.noslip_beta_max);
           diag += kb;
@@ -174,7 +198,7 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
         // Adami: -k (v_i - 2 v_w + sum_f c_wf v_f)
         diag += k;
         rhs += (2.0 * k) * p.velocity[j];
-        const auto slot = static_cast<std::size_t>(wall_of_[source(j)]);
+        const auto slot = static_cast<std::size_t>(wall_of_[source_of(p, j)]);
         for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
           const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
           row.add(we.row, k * we.c);
@@ -187,6 +211,12 @@ void ImplicitMorris<D>::assemble_with(const ParticleSet<D>& p, const CellList<D>
       for (int a = 0; a < D; ++a) wall_rhs_(static_cast<Eigen::Index>(q), a) = dt * m_i * rhs[a];
     }
   }
+}
+
+// The CSR matrix from the threads' row buffers (each thread's rows are contiguous).
+template <int D>
+void ImplicitMorris<D>::set_matrix(const RowBuffers& row_buf, const std::vector<int>& row_count, int T) {
+  const std::size_t n_rows = row_particle_.size();
   A_.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(n_rows));
   std::int64_t nnz = 0;
   for (int c : row_count) nnz += c;

@@ -22,6 +22,7 @@
 // Solver::advance; bodies take their share of the viscous force through wall_reaction().
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -67,8 +68,16 @@ class ImplicitMorris {
     double c;  // Adami weight c_wf
     double g;  // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
   };
+  using RowBuffers = std::vector<std::vector<std::pair<int, double>>>;  // per thread: (column, value) of its rows
+  void number_unknowns(const ParticleSet<D>& p);
+  // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
   template <class Shape>
-  void assemble_with(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+  void assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, int threads);
+  // Pass 2, fluid rows: each row's entries into the threads' buffers, and the walls' right-hand side.
+  template <class Shape>
+  void assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, int threads,
+                     RowBuffers& rows, std::vector<int>& row_count);
+  void set_matrix(const RowBuffers& rows, const std::vector<int>& row_count, int threads);
 
   Matrix A_;
   Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w
