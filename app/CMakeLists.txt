@@ -7,7 +7,7 @@ add_library(hemosph_app
   scene/run_settings.cpp scene/resolution.cpp scene/fluid_section.cpp scene/forcing.cpp scene/flow_scales.cpp
   scene/sound_speed.cpp scene/methods_section.cpp scene/rules.cpp scene/bodies_section.cpp scene/fluid_placement.cpp
   scene/solute_start.cpp observers/blow_up_checks.cpp observers/registry.cpp
-  output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp output/summary_file.cpp
+  output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp output/summary_file.cpp output/output_folder.cpp
   cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp porous/drug_walk.cpp
   validation/morris_1997.cpp validation/womersley.cpp validation/monitor.cpp validation/validation_types.cpp validation/time_compression.cpp
   validation/morris_1997_monitor.cpp validation/hydrostatic_monitor.cpp validation/womersley_monitor.cpp validation/stenosis_monitor.cpp

@@ -14,6 +14,7 @@
 #include "app/case/schema.hpp"
 #include "app/errors.hpp"
 #include "app/experiment.hpp"
+#include "app/output/output_folder.hpp"
 #include "app/validate.hpp"
 
 #ifndef HEMOSPH_SOURCE_DIR
@@ -33,7 +34,7 @@ struct Command {
   int threads = 0;
   std::string case_file, out_dir, restart;
   std::vector<std::string> sets, folders;
-  bool full = false;
+  bool full = false, overwrite = false;
 };
 
 void add_case_options(CLI::App* sub, Command& c) {
@@ -51,6 +52,10 @@ void define_cli(CLI::App& cli, Command& c) {
   c.run->add_option(
       "--restart", c.restart,
       "Continue from a checkpoint (DIR/checkpoint.h5 of this case's run; its folder is the default --out)");
+  c.run
+      ->add_flag("--overwrite", c.overwrite,
+                 "Replace the earlier run in the output folder (its output files are removed)")
+      ->excludes("--restart");
   c.check = cli.add_subcommand("check", "Validate a case and estimate its cost without running it");
   add_case_options(c.check, c);
   c.validate = cli.add_subcommand("validate", "Run the validation cases and print the table");
@@ -59,6 +64,7 @@ void define_cli(CLI::App& cli, Command& c) {
       "--cases", c.folders,
       "Folder of validation cases, repeatable (default: cases/validation, cases/cells, cases/porous)");
   c.validate->add_option("--out", c.out_dir, "Output folder (default: runs/validate)");
+  c.validate->add_flag("--overwrite", c.overwrite, "Replace the earlier validation in the output folder");
   c.validate->add_option("--threads", c.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   c.schema = cli.add_subcommand("schema", "Print the case-file reference (docs/cases.md)");
 }
@@ -79,6 +85,8 @@ ExitStatus run_case(const Command& c) {
   if (opt.out_dir.empty()) opt.out_dir = ".";
   opt.restart = c.restart;
   opt.handle_signals = true;
+  const FolderUse use = !c.restart.empty() ? FolderUse::resume : c.overwrite ? FolderUse::overwrite : FolderUse::fresh;
+  const OutputFolder folder(opt.out_dir, use, "case " + c.case_file);
   const RunOutcome o = experiment->run(opt);
   return o.exit_status();
 }
@@ -94,8 +102,10 @@ ExitStatus dispatch(const Command& c) {
     return ExitStatus::success;
   }
   if (*c.validate) {
-    const bool ok = validate_folder(c.folders.empty() ? default_validation_folders() : c.folders, c.full,
-                                    c.out_dir.empty() ? "runs/validate" : c.out_dir, std::cout);
+    const std::string out = c.out_dir.empty() ? "runs/validate" : c.out_dir;
+    const OutputFolder folder(out, c.overwrite ? FolderUse::overwrite : FolderUse::fresh, "validate");
+    const bool ok =
+        validate_folder(c.folders.empty() ? default_validation_folders() : c.folders, c.full, out, std::cout);
     return ok ? ExitStatus::success : ExitStatus::validation_failed;
   }
   return run_case(c);

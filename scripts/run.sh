@@ -9,12 +9,12 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 if [ $# -ge 1 ]; then
   out="${2:-runs/$(basename "$1" .yaml)}"
-  build/hemosph run "$1" --out "$out"
+  build/hemosph run "$1" --out "$out" --overwrite
   echo "Output is in $out/ (open snapshots.xdmf in ParaView; probes.csv, summary.json)."
   exit 0
 fi
 for a in 75 25; do
-  build/hemosph run "cases/vessels/stenosis_${a}_quick.yaml" --out "runs/stenosis_${a}_quick"
+  build/hemosph run "cases/vessels/stenosis_${a}_quick.yaml" --out "runs/stenosis_${a}_quick" --overwrite
 done
 /usr/bin/python3 tools/plot_stenosis.py runs/stenosis_25_quick runs/stenosis_75_quick -o runs/stenosis_quick.png
 cat <<MSG

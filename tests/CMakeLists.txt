@@ -29,6 +29,9 @@ set_tests_properties(exit_status_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_T
 add_test(NAME stop_and_restart_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/stop_and_restart_cli.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(stop_and_restart_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+add_test(NAME output_folder_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/output_folder_cli.sh $<TARGET_FILE:hemosph>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(output_folder_cli PROPERTIES LABELS app ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
 add_test(NAME kill_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_loop.sh $<TARGET_FILE:hemosph> ${PROJECT_SOURCE_DIR} 30)
 set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 1800)
 # The sanitizer build and a short libFuzzer run (builds build-fuzz/ with clang): ctest -L sanitize.
@@ -60,7 +63,7 @@ hemosph_test(test_validation validation
 
 # The full-resolution validation table: ctest -L full, or build/hemosph validate --full. Hours on
 # 2 cores (rbc_shear at 0.5 um alone is 7.2 h by `hemosph check`, rbc_capillary 78 min).
-add_test(NAME validate_full COMMAND hemosph validate --full --out ${CMAKE_BINARY_DIR}/validate_full
+add_test(NAME validate_full COMMAND hemosph validate --full --overwrite --out ${CMAKE_BINARY_DIR}/validate_full
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validate_full PROPERTIES LABELS full TIMEOUT 43200)
 

@@ -121,7 +121,7 @@ def self_convergence(table):
 
 def run(case, sets, out_dir, threads, hemosph):
     """Runs hemosph; returns (status, rows, CPU seconds, peak memory in MiB) of that child alone."""
-    cmd = [hemosph, "run", case, "--out", out_dir] + (["--threads", str(threads)] if threads else [])
+    cmd = [hemosph, "run", case, "--out", out_dir, "--overwrite"] + (["--threads", str(threads)] if threads else [])
     for s in sets + ["output.snapshots=false"]:
         cmd += ["--set", s]
     with open(os.devnull, "w") as null:

@@ -49,7 +49,7 @@ def exact_change(K):
 def run(hemosph, K, out_root):
     out = os.path.join(out_root, f"K{K:g}")
     period = 0.8 / K
-    cmd = [hemosph, "run", CASE, "--out", out,
+    cmd = [hemosph, "run", CASE, "--out", out, "--overwrite",
            "--set", f"body_force.time_compression={K:g}",
            "--set", "body_force.max_compressed_womersley=1",
            "--set", f"time.end={2.0 * period:.9g} s",

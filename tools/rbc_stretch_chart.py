@@ -33,7 +33,7 @@ def rows(path):
 
 def run(out, sets, reuse):
     if not (reuse and os.path.exists(os.path.join(out, "stretch.csv"))):
-        cmd = ["build/hemosph", "run", CASE, "--out", out, "--set", "stretch.release=false"]
+        cmd = ["build/hemosph", "run", CASE, "--out", out, "--overwrite", "--set", "stretch.release=false"]
         for s in sets:
             cmd += ["--set", s]
         # Exit status 1 is a failed validation row (a stiff modulus leaves the band): data here.

@@ -30,7 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def run(case, sets, out):
-    cmd = ["build/hemosph", "run", case, "--out", out]
+    cmd = ["build/hemosph", "run", case, "--out", out, "--overwrite"]
     for s in sets:
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True)
