@@ -433,10 +433,13 @@ void CaseReader::validate_value(const YAML::Node& node, const KeySpec& s, const 
     case ValueKind::axes: validate_axes(node, path); return;
     case ValueKind::overrides:
       if (!node.IsMap()) fail(path, "expected a map of key.path: value, got " + show(node));
-      for (auto it = node.begin(); it != node.end(); ++it)
-        if (!it->first.IsScalar() || !find_key_spec(it->first.Scalar()))
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const KeySpec* key = it->first.IsScalar() ? find_key_spec(it->first.Scalar()) : nullptr;
+        if (!key)
           fail(path,
                "unknown key '" + (it->first.IsScalar() ? it->first.Scalar() : std::string("?")) + "' in overrides");
+        validate_value(it->second, *key, path + "." + it->first.Scalar());  // as if it were set in place
+      }
       return;
   }
 }
