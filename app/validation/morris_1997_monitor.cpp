@@ -53,11 +53,16 @@ class StartupChannel final : public Monitor<D> {
   std::vector<double> sample_times() const override { return times_; }
 
   void sample(double t, Scene<D>& s) override {
-    const bool listed =
-        std::any_of(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
-    const bool at_end = std::abs(t - end_) < 1e-9 * end_;
-    if ((!listed && !at_end) || t == last_sampled_) return;
-    last_sampled_ = t;
+    // Each reference time and the end once: a probe or frame time within the match tolerance of one
+    // is the same sample (matching by exact time took both).
+    const auto it = std::find_if(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
+    taken_.resize(times_.size() + 1, false);  // the last entry: the end
+    const std::size_t k = static_cast<std::size_t>(it - times_.begin());
+    const bool listed = it != times_.end() && !taken_[k];
+    const bool at_end = std::abs(t - end_) < 1e-9 * end_ && !taken_.back();
+    if (!listed && !at_end) return;
+    if (listed) taken_[k] = true;
+    if (at_end) taken_.back() = true;
     const auto& p = s.solver->particles();
     std::vector<double> u, ue;
     for (std::size_t i = 0; i < p.n_real; ++i) {
@@ -105,7 +110,8 @@ class StartupChannel final : public Monitor<D> {
   }
   bool couette_;
   double y0_ = 0, L_ = 0, nu_ = 0, F_ = 0, V0_ = 0, tol_ = 0, transient_tol_ = 0, end_ = 0;
-  double last_sampled_ = -1.0, rho_ = 0, dp_ = 0, noise_tol_ = 1.0;
+  std::vector<bool> taken_;  // per reference time, and the end: sampled already
+  double rho_ = 0, dp_ = 0, noise_tol_ = 1.0;
   bool kernel_walls_ = true;
   std::vector<double> times_;
   std::vector<MetricRow> rows_;

@@ -71,9 +71,14 @@ class WomersleyMonitor final : public Monitor<D> {
   std::vector<double> sample_times() const override { return times_; }
 
   void sample(double t, Scene<D>& s) override {
+    // Each sample time once: a probe or frame time within the match tolerance of a sample time is
+    // the same sample (matching by time alone took both).
     const auto it = std::find_if(times_.begin(), times_.end(), [&](double x) { return std::abs(x - t) < 1e-9 * end_; });
-    if (it == times_.end() || std::abs(t - last_) < 1e-12 * end_) return;
-    last_ = t;
+    if (it == times_.end()) return;
+    const auto k = static_cast<std::size_t>(it - times_.begin());
+    taken_.resize(times_.size(), false);
+    if (taken_[k]) return;
+    taken_[k] = true;
     const auto& p = s.solver->particles();
     // Velocity scale U (centre line), flow-rate and wall-shear scales of the steady flow under A.
     const double A = force_amp_ * rho_, mu = nu_ * rho_;
@@ -169,7 +174,8 @@ class WomersleyMonitor final : public Monitor<D> {
   };
   womersley::Geometry geometry_{};
   double centre_ = 0.0, half_ = 0, nu_ = 0, rho_ = 0, force_amp_ = 0, force_mean_ = 0, phase_ = 0, period_ = 0;
-  double omega_ = 0, alpha_ = 0, length_ = 0, tol_ = 0, phase_tol_ = 0, end_ = 0, dp_ = 0, last_ = -1.0;
+  double omega_ = 0, alpha_ = 0, length_ = 0, tol_ = 0, phase_tol_ = 0, end_ = 0, dp_ = 0;
+  std::vector<bool> taken_;  // per sample time: sampled already
   double profile_error_ = 0.0, profile_ref_ = 0.0, wall_spread2_ = 0.0, noise_tol_ = 1.0;
   bool kernel_walls_ = true;
   cd centre_z_ = 0.0;

@@ -62,6 +62,17 @@ TEST(Morris1997, CouetteQuickCasePasses) {
   expect_all_rows_pass(run_validation_case(kCases + "couette_2d.yaml", false, out_dir()));
 }
 
+// Output times within the match tolerance (1e-9 of the end time) of the reference times
+// (3 x 0.0749999999 s beside 0.225 s): each reference time gives one row (before, two).
+// Issue 24 item 11.
+TEST(Morris1997, AnOutputTimeBesideAReferenceTimeIsOneRow) {
+  const auto r = run_validation_case(kCases + "couette_2d.yaml", false, out_dir(), {"output.interval=0.0749999999 s"});
+  expect_all_rows_pass(r);
+  std::size_t transient = 0;
+  for (const auto& row : r.rows) transient += row.metric.rfind("L2 velocity error at", 0) == 0;
+  EXPECT_EQ(transient, 6u);  // the reference's Couette times up to the end: 0.0225 ... 0.9 s
+}
+
 TEST(Morris1997, PoiseuilleConvergesAtSecondOrder) {
   // Error of the start-up profile at t = 0.225 s at L/10, L/20, L/40 (quintic kernel, h = dp).
   std::vector<double> errors;

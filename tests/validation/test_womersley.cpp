@@ -61,3 +61,10 @@ TEST(Womersley, QuasiSteadyLimit) {
 TEST(Womersley, ChannelAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_channel_2d", 8); }
 TEST(Womersley, ChannelAlpha05QuickCasePasses) { expect_quick_case_passes("womersley_channel_lowalpha_2d", 8); }
 TEST(Womersley, PipeAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_pipe_3d", 8); }
+
+// An output interval within the match tolerance (1e-9 of the end time) of the sample times (T/24):
+// each sample is taken once (before, frames and samples were both taken: 47 samples in the last
+// period instead of 24, and the case failed). Issue 24 item 11.
+TEST(Womersley, AnOutputTimeBesideASampleTimeIsOneSample) {
+  expect_quick_case_passes("womersley_channel_2d", 8, {"output.interval=0.0333333333 s"});
+}
