@@ -128,12 +128,13 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 
     cells.for_each_neighbour(a.x, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i) return;
+      const bool fj = p.is_fluid(j);
+      if (!a.fluid && !fj) return;  // wall-wall pairs carry nothing
+      if (set.filter.skip(p, i, j, a.fluid, fj)) return;
+      ++pairs_i;
       pair_terms::Pair<D> b;
       b.j = j;
-      b.fluid = p.is_fluid(j);
-      if (!a.fluid && !b.fluid) return;  // wall-wall pairs carry nothing
-      if (set.filter.skip(p, i, j, a.fluid, b.fluid)) return;
-      ++pairs_i;
+      b.fluid = fj;
       b.wall = a.fluid != b.fluid;
       b.kernel = set.filter.kernel(b.wall);
       b.r = r;

@@ -31,25 +31,26 @@ struct Self {
   double p_over_rho2 = 0.0, inv_rho = 0.0;
 };
 
-// One neighbour j of i (r = x_i - x_j, 0 < |r| < support).
+// One neighbour j of i (r = x_i - x_j, 0 < |r| < support). Every field is set by the loop before
+// the terms see it (no default values: the pair is built for every neighbour).
 template <int D>
 struct Pair {
-  std::uint32_t j = 0;
-  bool fluid = true;   // j is a fluid particle
-  bool wall = false;   // one of i, j is a boundary particle, the other fluid
-  bool kernel = true;  // the pair enters the kernel sums (fluid pairs, and wall pairs of kernel walls)
+  std::uint32_t j;
+  bool fluid;   // j is a fluid particle
+  bool wall;    // one of i, j is a boundary particle, the other fluid
+  bool kernel;  // the pair enters the kernel sums (fluid pairs, and wall pairs of kernel walls)
   Vec<D> r;
-  double r2 = 0.0, rr = 0.0;  // |r|^2, |r|
-  Vec<D> gradW;               // grad_i W_ij
-  double r_dot_gradW = 0.0;
-  double m_j = 0.0;
-  double inv_r2_eta2 = 0.0;  // 1 / (r^2 + 0.01 h^2), Eq. 3-10
-  Vec<D> vij;                // v_i - v_j
+  double r2, rr;  // |r|^2, |r|
+  Vec<D> gradW;   // grad_i W_ij
+  double r_dot_gradW;
+  double m_j;
+  double inv_r2_eta2;  // 1 / (r^2 + 0.01 h^2), Eq. 3-10
+  Vec<D> vij;          // v_i - v_j
   // The relative velocity continuity and artificial viscosity see: v_ij, but a wall particle's own
   // motion (position_rate) instead of its surface velocity (zero for a surface sliding in place).
   Vec<D> v_kin;
-  double v_dot_r = 0.0;  // v_kin . r
-  double mu_ij = 0.0;    // Eq. 3-10, also the time-step limit's Eq. 4-2
+  double v_dot_r;  // v_kin . r
+  double mu_ij;    // Eq. 3-10, also the time-step limit's Eq. 4-2
 };
 
 // Particle i's sums over its neighbours.
