@@ -136,7 +136,7 @@ CaseReader CaseReader::from_string(const std::string& yaml, const std::string& f
   return CaseReader(file, root, sets);
 }
 
-CaseReader::CaseReader(std::string file, YAML::Node root, const std::vector<std::string>& sets)
+CaseReader::CaseReader(std::string file, const YAML::Node& root, const std::vector<std::string>& sets)
     : file_(std::move(file)), root_(root) {
   if (!root_.IsDefined() || root_.IsNull()) throw CaseError(file_, "", "the case file is empty");
   if (!root_.IsMap()) throw CaseError(location(""), "", "expected a map of keys at the top level, got " + show(root_));

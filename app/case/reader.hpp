@@ -54,7 +54,7 @@ class CaseReader {
   std::string location(const std::string& path) const;
 
  private:
-  CaseReader(std::string file, YAML::Node root, const std::vector<std::string>& sets);
+  CaseReader(std::string file, const YAML::Node& root, const std::vector<std::string>& sets);
   void apply_set(const std::string& assignment);
   void validate();
   void validate_map(const YAML::Node& map, const std::string& prefix);

@@ -63,7 +63,7 @@ std::vector<Eigen::Vector3d> in_metres(const bodies::Positions& x) {
 }
 
 std::string resolve_file(const CaseReader& r, const std::string& key) {
-  const auto p = (std::filesystem::path(r.directory()) / r.text(key)).lexically_normal().string();
+  auto p = (std::filesystem::path(r.directory()) / r.text(key)).lexically_normal().string();
   if (!file_exists(p)) r.fail(key, "file not found: " + p);
   return p;
 }

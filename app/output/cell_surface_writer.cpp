@@ -11,7 +11,7 @@
 
 namespace hemosph::app {
 
-CellSurfaceWriter::CellSurfaceWriter(const std::string& directory, std::vector<std::array<int, 3>> triangles,
+CellSurfaceWriter::CellSurfaceWriter(const std::string& directory, const std::vector<std::array<int, 3>>& triangles,
                                      std::vector<int> cell_of_node, const std::string& stem)
     : h5_((std::filesystem::path(directory) / (stem + ".h5")).string()),
       xdmf_((std::filesystem::path(directory) / (stem + ".xdmf")).string()),

@@ -16,7 +16,7 @@ class CellSurfaceWriter {
  public:
   // triangles index the concatenated nodes of all cells; cell_of_node gives each node's cell.
   // Writes <stem>.h5 and <stem>.xdmf (a restarted run takes a new stem, so nothing is overwritten).
-  CellSurfaceWriter(const std::string& directory, std::vector<std::array<int, 3>> triangles,
+  CellSurfaceWriter(const std::string& directory, const std::vector<std::array<int, 3>>& triangles,
                     std::vector<int> cell_of_node, const std::string& stem = "cells");
   // positions in m, time in s.
   void write(double time, const std::vector<Eigen::Vector3d>& positions);

@@ -47,7 +47,7 @@ MembraneMesh geodesic_sphere(int f) {
     return static_cast<int>(m.vertices.size()) - 1;
   };
   for (const auto& fc : faces) {
-    const Eigen::Vector3d a = ico[fc[0]], b = ico[fc[1]], c = ico[fc[2]];
+    const Eigen::Vector3d &a = ico[fc[0]], &b = ico[fc[1]], &c = ico[fc[2]];
     auto point = [&](int i, int j) { return vertex(a + (b - a) * (double(i) / f) + (c - a) * (double(j) / f)); };
     for (int i = 0; i < f; ++i)
       for (int j = 0; i + j < f; ++j) {

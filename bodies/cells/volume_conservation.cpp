@@ -13,7 +13,7 @@ VolumeConservation::VolumeConservation(const MembraneMesh& rest, double modulus)
 double VolumeConservation::volume(const Positions& x) const {
   // Relative to the first node: the same value for any origin, better conditioned far from it.
   double v = 0.0;
-  const Eigen::Vector3d o = x.front();
+  const Eigen::Vector3d& o = x.front();
   for (const auto& t : triangles_) v += (x[t[0]] - o).dot((x[t[1]] - o).cross(x[t[2]] - o));
   return v / 6.0;
 }

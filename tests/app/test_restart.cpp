@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const auto d = fs::temp_directory_path() / "hemosph_test_restart" /
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
+  auto d = fs::temp_directory_path() / "hemosph_test_restart" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

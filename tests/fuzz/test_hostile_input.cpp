@@ -34,12 +34,13 @@ std::vector<std::string> seeds() {
   return out;
 }
 
+const std::string kNul(1, '\0');  // a NUL byte (the literal "\x00" would be an empty string)
 const std::vector<std::string> kTokens = {
     ":",     "[",     "]",    "{",         "}",      "- ",     "\n",      "\n  ",    "  ",
     "#",     "&a ",   "*a",   "!!binary ", "<<: ",   "'",      "\"",      ",",       "~",
     "nan",   "inf",   "-inf", "1e308",     "-1e308", "1e-320", "0",       "-1",      "99999999999999999999",
     "0x1F",  "true",  "null", " um",       " mm/s",  " m^2/s", " kg/m^3", " deg",    " %",
-    " mmHg", " Pa*s", " 1/0", "e",         "..",     "\t",     "\x00",    "\xff\xfe"};
+    " mmHg", " Pa*s", " 1/0", "e",         "..",     "\t",     kNul,      "\xff\xfe"};
 
 std::string mutate(const std::vector<std::string>& pool, std::mt19937_64& rng) {
   std::string s = pool[rng() % pool.size()];

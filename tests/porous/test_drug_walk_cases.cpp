@@ -13,10 +13,10 @@
 namespace {
 
 hemosph::app::ValidationResult quick(const std::string& path) {
-  const auto r = hemosph::app::run_validation_case(HEMOSPH_SOURCE_DIR "/" + path, false,
-                                                   (std::filesystem::temp_directory_path() / "hemosph_test_porous" /
-                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name())
-                                                       .string());
+  auto r = hemosph::app::run_validation_case(HEMOSPH_SOURCE_DIR "/" + path, false,
+                                             (std::filesystem::temp_directory_path() / "hemosph_test_porous" /
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name())
+                                                 .string());
   for (const auto& row : r.rows)
     std::printf("  %-66s %.4g (%s, tolerance %g)\n", row.metric.c_str(), row.value, row.reference.c_str(),
                 row.tolerance);
