@@ -150,8 +150,11 @@ def layout_changes(a, b):
 def diff(a, b, checkpoint_layout_changed=False):
     a, b = Path(a), Path(b)
     bad = []
-    files_a = {p.relative_to(a) for p in a.rglob("*") if p.is_file() and "logs" not in p.parts}
-    files_b = {p.relative_to(b) for p in b.rglob("*") if p.is_file() and "logs" not in p.parts}
+    def outputs(d):  # what a run wrote (not the logs, not the output folder's lock)
+        return {p.relative_to(d) for p in d.rglob("*") if p.is_file() and "logs" not in p.parts
+                and p.name != ".hemosph.lock"}
+
+    files_a, files_b = outputs(a), outputs(b)
     for missing in sorted(files_a ^ files_b):
         bad.append(f"only in one: {missing}")
     compared = 0
