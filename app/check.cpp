@@ -113,15 +113,17 @@ class CheckReport {
     for (std::size_t i = 0; i < S_.solver->particles().n_real; ++i)
       if (S_.solver->particles().is_fluid(i))
         nu_max = std::max(nu_max, S_.solver->particles().viscosity[i] / S_.solver->particles().density[i]);
-    L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f,
-                                 m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max);
+    const double nu_limit = m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max;
+    L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f, nu_limit, sc.velocity);
+    const bool isph = m_.integrator == fluid::IntegratorKind::isph;
     struct Row {
       const char* name;
       std::string formula;
       double value;
     };
     std::vector<Row> rows = {
-        {"acoustic", fmt::format("{:g} h / (c0 + U)", m_.cfl_acoustic), L_.acoustic},
+        isph ? Row{"acoustic", "none: incompressible (isph)", L_.acoustic}
+             : Row{"acoustic", fmt::format("{:g} h / (c0 + U)", m_.cfl_acoustic), L_.acoustic},
         {"force", fmt::format("{:g} sqrt(h / |f|), |f| = {:.3g} m/s^2", m_.cfl_force, f), L_.force},
         {"viscous",
          m_.implicit_viscosity ? fmt::format("implicit (explicit: {:g} h^2 / nu = {:.4g} s)", m_.cfl_viscous,
@@ -132,6 +134,9 @@ class CheckReport {
              : fmt::format("{:g} h^2 / nu", m_.cfl_viscous),
          L_.viscous},
     };
+    if (isph)
+      rows.push_back(
+          {"advection", fmt::format("{:g} h / U, U = {:.3g} m/s", m_.cfl_advection, sc.velocity), L_.advection});
     if (std::isfinite(L_.cap)) rows.push_back({"max_step", "time.max_step", L_.cap});
     const double coupling_limit = S_.coupling.max_step();
     if (std::isfinite(coupling_limit))
@@ -154,13 +159,30 @@ class CheckReport {
                        : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
                        : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
                                                 : ""));
+    // Creeping flow on the weakly compressible scheme: what the incompressible one would take.
+    const double Re = sc.kinematic_viscosity > 0.0 ? sc.velocity * sc.length / sc.kinematic_viscosity : 0.0;
+    if (!isph && Re > 0.0 && Re < 0.1) {
+      fluid::Model<D> inc = m_;
+      inc.integrator = fluid::IntegratorKind::isph;
+      inc.implicit_viscosity = m_.viscosity != fluid::ViscosityModel::artificial;
+      const auto Li = fluid::time_step_limits(inc, inc.c0, sc.velocity, f, nu_limit, sc.velocity);
+      const double dt_inc = std::min(Li.min(), coupling_limit);
+      if (dt_inc > 2.0 * dt)
+        warn(fmt::format(
+            "creeping flow (Re = {:.2g}) on the weakly compressible scheme: methods.integrator: isph with "
+            "methods.implicit_viscosity: true would step {:.4g} s ({} limit) instead of {:.4g} s, {:.0f}x "
+            "fewer steps, each with a pressure solve (docs/isph.md)",
+            Re, dt_inc, coupling_limit < Li.min() ? std::string("coupling") : Li.dominant(), dt, dt_inc / dt));
+    }
     return dt;
   }
 
   void cost(double dt, double per_step) {
     const double steps = std::ceil(S_.run.end_time / dt);
     const double evals = m_.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
-    o_ << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluations per step)\n", S_.run.end_time, steps, evals);
+    o_ << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluation{} per step{})\n", S_.run.end_time, steps, evals,
+                      evals > 1 ? "s" : "",
+                      m_.integrator == fluid::IntegratorKind::isph ? " and one pressure Poisson solve" : "");
     o_ << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
                       human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps_);
     if (m_.body_force.periodic()) {

@@ -204,7 +204,18 @@ double RunLoop<D>::next_step_limit(std::string& dominant) {
   const double coupling_limit = s_.coupling.max_step();
   const double limit = std::min(lim.min(), coupling_limit);
   dominant = coupling_limit < lim.min() ? std::string("coupling") : lim.dominant();
-  if (first_limit_ == 0.0) first_limit_ = limit;
+  if (first_limit_ == 0.0) {
+    first_limit_ = limit;
+    // Incompressible SPH has no sound: at rest its first limit is the flow's, possibly infinite.
+    // The reference is then what the case's own velocity scale allows (as hemosph check prints it).
+    const auto& m = solver_.model();
+    if (m.integrator == fluid::IntegratorKind::isph) {
+      const auto& sc = s_.scales;
+      const auto ref = fluid::time_step_limits(m, m.c0, sc.velocity, m.gravity.norm() + m.body_force.peak_magnitude(),
+                                               sc.kinematic_viscosity, sc.velocity);
+      first_limit_ = std::min({limit, ref.min(), coupling_limit});
+    }
+  }
   if (limit < s_.run.dt_floor * first_limit_)
     throw fluid::SimulationError(
         fmt::format(
@@ -286,9 +297,12 @@ void RunLoop<D>::progress(bool final_line) {
           ? fmt::format("  {} {} it/step", solver_.implicit_viscosity().symmetric() ? "CG" : "BiCGSTAB",
                         solver_.last_step_iterations())
           : "";
+  const std::string pressure = solver_.model().integrator == fluid::IntegratorKind::isph
+                                   ? fmt::format("  PPE {} it/step", solver_.last_pressure_solve().iterations)
+                                   : "";
   const std::string line = fmt::format(
-      "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({}){}  {:.3g} particle-steps/s  ETA {}",
-      s_.run.name, t, T, 100.0 * t / T, solver_.step_count(), step_.dt, step_.limit, krylov, rate, hms(eta));
+      "[{}] t = {:.5g} s / {:.5g} s ({:5.1f}%)  step {}  dt {:.3e} s ({}){}{}  {:.3g} particle-steps/s  ETA {}",
+      s_.run.name, t, T, 100.0 * t / T, solver_.step_count(), step_.dt, step_.limit, krylov, pressure, rate, hms(eta));
   log_ << (tty ? "\r" + line + "   " : line) << (final_line || !tty ? "\n" : "") << std::flush;
 }
 
@@ -360,13 +374,27 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   j["stage_seconds"] = {{"neighbours", st.neighbours},
                         {"rates", st.rates},
                         {"integrate", st.integrate},
-                        {"implicit_viscosity", st.implicit}};
+                        {"implicit_viscosity", st.implicit},
+                        {"pressure", st.pressure}};
   if (solver_.model().implicit_viscosity)
     j["implicit_viscosity"] = {
         {"solver", solver_.implicit_viscosity().symmetric() ? "conjugate gradient" : "BiCGSTAB"},
         {"tolerance", solver_.model().implicit_tolerance},
         {"iterations_total", solver_.total_iterations()},
         {"iterations_per_step", out.steps > 0 ? static_cast<double>(solver_.total_iterations()) / out.steps : 0.0}};
+  if (solver_.model().integrator == fluid::IntegratorKind::isph) {
+    const auto& ps = solver_.last_pressure_solve();
+    j["pressure_solve"] = {
+        {"equation", "pressure Poisson (Cummins & Rudman 1999, Shao & Lo 2003 Laplacian), Adami wall pressure"},
+        {"solver", "BiCGSTAB, Jacobi preconditioner"},
+        {"tolerance", solver_.model().pressure_tolerance},
+        {"iterations_total", solver_.total_pressure_iterations()},
+        {"iterations_per_step",
+         out.steps > 0 ? static_cast<double>(solver_.total_pressure_iterations()) / out.steps : 0.0},
+        {"density_error_max_at_end", ps.density_error_max},
+        {"density_error_mean_at_end", ps.density_error_mean},
+        {"divergence_dt_max_at_end", ps.divergence_dt}};
+  }
   for (const auto& o : observers_)
     if (auto part = o->summary()) j[o->name()] = *part;
   if (s_.monitor)

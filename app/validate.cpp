@@ -63,13 +63,15 @@ ValidationResult run_validation_case(const std::string& case_file, bool full, co
     }
     // Row by row against the baseline: this error / the baseline's, where both measure the same
     // thing. A tenth of the row's tolerance is the floor of the denominator: errors far below the
-    // target are round-off and lattice noise, not a ratio worth holding a method to.
+    // target are round-off and lattice noise, not a ratio worth holding a method to. Rows match by
+    // their name up to its parenthesis, which may quote the run's own values.
+    auto key = [](const std::string& metric) { return metric.substr(0, metric.find(" (")); };
     const double ratio = reader.quantity("validation.baseline_ratio");
     std::vector<MetricRow> compared;
     for (const auto& row : result.rows) {
       compared.push_back(row);
       for (const auto& base : baseline->rows) {
-        if (base.metric != row.metric || !(row.tolerance > 0.0)) continue;
+        if (key(base.metric) != key(row.metric) || !(row.tolerance > 0.0)) continue;
         const double denominator = std::max(std::abs(base.value), 0.1 * row.tolerance);
         MetricRow r;
         r.metric = row.metric + " / baseline";

@@ -34,6 +34,7 @@ class FieldBase {
   const std::string& name() const { return name_; }
   const std::string& unit() const { return unit_; }
   bool has(FieldFlag f) const { return (flags_ & f) != 0; }
+  void add_flag(FieldFlag f) { flags_ |= f; }  // e.g. the pressure is state under incompressible SPH
   bool active() const { return active_; }
   void set_active(bool a) { active_ = a; }
 

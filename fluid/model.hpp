@@ -20,7 +20,7 @@ namespace hemosph::fluid {
 enum class ViscosityModel { artificial, morris_1997, laminar_sps, monaghan_2005 };
 enum class DensityModel { continuity, summation };
 enum class DensityDiffusion { none, molteni_colagrossi_2009, fourtakas_2019 };
-enum class IntegratorKind { symplectic, verlet };
+enum class IntegratorKind { symplectic, verlet, isph };
 enum class WallModel { dynamic, adami_2012, lennard_jones, monaghan_repulsive };
 
 // Walls whose particles are in the kernel sums (continuity, pressure, viscosity, the density
@@ -65,9 +65,12 @@ inline constexpr std::array<NamedChoice<WallModel>, 4> kWallModels{{
     {WallModel::monaghan_repulsive, "monaghan_repulsive",
      "repulsive function of the first wall layer, Eq. 4-19..4-21 (Monaghan & Kos 1999)"},
 }};
-inline constexpr std::array<NamedChoice<IntegratorKind>, 2> kIntegrators{{
+inline constexpr std::array<NamedChoice<IntegratorKind>, 3> kIntegrators{{
     {IntegratorKind::symplectic, "symplectic", "symplectic predictor-corrector, Eq. 4-7/4-8"},
     {IntegratorKind::verlet, "verlet", "Verlet with a periodic Euler step, Eq. 4-6"},
+    {IntegratorKind::isph, "isph",
+     "incompressible SPH by projection (Cummins & Rudman 1999, Shao & Lo 2003): a pressure Poisson equation per "
+     "step, no sound speed and no acoustic step limit"},
 }};
 
 template <class Table>
@@ -174,6 +177,11 @@ struct Model {
   bool implicit_viscosity = false;
   double implicit_tolerance = 1e-8;
   int implicit_max_iterations = 2000;
+  // Incompressible SPH (IntegratorKind::isph, pressure/ppe_cummins_rudman_1999.hpp): the pressure
+  // solve's relative residual and iteration cap, and the advection limit dt <= cfl_advection h / |v|max.
+  double pressure_tolerance = 1e-6;
+  int pressure_max_iterations = 2000;
+  double cfl_advection = 0.25;
 
   DensityModel density = DensityModel::continuity;
   DensityDiffusion diffusion = DensityDiffusion::none;

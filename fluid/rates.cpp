@@ -107,9 +107,9 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
   const bool parallel = parallel_pairs(p, model);
 
-  double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0;
+  double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0, max_v = 0.0;
   std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c) reduction(+ : pairs) if (parallel)
+#pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c, max_v) reduction(+ : pairs) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     pair_terms::Self<D> a;
     a.i = static_cast<std::size_t>(ii);
@@ -160,13 +160,14 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       max_acc = std::max(max_acc, s.acc.norm());
       max_mu = std::max(max_mu, s.mu_max);
       max_nu = std::max(max_nu, a.mu / a.rho);
+      max_v = std::max(max_v, a.v.norm());
       max_c = std::max(max_c, eos_sound_speed(model.eos, a.rho));
       p.position_rate[i] = a.v + s.xsph;
     }  // a wall's position_rate is its body's: the owner sets it
     p.acceleration[i] = s.acc;
     std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
   }
-  return RatesStats{max_acc, max_mu, max_c, max_nu, pairs};
+  return RatesStats{max_acc, max_mu, max_c, max_nu, max_v, pairs};
 }
 
 template <class Set, class Shape, int D>

@@ -17,6 +17,7 @@ struct RatesStats {
   double max_mu = 0.0;                  // max |h v_ij . r_ij / (r^2 + eta^2)| (Eq. 4-2)
   double max_sound_speed = 0.0;
   double max_kinematic_viscosity = 0.0;
+  double max_fluid_speed = 0.0;  // |v|, fluid only (the advection limit of incompressible SPH)
   std::uint64_t pairs = 0;  // interacting pairs (r < support), counted once per ordered pair
 };
 

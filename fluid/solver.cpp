@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fluid/integrators/projection.hpp"
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
 #include "fluid/neighbours/periodic_images.hpp"
@@ -40,8 +41,18 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
       (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps || m_.wall_model == WallModel::adami_2012))
     throw std::invalid_argument(
         "compartments (cytoplasm) work with the explicit pair terms and dynamic or repulsive walls only");
-  if (m_.implicit_viscosity && m_.integrator != IntegratorKind::symplectic)
-    throw std::invalid_argument("implicit viscosity needs the symplectic integrator");
+  if (m_.implicit_viscosity && m_.integrator == IntegratorKind::verlet)
+    throw std::invalid_argument("implicit viscosity needs the symplectic or the isph integrator");
+  if (m_.integrator == IntegratorKind::isph) {
+    if (m_.wall_model != WallModel::dynamic)
+      throw std::invalid_argument("isph takes dynamic boundary particles (it imposes the Adami pressure itself)");
+    if (m_.density != DensityModel::continuity || m_.diffusion != DensityDiffusion::none)
+      throw std::invalid_argument("isph holds the density at rho0: no density model or density diffusion applies");
+    if (m_.compartments) throw std::invalid_argument("isph does not take compartments (cytoplasm) yet");
+    if (m_.track_boundary_force)
+      throw std::invalid_argument("isph does not couple cells or free bodies yet (their ledger lacks the projection)");
+    p_.pressure.add_flag(kCheckpoint);  // the incremental projection's state
+  }
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::monaghan_2005)
     throw std::invalid_argument("implicit viscosity takes the Morris operator, not the central form of monaghan_2005");
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::artificial)
@@ -73,6 +84,14 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
   cells_.configure(grid_.lo, grid_.hi, radius);
   if (m_.implicit_viscosity && !grid)
     for (std::size_t i = 0; i < p_.n_real; ++i) p_.viscous_acceleration[i] = Vec<D>::Zero();
+  if (m_.integrator == IntegratorKind::isph && !grid) {
+    // Incompressible: the density is rho0; the pressure starts from what the placement's density
+    // says (hydrostatic where the scene set it), which the first projection corrects.
+    for (std::size_t i = 0; i < p_.n_real; ++i) {
+      p_.pressure[i] = eos_pressure(m_.eos, p_.density[i]);
+      p_.density[i] = m_.rho0;
+    }
+  }
   fresh_ = false;
   evaluate(t_);
 }
@@ -118,7 +137,7 @@ void Solver<D>::update_neighbours() {
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t i = 0; i < n; ++i) d_.wrap(p_.position[static_cast<std::size_t>(i)]);
   check_state();
-  if (m_.density == DensityModel::continuity) {
+  if (m_.density == DensityModel::continuity && m_.integrator != IntegratorKind::isph) {
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
     for (std::int64_t i = 0; i < n; ++i)
       p_.pressure[static_cast<std::size_t>(i)] = eos_pressure(m_.eos, p_.density[static_cast<std::size_t>(i)]);
@@ -156,12 +175,66 @@ int Solver<D>::implicit_solve(double dt) {
   seconds_.implicit += seconds_since(t0);
   if (!s.converged) {
     std::ostringstream msg;
-    msg << "implicit viscosity solve (half step of " << dt << " s) did not converge in " << m_.implicit_max_iterations
+    msg << "implicit viscosity solve (step of " << dt << " s) did not converge in " << m_.implicit_max_iterations
         << " iterations: residual " << s.residual << " > tolerance " << m_.implicit_tolerance
         << " (likely cause: a state already blowing up, or a tolerance below round-off)";
     throw SimulationError(msg.str(), t_, step_);
   }
   return s.iterations;
+}
+
+// One incompressible step (integrators/projection.hpp): v* from the rates at x^n (the pressure p^n
+// included), the implicit viscosity by Crank-Nicolson, the pressure increment's projection on the
+// same neighbours, then the positions. One neighbour search and one pair loop per step.
+template <int D>
+void Solver<D>::isph_step(double dt) {
+  auto t0 = Clock::now();
+  std::vector<Vec<D>> visc_old;  // implicit viscosity: L v^n per fluid row
+  std::vector<Vec<D>> wall_old;  // and the walls' viscous reaction at v^n
+  if (m_.implicit_viscosity) {
+    implicit_.assemble(p_, cells_, m_, 0.5 * dt);
+    visc_old = implicit_.acceleration(p_);
+    implicit_.wall_reaction(p_);
+    wall_old.resize(p_.n_real);
+    for (std::size_t i = 0; i < p_.n_real; ++i)
+      if (!p_.is_fluid(i)) wall_old[i] = p_.viscous_acceleration[i];
+    seconds_.implicit += seconds_since(t0);
+  }
+  t0 = Clock::now();
+  integrators::projection_predict(p_, dt);
+  seconds_.integrate += seconds_since(t0);
+  if (m_.implicit_viscosity) {
+    // Crank-Nicolson: (M + dt/2 L) v** = M (v* + dt/2 L v^n) + walls; fluid and walls then report the
+    // mean of the old and the new viscous acceleration, the one the step applied.
+    const auto& rows = implicit_.rows();
+    for (std::size_t q = 0; q < rows.size(); ++q) p_.velocity[rows[q]] += (0.5 * dt) * visc_old[q];
+    last_iterations_ = implicit_solve(0.5 * dt);
+    total_iterations_ += static_cast<std::uint64_t>(last_iterations_);
+    t0 = Clock::now();
+    implicit_.wall_reaction(p_);
+    for (std::size_t q = 0; q < rows.size(); ++q)
+      p_.viscous_acceleration[rows[q]] = 0.5 * (p_.viscous_acceleration[rows[q]] + visc_old[q]);
+    for (std::size_t i = 0; i < p_.n_real; ++i)
+      if (!p_.is_fluid(i)) p_.viscous_acceleration[i] = 0.5 * (p_.viscous_acceleration[i] + wall_old[i]);
+    seconds_.implicit += seconds_since(t0);
+  }
+  t0 = Clock::now();
+  ppe_.assemble(p_, cells_, m_, dt, t_);
+  last_pressure_ = ppe_.solve(m_.pressure_tolerance, m_.pressure_max_iterations);
+  if (!last_pressure_.converged) {
+    seconds_.pressure += seconds_since(t0);
+    std::ostringstream msg;
+    msg << "pressure Poisson solve (step of " << dt << " s) did not converge in " << m_.pressure_max_iterations
+        << " iterations: residual " << last_pressure_.residual << " > tolerance " << m_.pressure_tolerance
+        << " (likely cause: a state already blowing up, particles clumped, or a tolerance below round-off)";
+    throw SimulationError(msg.str(), t_, step_);
+  }
+  total_pressure_iterations_ += static_cast<std::uint64_t>(last_pressure_.iterations);
+  ppe_.project(p_, cells_, m_, dt);
+  seconds_.pressure += seconds_since(t0);
+  t0 = Clock::now();
+  integrators::projection_correct(p_, m_, dt, m_.implicit_viscosity);
+  seconds_.integrate += seconds_since(t0);
 }
 
 template <int D>
@@ -179,14 +252,16 @@ template <int D>
 TimeStepLimits Solver<D>::limits() {
   const RatesStats& s = current_rates();
   return time_step_limits(m_, std::max(s.max_sound_speed, m_.c0), s.max_mu, s.max_fluid_acceleration,
-                          s.max_kinematic_viscosity);
+                          s.max_kinematic_viscosity, s.max_fluid_speed);
 }
 
 template <int D>
 double Solver<D>::advance(double dt_max) {
   const double dt = std::min(limits().min(), dt_max);
   if (!(dt > 0.0)) throw SimulationError("time step collapsed to " + std::to_string(dt) + " s", t_, step_);
-  if (m_.integrator == IntegratorKind::symplectic && m_.implicit_viscosity) {
+  if (m_.integrator == IntegratorKind::isph) {
+    isph_step(dt);
+  } else if (m_.integrator == IntegratorKind::symplectic && m_.implicit_viscosity) {
     // Implicit midpoint (Crank-Nicolson) for the viscous term, with one operator L assembled on
     // the state at x^n: the predictor solves v' = v^n + dt/2 (a^n + L v') backward-Euler, and the
     // corrector takes v^{n+1} = v^n + dt (a' + L v') with that same L v' (viscous_acceleration).

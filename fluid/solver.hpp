@@ -12,6 +12,7 @@
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
 #include "fluid/particles.hpp"
+#include "fluid/pressure/ppe_cummins_rudman_1999.hpp"
 #include "fluid/rates.hpp"
 #include "fluid/time_step.hpp"
 #include "fluid/viscosity/implicit_morris_1997.hpp"
@@ -23,6 +24,7 @@ struct StageSeconds {
   double rates = 0.0;       // density/forces
   double integrate = 0.0;   // predictor/corrector updates
   double implicit = 0.0;    // implicit viscosity: assembly and Krylov solves
+  double pressure = 0.0;    // incompressible SPH: the pressure equation's assembly, solve and projection
 };
 
 template <int D>
@@ -75,6 +77,12 @@ class Solver {
   int last_step_iterations() const { return last_iterations_; }
   std::uint64_t total_iterations() const { return total_iterations_; }
   const viscosity::ImplicitMorris<D>& implicit_viscosity() const { return implicit_; }
+  // Incompressible SPH: the last pressure solve (iterations, residual, density and divergence
+  // errors of the state it was assembled on) and the iterations of all steps so far.
+  const pressure::PressureSolveStats& last_pressure_solve() const { return last_pressure_; }
+  const pressure::PressurePoisson<D>& pressure_equation() const { return ppe_; }
+  std::uint64_t total_pressure_iterations() const { return total_pressure_iterations_; }
+  void restore_pressure_iterations(std::uint64_t n) { total_pressure_iterations_ = n; }
 
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }
@@ -86,6 +94,7 @@ class Solver {
   void check_state() const;
   bool verlet_euler_step() const;  // is the next Verlet step one of the periodic Euler steps
   int implicit_solve(double dt);   // with the operator assembled on the last evaluation
+  void isph_step(double dt);
 
   Model<D> m_;
   Domain<D> d_;
@@ -99,6 +108,9 @@ class Solver {
   std::uint64_t pairs_total_ = 0, particle_steps_ = 0;
   StageSeconds seconds_;
   viscosity::ImplicitMorris<D> implicit_;
+  pressure::PressurePoisson<D> ppe_;
+  pressure::PressureSolveStats last_pressure_;
+  std::uint64_t total_pressure_iterations_ = 0;
   Grid grid_;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;

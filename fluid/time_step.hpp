@@ -8,6 +8,7 @@
 //   none with
 //                 implicit viscosity; half
 //                 that with Verlet, whose leapfrog step spans 2 dt)
+//   advection     dt_a  = cfl_advection h / |v|max   (incompressible SPH only, which has no acoustic limit)
 //   dt = min of the three (Eq. 4-4 with lambda_1 = 0.4, lambda_2 = 0.25 by default; the acoustic and
 //   viscous limits are halved for the Verlet scheme, see below).
 #pragma once
@@ -25,12 +26,17 @@ struct TimeStepLimits {
   double acoustic = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
   double viscous = std::numeric_limits<double>::infinity();
-  double cap = std::numeric_limits<double>::infinity();  // time.max_step
+  double advection = std::numeric_limits<double>::infinity();  // isph: cfl_advection h / |v|max
+  double cap = std::numeric_limits<double>::infinity();        // time.max_step
 
-  double min() const { return std::min({acoustic, force, viscous, cap}); }
+  double min() const { return std::min({acoustic, force, viscous, advection, cap}); }
   std::string dominant() const {
     const double m = min();
-    return m == acoustic ? "acoustic" : m == force ? "force" : m == viscous ? "viscous" : "max_step";
+    return m == acoustic    ? "acoustic"
+           : m == force     ? "force"
+           : m == viscous   ? "viscous"
+           : m == advection ? "advection"
+                            : "max_step";
   }
 };
 
@@ -56,10 +62,17 @@ inline double viscous_stiffness(ViscosityModel v, int dimension) {
 }
 
 template <int D>
-TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, double max_force, double nu_max) {
+TimeStepLimits time_step_limits(const Model<D>& m, double c_max, double max_mu, double max_force, double nu_max,
+                                double max_speed = 0.0) {
   TimeStepLimits L;
   const double alpha = m.viscosity == ViscosityModel::artificial ? m.artificial_alpha : 0.0;
-  L.acoustic = m.cfl_acoustic * m.h / (c_max * (1.0 + 0.6 * alpha) + max_mu);
+  // Incompressible SPH has no sound: its step is bounded by how far a particle moves, a fraction
+  // of h (Cummins & Rudman 1999; Lind et al. 2012 use 0.1-0.25), by the force and viscous limits.
+  if (m.integrator == IntegratorKind::isph) {
+    if (max_speed > 0.0) L.advection = m.cfl_advection * m.h / max_speed;
+  } else {
+    L.acoustic = m.cfl_acoustic * m.h / (c_max * (1.0 + 0.6 * alpha) + max_mu);
+  }
   // The two-step leapfrog of Verlet is stable for oscillations up to omega dt = 1, half the range
   // of the symplectic scheme (omega dt = 2): its acoustic step is halved (measured: the hydrostatic
   // column blew up with Verlet at lambda_1 = 0.3 and 0.4, ran at 0.2; symplectic ran at 0.6).

@@ -59,7 +59,7 @@ endif()
 
 hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp validation/test_womersley.cpp
-  validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp
+  validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp validation/test_isph.cpp
   validation/test_time_compression.cpp validation/test_cylinder_array.cpp
   validation/test_solute_diffusion.cpp validation/test_cell_rotation.cpp)
 

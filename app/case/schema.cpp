@@ -214,7 +214,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model. " + meanings_of(kViscosityModels) + "."), "morris_1997; monaghan_2005 with free obstacles"));
   s.push_back(non_negative(quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
   s.push_back(choice("methods.density", names_of(kDensityModels), "continuity", "Density evolution. " + meanings_of(kDensityModels) + "."));
-  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term. " + meanings_of(kDensityDiffusions) + "."));
+  s.push_back(choice("methods.density_diffusion", names_of(kDensityDiffusions), "fourtakas_2019", "Density diffusion term (none under methods.integrator: isph). " + meanings_of(kDensityDiffusions) + "."));
   s.push_back(range(quantity("methods.delta", dim::none, "", "0.1", "Density diffusion coefficient delta."), 0.0, 1.0));
   s.push_back(range(quantity("methods.xsph", dim::none, "", "0", "XSPH coefficient epsilon (Eq. 3-8)."), 0.0, 1.0));
   s.push_back(choice("methods.integrator", names_of(kIntegrators), "symplectic", "Time integrator. " + meanings_of(kIntegrators) + "."));
@@ -233,12 +233,15 @@ std::vector<KeySpec> build_schema() {
   s.push_back(simple("methods.implicit_viscosity", ValueKind::boolean, "false", "Take the laminar viscosity backward-Euler (Morris operator solved by CG, or BiCGSTAB with adami_2012 walls): no viscous step limit. Needs a laminar viscosity and the symplectic integrator."));
   s.push_back(range(quantity("methods.implicit_tolerance", dim::none, "", "1e-8", "Relative residual at which the implicit viscosity solve stops."), 1e-14, 1e-2));
   s.push_back(range(simple("methods.implicit_max_iterations", ValueKind::integer, "2000", "Krylov iterations allowed per solve; more stops the run with an error."), 1, 1000000));
+  s.push_back(range(quantity("methods.pressure_tolerance", dim::none, "", "1e-6", "methods.integrator: isph: relative residual at which the pressure Poisson solve (BiCGSTAB) stops."), 1e-14, 1e-2));
+  s.push_back(range(simple("methods.pressure_max_iterations", ValueKind::integer, "2000", "methods.integrator: isph: BiCGSTAB iterations allowed per pressure solve; more stops the run with an error."), 1, 1000000));
   s.push_back(simple("methods.boundary_density_floor", ValueKind::boolean, "true", "Keep wall-particle density >= rho0 (no suction into walls)."));
 
   s.push_back(section("time", "Time span and step control."));
   s.push_back(positive(quantity("time.end", dim::time, "s", "", "Simulated end time.")));
   s.push_back(range(quantity("time.cfl_acoustic", dim::none, "", "0.4", "lambda_1 of Eq. 4-4."), 1e-4, 1.0));
   s.push_back(range(quantity("time.cfl_force", dim::none, "", "0.25", "lambda_2 of Eq. 4-4."), 1e-4, 1.0));
+  s.push_back(range(quantity("time.cfl_advection", dim::none, "", "0.25", "methods.integrator: isph: dt <= cfl_advection h / |v|max (there is no acoustic limit)."), 1e-4, 1.0));
   s.push_back(range(quantity("time.cfl_viscous", dim::none, "", "0.125", "Factor of the viscous limit dt <= c h^2/nu."), 1e-4, 1.0));
   s.push_back(computed(positive(quantity("time.max_step", dim::time, "s", "", "Upper bound on the time step.")), "none: the stability limits alone"));
   s.push_back(non_negative(simple("time.max_steps", ValueKind::integer, "0", "Stop after this many steps (0: no limit).")));

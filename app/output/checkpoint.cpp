@@ -97,6 +97,8 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
     attr(root, "particle_steps", H5T_NATIVE_ULLONG, ps);
     attr(root, "pair_interactions", H5T_NATIVE_ULLONG, pairs);
     attr(root, "krylov_iterations", H5T_NATIVE_ULLONG, its);
+    const unsigned long long pressure_its = solver.total_pressure_iterations();
+    attr(root, "pressure_iterations", H5T_NATIVE_ULLONG, pressure_its);
     attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
     const long long k_out = loop.k_out, k_probe = loop.k_probe;
     const unsigned long long next_extra = loop.next_extra;
@@ -282,6 +284,9 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
                        read_attr<unsigned long long>(root, "pair_interactions", H5T_NATIVE_ULLONG, file),
                        read_attr<unsigned long long>(root, "krylov_iterations", H5T_NATIVE_ULLONG, file));
   solver.set_forcing_scale(read_attr<double>(root, "forcing_scale", H5T_NATIVE_DOUBLE, file));
+  if (solver.model().integrator == fluid::IntegratorKind::isph)
+    solver.restore_pressure_iterations(
+        read_attr<unsigned long long>(root, "pressure_iterations", H5T_NATIVE_ULLONG, file));
   LoopState L;
   L.k_out = read_attr<long long>(root, "k_out", H5T_NATIVE_LLONG, file);
   L.k_probe = read_attr<long long>(root, "k_probe", H5T_NATIVE_LLONG, file);

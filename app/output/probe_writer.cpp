@@ -32,6 +32,8 @@ ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene, std:
   for (int a = 0; a < D; ++a) out_ << ",momentum_" << ax[a] << "_kg_m_s" << per_depth;
   out_ << ",max_speed_m_s,density_min_kg_m3,density_max_kg_m3";
   if (scene.solver->model().implicit_viscosity) out_ << ",krylov_iterations";
+  if (scene.solver->model().integrator == fluid::IntegratorKind::isph)
+    out_ << ",pressure_iterations,density_error_max,density_error_mean,divergence_dt_max";
   for (const auto& b : scene.coupling.bodies())
     for (int a = 0; a < D; ++a) out_ << ",force_" << b->name() << "_" << ax[a] << "_N" << per_depth;
   // Free rigid bodies: centre, velocity, angular velocity, torque; then the ledger.
@@ -75,6 +77,11 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
   for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", mom[a]);
   out_ << fmt::format(",{:.9g},{:.9g},{:.9g}", std::sqrt(vmax), rmin, rmax);
   if (scene.solver->model().implicit_viscosity) out_ << "," << scene.solver->last_step_iterations();
+  if (scene.solver->model().integrator == fluid::IntegratorKind::isph) {
+    const auto& ps = scene.solver->last_pressure_solve();
+    out_ << fmt::format(",{},{:.6g},{:.6g},{:.6g}", ps.iterations, ps.density_error_max, ps.density_error_mean,
+                        ps.divergence_dt);
+  }
   for (const auto& b : scene.coupling.bodies())
     for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", b->force()[a]);
   for (const auto& b : scene.coupling.bodies())

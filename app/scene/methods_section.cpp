@@ -17,12 +17,24 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.xsph_epsilon = r.quantity("methods.xsph");
   m.integrator = *fluid::choice_by_name(fluid::kIntegrators, r.choice("methods.integrator"));
   m.verlet_reset_steps = static_cast<int>(r.integer("methods.verlet_reset_steps"));
+  if (m.integrator == fluid::IntegratorKind::isph) {
+    // Incompressible SPH holds the density at rho0: the density keys have nothing to act on.
+    for (const char* key : {"methods.density", "methods.density_diffusion", "methods.delta"})
+      if (r.has(key))
+        r.fail(key,
+               "does not apply with methods.integrator: isph (the density is held at rho0 by the pressure "
+               "projection; remove the key)");
+    m.density = fluid::DensityModel::continuity;
+    m.diffusion = fluid::DensityDiffusion::none;
+  }
   m.noslip_beta_max = r.quantity("methods.noslip_beta_max");
   m.viscosity_eta2 = r.quantity("methods.viscosity_eta2");
   m.clamp_boundary_density = r.boolean("methods.boundary_density_floor");
   m.implicit_viscosity = r.boolean("methods.implicit_viscosity");
   m.implicit_tolerance = r.quantity("methods.implicit_tolerance");
   m.implicit_max_iterations = static_cast<int>(r.integer("methods.implicit_max_iterations"));
+  m.pressure_tolerance = r.quantity("methods.pressure_tolerance");
+  m.pressure_max_iterations = static_cast<int>(r.integer("methods.pressure_max_iterations"));
   m.wall_model = *fluid::choice_by_name(fluid::kWallModels, r.choice("methods.wall_model"));
   m.shifting = r.choice("methods.shifting") == "lind_2012";
   m.shifting_A = r.quantity("methods.shifting_coefficient");
@@ -44,6 +56,7 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.lj_range = r.optional_quantity("methods.lj_range").value_or(m.dp);
   m.cfl_acoustic = r.quantity("time.cfl_acoustic");
   m.cfl_force = r.quantity("time.cfl_force");
+  m.cfl_advection = r.quantity("time.cfl_advection");
   m.cfl_viscous = r.quantity("time.cfl_viscous");
   if (auto cap = r.optional_quantity("time.max_step")) m.max_step = *cap;
   // Free bodies and cells take their force from the explicit pair terms (the coupling ledger).

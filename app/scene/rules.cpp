@@ -27,9 +27,9 @@ void implicit_viscosity_needs(const CaseReader& r, const Draft<D>& d) {
   if (m.implicit_viscosity && m.viscosity == fluid::ViscosityModel::artificial)
     r.fail("methods.implicit_viscosity",
            "needs a laminar viscosity (methods.viscosity: morris_1997 or laminar_sps), not artificial");
-  if (m.implicit_viscosity && m.integrator != fluid::IntegratorKind::symplectic)
+  if (m.implicit_viscosity && m.integrator == fluid::IntegratorKind::verlet)
     r.fail("methods.implicit_viscosity",
-           "needs methods.integrator: symplectic (the Verlet scheme lags its viscous term)");
+           "needs methods.integrator: symplectic or isph (the Verlet scheme lags its viscous term)");
 }
 
 template <int D>
@@ -93,12 +93,35 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
            "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
 }
 
+// Incompressible SPH (docs/isph.md): closed or periodic domains of fluid, walls and fixed or
+// prescribed obstacles; cells and free bodies wait for the inertia-free coupling (issue 20).
+template <int D>
+void isph_scope(const CaseReader& r, const Draft<D>& d) {
+  const auto& m = d.model;
+  if (m.integrator != fluid::IntegratorKind::isph) return;
+  if (r.has("cells"))
+    r.fail("methods.integrator",
+           "isph does not couple red cells yet (their force ledger and the inertia-free "
+           "membrane coupling are the next part): use symplectic for cells");
+  if (m.track_boundary_force)
+    r.fail("methods.integrator", "isph does not move free obstacles yet: use symplectic, or motion: fixed");
+  if (m.wall_model != fluid::WallModel::dynamic)
+    r.fail("methods.wall_model",
+           "must be dynamic with methods.integrator: isph (the pressure solve imposes the "
+           "Adami wall pressure itself)");
+  if (m.compartments) r.fail("methods.integrator", "isph does not take compartments (cytoplasm) yet");
+}
+
 }  // namespace
 
 template <int D>
 void check_cross_section_rules(const CaseReader& r, const Draft<D>& d) {
-  constexpr std::array<Rule<D>, 5> rules{artificial_viscosity_needs_alpha<D>, implicit_viscosity_needs<D>,
-                                         wall_force_shape<D>, free_obstacles_fit<D>, cells_fit<D>};
+  constexpr std::array<Rule<D>, 6> rules{artificial_viscosity_needs_alpha<D>,
+                                         implicit_viscosity_needs<D>,
+                                         wall_force_shape<D>,
+                                         free_obstacles_fit<D>,
+                                         cells_fit<D>,
+                                         isph_scope<D>};
   for (const Rule<D> rule : rules) rule(r, d);
 }
 

@@ -1,16 +1,28 @@
 // SPDX-License-Identifier: MIT
 // Symmetric pressure gradient, dissertation Eq. 2-47:
 //   dv_i/dt = -sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij, over the kernel pairs.
+// Under incompressible SPH the difference form of its projection instead, exact for a constant
+// pressure (pressure/ppe_cummins_rudman_1999.hpp says why).
 #pragma once
+#include "fluid/model.hpp"
 #include "fluid/pair_terms/pair.hpp"
 
 namespace hemosph::fluid::pair_terms {
 
 template <int D>
 struct PressureGradient {
+  bool difference = false;  // incompressible SPH
+  explicit PressureGradient(const Model<D>& m) : difference(m.integrator == IntegratorKind::isph) {}
   template <class E>
   void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
-    if (b.kernel) s.acc -= (b.m_j * (a.p_over_rho2 + e.p_rho2[b.j])) * b.gradW;
+    if (!b.kernel) return;
+    if (!difference) {
+      s.acc -= (b.m_j * (a.p_over_rho2 + e.p_rho2[b.j])) * b.gradW;
+      return;
+    }
+    // Fluid i: -1/rho_i sum_j V_j (p_j - p_i) grad W; wall i: the reaction of what its fluid gets.
+    const double dp = e.p.pressure[b.j] - e.p.pressure[a.i];
+    s.acc -= (b.m_j * e.inv_rho[b.j] * a.inv_rho * (a.fluid ? dp : -dp)) * b.gradW;
   }
 };
 

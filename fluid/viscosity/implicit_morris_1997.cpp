@@ -9,60 +9,13 @@
 
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/parallel.hpp"
+#include "fluid/sparse_rows.hpp"
 #include "fluid/viscosity/morris_1997.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace hemosph::fluid::viscosity {
-namespace {
-
-int thread_count() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
-
-// Rows [begin, end) of chunk t of T over n rows.
-std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int T) {
-  const std::size_t per = (n + static_cast<std::size_t>(T) - 1) / static_cast<std::size_t>(T);
-  const std::size_t b = std::min(n, per * static_cast<std::size_t>(t));
-  return {b, std::min(n, b + per)};
-}
-
-// One matrix row being gathered: values accumulate in a dense array over the columns (a particle
-// and its periodic image, or the fluid reached through several Adami walls, add up), and the
-// touched columns are emitted in ascending order.
-class RowAccumulator {
- public:
-  explicit RowAccumulator(std::size_t columns) : value_(columns, 0.0), used_(columns, 0) {}
-  void add(int col, double v) {
-    const auto c = static_cast<std::size_t>(col);
-    if (!used_[c]) used_[c] = 1, cols_.push_back(col);
-    value_[c] += v;
-  }
-  template <class Out>
-  void emit(Out&& out) {
-    std::sort(cols_.begin(), cols_.end());
-    for (int col : cols_) {
-      const auto c = static_cast<std::size_t>(col);
-      out(col, value_[c]);
-      value_[c] = 0.0;
-      used_[c] = 0;
-    }
-    cols_.clear();
-  }
-
- private:
-  std::vector<double> value_;
-  std::vector<std::uint8_t> used_;
-  std::vector<int> cols_;
-};
-
-}  // namespace
+using sparse_rows::chunk;
+using sparse_rows::RowAccumulator;
+using sparse_rows::thread_count;
 
 // The source particle of a neighbour index (a periodic image's, or itself).
 template <int D>
@@ -83,7 +36,7 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cel
         RowBuffers rows(static_cast<std::size_t>(T));
         std::vector<int> row_count(row_particle_.size(), 0);
         assemble_rows<Shape>(p, cells, m, dt, T, rows, row_count);
-        set_matrix(rows, row_count, T);
+        sparse_rows::set_matrix(A_, rows, row_count, T);
       },
       m.kernel);
 }
@@ -91,20 +44,12 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cel
 // One unknown (row) per real fluid particle, one wall slot per real boundary particle.
 template <int D>
 void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
-  const std::size_t n_real = p.n_real;
-  row_of_.assign(n_real, -1);
-  wall_of_.assign(n_real, -1);
-  row_particle_.clear();
-  wall_particle_.clear();
-  for (std::size_t i = 0; i < n_real; ++i) {
-    if (p.is_fluid(i)) {
-      row_of_[i] = static_cast<int>(row_particle_.size());
-      row_particle_.push_back(static_cast<std::uint32_t>(i));
-    } else {
-      wall_of_[i] = static_cast<int>(wall_particle_.size());
-      wall_particle_.push_back(static_cast<std::uint32_t>(i));
-    }
-  }
+  sparse_rows::FluidAndWalls u;
+  u.number(p);
+  row_particle_ = std::move(u.row_particle);
+  wall_particle_ = std::move(u.wall_particle);
+  row_of_ = std::move(u.row_of);
+  wall_of_ = std::move(u.wall_of);
 }
 
 template <int D>
@@ -145,15 +90,7 @@ void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D
       wall_count[k] = static_cast<std::int64_t>(buf.size() - first);
     }
   }
-  wall_start_.assign(n_walls + 1, 0);
-  for (std::size_t k = 0; k < n_walls; ++k) wall_start_[k + 1] = wall_start_[k] + wall_count[k];
-  wall_entries_.resize(static_cast<std::size_t>(wall_start_[n_walls]));
-  for (int t = 0; t < T; ++t) {
-    const auto [b, e] = chunk(n_walls, t, T);
-    if (b < e)
-      std::copy(wall_buf[static_cast<std::size_t>(t)].begin(), wall_buf[static_cast<std::size_t>(t)].end(),
-                wall_entries_.begin() + wall_start_[b]);
-  }
+  sparse_rows::concatenate(wall_buf, wall_count, T, wall_start_, wall_entries_);
 }
 
 template <int D>
@@ -213,28 +150,6 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>
   }
 }
 
-// The CSR matrix from the threads' row buffers (each thread's rows are contiguous).
-template <int D>
-void ImplicitMorris<D>::set_matrix(const RowBuffers& row_buf, const std::vector<int>& row_count, int T) {
-  const std::size_t n_rows = row_particle_.size();
-  A_.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(n_rows));
-  std::int64_t nnz = 0;
-  for (int c : row_count) nnz += c;
-  A_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = A_.outerIndexPtr();
-  outer[0] = 0;
-  for (std::size_t q = 0; q < n_rows; ++q) outer[q + 1] = outer[q] + row_count[q];
-  for (int t = 0; t < T; ++t) {
-    const auto [b, e] = chunk(n_rows, t, T);
-    if (b >= e) continue;
-    const auto& buf = row_buf[static_cast<std::size_t>(t)];
-    for (std::size_t k = 0; k < buf.size(); ++k) {
-      A_.innerIndexPtr()[outer[b] + static_cast<int>(k)] = buf[k].first;
-      A_.valuePtr()[outer[b] + static_cast<int>(k)] = buf[k].second;
-    }
-  }
-}
-
 template <int D>
 ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations) {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
@@ -283,6 +198,20 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
     p.velocity[i] = v_new;
   }
   return stats;
+}
+
+template <int D>
+std::vector<Vec<D>> ImplicitMorris<D>::acceleration(const ParticleSet<D>& p) const {
+  const auto n = static_cast<Eigen::Index>(row_particle_.size());
+  Eigen::Matrix<double, Eigen::Dynamic, D> v(n, D);
+  for (Eigen::Index q = 0; q < n; ++q) v.row(q) = p.velocity[row_particle_[static_cast<std::size_t>(q)]].transpose();
+  const Eigen::Matrix<double, Eigen::Dynamic, D> Av = A_ * v;
+  std::vector<Vec<D>> a(static_cast<std::size_t>(n));
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const double m_i = p.mass[row_particle_[static_cast<std::size_t>(q)]];
+    a[static_cast<std::size_t>(q)] = -(Av.row(q) - m_i * v.row(q) - wall_rhs_.row(q)).transpose() / (dt_ * m_i);
+  }
+  return a;
 }
 
 template <int D>

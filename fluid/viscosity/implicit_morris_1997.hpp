@@ -30,6 +30,7 @@
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
 #include "fluid/particles.hpp"
+#include "fluid/sparse_rows.hpp"
 
 namespace hemosph::fluid::viscosity {
 
@@ -58,6 +59,10 @@ class ImplicitMorris {
   // the wall terms (momentum balance with the fluid to the solver's tolerance).
   void wall_reaction(ParticleSet<D>& p) const;
 
+  // The viscous acceleration of the assembled operator at the current fluid velocities,
+  // -(A v - M v - wall terms) / (dt m_i), per row: the explicit half of a Crank-Nicolson step.
+  std::vector<Vec<D>> acceleration(const ParticleSet<D>& p) const;
+
   const Matrix& matrix() const { return A_; }
   const std::vector<std::uint32_t>& rows() const { return row_particle_; }  // particle of each row
   bool symmetric() const { return !adami_; }
@@ -68,7 +73,7 @@ class ImplicitMorris {
     double c;  // Adami weight c_wf
     double g;  // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
   };
-  using RowBuffers = std::vector<std::vector<std::pair<int, double>>>;  // per thread: (column, value) of its rows
+  using RowBuffers = sparse_rows::RowBuffers;
   void number_unknowns(const ParticleSet<D>& p);
   // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
   template <class Shape>
@@ -77,7 +82,6 @@ class ImplicitMorris {
   template <class Shape>
   void assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, int threads,
                      RowBuffers& rows, std::vector<int>& row_count);
-  void set_matrix(const RowBuffers& rows, const std::vector<int>& row_count, int threads);
 
   Matrix A_;
   Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w

@@ -128,6 +128,16 @@ TEST(Restart, ImplicitViscosityContinuesBitForBit) {
                              4e-3);
 }
 
+TEST(Restart, IncompressibleContinuesBitForBit) {
+  // isph: the pressure is state (the incremental projection continues from it) and the checkpoint
+  // keeps it. The cavity at Re = 1 (lid 1 mm/s): isph is for creeping flow (docs/isph.md).
+  expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
+                             {"particles.spacing=40 um", "methods.integrator=isph", "methods.wall_model=dynamic",
+                              "methods.implicit_viscosity=true", "methods.shifting=lind_2012",
+                              "walls[3].velocity=[1 mm/s, 0]", "output.interval=1 ms", "output.probe_interval=0.25 ms"},
+                             4e-3);
+}
+
 TEST(Restart, StenosisContinuesBitForBit) {
   expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_quick.yaml",
                              {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);

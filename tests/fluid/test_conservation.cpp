@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The fluid alone in a fully periodic box: total momentum is conserved to round-off by every
-// viscosity model and both integrators (the pair forces are antisymmetric), and the result is
+// viscosity model and both weakly compressible integrators (the pair forces are antisymmetric), and the result is
 // identical whatever the thread count; a free blob keeps its angular momentum with the central
 // viscous form.
 #include <gtest/gtest.h>
@@ -67,10 +67,14 @@ void expect_momentum_conserved(ViscosityModel visc, IntegratorKind integ) {
 
 }  // namespace
 
-// Every viscosity model of the name table (a new one is covered without editing this file).
+// Every viscosity model of the name table (a new one is covered without editing this file), with
+// the weakly compressible integrators. This box (Re ~ 1e4, a random flow) is outside what the
+// incompressible scheme is for, and its pressure forces are not antisymmetric: its momentum in
+// creeping flow is tested in tests/validation/test_isph.cpp.
 TEST(Conservation, MomentumInPeriodicBox2D) {
   for (const auto& v : kViscosityModels)
-    for (const auto& i : kIntegrators) expect_momentum_conserved<2>(v.value, i.value);
+    for (const auto& i : kIntegrators)
+      if (i.value != IntegratorKind::isph) expect_momentum_conserved<2>(v.value, i.value);
 }
 
 TEST(Conservation, MomentumInPeriodicBox3D) {

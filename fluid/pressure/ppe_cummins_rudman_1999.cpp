@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "fluid/pressure/ppe_cummins_rudman_1999.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include "fluid/kernels/kernel.hpp"
+#include "fluid/parallel.hpp"
+
+namespace hemosph::fluid::pressure {
+namespace {
+
+using sparse_rows::chunk;
+using sparse_rows::RowAccumulator;
+
+template <int D>
+std::size_t source_of(const ParticleSet<D>& p, std::uint32_t j) {
+  return j < p.n_real ? j : p.image_source[j - p.n_real];
+}
+
+// The diagonal's relative raise that fixes the constant of a closed domain's pressure.
+constexpr double kNullSpaceShift = 1e-10;
+
+}  // namespace
+
+template <int D>
+void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+                                  double t) {
+  sparse_rows::FluidAndWalls u;
+  u.number(p);
+  row_particle_ = std::move(u.row_particle);
+  wall_particle_ = std::move(u.wall_particle);
+  row_of_ = std::move(u.row_of);
+  wall_of_ = std::move(u.wall_of);
+  const int T = row_particle_.size() * 64 > kParallelParticleLoop ? sparse_rows::thread_count() : 1;
+  std::visit(
+      [&](auto shape) {
+        using Shape = decltype(shape);
+        assemble_walls<Shape>(p, cells, m, t, T);
+        sparse_rows::RowBuffers rows(static_cast<std::size_t>(T));
+        std::vector<int> row_count(row_particle_.size(), 0);
+        assemble_rows<Shape>(p, cells, m, dt, T, rows, row_count);
+        sparse_rows::set_matrix(A_, rows, row_count, T);
+      },
+      m.kernel);
+}
+
+// Walls: the fluid each sees, its Adami weights, and the offset r_w of the wall's increment,
+// r_w = sum_f c_wf p^n_f + (g - a_w) . sum_f c_wf rho_f (x_w - x_f) - p^n_w.
+template <int D>
+template <class Shape>
+void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double t,
+                                        int T) {
+  const Kernel<Shape, D> W(m.h);
+  const Vec<D> body = m.body_acceleration(t);  // walls do not accelerate (as in boundary/adami_2012.hpp)
+  const std::size_t n_walls = wall_particle_.size();
+  std::vector<std::vector<WallEntry>> wall_buf(static_cast<std::size_t>(T));
+  std::vector<std::int64_t> wall_count(n_walls, 0);
+  wall_offset_.assign(n_walls, 0.0);
+#pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
+  for (int th = 0; th < T; ++th) {
+    auto& buf = wall_buf[static_cast<std::size_t>(th)];
+    buf.clear();
+    const auto [b, e] = chunk(n_walls, th, T);
+    for (std::size_t k = b; k < e; ++k) {
+      const std::size_t w = wall_particle_[k];
+      const std::size_t first = buf.size();
+      double sum_w = 0.0, sum_p = 0.0;
+      Vec<D> sum_rho_r = Vec<D>::Zero();
+      cells.for_each_neighbour(p.position[w], W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
+        if (!p.is_fluid(f)) return;
+        const double wf = W.value(std::sqrt(r2));
+        sum_w += wf;
+        sum_p += wf * p.pressure[f];
+        sum_rho_r += (wf * p.density[f]) * r;  // r = x_w - x_f
+        buf.push_back({row_of_[source_of(p, f)], wf});
+      });
+      if (sum_w > 0.0) {
+        for (std::size_t q = first; q < buf.size(); ++q) buf[q].c /= sum_w;
+        wall_offset_[k] = (sum_p + body.dot(sum_rho_r)) / sum_w - p.pressure[w];
+      }
+      wall_count[k] = static_cast<std::int64_t>(buf.size() - first);
+    }
+  }
+  sparse_rows::concatenate(wall_buf, wall_count, T, wall_start_, wall_entries_);
+}
+
+// Fluid rows, multiplied by m_i dt: A_ii = dt m_i sum_j k_ij, A_ij = -dt m_i k_ij (fluid j; a wall j
+// spreads -dt m_i k_ij c_wf over its fluid), b_i = -m_i div(v*)_i + dt m_i sum_w k_iw r_w, with
+// k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0.
+template <int D>
+template <class Shape>
+void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+                                       int T, sparse_rows::RowBuffers& row_buf, std::vector<int>& row_count) {
+  const Kernel<Shape, D> W(m.h);
+  const double eta2 = m.viscosity_eta2 * m.h * m.h;
+  const std::size_t n_rows = row_particle_.size();
+  b_.setZero(static_cast<Eigen::Index>(n_rows));
+  std::vector<double> div_dt(n_rows, 0.0), rho_err(n_rows, 0.0), scale(n_rows, 0.0);
+#pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
+  for (int th = 0; th < T; ++th) {
+    auto& buf = row_buf[static_cast<std::size_t>(th)];
+    buf.clear();
+    RowAccumulator row(n_rows);
+    const auto [b, e] = chunk(n_rows, th, T);
+    for (std::size_t q = b; q < e; ++q) {
+      const std::size_t i = row_particle_[q];
+      const double m_i = p.mass[i], rho_i = p.density[i];
+      const Vec<D> v_i = p.velocity[i];
+      double diag = 0.0, rhs = 0.0, flux = 0.0;  // flux = -rho_i div(v)_i
+      double rho_sum = m_i * W.value(0.0);
+      cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+        if (j == i) return;
+        const double rr = std::sqrt(r2);
+        const Vec<D> gradW = W.gradient_factor(rr) * r;
+        const double r_dot_gradW = r.dot(gradW);
+        const double sum_rho = rho_i + p.density[j];
+        const double k = -p.mass[j] * 8.0 / (sum_rho * sum_rho) * r_dot_gradW / (r2 + eta2);
+        rho_sum += p.mass[j] * W.value(rr);
+        diag += k;
+        // Velocities from the source particle: an image's copy is the state before this step's update.
+        const std::size_t src = source_of(p, j);
+        if (p.is_fluid(j)) {
+          flux += p.mass[j] * (v_i - p.velocity[src]).dot(gradW);
+          row.add(row_of_[src], -k);
+          return;
+        }
+        flux += p.mass[j] * (v_i - p.position_rate[src]).dot(gradW);  // the wall's own motion
+        const auto slot = static_cast<std::size_t>(wall_of_[src]);
+        rhs += k * wall_offset_[slot];
+        for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
+          const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
+          row.add(we.row, -k * we.c);
+        }
+      });
+      row.add(static_cast<int>(q), diag * (1.0 + kNullSpaceShift));
+      const std::size_t before = buf.size();
+      row.emit([&](int col, double v) { buf.emplace_back(col, dt * m_i * v); });
+      row_count[q] = static_cast<int>(buf.size() - before);
+      // div(v*) = -flux / rho_i; the row: dt m_i sum k (p_i - p_j) = -m_i div(v*)
+      b_[static_cast<Eigen::Index>(q)] = m_i * flux / rho_i + dt * m_i * rhs;
+      div_dt[q] = std::abs(flux / rho_i) * dt;
+      scale[q] = m_i * v_i.norm() / m.h;  // the row's b for a velocity varying by all of itself over h
+      rho_err[q] = std::abs(rho_sum / m.rho0 - 1.0);
+    }
+  }
+  stats_ = PressureSolveStats{};
+  double sum_err = 0.0, scale2 = 0.0;
+  for (std::size_t q = 0; q < n_rows; ++q) {
+    scale2 += scale[q] * scale[q];
+    stats_.divergence_dt = std::max(stats_.divergence_dt, div_dt[q]);
+    stats_.density_error_max = std::max(stats_.density_error_max, rho_err[q]);
+    sum_err += rho_err[q];
+  }
+  stats_.density_error_mean = n_rows ? sum_err / static_cast<double>(n_rows) : 0.0;
+  b_scale_ = std::sqrt(scale2);
+}
+
+template <int D>
+PressureSolveStats PressurePoisson<D>::solve(double tolerance, int max_iterations) {
+  const auto n = static_cast<Eigen::Index>(row_particle_.size());
+  x_.setZero(n);
+  // The tolerance is relative to the larger of |b| and the b of a velocity field that varies by its
+  // whole magnitude over h, so that a flow with no divergence to remove (a straight channel) is not
+  // chased down to round-off: the divergence left is below tolerance |v|/h either way.
+  const double b_norm = b_.norm(), b_ref = std::max(b_norm, b_scale_);
+  if (n == 0 || b_norm <= tolerance * b_ref) return stats_;
+  Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> solver;
+  solver.compute(A_);
+  solver.setMaxIterations(max_iterations);
+  solver.setTolerance(tolerance * b_ref / b_norm);
+  x_ = solver.solveWithGuess(b_, x_);
+  stats_.iterations = static_cast<int>(solver.iterations());
+  stats_.residual = solver.error() * b_norm / b_ref;
+  stats_.converged = solver.info() == Eigen::Success && std::isfinite(solver.error());
+  return stats_;
+}
+
+template <int D>
+void PressurePoisson<D>::project(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+  std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, cells, m, dt); }, m.kernel);
+}
+
+template <int D>
+template <class Shape>
+void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+  const std::size_t n_rows = row_particle_.size();
+  // The mean fluid pressure after the step is held at zero (the constant a closed domain leaves free).
+  double mass = 0.0, mean = 0.0;
+  for (std::size_t q = 0; q < n_rows; ++q) {
+    const std::size_t i = row_particle_[q];
+    mass += p.mass[i];
+    mean += p.mass[i] * (p.pressure[i] + x_[static_cast<Eigen::Index>(q)]);
+  }
+  mean = mass > 0.0 ? mean / mass : 0.0;
+  increment_.assign(p.n_total, 0.0);
+  for (std::size_t q = 0; q < n_rows; ++q) increment_[row_particle_[q]] = x_[static_cast<Eigen::Index>(q)] - mean;
+  for (std::size_t k = 0; k < wall_particle_.size(); ++k) {
+    const auto b = static_cast<std::size_t>(wall_start_[k]), e = static_cast<std::size_t>(wall_start_[k + 1]);
+    if (b == e) continue;  // no fluid in reach: its pressure acts on nothing
+    double dp = wall_offset_[k];
+    for (std::size_t s = b; s < e; ++s)
+      dp += wall_entries_[s].c * increment_[row_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
+    increment_[wall_particle_[k]] = dp;
+  }
+  for (std::size_t k = p.n_real; k < p.n_total; ++k) increment_[k] = increment_[p.image_source[k - p.n_real]];
+
+  // The difference form over the kernel pairs. A fluid particle: -1/rho_i sum_j V_j (dp_j - dp_i) grad_i W_ij.
+  // A boundary particle w: the reaction of what each fluid neighbour f receives from it,
+  // -(m_f / m_w) (-1/rho_f) V_w (dp_w - dp_f) grad_f W_fw = -sum_f m_f / (rho_f rho_w) (dp_w - dp_f) grad_w W_wf.
+  const Kernel<Shape, D> W(m.h);
+  const auto n = static_cast<std::int64_t>(p.n_real);
+#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const bool fluid_i = p.is_fluid(i);
+    const double dp_i = increment_[i];
+    Vec<D> acc = Vec<D>::Zero();
+    cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+      if (j == i || (!fluid_i && !p.is_fluid(j))) return;
+      const double c = fluid_i ? p.mass[j] / p.density[j] * (increment_[j] - dp_i)
+                               : p.mass[j] / p.density[j] * (dp_i - increment_[j]);
+      acc -= (c * W.gradient_factor(std::sqrt(r2))) * r;
+    });
+    acc /= p.density[i];
+    p.acceleration[i] += acc;
+    if (fluid_i) p.velocity[i] += dt * acc;
+  }
+  for (std::size_t i = 0; i < p.n_real; ++i) p.pressure[i] += increment_[i];
+  p.refresh_images(p.pressure);
+}
+
+template class PressurePoisson<2>;
+template class PressurePoisson<3>;
+
+}  // namespace hemosph::fluid::pressure

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// The pressure Poisson equation of incompressible SPH by projection (Cummins & Rudman 1999,
+// J. Comput. Phys. 152:584-607; the Laplacian of Shao & Lo 2003, Adv. Water Resour. 26:787-800), in
+// incremental form (Goda 1979; van Kan 1986): the increment dp that makes the intermediate velocity
+// v* (every force, the last step's pressure p^n included) divergence-free,
+//   div(grad(dp) / rho)_i = div(v*)_i / dt,      p^{n+1} = p^n + dp,
+// with the SPH Laplacian (Shao & Lo 2003, their Eq. 14; dissertation Eq. 3-11 is the same form for
+// the viscous term)
+//   div(grad(p) / rho)_i = sum_j m_j 8 / (rho_i + rho_j)^2 (p_i - p_j) r_ij . grad_i W_ij / (r_ij^2 + eta^2)
+// and the divergence div(v)_i = -1/rho_i sum_j m_j (v_i - v_j) . grad_i W_ij (Eq. 2-43 over rho);
+// boundary particles enter with their own motion (position_rate), so a wall's normal velocity is the
+// fluid's boundary condition. The pressure acts, here and in the rates (pair_terms/pressure_gradient),
+// through the gradient in the difference form, exact for a constant pressure,
+//   grad(p)_i / rho_i = 1/rho_i sum_j (m_j / rho_j) (p_j - p_i) grad_i W_ij,
+// and each boundary particle takes the reaction of the forces its fluid neighbours receive from it
+// (the force on a wall is what the fluid felt). Two variants were measured and dropped:
+//  - the symmetric form of Eq. 2-47, whose divergence differs from the Laplacian by
+//    -2 p_i grad(sum_j V_j W_ij): on particles jittered by 0.1 dp repeated projections of a sine
+//    mode grew 1.35x per step (tests/validation/test_isph.cpp); with the difference form they converge;
+//  - the whole pressure per step instead of the increment: what each approximate projection leaves
+//    of the wall-normal velocity is then never corrected, and the fluid crept into the 75 %
+//    stenosis's walls (flow rate 19-23 % above the Stokes value, against 3.4 % incremental).
+// The fluid pairs' pressure forces cancel only to 2 sum_i V_i p_i grad C_i (C = sum_j V_j W_ij),
+// which the shifting keeps small; the walls carry the driving force at steady state (tested).
+//
+// Walls take the pressure of Adami, Hu & Adams (2012), their Eq. 27, extrapolated from the fluid,
+//   p_w = sum_f c_wf p_f + (g - a_w) . sum_f c_wf rho_f (x_w - x_f),   c_wf = W_wf / sum_f W_wf,
+// a Neumann condition consistent with the momentum equation, imposed on p^{n+1}. It is substituted
+// into the fluid rows, so the unknowns are the fluid particles' increments and the matrix is not
+// symmetric: Eigen's BiCGSTAB with a Jacobi preconditioner solves it from dp = 0. A domain closed by
+// walls and periodic sides fixes the pressure only up to a constant: the diagonal is raised by a
+// relative 1e-10 (a compressibility far below any physical one) and the mean fluid pressure is held
+// at zero (the difference form does not see the constant); wall pressures are relative to it.
+//
+// Rows are gathered per particle over contiguous ranges of rows (fluid/sparse_rows.hpp): the matrix
+// and the solution do not depend on the thread count.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/particles.hpp"
+#include "fluid/sparse_rows.hpp"
+
+namespace hemosph::fluid::pressure {
+
+struct PressureSolveStats {
+  int iterations = 0;
+  double residual = 0.0;  // |A dp - b| / max(|b|, the b of a velocity varying by itself over h)
+  bool converged = true;
+  // The state the equation was assembled on: the largest |div v*| dt (the volume change per step
+  // the projection removes) and the summation density's largest and mean |rho / rho0 - 1|.
+  double divergence_dt = 0.0;
+  double density_error_max = 0.0;
+  double density_error_mean = 0.0;
+};
+
+template <int D>
+class PressurePoisson {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+  // Builds the equation on the current positions (cells and images built) and velocities (v* of
+  // the fluid, the walls' prescribed motion), with the body acceleration at time t in the wall
+  // condition.
+  void assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, double t);
+  // Solves for the fluid increments from 0 (stats of the assembly included).
+  PressureSolveStats solve(double tolerance, int max_iterations);
+  // p += dp on every particle (fluid: less the mean of p^{n+1}; walls: the extrapolation); every
+  // real particle's acceleration gains -grad(dp)/rho, and the fluid's velocity dt times that:
+  // v^{n+1} = v* - dt grad(dp)/rho.
+  void project(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+
+  const Matrix& matrix() const { return A_; }
+  const Eigen::VectorXd& rhs() const { return b_; }
+  const std::vector<std::uint32_t>& rows() const { return row_particle_; }  // particle of each row
+
+ private:
+  struct WallEntry {
+    int row;   // fluid unknown
+    double c;  // Adami weight c_wf
+  };
+  template <class Shape>
+  void assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double t, int threads);
+  template <class Shape>
+  void assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, int threads,
+                     sparse_rows::RowBuffers& rows, std::vector<int>& row_count);
+  template <class Shape>
+  void apply_gradient(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+
+  Matrix A_;
+  Eigen::VectorXd b_, x_;
+  double b_scale_ = 0.0;
+  std::vector<std::uint32_t> row_particle_;
+  std::vector<int> row_of_;                   // fluid row of each real particle, -1 for walls
+  std::vector<std::uint32_t> wall_particle_;  // real boundary particles
+  std::vector<int> wall_of_;                  // wall slot of each real particle, -1 for fluid
+  std::vector<std::int64_t> wall_start_;      // CSR of the walls' fluid neighbours
+  std::vector<WallEntry> wall_entries_;
+  std::vector<double> wall_offset_;  // r_w: the wall's increment is sum_f c_wf dp_f + r_w
+  std::vector<double> increment_;    // dp of every particle, images included
+  PressureSolveStats stats_;
+};
+
+}  // namespace hemosph::fluid::pressure
