@@ -201,7 +201,7 @@ void Solver<D>::isph_step(double dt) {
     seconds_.implicit += seconds_since(t0);
   }
   t0 = Clock::now();
-  integrators::projection_predict(p_, dt);
+  integrators::projection_predict(p_, m_, t_, dt);
   seconds_.integrate += seconds_since(t0);
   if (m_.implicit_viscosity) {
     // Crank-Nicolson: (M + dt/2 L) v** = M (v* + dt/2 L v^n) + walls; fluid and walls then report the

@@ -2,7 +2,8 @@
 // The particle updates of one incompressible SPH step by projection (Cummins & Rudman 1999; in the
 // form of Xu, Stansby & Laurence 2009 and Lind et al. 2012, with the positions advanced by the mean
 // of the old and the projected velocity):
-//   predict  v* = v^n + dt a^n    (a^n: every force at x^n, the pressure p^n included)
+//   predict  v* = v^n + dt a^n    (a^n: every force at x^n, the pressure p^n included; the driving
+//                                  force at t + dt/2)
 //            [implicit viscosity by Crank-Nicolson: (M + dt/2 L) v** = M (v* - dt/2 L v^n) + wall
 //             terms, one operator assembled at x^n (viscosity/implicit_morris_1997.hpp)]
 //   project  v^{n+1} = v* - dt grad(dp)/rho, p^{n+1} = p^n + dp   (pressure/ppe_cummins_rudman_1999.hpp)
@@ -22,15 +23,21 @@
 
 namespace hemosph::fluid::integrators {
 
+// The driving force of the rates (at t) is taken at the step's midpoint instead, t + dt/2, so that
+// a pulsatile forcing is integrated to second order (the midpoint rule; at t it lagged the
+// Womersley phase by dt/2).
 template <int D>
-void projection_predict(ParticleSet<D>& p, double dt) {
+void projection_predict(ParticleSet<D>& p, const Model<D>& m, double t, double dt) {
+  const Vec<D> drive_change = m.body_force.at(t + 0.5 * dt) - m.body_force.at(t);
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     p.position0[i] = p.position[i];
     p.velocity0[i] = p.velocity[i];
-    if (p.is_fluid(i)) p.velocity[i] += dt * p.acceleration[i];
+    if (!p.is_fluid(i)) continue;
+    if (m.body_force.applies(p.position[i])) p.acceleration[i] += drive_change;
+    p.velocity[i] += dt * p.acceleration[i];
   }
 }
 

@@ -20,9 +20,10 @@ struct PressureGradient {
       s.acc -= (b.m_j * (a.p_over_rho2 + e.p_rho2[b.j])) * b.gradW;
       return;
     }
-    // Fluid i: -1/rho_i sum_j V_j (p_j - p_i) grad W; wall i: the reaction of what its fluid gets.
-    const double dp = e.p.pressure[b.j] - e.p.pressure[a.i];
-    s.acc -= (b.m_j * e.inv_rho[b.j] * a.inv_rho * (a.fluid ? dp : -dp)) * b.gradW;
+    // Fluid i: -1/rho_i sum_j V_j (p_j - p_i) grad W; wall i: the symmetric form, the reaction
+    // of what its fluid gets plus the fluid pairs' residual it stands for (the pressure's push on it).
+    const double p_i = e.p.pressure[a.i], p_j = e.p.pressure[b.j];
+    s.acc -= (b.m_j * e.inv_rho[b.j] * a.inv_rho * (a.fluid ? p_j - p_i : p_i + p_j)) * b.gradW;
   }
 };
 

@@ -99,6 +99,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D
   const std::size_t n_rows = row_particle_.size();
   b_.setZero(static_cast<Eigen::Index>(n_rows));
   std::vector<double> div_dt(n_rows, 0.0), rho_err(n_rows, 0.0), scale(n_rows, 0.0);
+  support_gradient_.assign(n_rows, Vec<D>::Zero());
 #pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
   for (int th = 0; th < T; ++th) {
     auto& buf = row_buf[static_cast<std::size_t>(th)];
@@ -119,6 +120,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D
         const double sum_rho = rho_i + p.density[j];
         const double k = -p.mass[j] * 8.0 / (sum_rho * sum_rho) * r_dot_gradW / (r2 + eta2);
         rho_sum += p.mass[j] * W.value(rr);
+        support_gradient_[q] += (p.mass[j] / p.density[j]) * gradW;
         diag += k;
         // Velocities from the source particle: an image's copy is the state before this step's update.
         const std::size_t src = source_of(p, j);
@@ -208,8 +210,9 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& ce
   for (std::size_t k = p.n_real; k < p.n_total; ++k) increment_[k] = increment_[p.image_source[k - p.n_real]];
 
   // The difference form over the kernel pairs. A fluid particle: -1/rho_i sum_j V_j (dp_j - dp_i) grad_i W_ij.
-  // A boundary particle w: the reaction of what each fluid neighbour f receives from it,
-  // -(m_f / m_w) (-1/rho_f) V_w (dp_w - dp_f) grad_f W_fw = -sum_f m_f / (rho_f rho_w) (dp_w - dp_f) grad_w W_wf.
+  // A boundary particle w: the symmetric form, -sum_f m_f / (rho_f rho_w) (dp_w + dp_f) grad_w W_wf: the
+  // reaction of its pairs' difference-form forces plus the fluid pairs' residual those pairs stand for
+  // (see the momentum note below and the header).
   const Kernel<Shape, D> W(m.h);
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
@@ -221,12 +224,37 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& ce
     cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i || (!fluid_i && !p.is_fluid(j))) return;
       const double c = fluid_i ? p.mass[j] / p.density[j] * (increment_[j] - dp_i)
-                               : p.mass[j] / p.density[j] * (dp_i - increment_[j]);
+                               : p.mass[j] / p.density[j] * (dp_i + increment_[j]);
       acc -= (c * W.gradient_factor(std::sqrt(r2))) * r;
     });
     acc /= p.density[i];
     p.acceleration[i] += acc;
     if (fluid_i) p.velocity[i] += dt * acc;
+  }
+  // Momentum. The fluid pairs' difference-form forces of the step's pressure (p^n in the rates, dp
+  // here) sum to 2 sum_i V_i p_i g_i, g_i = sum_{j fluid} V_j grad_i W_ij, not to zero. Where the
+  // support is complete (walls included), g_i = -sum_w V_w grad_i W_iw, so that sum is what the walls'
+  // pairs stand for: the walls take it in their symmetric-form reaction above (the pressure itself
+  // pushing on a wall, p n A, which the difference form does not carry). What is left,
+  // F = 2 sum_i V_i p_i c_i with c_i = sum_{all j} V_j grad_i W_ij (the disorder of the support), is
+  // removed uniformly from the fluid: a uniform field has no divergence, so the projection is
+  // untouched, and momentum is then conserved exactly. Measured without the two: the walls of the 75 %
+  // stenosis carried 43 % of the driving force at steady state, and a periodic box at rest on
+  // jittered particles drifted as a whole at up to 8e-4 m/s in 200 steps.
+  Vec<D> F = Vec<D>::Zero();
+  double fluid_mass = 0.0;
+  for (std::size_t q = 0; q < n_rows; ++q) {
+    const std::size_t i = row_particle_[q];
+    F += (2.0 * p.mass[i] / p.density[i] * (p.pressure[i] + increment_[i])) * support_gradient_[q];
+    fluid_mass += p.mass[i];
+  }
+  if (fluid_mass > 0.0) {
+    const Vec<D> a = F / fluid_mass;
+    for (std::size_t q = 0; q < n_rows; ++q) {
+      const std::size_t i = row_particle_[q];
+      p.acceleration[i] -= a;
+      p.velocity[i] -= dt * a;
+    }
   }
   for (std::size_t i = 0; i < p.n_real; ++i) p.pressure[i] += increment_[i];
   p.refresh_images(p.pressure);

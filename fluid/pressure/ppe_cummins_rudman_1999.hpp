@@ -12,16 +12,18 @@
 // fluid's boundary condition. The pressure acts, here and in the rates (pair_terms/pressure_gradient),
 // through the gradient in the difference form, exact for a constant pressure,
 //   grad(p)_i / rho_i = 1/rho_i sum_j (m_j / rho_j) (p_j - p_i) grad_i W_ij,
-// and each boundary particle takes the reaction of the forces its fluid neighbours receive from it
-// (the force on a wall is what the fluid felt). Two variants were measured and dropped:
+// while each boundary particle feels the symmetric form (p_w + p_f), the reaction of its pairs plus
+// the share of the fluid pairs' residual that its missing support stands for (the pressure itself
+// pushing on the wall, which the difference form does not carry); what residual the disorder of
+// the particles leaves is removed uniformly from the fluid (apply_gradient), so that momentum is
+// conserved exactly and the walls carry the driving force at steady state (tested: the 75 %
+// stenosis to 3e-5; with the plain reaction its walls carried 43 %). Variants measured and dropped:
 //  - the symmetric form of Eq. 2-47, whose divergence differs from the Laplacian by
 //    -2 p_i grad(sum_j V_j W_ij): on particles jittered by 0.1 dp repeated projections of a sine
 //    mode grew 1.35x per step (tests/validation/test_isph.cpp); with the difference form they converge;
 //  - the whole pressure per step instead of the increment: what each approximate projection leaves
 //    of the wall-normal velocity is then never corrected, and the fluid crept into the 75 %
 //    stenosis's walls (flow rate 19-23 % above the Stokes value, against 3.4 % incremental).
-// The fluid pairs' pressure forces cancel only to 2 sum_i V_i p_i grad C_i (C = sum_j V_j W_ij),
-// which the shifting keeps small; the walls carry the driving force at steady state (tested).
 //
 // Walls take the pressure of Adami, Hu & Adams (2012), their Eq. 27, extrapolated from the fluid,
 //   p_w = sum_f c_wf p_f + (g - a_w) . sum_f c_wf rho_f (x_w - x_f),   c_wf = W_wf / sum_f W_wf,
@@ -100,8 +102,9 @@ class PressurePoisson {
   std::vector<int> wall_of_;                  // wall slot of each real particle, -1 for fluid
   std::vector<std::int64_t> wall_start_;      // CSR of the walls' fluid neighbours
   std::vector<WallEntry> wall_entries_;
-  std::vector<double> wall_offset_;  // r_w: the wall's increment is sum_f c_wf dp_f + r_w
-  std::vector<double> increment_;    // dp of every particle, images included
+  std::vector<double> wall_offset_;       // r_w: the wall's increment is sum_f c_wf dp_f + r_w
+  std::vector<double> increment_;         // dp of every particle, images included
+  std::vector<Vec<D>> support_gradient_;  // c_i = sum_j V_j grad_i W_ij (fluid and walls) per fluid row
   PressureSolveStats stats_;
 };
 

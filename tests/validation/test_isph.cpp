@@ -172,29 +172,76 @@ TEST(Isph, SameResultForOneAndTwoThreads) {
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << k;
 }
 
+// Creeping flow in a periodic box of particles jittered by 0.1 dp (19 % summation-density error:
+// far rougher than any run's), with random velocities of 0.1 mm/s (Re ~ 1e-4): the fluid's
+// internal pressure forces cancel (the difference form's sum is removed uniformly), so momentum
+// is kept to round-off, and the motion the jitter's pressure noise drives decays instead of
+// growing (measured: max speed 1.7e-4 m/s after 40 steps, 4.0e-5 after 200).
+TEST(Isph, MomentumAndSpuriousCurrentsInACreepingFlowBox) {
+  auto s = periodic_box(24, 13);
+  s->initialize();
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> g(0.0, 1e-4);
+  for (std::size_t i = 0; i < s->particles().n_real; ++i) s->particles().velocity[i] = {g(rng), g(rng)};
+  const Vec<2> P0 = total_momentum(s->particles());
+  double scale = 0.0;  // sum |m v|: the size of the terms that cancel
+  for (std::size_t i = 0; i < s->particles().n_real; ++i)
+    scale += s->particles().mass[i] * s->particles().velocity[i].norm();
+  auto max_speed = [&] {
+    double v = 0.0;
+    for (std::size_t i = 0; i < s->particles().n_real; ++i) v = std::max(v, s->particles().velocity[i].norm());
+    return v;
+  };
+  for (int k = 0; k < 40; ++k) s->advance(1e9);
+  const double v40 = max_speed();
+  for (int k = 40; k < 200; ++k) s->advance(1e9);
+  const double v200 = max_speed();
+  std::printf("max speed %.3g m/s after 40 steps, %.3g after 200; momentum change / sum |m v| = %.3g\n", v40, v200,
+              (total_momentum(s->particles()) - P0).norm() / scale);
+  // Round-off of the pressure forces, which are far larger than the momentum here (the noise of a
+  // 19 % density error): measured 1.2e-9 of sum |m v| over 200 steps; without the momentum
+  // correction the change was 1.35 (the box drifted as a whole).
+  EXPECT_LT((total_momentum(s->particles()) - P0).norm(), 1e-7 * scale);
+  EXPECT_LT(v200, 0.5 * v40);  // measured 0.24
+}
+
 // At steady state the walls carry the whole driving force (the pressure and viscous reactions of
 // the projection and the implicit solve, as the coupling layer reads them), and the fluid's
-// momentum is steady: the ledger of the incompressible step balances.
+// momentum is steady: the ledger of the incompressible step balances. In the straight channel by
+// shear alone; in the 75 % stenosis mostly by the pressure on the stenosis's slopes (form drag),
+// which the walls' symmetric-form reaction carries (with the difference form's reaction alone they
+// carried 43 % of it).
 TEST(Isph, WallsCarryTheDrivingForceAtSteadyState) {
-  const app::CaseReader r(HEMOSPH_SOURCE_DIR "/cases/validation/poiseuille_2d_isph.yaml", {});
-  auto scene = app::build_scene<2>(r);
-  auto& s = *scene->solver;
-  s.initialize();
-  while (s.time() < 1.5) s.advance(7.5e-3);
-  const auto& p = s.particles();
-  double drive = 0.0, wall = 0.0;
-  for (std::size_t i = 0; i < p.n_real; ++i) {
-    if (p.is_fluid(i))
-      drive += p.mass[i] * s.model().body_force.at(s.time())[0];
-    else
-      wall += p.mass[i] * p.acceleration[i][0];
+  struct Case {
+    const char* file;
+    std::vector<std::string> sets;
+    double end, max_step;
+  };
+  // Steady to 4e-7 (Poiseuille, 1.5 viscous times) and to e^-10 (the stenosis, 1.5 ms against its
+  // e-folding time 0.14 ms): what the last step still adds is far below 1e-3 of the force.
+  for (const Case& c : {Case{"poiseuille_2d_isph", {}, 1.5, 7.5e-3},
+                        Case{"stenosis_lubrication_75_2d_isph", {"particles.spacing=2 um"}, 1.5e-3, 1e-5}}) {
+    const app::CaseReader r(std::string(HEMOSPH_SOURCE_DIR "/cases/validation/") + c.file + ".yaml", c.sets);
+    auto scene = app::build_scene<2>(r);
+    auto& s = *scene->solver;
+    s.initialize();
+    while (s.time() < c.end) s.advance(c.max_step);
+    const auto& p = s.particles();
+    double drive = 0.0, wall = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      if (p.is_fluid(i))
+        drive += p.mass[i] * s.model().body_force.at(s.time())[0];
+      else
+        wall += p.mass[i] * p.acceleration[i][0];
+    }
+    std::printf("%s: wall force / driving force = %.6f\n", c.file, wall / drive);
+    EXPECT_NEAR(wall, drive, 1e-3 * drive) << c.file;
   }
-  // The start-up has decayed to 4e-7 of the steady flow by t = 1.5 s (poiseuille_2d.yaml); what
-  // is left is the momentum the last step still adds: far below 1e-3 of the force.
-  EXPECT_NEAR(wall, drive, 1e-3 * drive);
 }
 
 // Every row within its tolerance and within 1.5x of the explicit run's error at the same
 // resolution (the "/ baseline" rows); values printed.
 TEST(Isph, PoiseuilleQuickCasePasses) { expect_quick_case_passes("poiseuille_2d_isph", 16); }
+TEST(Isph, CouetteQuickCasePasses) { expect_quick_case_passes("couette_2d_isph", 16); }
+TEST(Isph, WomersleyAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_channel_2d_isph", 16); }
 TEST(Isph, Stenosis75QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_75_2d_isph", 8); }
