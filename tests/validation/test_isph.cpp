@@ -244,4 +244,6 @@ TEST(Isph, WallsCarryTheDrivingForceAtSteadyState) {
 TEST(Isph, PoiseuilleQuickCasePasses) { expect_quick_case_passes("poiseuille_2d_isph", 16); }
 TEST(Isph, CouetteQuickCasePasses) { expect_quick_case_passes("couette_2d_isph", 16); }
 TEST(Isph, WomersleyAlpha3QuickCasePasses) { expect_quick_case_passes("womersley_channel_2d_isph", 16); }
+TEST(Isph, Poiseuille3DQuickCasePasses) { expect_quick_case_passes("poiseuille_3d_isph", 8); }
+TEST(Isph, CylinderArrayQuickCasePasses) { expect_quick_case_passes("cylinder_array_phi020_2d_isph", 5); }
 TEST(Isph, Stenosis75QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_75_2d_isph", 8); }
