@@ -341,6 +341,11 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     faces.push_back(face);
     g.walls.push_back(std::move(wall));
   }
+  for (int a = 0; a < D; ++a)
+    if (!domain.periodic[static_cast<std::size_t>(a)])
+      for (const char* end : {"_min", "_max"})
+        if (!sides.count(std::string(axis_name(a)) + end) && g.open_side.empty())
+          g.open_side = std::string(axis_name(a)) + end;
   for (int a = 0; a < D; ++a) {
     const bool both =
         sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max");

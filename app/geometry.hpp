@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "app/case/reader.hpp"
@@ -28,6 +29,8 @@ struct Geometry {
   // Where given (vessels), the fluid particles themselves with their volumes, instead of the lattice.
   std::vector<bodies::FluidPoint<D>> fluid_points;
   double gap = std::numeric_limits<double>::infinity();  // distance between opposite walls
+  std::string open_side;  // a side of the domain neither periodic nor walled ("y_max"), where the fluid may have a free
+                          // surface; empty if none
   Conduit conduit = Conduit::none;
   std::optional<bodies::VesselProfile> vessel;
   double solid_volume = 0.0;        // of the obstacles and matrix grains (area in 2D)

@@ -110,6 +110,11 @@ void isph_scope(const CaseReader& r, const Draft<D>& d) {
            "must be dynamic with methods.integrator: isph (the pressure solve imposes the "
            "Adami wall pressure itself)");
   if (m.compartments) r.fail("methods.integrator", "isph does not take compartments (cytoplasm) yet");
+  if (!d.geometry.vessel && !d.geometry.open_side.empty())
+    r.fail("methods.integrator",
+           fmt::format("isph needs a domain closed by walls or periodic sides, and {} is open (the fluid would have "
+                       "a free surface, which isph does not hold yet): add a wall there, or use symplectic",
+                       d.geometry.open_side));
 }
 
 }  // namespace
