@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/case/case_record.hpp"
+#include "app/case/schema.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -138,9 +139,16 @@ std::vector<std::string> physics_differences(const CaseRecord& checkpoint, const
     auto [it, fresh] = both.try_emplace(k, "(absent)", v);
     if (!fresh) it->second.second = v;
   }
+  // A key the checkpoint lacks because it is newer than the build that wrote it (one without list
+  // index, so its schema default applies) is the same physics while it stays at that default.
+  auto newer_key_at_default = [](const std::string& k, const std::pair<std::string, std::string>& v) {
+    if (v.first != "(absent)" || k.find('[') != std::string::npos) return false;
+    const KeySpec* spec = find_key_spec(k);
+    return spec != nullptr && !spec->default_value.empty() && same_value(spec->default_value, v.second);
+  };
   std::vector<std::string> out;
   for (const auto& [k, v] : both)
-    if (!same_value(v.first, v.second) && !may_change_on_restart(k))
+    if (!same_value(v.first, v.second) && !may_change_on_restart(k) && !newer_key_at_default(k, v))
       out.push_back(fmt::format("{}: {} in the checkpoint, {} now", k, v.first, v.second));
   return out;
 }
