@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/case/case_record.hpp"
 #include "app/case/reader.hpp"
 #include "app/output/checkpoint.hpp"
 #include "app/run_loop.hpp"
@@ -114,6 +115,18 @@ void expect_restart_is_exact(const std::string& case_file, const std::vector<std
 const std::string kCases = HEMOSPH_SOURCE_DIR "/cases/";
 
 }  // namespace
+
+// A checkpoint written before a key existed lacks it: the same physics while the case leaves that
+// key at its schema default, other physics (named) once it does not.
+TEST(Restart, AKeyNewerThanTheCheckpointCountsAtItsDefault) {
+  const CaseRecord saved{"", {{"time.cfl_acoustic", "0.40000000000000002"}}, {}};
+  CaseRecord now{"", {{"time.cfl_acoustic", "0.40000000000000002"}, {"time.cfl_advection", "0.25"}}, {}};
+  EXPECT_TRUE(physics_differences(saved, now).empty());
+  now.keys[1].second = "0.29999999999999999";
+  const auto d = physics_differences(saved, now);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].find("time.cfl_advection: (absent) in the checkpoint"), std::string::npos) << d[0];
+}
 
 TEST(Restart, CavityContinuesBitForBit) {
   expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
