@@ -85,13 +85,9 @@ void finish_term(const T& t, const pair_terms::Self<D>& a, const pair_terms::Sum
   if constexpr (requires { t.finish(a, s, p); }) t.finish(a, s, p);
 }
 
-// The pair loop: for each particle of the run, the pair terms of its term set over its neighbours
-// (fluid/pair_terms/), then the body forces, the time-step figures and the terms' results.
-template <class Filter, class... Terms, class Shape, int D>
-RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
-                     const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
-                     const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
-  const auto n = static_cast<std::int64_t>(p.n_real);
+// 1 / rho and p / rho^2 of every particle, images included, read by the pair loop instead of dividing per pair.
+template <int D>
+void fill_workspace(const ParticleSet<D>& p, RatesWorkspace& ws) {
   const auto n_all = static_cast<std::int64_t>(p.n_total);
   ws.inv_density.resize(p.n_total);
   ws.pressure_over_density2.resize(p.n_total);
@@ -101,6 +97,16 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
     ws.inv_density[j] = 1.0 / p.density[j];
     ws.pressure_over_density2[j] = p.pressure[j] * ws.inv_density[j] * ws.inv_density[j];
   }
+}
+
+// The pair loop: for each particle of the run, the pair terms of its term set over its neighbours
+// (fluid/pair_terms/), then the body forces, the time-step figures and the terms' results.
+template <class Filter, class... Terms, class Shape, int D>
+RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+                     const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
+                     const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
+  const auto n = static_cast<std::int64_t>(p.n_real);
+  fill_workspace(p, ws);
   const pair_terms::Env<Kernel<Shape, D>, D> env{p, ws.inv_density.data(), ws.pressure_over_density2.data(),
                                                  viscous_velocity, W};
   const double h = model.h;
