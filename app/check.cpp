@@ -89,9 +89,16 @@ class CheckReport {
     if constexpr (D == 3) {
       if (S_.cells) {
         const auto& cells = *S_.cells->markers;
-        o_ << fmt::format(
-            "cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
-            cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
+        if (cells.immersed())
+          o_ << fmt::format(
+              "cells: {} of {} vertices, immersed boundary (inertia-free nodes); largest node stiffness {:.3g} N/m, "
+              "limit C mu h / k = {:.3g} s (C = {:g})\n",
+              cells.count(), cells.cell(0).nodes(), cells.node_stiffness(), cells.immersed_limit(),
+              coupling::CellMarkers::kImmersedStepFactor);
+        else
+          o_ << fmt::format(
+              "cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
+              cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
       }
     }
     const double bytes =
@@ -140,7 +147,13 @@ class CheckReport {
     if (std::isfinite(L_.cap)) rows.push_back({"max_step", "time.max_step", L_.cap});
     const double coupling_limit = S_.coupling.max_step();
     if (std::isfinite(coupling_limit))
-      rows.push_back({"coupling", "membrane stable step (explicit coupling)", coupling_limit});
+      rows.push_back({"coupling",
+                      S_.cells && S_.cells->markers->immersed()
+                          ? fmt::format("immersed membrane: {:g} mu h / k, k = {:.3g} N/m",
+                                        coupling::CellMarkers::kImmersedStepFactor * S_.cells->markers->safety(),
+                                        S_.cells->markers->node_stiffness())
+                          : std::string("membrane stable step (explicit coupling)"),
+                      coupling_limit});
     const double dt = std::min(L_.min(), coupling_limit);
     const std::string dominant = coupling_limit < L_.min() ? std::string("coupling") : L_.dominant();
     o_ << "time-step limits (Eq. 4-1..4-4 and the viscous limit):\n";

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       const auto t1 = Clock::now();
       box->layer.collect(p);
       const auto t2 = Clock::now();
-      box->layer.advance(box->solver->rates_time(), dt);
+      box->layer.advance(box->solver->rates_time(), dt, p);
       const auto t3 = Clock::now();
       box->layer.publish(p);
       const auto t4 = Clock::now();

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/particles.hpp"
 #include "fluid/vec.hpp"
 
 namespace hemosph::coupling {
@@ -57,8 +59,20 @@ class Body {
   // stable; infinite where the fluid's own limits suffice.
   virtual double max_step() const { return std::numeric_limits<double>::infinity(); }
 
+  // A body immersed in the fluid (the immersed-boundary form, immersed_boundary_peskin_2002.hpp)
+  // has no markers: its forces enter the fluid's rates at every evaluation (spread, which adds to
+  // the particles' acceleration and returns the largest acceleration it added), and after the
+  // fluid's step it moves with the fluid (follow) instead of advancing by its own dynamics.
+  virtual bool immersed() const { return false; }
+  virtual double spread(fluid::ParticleSet<D>& /*p*/, const fluid::CellList<D>& /*cells*/) { return 0.0; }
+  virtual void follow(const fluid::ParticleSet<D>& /*p*/, double /*dt*/) {}
+  // The total force an immersed body put on the fluid in its last spread, summed over the particles
+  // (the ledger's fluid side for it).
+  virtual fluid::Vec<D> force_on_fluid() const { return fluid::Vec<D>::Zero(); }
+
   // Called by the layer after each gather: the per-marker forces and their sums (marker order).
-  void receive(std::vector<fluid::Vec<D>>&& marker_forces);
+  // An immersed body keeps the forces of its own spread (the fluid's reaction on its nodes).
+  virtual void receive(std::vector<fluid::Vec<D>>&& marker_forces);
   const std::vector<fluid::Vec<D>>& marker_forces() const { return marker_forces_; }
   const fluid::Vec<D>& force() const { return force_; }  // sum of the fluid's forces on the markers
   // Torque of those forces about the body's reference point (z component in 2D); zero for walls.

@@ -19,15 +19,27 @@
 // particles, so each such cell takes G(t) V_cell, shared over its nodes by mass (as for rigid
 // bodies); a cytoplasm-filled one takes no drive (an empty `drive`).
 // Units: the cells work in um, us, pg, nN (membrane_units.hpp); this class converts at the border.
+//
+// Immersed (immerse(), `cells.coupling: immersed_boundary`, for creeping flow under the
+// incompressible scheme): no markers. The membranes' forces (Bullet terms and contact) are spread
+// onto the fluid that fills both sides of them, and the nodes move with the fluid velocity
+// interpolated at them (immersed_boundary_peskin_2002.hpp): inertia-free nodes, so the step is
+// bounded by the membrane's stiffness against the fluid's viscosity, not by node mass (max_step).
+// The nodes' velocities are set to the interpolated ones (the probes' cell velocity); the drive
+// acts on the fluid inside the cells through its particles.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
 #include "bodies/cells/cell_population.hpp"
 #include "coupling/body.hpp"
+#include "coupling/immersed_boundary_peskin_2002.hpp"
+#include "coupling/implicit_node_drag.hpp"
+#include "fluid/model.hpp"
 
 namespace hemosph::coupling {
 
@@ -48,7 +60,18 @@ class CellMarkers final : public Body<3> {
     normals_.resize(positions_.size());
     update_normals();
     stable_us_ = cells_->stable_time_step();
+    refresh_stiffness();
   }
+
+  // Switches to the immersed-boundary coupling (before the layer takes the body): the fluid's model
+  // (kernel, h, viscosity) and domain, which the spreading and the step limit use.
+  void immerse(const fluid::Model<3>& model, const fluid::Domain<3>& domain, double viscosity) {
+    model_ = &model;
+    domain_ = domain;
+    viscosity_ = viscosity;
+    drive_ = {};
+  }
+  bool immersed() const override { return model_ != nullptr; }
 
   const char* kind() const override { return "cell"; }
   bool rewrites_positions() const override { return true; }
@@ -57,6 +80,7 @@ class CellMarkers final : public Body<3> {
   // Initial markers, SI.
   std::vector<MarkerSeed<3>> seeds() const {
     std::vector<MarkerSeed<3>> s;
+    if (immersed()) return s;
     for (std::size_t k = 0; k < positions_.size(); ++k) s.push_back({kMetre * positions_[k], normals_[k], 0.0});
     return s;
   }
@@ -95,6 +119,91 @@ class CellMarkers final : public Body<3> {
     stable_us_ = cells_->stable_time_step();
   }
 
+  // Immersed: the membranes' forces at the current shapes (N), spread onto the fluid.
+  double spread(fluid::ParticleSet<3>& p, const fluid::CellList<3>& cells) override {
+    std::vector<fluid::Vec<3>> x(positions_.size());
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = kMetre * positions_[k];
+    if (const long bad = ib_.weigh(p, cells, domain_, *model_, x); bad >= 0) {
+      const auto k = static_cast<std::size_t>(bad);
+      const auto c = static_cast<std::size_t>(cells_->cell_of_node()[k]);
+      throw std::runtime_error(
+          "membrane node " + std::to_string(k - offsets_[c]) + " of cell " + std::to_string(c) +
+          " has no fluid particle within the kernel support (immersed boundary): it left the fluid");
+    }
+    const bodies::Positions& contact = cells_->contact_forces();
+    std::vector<fluid::Vec<3>> F(x.size());
+    const auto n = static_cast<long>(cells_->size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long c = 0; c < n; ++c) {
+      const auto f = cells_->cell(static_cast<std::size_t>(c)).membrane_forces();
+      const std::size_t o = offsets_[static_cast<std::size_t>(c)];
+      for (std::size_t i = 0; i < f.size(); ++i) F[o + i] = kNanonewton * (f[i] + contact[o + i]);
+    }
+    immersed_forces_.resize(F.size());
+    for (std::size_t k = 0; k < F.size(); ++k) immersed_forces_[k] = -F[k];  // the fluid's force on the node
+    return ib_.spread(p, F);
+  }
+  fluid::Vec<3> force_on_fluid() const override { return ib_.on_fluid(); }
+  void receive(std::vector<fluid::Vec<3>>&& marker_forces) override {
+    if (immersed()) marker_forces = immersed_forces_;
+    Body<3>::receive(std::move(marker_forces));
+  }
+
+  // Immersed: every node moves with the fluid velocity interpolated at it over the step just taken,
+  // plus the local drag's response to the membrane's force change over the step, implicit
+  // (implicit_node_drag.hpp): X = X0 + dt U + (dt / zeta) (F(X) - F(X0)), each cell on its own.
+  void follow(const fluid::ParticleSet<3>& p, double dt) override {
+    const auto U = ib_.interpolate(p);  // m/s = um/us
+    const double dt_us = dt / kMicrosecond;
+    const double zeta = kNodeDragFactor * viscosity_ * model_->h / 1e-9;  // N s/m -> nN us/um
+    const auto n = static_cast<long>(cells_->size());
+    long newton = 0, cg = 0, failed = -1;
+    double residual = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : newton, cg) reduction(max : failed, residual)
+    for (long cc = 0; cc < n; ++cc) {
+      const auto c = static_cast<std::size_t>(cc);
+      auto& cell = cells_->cell(c);
+      const std::size_t o = offsets_[c], m = cell.nodes();
+      bodies::Positions X0(positions_.begin() + static_cast<long>(o), positions_.begin() + static_cast<long>(o + m));
+      bodies::Positions Uc(U.begin() + static_cast<long>(o), U.begin() + static_cast<long>(o + m)), X;
+      auto force = [&cell](const bodies::Positions& x, bodies::Positions& f) {
+        cell.set_positions(x);
+        f = cell.membrane_forces();
+      };
+      const auto r = implicit_node_drag(X, X0, Uc, dt_us, zeta, kNodeDragTolerance, force);
+      newton += r.newton;
+      cg += r.cg;
+      residual = std::max(residual, r.residual);
+      if (!r.converged) failed = std::max(failed, cc);
+      bodies::Positions v(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        v[i] = (X[i] - X0[i]) / dt_us;
+        positions_[o + i] = X[i];
+        average_velocity_[o + i] = v[i];
+      }
+      cell.set_positions(X);
+      cell.set_velocities(v);
+    }
+    if (failed >= 0)
+      throw std::runtime_error("the implicit node drag of cell " + std::to_string(failed) +
+                               " did not converge (residual " + std::to_string(residual) + " um > " +
+                               std::to_string(kNodeDragTolerance) + " um after " + std::to_string(newton) +
+                               " Newton steps): the membrane is tangled or the step too large for it; lower "
+                               "cells.time_step_safety");
+    last_newton_ = static_cast<int>(newton);
+    last_cg_ = static_cast<int>(cg);
+    update_normals();
+    stable_us_ = cells_->stable_time_step();
+    refresh_stiffness();
+  }
+  // Immersed: the node drag's Newton and conjugate-gradient iterations of the last step, all cells.
+  int last_newton() const { return last_newton_; }
+  int last_cg() const { return last_cg_; }
+  // zeta = kNodeDragFactor mu h: the local drag of a node, kept below twice the true drag of every
+  // mode (the stable side, implicit_node_drag.hpp); measured (docs/isph.md).
+  static constexpr double kNodeDragFactor = 0.3;
+  static constexpr double kNodeDragTolerance = 1e-6;  // um: the node positions' residual
+
   // The partitioned coupling holds the fluid's force on a vertex over the fluid step while the
   // membrane moves under it; a membrane whose fastest mode is shorter than that step is driven out
   // of phase and gains energy. Measured (rbc_shear at 1 um, 252 vertices, every modulus x 100,
@@ -102,11 +211,29 @@ class CellMarkers final : public Body<3> {
   // stable step, blown up at 2.0 (step 2371) and 2.9 (step 221) times it, whatever the sub-steps.
   // The fluid step is therefore held to the membrane's stable step (sub-steps then only absorb the
   // shapes' change within a step). Normal cells (stable step ~3e-7 s) never reach it.
-  double max_step() const override { return kCouplingStepFactor * stable_us_ * kMicrosecond; }
+  double max_step() const override {
+    if (immersed()) return safety_ * immersed_limit();
+    return kCouplingStepFactor * stable_us_ * kMicrosecond;
+  }
   static constexpr double kCouplingStepFactor = 1.0;
+  // Immersed: a node displaced by d feels k d and the fluid carries it back at about k d / (c mu h)
+  // (a force spread over the kernel's support, Stokes drag of a blob of size h): explicit in the
+  // node's position, the step is stable below dt = C mu h / k, k the largest node stiffness
+  // (Gershgorin, RedBloodCell::max_local_stiffness). Measured explicitly (rbc_capillary at 0.8 um,
+  // 252 vertices, 2 ms): stable at C = 1, blown up at 2 (0.9 ms) and 4. The implicit node drag ran
+  // at C = 64 (step then set by the driving force) until its Newton solve failed at 8.8 ms as the
+  // parachute formed; C stays 1 until that is understood (docs/isph.md).
+  double immersed_limit() const {
+    const double k = stiffness_ * 1e-3;  // nN/um -> N/m
+    return k > 0.0 ? kImmersedStepFactor * viscosity_ * model_->h / k : std::numeric_limits<double>::infinity();
+  }
+  static constexpr double kImmersedStepFactor = 1.0;
+  double node_stiffness() const { return stiffness_ * 1e-3; }  // N/m
+  double safety() const { return safety_; }
 
   fluid::Vec<3> momentum() const override {
     fluid::Vec<3> p = fluid::Vec<3>::Zero();
+    if (immersed()) return p;  // inertia-free nodes
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       const auto& cell = cells_->cell(c);
       const auto v = cell.velocities();
@@ -146,6 +273,7 @@ class CellMarkers final : public Body<3> {
     }
     update_normals();
     stable_us_ = cells_->stable_time_step();
+    refresh_stiffness();
   }
 
   int last_substeps() const { return substeps_; }
@@ -173,6 +301,12 @@ class CellMarkers final : public Body<3> {
  private:
   static constexpr double kMetre = 1e-6, kMicrosecond = 1e-6, kNanonewton = 1e-9, kPicogram = 1e-15;
 
+  void refresh_stiffness() {
+    stiffness_ = 0.0;
+    for (std::size_t c = 0; c < cells_->size(); ++c)
+      stiffness_ = std::max(stiffness_, cells_->cell(c).max_local_stiffness());
+  }
+
   // Area-weighted vertex normals of the current shapes (outward triangles).
   void update_normals() {
     std::fill(normals_.begin(), normals_.end(), Eigen::Vector3d::Zero());
@@ -196,6 +330,15 @@ class CellMarkers final : public Body<3> {
   // The membranes' stable explicit step (us) for the current shapes: evaluated once per step (after
   // the step, at construction and on restore), read by the sub-step count and by max_step().
   double stable_us_ = 0.0;
+  // Immersed boundary: the fluid's model and domain, its viscosity (Pa s), the weights, the fluid's
+  // force on each node in the last spread (N), the largest node stiffness (nN/um).
+  const fluid::Model<3>* model_ = nullptr;
+  fluid::Domain<3> domain_;
+  double viscosity_ = 0.0;
+  ImmersedBoundary<3> ib_;
+  std::vector<fluid::Vec<3>> immersed_forces_;
+  double stiffness_ = 0.0;
+  int last_newton_ = 0, last_cg_ = 0;
 };
 
 }  // namespace hemosph::coupling

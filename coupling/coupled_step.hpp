@@ -5,8 +5,10 @@
 // (Body::max_step). Returns the step taken.
 #pragma once
 #include <algorithm>
+#include <stdexcept>
 
 #include "coupling/coupling_layer.hpp"
+#include "fluid/simulation_error.hpp"
 #include "fluid/solver.hpp"
 
 namespace hemosph::coupling {
@@ -16,7 +18,13 @@ double coupled_step(fluid::Solver<D>& solver, CouplingLayer<D>& layer, double dt
   const double dt = solver.advance(std::min(dt_max, layer.max_step()));
   layer.collect(solver.particles());
   if (layer.has_dynamic_bodies()) {
-    layer.advance(solver.rates_time(), dt);
+    try {
+      layer.advance(solver.rates_time(), dt, solver.particles());
+    } catch (const fluid::SimulationError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // a body that cannot take the step: when, and what
+      throw fluid::SimulationError(e.what(), solver.time(), solver.step_count());
+    }
     layer.publish(solver.particles());
   }
   return dt;

@@ -88,10 +88,27 @@ class CouplingLayer {
     ledger_.record(p, bodies_);
   }
 
-  // Dynamic bodies step over dt from time t (the time of the forces collected last).
-  void advance(double t, double dt) {
+  // Dynamic bodies step over dt from time t (the time of the forces collected last); immersed ones
+  // move with the fluid of the step just taken.
+  void advance(double t, double dt, const fluid::ParticleSet<D>& p) {
     for (auto& b : bodies_)
-      if (b->dynamic()) b->advance(t, dt);
+      if (b->immersed())
+        b->follow(p, dt);
+      else if (b->dynamic())
+        b->advance(t, dt);
+  }
+  // The immersed bodies' forces into the fluid's rates (fluid::Solver::set_immersed_forcing):
+  // returns the largest acceleration they added.
+  double spread(fluid::ParticleSet<D>& p, const fluid::CellList<D>& cells) {
+    double a = 0.0;
+    for (auto& b : bodies_)
+      if (b->immersed()) a = std::max(a, b->spread(p, cells));
+    return a;
+  }
+  bool has_immersed_bodies() const {
+    for (const auto& b : bodies_)
+      if (b->immersed()) return true;
+    return false;
   }
   // The smallest of the bodies' coupling limits on the fluid step (s).
   double max_step() const {

@@ -7,7 +7,8 @@
 // magnitudes, is a probe and a check: a residual far above round-off means a pair term lost its
 // symmetry. Sums run in a fixed order (bodies by index, markers by index, fluid by particle index).
 // The fluid side needs the field boundary_acceleration (Model::track_boundary_force); without it
-// the ledger records the bodies' side only and reports no residual.
+// the ledger records the bodies' side only and reports no residual. Immersed bodies (the
+// immersed-boundary membranes) are balanced against the force their spread put on the fluid.
 #pragma once
 #include <cmath>
 #include <memory>
@@ -35,16 +36,25 @@ struct Ledger {
   void record(const fluid::ParticleSet<D>& p, const std::vector<std::unique_ptr<Body<D>>>& bodies) {
     on_bodies.setZero();
     magnitude = 0.0;
+    // Without the boundary pairs' side only the immersed bodies can be balanced.
+    const bool pairs_side = p.boundary_acceleration.active();
     for (const auto& b : bodies)
-      for (const auto& f : b->marker_forces()) {
-        on_bodies += f;
-        magnitude += f.norm();
-      }
+      if (pairs_side || b->immersed())
+        for (const auto& f : b->marker_forces()) {
+          on_bodies += f;
+          magnitude += f.norm();
+        }
     has_fluid_side = p.boundary_acceleration.active();
     on_fluid.setZero();
     if (has_fluid_side)
       for (std::size_t i = 0; i < p.n_real; ++i)
         if (p.is_fluid(i)) on_fluid += p.mass[i] * p.boundary_acceleration[i];
+    // Immersed bodies have no boundary pairs: their force on the fluid is what their spread added.
+    for (const auto& b : bodies)
+      if (b->immersed()) {
+        on_fluid += b->force_on_fluid();
+        has_fluid_side = true;
+      }
     max_residual = std::max(max_residual, residual());
   }
 };

@@ -162,6 +162,17 @@ void Solver<D>::evaluate(double t) {
   const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
   // Implicit viscosity: the laminar term is the solve's (see advance()).
   stats_ = compute_rates(p_, cells_, m_, t, workspace_, lagged, !m_.implicit_viscosity);
+  if (immersed_) {
+    try {
+      // Not in the force limit: in creeping flow viscosity and pressure balance a spread force
+      // within the step, and its steps are bounded by the body's own limit (Body::max_step).
+      immersed_acceleration_ = immersed_(p_, cells_);
+    } catch (const SimulationError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      throw SimulationError(std::string("immersed body: ") + e.what(), t_, step_);
+    }
+  }
   rates_t_ = t;
   pairs_total_ += stats_.pairs;
   seconds_.rates += seconds_since(t0);
@@ -251,8 +262,14 @@ const RatesStats& Solver<D>::current_rates() {
 template <int D>
 TimeStepLimits Solver<D>::limits() {
   const RatesStats& s = current_rates();
-  return time_step_limits(m_, std::max(s.max_sound_speed, m_.c0), s.max_mu, s.max_fluid_acceleration,
-                          s.max_kinematic_viscosity, s.max_fluid_speed);
+  // Incompressible, with immersed membranes: their spread forces and the pressure that balances them
+  // within the step act as constraints in creeping flow (a particle is not accelerated freely by
+  // them over the step, which the force limit assumes); the driving force alone bounds the step,
+  // with the advection limit and the membranes' own (Body::max_step).
+  const double force =
+      m_.integrator == IntegratorKind::isph && immersed_ ? m_.body_acceleration(t_).norm() : s.max_fluid_acceleration;
+  return time_step_limits(m_, std::max(s.max_sound_speed, m_.c0), s.max_mu, force, s.max_kinematic_viscosity,
+                          s.max_fluid_speed);
 }
 
 template <int D>

@@ -5,6 +5,7 @@
 // before a step and reads the forces on them after it.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -49,6 +50,8 @@ class Solver {
   };
   void initialize(const std::optional<Grid>& grid = std::nullopt);
   const Grid& grid() const { return grid_; }
+  // The neighbour grid of the last evaluation (its positions are the particles' then).
+  const CellList<D>& cell_list() const { return cells_; }
   // Continue from a checkpoint: the clock and counters of the run that wrote it (call before
   // initialize, after the particle fields are restored).
   void restore_clock(double time, std::uint64_t step, std::uint64_t particle_steps, std::uint64_t pairs,
@@ -65,6 +68,16 @@ class Solver {
   double advance(double dt_max);
   // Rates of the current state (recomputed if the state changed since the last evaluation).
   const RatesStats& current_rates();
+
+  // Forces of bodies immersed in the fluid (coupling/immersed_boundary_peskin_2002.hpp), added to the
+  // rates at every evaluation, after the neighbour search: f adds to the particles' acceleration
+  // and returns the largest acceleration it added (immersed_acceleration()).
+  using ImmersedForcing = std::function<double(ParticleSet<D>&, const CellList<D>&)>;
+  void set_immersed_forcing(ImmersedForcing f) {
+    immersed_ = std::move(f);
+    fresh_ = false;
+  }
+  double immersed_acceleration() const { return immersed_acceleration_; }
 
   // The flow-rate controller's handle on the driving force (1: as the case gives it).
   void set_forcing_scale(double s) {
@@ -112,6 +125,8 @@ class Solver {
   pressure::PressureSolveStats last_pressure_;
   std::uint64_t total_pressure_iterations_ = 0;
   Grid grid_;
+  ImmersedForcing immersed_;
+  double immersed_acceleration_ = 0.0;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;
 };

@@ -60,6 +60,7 @@ std::size_t CellsInFlow::tag_cytoplasm(fluid::ParticleSet<3>& p) const {
 }
 
 bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
+  if (immersed) return false;
   for (std::size_t c = 0; c < vertices.size(); ++c) {
     const Eigen::Vector3d x = near_image(*this, c, x_m);
     if (!in_box(*this, c, x)) continue;
@@ -192,6 +193,7 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   out.population = std::make_unique<bodies::CellPopulation>(mesh, model, placements, contact);
   out.time_step_safety = r.quantity("cells.time_step_safety");
   out.cytoplasm = r.choice("cell.interior") == "cytoplasm";
+  out.immersed = r.choice("cells.coupling") == "immersed_boundary";
   out.cytoplasm_viscosity = r.quantity("cell.cytoplasm_viscosity");
   out.clearance = 0.75 * dp / kUm;
   for (std::size_t c = 0; c < out.population->size(); ++c) {

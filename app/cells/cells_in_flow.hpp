@@ -3,7 +3,8 @@
 // (`cells.at`) or at a haematocrit in a vessel's lumen (random sequential addition, seeded), their
 // contact with each other and with the vessel wall, and which fluid lattice points they displace
 // (those closer to a vertex than 0.75 spacings, and those inside a membrane unless the interior is
-// filled with cytoplasm: `cell.interior`). 3D only.
+// filled with cytoplasm: `cell.interior`; none under the immersed-boundary coupling, whose fluid
+// fills the cells). 3D only.
 #pragma once
 #include <memory>
 #include <string>
@@ -29,6 +30,7 @@ struct CellsInFlow {
   std::size_t tag_cytoplasm(fluid::ParticleSet<3>& p) const;
 
   bool cytoplasm = false;            // cell.interior: cytoplasm
+  bool immersed = false;             // cells.coupling: immersed_boundary (the fluid fills the cells)
   double cytoplasm_viscosity = 0.0;  // Pa s
 
   std::vector<bodies::Positions> vertices;  // um, per cell, at placement

@@ -15,16 +15,24 @@ namespace hemosph::app::scene {
 namespace {
 
 // The cells' markers join the coupling layer: the driving body force acts on each cell's volume
-// as the pressure gradient it stands for (a cytoplasm-filled cell's particles feel it themselves).
+// as the pressure gradient it stands for (a cytoplasm- or fluid-filled cell's particles feel it
+// themselves). Immersed-boundary cells join without markers and spread their forces instead.
 void add_cells(Draft<3>& d, Scene<3>& S) {
   CellsInFlow& cells = *d.cells;
   const fluid::Solver<3>* solver = S.solver.get();
   const double rho0 = d.model.rho0;
   std::function<fluid::Vec<3>(double)> drive;
-  if (!cells.cytoplasm)
+  if (!cells.cytoplasm && !cells.immersed)
     drive = [solver, rho0](double t) -> fluid::Vec<3> { return rho0 * solver->model().body_force.at(t); };
   auto body =
       std::make_unique<coupling::CellMarkers>("cells", std::move(cells.population), cells.time_step_safety, drive);
+  if (cells.immersed) {
+    // No markers: the membranes' forces enter the fluid's rates at every evaluation.
+    body->immerse(S.solver->model(), S.solver->domain(), d.mu());
+    coupling::CellMarkers* immersed = body.get();
+    S.solver->set_immersed_forcing(
+        [immersed](fluid::ParticleSet<3>& p, const fluid::CellList<3>& c) { return immersed->spread(p, c); });
+  }
   const auto seeds = body->seeds();
   CellsPart& part = *S.cells;
   for (std::size_t c = 0; c < body->count(); ++c) part.start_x.push_back(body->cell(c).measure().centroid.x() * 1e-6);

@@ -62,7 +62,8 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   // Free bodies and cells take their force from the explicit pair terms (the coupling ledger).
   for (std::size_t k = 0; k < r.list_size("obstacles"); ++k)
     if (r.choice(fmt::format("obstacles[{}].motion", k)) == "free") m.track_boundary_force = true;
-  if (D == 3 && r.has("cells")) m.track_boundary_force = true;
+  // Immersed-boundary cells have no markers: the ledger takes their spread instead.
+  if (D == 3 && r.has("cells") && r.choice("cells.coupling") == "markers") m.track_boundary_force = true;
 }
 
 template void read_methods<2>(const CaseReader&, Draft<2>&);

@@ -76,6 +76,32 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
   if (!r.has("cells")) return;
   const auto& m = d.model;
   if (D == 2) r.fail("cells", "red blood cells are 3D bodies (Bullet soft bodies): give dimension: 3");
+  const bool immersed = r.choice("cells.coupling") == "immersed_boundary";
+  const bool fluid_inside = r.choice("cell.interior") == "fluid";
+  if (immersed) {
+    if (m.integrator != fluid::IntegratorKind::isph)
+      r.fail("cells.coupling",
+             "immersed_boundary is the creeping-flow coupling: it needs methods.integrator: isph (under the "
+             "weakly compressible scheme the step is acoustic and the marker coupling serves: cells.coupling: "
+             "markers)");
+    if (!m.implicit_viscosity)
+      r.fail("cells.coupling",
+             "immersed_boundary needs methods.implicit_viscosity: true (its steps are far above the explicit "
+             "viscous limit)");
+    if (!fluid_inside)
+      r.fail("cell.interior",
+             "must be `fluid` with cells.coupling: immersed_boundary: the suspending fluid fills the membrane "
+             "on both sides (viscosity ratio 1)");
+    if (r.quantity("cell.membrane_viscosity") > 0.0)
+      r.fail("cell.membrane_viscosity",
+             "must be 0 with cells.coupling: immersed_boundary (the edge dashpots act on node velocities, "
+             "which inertia-free nodes take from the fluid; not implemented for them)");
+    return;
+  }
+  if (fluid_inside)
+    r.fail("cell.interior",
+           "`fluid` is the immersed-boundary coupling's interior: give cells.coupling: immersed_boundary, or "
+           "cell.interior: empty / cytoplasm for the marker coupling");
   if (m.implicit_viscosity)
     r.fail("cells",
            "cells need explicit viscosity (methods.implicit_viscosity: false): the coupling ledger and the "
@@ -93,16 +119,16 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
            "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
 }
 
-// Incompressible SPH (docs/isph.md): closed or periodic domains of fluid, walls and fixed or
-// prescribed obstacles; cells and free bodies wait for the inertia-free coupling (issue 20).
+// Incompressible SPH (docs/isph.md): closed or periodic domains of fluid, walls, fixed or
+// prescribed obstacles and immersed-boundary cells; free rigid bodies are not coupled yet.
 template <int D>
 void isph_scope(const CaseReader& r, const Draft<D>& d) {
   const auto& m = d.model;
   if (m.integrator != fluid::IntegratorKind::isph) return;
-  if (r.has("cells"))
-    r.fail("methods.integrator",
-           "isph does not couple red cells yet (their force ledger and the inertia-free "
-           "membrane coupling are the next part): use symplectic for cells");
+  if (r.has("cells") && r.choice("cells.coupling") != "immersed_boundary")
+    r.fail("cells.coupling",
+           "must be immersed_boundary with methods.integrator: isph (inertia-free membranes; the marker "
+           "coupling needs the weakly compressible scheme: methods.integrator: symplectic)");
   if (m.track_boundary_force)
     r.fail("methods.integrator", "isph does not move free obstacles yet: use symplectic, or motion: fixed");
   if (m.wall_model != fluid::WallModel::dynamic)

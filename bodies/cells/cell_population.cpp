@@ -114,7 +114,7 @@ std::vector<std::array<int, 3>> CellPopulation::triangles() const {
   return t;
 }
 
-void CellPopulation::step(double dt, int substeps) {
+const Positions& CellPopulation::contact_forces() {
   const long n = static_cast<long>(cells_.size());
   const double t0 = omp_get_wtime();
   // Gather every cell's nodes (in parallel), then contact among the nodes that can touch another
@@ -165,16 +165,22 @@ void CellPopulation::step(double dt, int substeps) {
   for (std::size_t i = 0, k = 0; i < x_.size(); ++i)
     if (near_[i]) f_[i] = cf_[k++];
   const double t2 = omp_get_wtime();
+  stages_.gather += t1 - t0;
+  stages_.contact += t2 - t1;
+  return f_;
+}
+
+void CellPopulation::step(double dt, int substeps) {
+  const long n = static_cast<long>(cells_.size());
+  contact_forces();
+  const double t2 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 1)
   for (long c = 0; c < n; ++c) {
     Positions& load = cells_[c]->load();
     for (std::size_t i = 0; i < load.size(); ++i) load[i] = external_[c][i] + f_[offsets_[c] + i];
     cells_[c]->step(dt, substeps);
   }
-  const double t3 = omp_get_wtime();
-  stages_.gather += t1 - t0;
-  stages_.contact += t2 - t1;
-  stages_.cells += t3 - t2;
+  stages_.cells += omp_get_wtime() - t2;
 }
 
 double CellPopulation::stable_time_step() const {

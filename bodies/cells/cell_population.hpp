@@ -50,6 +50,8 @@ class CellPopulation {
                  const CellContact& contact);
   // One step of every cell (contact forces evaluated at the start), `substeps` Bullet sub-steps.
   void step(double dt, int substeps = 1);
+  // The contact forces (nN) on every node at the current shapes, cell after cell (as positions()).
+  const Positions& contact_forces();
   std::size_t size() const { return cells_.size(); }
   RedBloodCell& cell(std::size_t i) { return *cells_[i]; }
   const RedBloodCell& cell(std::size_t i) const { return *cells_[i]; }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bodies/cells/red_blood_cell.hpp"
 
+#include <algorithm>
+
 #include <BulletSoftBody/btDeformableBodySolver.h>
 #include <BulletSoftBody/btDeformableMultiBodyConstraintSolver.h>
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
@@ -197,8 +199,7 @@ Positions RedBloodCell::membrane_forces(double* energy) const {
   return f;
 }
 
-double RedBloodCell::stable_time_step() const {
-  const Positions x = positions();
+std::vector<double> RedBloodCell::local_stiffness(const Positions& x) const {
   const std::size_t n = x.size();
   std::vector<double> k(n, 0.0);
   // Springs: tangent stiffness dT/dl plus the geometric part |T|/l, on both ends (Gershgorin).
@@ -221,6 +222,18 @@ double RedBloodCell::stable_time_step() const {
       k[t[c]] += 2.0 * kd_ * l2 / (4.0 * a) + 3.0 * 4.0 * kb_ / h2;
     }
   }
+  return k;
+}
+
+double RedBloodCell::max_local_stiffness() const {
+  const std::vector<double> k = local_stiffness(positions());
+  return *std::max_element(k.begin(), k.end());
+}
+
+double RedBloodCell::stable_time_step() const {
+  const Positions x = positions();
+  const std::size_t n = x.size();
+  const std::vector<double> k = local_stiffness(x);
   double omega2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) omega2 = std::max(omega2, k[i] / node_mass(i));
   // Global area and volume: rank-one terms, eigenvalue (k / X0) sum_i |dX/dx_i|^2 / m_i.

@@ -80,6 +80,10 @@ class RedBloodCell {
   // A stable explicit step (us) for the current shape: 0.5 * 2 / omega_max, omega_max from a
   // Gershgorin bound of the springs' tangent stiffness and the area, volume and bending terms.
   double stable_time_step() const;
+  // The largest Gershgorin bound of a node's stiffness (nN/um = mN/m) from the springs, the local
+  // area and the bending terms (the global area and volume terms are rank-one, left out): the
+  // stiffness an inertia-free node holds against the fluid's drag (immersed boundary).
+  double max_local_stiffness() const;
   // Shape measures, diameters along `axis` and across it in the plane normal to `normal`.
   CellMeasures measure(const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX(),
                        const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ()) const;
@@ -88,6 +92,8 @@ class RedBloodCell {
   Positions membrane_forces(double* energy = nullptr) const;
 
  private:
+  std::vector<double> local_stiffness(const Positions& x) const;  // per node, nN/um
+
   MembraneMesh rest_;
   std::unique_ptr<btDeformableMultiBodyDynamicsWorld> world_;
   struct BulletParts;

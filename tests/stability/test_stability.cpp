@@ -120,7 +120,7 @@ TEST(Stability, StiffMembraneCouplingFailsAboveItsStepAndRunsAtIt) {
         EXPECT_GT(dt, 2.0 * cap);  // the scene is past the limit: a test of the failure
       }
       scene->coupling.collect(solver.particles());
-      scene->coupling.advance(solver.rates_time(), dt);
+      scene->coupling.advance(solver.rates_time(), dt, solver.particles());
       scene->coupling.publish(solver.particles());
       const auto& p = solver.particles();
       for (std::size_t i = 0; i < p.n_real; ++i) {

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+// The immersed-boundary coupling of a membrane with the SPH fluid (Peskin 2002, Acta Numerica
+// 11:479, sections 4-6; the form HemoCell uses with lattice Boltzmann, Zavodszky et al. 2017): the
+// membrane's nodes carry no mass and no particles of their own. The fluid fills both sides, the
+// nodes' forces F_k are spread onto the fluid particles around them, and the nodes move with the
+// fluid velocity interpolated at them. Spreading and interpolation use the same weights, the SPH
+// kernel normalised over the fluid particles in the node's support (Shepard):
+//   w_ik = V_i W(x_i - X_k, h) / sum_j V_j W(x_j - X_k, h),         sum_i w_ik = 1,
+//   spread:      m_i a_i += sum_k w_ik F_k    =>  sum_i m_i a_i = sum_k F_k exactly (momentum),
+//   interpolate: U_k = sum_i w_ik u_i          =>  a uniform flow moves every node with it exactly.
+// Being each other's transpose (Peskin's Eq. 4.7-4.8 with the delta function replaced by the
+// normalised kernel), they exchange power without loss: sum_k F_k . U_k = sum_i m_i a_i . u_i.
+// Weights are taken at the state the forces are evaluated at (the step's start); the velocity
+// interpolated after the step is the mean of each particle's old and new velocity, the one the
+// incompressible integrator moved the particle with (integrators/projection.hpp), so nodes and
+// fluid are advected alike. Only fluid particles enter (the contact spring keeps cells off the
+// walls); periodic images are weighed at their source particle. Spreading is serial in node order
+// (deterministic for any thread count); weighing and interpolating are parallel over nodes.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fluid/domain.hpp"
+#include "fluid/kernels/kernel.hpp"
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/parallel.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::coupling {
+
+template <int D>
+class ImmersedBoundary {
+ public:
+  // Weights of every node X_k (m; unwrapped coordinates are wrapped here) over the fluid around it.
+  // Returns the index of the first node with no fluid particle in its support, or -1.
+  long weigh(const fluid::ParticleSet<D>& p, const fluid::CellList<D>& cells, const fluid::Domain<D>& dom,
+             const fluid::Model<D>& m, const std::vector<fluid::Vec<D>>& nodes) {
+    const auto n = static_cast<std::int64_t>(nodes.size());
+    lists_.resize(nodes.size());
+    long empty = -1;
+    std::visit(
+        [&](auto shape) {
+          const fluid::Kernel<decltype(shape), D> W(m.h);
+#pragma omp parallel for schedule(static) reduction(max : empty) if (n > 256)
+          for (std::int64_t kk = 0; kk < n; ++kk) {
+            auto& list = lists_[static_cast<std::size_t>(kk)];
+            list.clear();
+            fluid::Vec<D> x = nodes[static_cast<std::size_t>(kk)];
+            dom.wrap(x);
+            double sum = 0.0;
+            cells.for_each_neighbour(x, W.radius(), [&](std::uint32_t j, const fluid::Vec<D>&, double r2) {
+              if (!p.is_fluid(j)) return;
+              const std::uint32_t src = j < p.n_real ? j : p.image_source[j - p.n_real];
+              const double w = p.mass[src] / p.density[src] * W.value(std::sqrt(r2));
+              if (!(w > 0.0)) return;
+              list.push_back({src, w});
+              sum += w;
+            });
+            if (!(sum > 0.0)) {
+              empty = std::max(empty, static_cast<long>(kk));
+              continue;
+            }
+            for (auto& e : list) e.weight /= sum;
+          }
+        },
+        m.kernel);
+    return empty;
+  }
+
+  // m_i a_i += sum_k w_ik F_k (N) on the fluid particles of the last weighing. Returns the largest
+  // acceleration added; on_fluid() is then sum_i m_i (added a_i), summed from the particles' side.
+  double spread(fluid::ParticleSet<D>& p, const std::vector<fluid::Vec<D>>& F) {
+    touched_.clear();
+    if (added_.size() < p.n_real) added_.assign(p.n_real, fluid::Vec<D>::Zero());
+    for (std::size_t k = 0; k < lists_.size(); ++k)
+      for (const auto& e : lists_[k]) {
+        if (added_[e.particle] == fluid::Vec<D>::Zero()) touched_.push_back(e.particle);
+        added_[e.particle] += (e.weight / p.mass[e.particle]) * F[k];
+      }
+    double amax = 0.0;
+    on_fluid_.setZero();
+    for (const std::uint32_t i : touched_) {
+      p.acceleration[i] += added_[i];
+      on_fluid_ += p.mass[i] * added_[i];
+      amax = std::max(amax, added_[i].norm());
+      added_[i].setZero();
+    }
+    return amax;
+  }
+  const fluid::Vec<D>& on_fluid() const { return on_fluid_; }
+
+  // U_k = sum_i w_ik (v0_i + v_i) / 2 over the last weighing (m/s): the velocity the step moved the
+  // fluid around node k with.
+  std::vector<fluid::Vec<D>> interpolate(const fluid::ParticleSet<D>& p) const {
+    std::vector<fluid::Vec<D>> U(lists_.size(), fluid::Vec<D>::Zero());
+    const auto n = static_cast<std::int64_t>(lists_.size());
+#pragma omp parallel for schedule(static) if (n > 256)
+    for (std::int64_t kk = 0; kk < n; ++kk) {
+      const auto k = static_cast<std::size_t>(kk);
+      for (const auto& e : lists_[k]) U[k] += (0.5 * e.weight) * (p.velocity0[e.particle] + p.velocity[e.particle]);
+    }
+    return U;
+  }
+
+  // Fluid particles in node k's support at the last weighing.
+  std::size_t support(std::size_t k) const { return lists_[k].size(); }
+
+ private:
+  struct Entry {
+    std::uint32_t particle;
+    double weight;
+  };
+  std::vector<std::vector<Entry>> lists_;
+  std::vector<fluid::Vec<D>> added_;
+  std::vector<std::uint32_t> touched_;
+  fluid::Vec<D> on_fluid_ = fluid::Vec<D>::Zero();
+};
+
+}  // namespace hemosph::coupling
