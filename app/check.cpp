@@ -91,10 +91,9 @@ class CheckReport {
         const auto& cells = *S_.cells->markers;
         if (cells.immersed())
           o_ << fmt::format(
-              "cells: {} of {} vertices, immersed boundary (inertia-free nodes); largest node stiffness {:.3g} N/m, "
-              "limit C mu h / k = {:.3g} s (C = {:g})\n",
-              cells.count(), cells.cell(0).nodes(), cells.node_stiffness(), cells.immersed_limit(),
-              coupling::CellMarkers::kImmersedStepFactor);
+              "cells: {} of {} vertices, immersed boundary (inertia-free nodes, implicit node drag); largest node "
+              "stiffness {:.3g} N/m; step limit {:.3g} s\n",
+              cells.count(), cells.cell(0).nodes(), cells.node_stiffness(), cells.immersed_limit());
         else
           o_ << fmt::format(
               "cells: {} of {} vertices; membrane stable step {:.3g} s, {} Bullet sub-steps per fluid step\n",
@@ -149,8 +148,9 @@ class CheckReport {
     if (std::isfinite(coupling_limit))
       rows.push_back({"coupling",
                       S_.cells && S_.cells->markers->immersed()
-                          ? fmt::format("immersed membrane: {:g} mu h / k, k = {:.3g} N/m",
+                          ? fmt::format("immersed membrane: min({:g} mu h / k, {:g} mu R / ka), k = {:.3g} N/m",
                                         coupling::CellMarkers::kImmersedStepFactor * S_.cells->markers->safety(),
+                                        coupling::CellMarkers::kCellModeStepFactor * S_.cells->markers->safety(),
                                         S_.cells->markers->node_stiffness())
                           : std::string("membrane stable step (explicit coupling)"),
                       coupling_limit});

@@ -33,6 +33,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include "bodies/cells/cell_population.hpp"
@@ -141,6 +142,7 @@ class CellMarkers final : public Body<3> {
     }
     immersed_forces_.resize(F.size());
     for (std::size_t k = 0; k < F.size(); ++k) immersed_forces_[k] = -F[k];  // the fluid's force on the node
+    ib_.mark_normals(p, normals_);
     return ib_.spread(p, F);
   }
   fluid::Vec<3> force_on_fluid() const override { return ib_.on_fluid(); }
@@ -150,16 +152,16 @@ class CellMarkers final : public Body<3> {
   }
 
   // Immersed: every node moves with the fluid velocity interpolated at it over the step just taken,
-  // plus the local drag's response to the membrane's force change over the step, implicit
-  // (implicit_node_drag.hpp): X = X0 + dt U + (dt / zeta) (F(X) - F(X0)), each cell on its own.
+  // plus the local drag's response to the membrane's force change over the step, linearly implicit
+  // (implicit_node_drag.hpp): (I + (dt / zeta) K) (X - X0) = dt U, each cell on its own.
   void follow(const fluid::ParticleSet<3>& p, double dt) override {
     const auto U = ib_.interpolate(p);  // m/s = um/us
     const double dt_us = dt / kMicrosecond;
     const double zeta = kNodeDragFactor * viscosity_ * model_->h / 1e-9;  // N s/m -> nN us/um
     const auto n = static_cast<long>(cells_->size());
-    long newton = 0, cg = 0, failed = -1;
-    double residual = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : newton, cg) reduction(max : failed, residual)
+    long cg = 0, truncated = 0, broken = -1;
+    double linearisation = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : cg, truncated) reduction(max : broken, linearisation)
     for (long cc = 0; cc < n; ++cc) {
       const auto c = static_cast<std::size_t>(cc);
       auto& cell = cells_->cell(c);
@@ -170,13 +172,13 @@ class CellMarkers final : public Body<3> {
         cell.set_positions(x);
         f = cell.membrane_forces();
       };
-      const auto r = implicit_node_drag(X, X0, Uc, dt_us, zeta, kNodeDragTolerance, force);
-      newton += r.newton;
+      const auto r = implicit_node_drag(X, X0, Uc, dt_us, zeta, force);
       cg += r.cg;
-      residual = std::max(residual, r.residual);
-      if (!r.converged) failed = std::max(failed, cc);
+      truncated += r.truncated ? 1 : 0;
+      linearisation = std::max(linearisation, r.linearisation);
       bodies::Positions v(m);
       for (std::size_t i = 0; i < m; ++i) {
+        if (!X[i].allFinite()) broken = std::max(broken, cc);
         v[i] = (X[i] - X0[i]) / dt_us;
         positions_[o + i] = X[i];
         average_velocity_[o + i] = v[i];
@@ -184,25 +186,25 @@ class CellMarkers final : public Body<3> {
       cell.set_positions(X);
       cell.set_velocities(v);
     }
-    if (failed >= 0)
-      throw std::runtime_error("the implicit node drag of cell " + std::to_string(failed) +
-                               " did not converge (residual " + std::to_string(residual) + " um > " +
-                               std::to_string(kNodeDragTolerance) + " um after " + std::to_string(newton) +
-                               " Newton steps): the membrane is tangled or the step too large for it; lower "
-                               "cells.time_step_safety");
-    last_newton_ = static_cast<int>(newton);
+    if (broken >= 0)
+      throw std::runtime_error("the membrane of cell " + std::to_string(broken) +
+                               " has non-finite node positions after its implicit drag step (a tangled membrane "
+                               "or a step far too large for it; lower cells.time_step_safety)");
     last_cg_ = static_cast<int>(cg);
+    last_truncated_ = static_cast<int>(truncated);
+    last_linearisation_ = linearisation;
     update_normals();
     stable_us_ = cells_->stable_time_step();
     refresh_stiffness();
   }
-  // Immersed: the node drag's Newton and conjugate-gradient iterations of the last step, all cells.
-  int last_newton() const { return last_newton_; }
+  // Immersed: the node drag's conjugate-gradient iterations of the last step (all cells), the cells
+  // whose solve met negative curvature, and the largest linearisation error (um).
   int last_cg() const { return last_cg_; }
+  int last_truncated() const { return last_truncated_; }
+  double last_linearisation() const { return last_linearisation_; }
   // zeta = kNodeDragFactor mu h: the local drag of a node, kept below twice the true drag of every
   // mode (the stable side, implicit_node_drag.hpp); measured (docs/isph.md).
   static constexpr double kNodeDragFactor = 0.3;
-  static constexpr double kNodeDragTolerance = 1e-6;  // um: the node positions' residual
 
   // The partitioned coupling holds the fluid's force on a vertex over the fluid step while the
   // membrane moves under it; a membrane whose fastest mode is shorter than that step is driven out
@@ -219,15 +221,27 @@ class CellMarkers final : public Body<3> {
   // Immersed: a node displaced by d feels k d and the fluid carries it back at about k d / (c mu h)
   // (a force spread over the kernel's support, Stokes drag of a blob of size h): explicit in the
   // node's position, the step is stable below dt = C mu h / k, k the largest node stiffness
-  // (Gershgorin, RedBloodCell::max_local_stiffness). Measured explicitly (rbc_capillary at 0.8 um,
-  // 252 vertices, 2 ms): stable at C = 1, blown up at 2 (0.9 ms) and 4. The implicit node drag ran
-  // at C = 64 (step then set by the driving force) until its Newton solve failed at 8.8 ms as the
-  // parachute formed; C stays 1 until that is understood (docs/isph.md).
+  // (Gershgorin, RedBloodCell::max_local_stiffness). Measured with the explicit node update
+  // (rbc_capillary at 0.8 um, 252 vertices): stable at C = 1 over 2 ms, blown up at C = 2 (0.9 ms)
+  // and 4 (0.2 ms). The linearly implicit node drag removes that bound (C = 64 kept as a cap), but
+  // its local drag zeta = 0.3 mu h overestimates the drag of the cell-scale shape modes that the
+  // global area modulus ka holds (about mu l^2 / R per node), which then stay explicit at a rate of
+  // about ka / (mu R): the same cell ran 16 ms at dt = 3 us (3.8 mu R / ka) and blew up at 13.6 ms
+  // at 10 us (12.8 mu R / ka; R = sqrt(A0 / 4 pi)). The second bound, C_R mu R / ka with C_R = 3,
+  // is that measurement.
   double immersed_limit() const {
     const double k = stiffness_ * 1e-3;  // nN/um -> N/m
-    return k > 0.0 ? kImmersedStepFactor * viscosity_ * model_->h / k : std::numeric_limits<double>::infinity();
+    double dt = k > 0.0 ? kImmersedStepFactor * viscosity_ * model_->h / k : std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      const auto& cell = cells_->cell(c);
+      const double ka = cell.global_area_modulus() * 1e-3;                               // N/m
+      const double R = std::sqrt(cell.rest().area() / (4.0 * std::numbers::pi)) * 1e-6;  // m
+      if (ka > 0.0) dt = std::min(dt, kCellModeStepFactor * viscosity_ * R / ka);
+    }
+    return dt;
   }
-  static constexpr double kImmersedStepFactor = 1.0;
+  static constexpr double kImmersedStepFactor = 64.0;
+  static constexpr double kCellModeStepFactor = 3.0;
   double node_stiffness() const { return stiffness_ * 1e-3; }  // N/m
   double safety() const { return safety_; }
 
@@ -338,7 +352,8 @@ class CellMarkers final : public Body<3> {
   ImmersedBoundary<3> ib_;
   std::vector<fluid::Vec<3>> immersed_forces_;
   double stiffness_ = 0.0;
-  int last_newton_ = 0, last_cg_ = 0;
+  int last_cg_ = 0, last_truncated_ = 0;
+  double last_linearisation_ = 0.0;
 };
 
 }  // namespace hemosph::coupling

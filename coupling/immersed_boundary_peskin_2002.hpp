@@ -94,6 +94,20 @@ class ImmersedBoundary {
   }
   const fluid::Vec<D>& on_fluid() const { return on_fluid_; }
 
+  // Marks each fluid particle in a node's support with the unit normal of the node that weighs it
+  // most (ParticleSet::membrane_normal; zero elsewhere), over the last weighing.
+  void mark_normals(fluid::ParticleSet<D>& p, const std::vector<fluid::Vec<D>>& normals) {
+    if (!p.membrane_normal.active()) return;
+    best_.assign(p.n_real, 0.0);
+    for (std::size_t i = 0; i < p.n_real; ++i) p.membrane_normal[i].setZero();
+    for (std::size_t k = 0; k < lists_.size(); ++k)
+      for (const auto& e : lists_[k])
+        if (e.weight > best_[e.particle]) {
+          best_[e.particle] = e.weight;
+          p.membrane_normal[e.particle] = normals[k];
+        }
+  }
+
   // U_k = sum_i w_ik (v0_i + v_i) / 2 over the last weighing (m/s): the velocity the step moved the
   // fluid around node k with.
   std::vector<fluid::Vec<D>> interpolate(const fluid::ParticleSet<D>& p) const {
@@ -118,6 +132,7 @@ class ImmersedBoundary {
   std::vector<std::vector<Entry>> lists_;
   std::vector<fluid::Vec<D>> added_;
   std::vector<std::uint32_t> touched_;
+  std::vector<double> best_;
   fluid::Vec<D> on_fluid_ = fluid::Vec<D>::Zero();
 };
 

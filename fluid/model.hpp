@@ -181,6 +181,10 @@ struct Model {
   // solve's relative residual and iteration cap, and the advection limit dt <= cfl_advection h / |v|max.
   double pressure_tolerance = 1e-6;
   int pressure_max_iterations = 2000;
+  // Density relaxation of the pressure equation's source: the divergence asked of the projected
+  // velocity is gamma (rho_sum / rho0 - 1) / dt instead of zero, so that particles clumped past rho0
+  // spread again over about dt / gamma (0: divergence-free only).
+  double pressure_density_relaxation = 0.0;
   double cfl_advection = 0.25;
 
   DensityModel density = DensityModel::continuity;

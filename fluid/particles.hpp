@@ -44,7 +44,8 @@ class ParticleSet {
                                                           &solute_rate,
                                                           &solute0,
                                                           &boundary_acceleration,
-                                                          &compartment})
+                                                          &compartment,
+                                                          &membrane_normal})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);
@@ -57,6 +58,7 @@ class ParticleSet {
     solute0.set_active(false);
     boundary_acceleration.set_active(false);
     compartment.set_active(false);
+    membrane_normal.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -108,6 +110,10 @@ class ParticleSet {
   // Model::compartments: the fluid region a particle belongs to (0 outside every cell, c + 1 inside
   // cell c's membrane). Fluid particles of different compartments do not interact.
   Field<std::uint32_t> compartment{"compartment", "", kState};
+  // Immersed membranes (coupling/immersed_boundary_peskin_2002.hpp): the normal of the membrane
+  // node that weighs a fluid particle most, zero away from membranes; the particle shift is kept
+  // tangential to it, so that shifting does not carry fluid through a membrane.
+  Field<Vec<D>> membrane_normal{"membrane_normal", "", kSorted};
 
   FieldRegistry registry;
   std::size_t n_real = 0;

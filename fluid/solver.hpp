@@ -75,6 +75,8 @@ class Solver {
   using ImmersedForcing = std::function<double(ParticleSet<D>&, const CellList<D>&)>;
   void set_immersed_forcing(ImmersedForcing f) {
     immersed_ = std::move(f);
+    p_.membrane_normal.set_active(true);
+    p_.membrane_normal.data().assign(p_.position.size(), Vec<D>::Zero());
     fresh_ = false;
   }
   double immersed_acceleration() const { return immersed_acceleration_; }

@@ -35,6 +35,7 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.implicit_max_iterations = static_cast<int>(r.integer("methods.implicit_max_iterations"));
   m.pressure_tolerance = r.quantity("methods.pressure_tolerance");
   m.pressure_max_iterations = static_cast<int>(r.integer("methods.pressure_max_iterations"));
+  m.pressure_density_relaxation = r.quantity("methods.pressure_density_relaxation");
   m.wall_model = *fluid::choice_by_name(fluid::kWallModels, r.choice("methods.wall_model"));
   m.shifting = r.choice("methods.shifting") == "lind_2012";
   m.shifting_A = r.quantity("methods.shifting_coefficient");

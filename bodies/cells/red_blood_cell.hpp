@@ -84,6 +84,7 @@ class RedBloodCell {
   // area and the bending terms (the global area and volume terms are rank-one, left out): the
   // stiffness an inertia-free node holds against the fluid's drag (immersed boundary).
   double max_local_stiffness() const;
+  double global_area_modulus() const { return ka_; }  // ka, nN/um (= mN/m)
   // Shape measures, diameters along `axis` and across it in the plane normal to `normal`.
   CellMeasures measure(const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX(),
                        const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ()) const;

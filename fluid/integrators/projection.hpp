@@ -8,6 +8,7 @@
 //             terms, one operator assembled at x^n (viscosity/implicit_morris_1997.hpp)]
 //   project  v^{n+1} = v* - dt grad(dp)/rho, p^{n+1} = p^n + dp   (pressure/ppe_cummins_rudman_1999.hpp)
 //   correct  x^{n+1} = x^n + dt (v^n + v^{n+1}) / 2 + the shift of Lind et al. (2012), Eq. 4-9..4-17
+//            (tangential to an immersed membrane next to one: ParticleSet::membrane_normal)
 // The projection is incremental (Goda 1979; van Kan 1986): the pressure is the last step's plus the
 // increment, which also corrects what the last, approximate, projection left of the divergence
 // (the whole pressure each step let fluid creep into the walls: see the pressure equation's
@@ -52,9 +53,12 @@ void projection_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
     if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
     if (p.is_fluid(i)) {
       p.position[i] = p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]);
-      if (m.shifting)
-        p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], p.velocity[i].norm(),
-                                            m.h, dt, m.shifting_A, m.shifting_free_surface);
+      if (m.shifting) {
+        Vec<D> shift = lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], p.velocity[i].norm(),
+                                          m.h, dt, m.shifting_A, m.shifting_free_surface);
+        if (p.membrane_normal.active()) shift -= shift.dot(p.membrane_normal[i]) * p.membrane_normal[i];
+        p.position[i] += shift;
+      }
     } else {
       p.position[i] = p.position0[i] + dt * p.position_rate[i];
     }

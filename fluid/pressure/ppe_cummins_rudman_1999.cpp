@@ -143,6 +143,9 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D
       row_count[q] = static_cast<int>(buf.size() - before);
       // div(v*) = -flux / rho_i; the row: dt m_i sum k (p_i - p_j) = -m_i div(v*)
       b_[static_cast<Eigen::Index>(q)] = m_i * flux / rho_i + dt * m_i * rhs;
+      // Density relaxation (Model::pressure_density_relaxation): ask div(v) = gamma (rho_sum/rho0 - 1)/dt.
+      if (m.pressure_density_relaxation > 0.0)
+        b_[static_cast<Eigen::Index>(q)] += m_i * m.pressure_density_relaxation * (rho_sum / m.rho0 - 1.0) / dt;
       div_dt[q] = std::abs(flux / rho_i) * dt;
       scale[q] = m_i * v_i.norm() / m.h;  // the row's b for a velocity varying by all of itself over h
       rho_err[q] = std::abs(rho_sum / m.rho0 - 1.0);
