@@ -159,9 +159,8 @@ class CellMarkers final : public Body<3> {
     const double dt_us = dt / kMicrosecond;
     const double zeta = kNodeDragFactor * viscosity_ * model_->h / 1e-9;  // N s/m -> nN us/um
     const auto n = static_cast<long>(cells_->size());
-    long cg = 0, truncated = 0, broken = -1;
-    double linearisation = 0.0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : cg, truncated) reduction(max : broken, linearisation)
+    long broken = -1;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : broken)
     for (long cc = 0; cc < n; ++cc) {
       const auto c = static_cast<std::size_t>(cc);
       auto& cell = cells_->cell(c);
@@ -172,10 +171,7 @@ class CellMarkers final : public Body<3> {
         cell.set_positions(x);
         f = cell.membrane_forces();
       };
-      const auto r = implicit_node_drag(X, X0, Uc, dt_us, zeta, force);
-      cg += r.cg;
-      truncated += r.truncated ? 1 : 0;
-      linearisation = std::max(linearisation, r.linearisation);
+      implicit_node_drag(X, X0, Uc, dt_us, zeta, force);
       bodies::Positions v(m);
       for (std::size_t i = 0; i < m; ++i) {
         if (!X[i].allFinite()) broken = std::max(broken, cc);
@@ -190,18 +186,9 @@ class CellMarkers final : public Body<3> {
       throw std::runtime_error("the membrane of cell " + std::to_string(broken) +
                                " has non-finite node positions after its implicit drag step (a tangled membrane "
                                "or a step far too large for it; lower cells.time_step_safety)");
-    last_cg_ = static_cast<int>(cg);
-    last_truncated_ = static_cast<int>(truncated);
-    last_linearisation_ = linearisation;
     update_normals();
-    stable_us_ = cells_->stable_time_step();
     refresh_stiffness();
   }
-  // Immersed: the node drag's conjugate-gradient iterations of the last step (all cells), the cells
-  // whose solve met negative curvature, and the largest linearisation error (um).
-  int last_cg() const { return last_cg_; }
-  int last_truncated() const { return last_truncated_; }
-  double last_linearisation() const { return last_linearisation_; }
   // zeta = kNodeDragFactor mu h: the local drag of a node, kept below twice the true drag of every
   // mode (the stable side, implicit_node_drag.hpp); measured (docs/isph.md).
   static constexpr double kNodeDragFactor = 0.3;
@@ -352,8 +339,6 @@ class CellMarkers final : public Body<3> {
   ImmersedBoundary<3> ib_;
   std::vector<fluid::Vec<3>> immersed_forces_;
   double stiffness_ = 0.0;
-  int last_cg_ = 0, last_truncated_ = 0;
-  double last_linearisation_ = 0.0;
 };
 
 }  // namespace hemosph::coupling

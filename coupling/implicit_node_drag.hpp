@@ -22,7 +22,7 @@
 // springs or a buckling fold make K negative, those directions stay explicit (their growth is the
 // physical instability, which the fully implicit equation would turn singular: a Newton solve of it
 // measured failing as a capillary cell's parachute formed). A step moves nodes by ~1 % of an edge,
-// so the linearisation error is small; it is returned for the record.
+// so the linearisation error is small.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -33,9 +33,8 @@
 namespace hemosph::coupling {
 
 struct ImplicitDragResult {
-  int cg = 0;                  // conjugate-gradient iterations
-  bool truncated = false;      // stopped at non-positive curvature
-  double linearisation = 0.0;  // max node |X - X0 - dt U - (dt/zeta)(F(X) - F(X0))| (length)
+  int cg = 0;              // conjugate-gradient iterations
+  bool truncated = false;  // stopped at non-positive curvature
 };
 
 // force(X, F): the membrane's node forces F at positions X (same units as zeta * X / dt).
@@ -84,9 +83,6 @@ ImplicitDragResult implicit_node_drag(std::vector<Eigen::Vector3d>& X, const std
     for (std::size_t i = 0; i < n; ++i) d[i] = dt * U[i];
   X.resize(n);
   for (std::size_t i = 0; i < n; ++i) X[i] = X0[i] + d[i];
-  force(X, Fe);
-  for (std::size_t i = 0; i < n; ++i)
-    out.linearisation = std::max(out.linearisation, (d[i] - dt * U[i] - c * (Fe[i] - F0[i])).norm());
   return out;
 }
 

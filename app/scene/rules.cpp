@@ -95,7 +95,7 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
     if (r.quantity("cell.membrane_viscosity") > 0.0)
       r.fail("cell.membrane_viscosity",
              "must be 0 with cells.coupling: immersed_boundary (the edge dashpots act on node velocities, "
-             "which inertia-free nodes take from the fluid; not implemented for them)");
+             "which inertia-free nodes take from the fluid: the immersed boundary does not carry them yet)");
     return;
   }
   if (fluid_inside)
