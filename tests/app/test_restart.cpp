@@ -163,6 +163,16 @@ TEST(Restart, CellsInAStenosisContinueBitForBit) {
                              {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
 }
 
+TEST(Restart, ImmersedCellContinuesBitForBit) {
+  // An immersed-boundary cell under isph (no markers): the checkpoint carries the nodes and the
+  // pressure; the spread, the weights and the node drag are recomputed from them, and cells.csv
+  // continues row for row.
+  expect_restart_is_exact<3>(
+      kCases + "cells/rbc_capillary_isph.yaml",
+      {"particles.spacing=0.8um", "cell.vertices=252", "output.interval=0.02 ms", "output.probe_interval=0.01 ms"},
+      4e-5);
+}
+
 TEST(Restart, PorousMatrixWithSoluteContinuesBitForBit) {
   // Obstacle grains (one body) and a diffusing solute: the solute is part of the checkpointed state.
   const fs::path dir = fs::temp_directory_path() / "hemosph_test_restart" / "porous_case";

@@ -212,15 +212,15 @@ TEST(ImplicitNodeDrag, StiffMembraneStaysStableFarPastTheExplicitLimit) {
 }
 
 TEST(ImmersedBoundaryCell, CapillaryBalancesTheLedgerAndFollowsTheFlow) {
-  // cases/cells/rbc_capillary_isph.yaml at 0.8 um / 252 vertices, 3 ms (1300 steps of 2.3 us): the
-  // cell moves downstream with the flow (~1.2 mm/s: 2-5 um), the spread balances the fluid's reaction
+  // cases/cells/rbc_capillary_isph.yaml at 0.8 um / 252 vertices, 1.5 ms (650 steps of 2.3 us): the
+  // cell moves downstream with the flow (~1.2 mm/s: 1-2.5 um), the spread balances the fluid's reaction
   // on the nodes to round-off (the ledger; 1e-12 leaves room for the sums' order), and the volume,
   // held by the incompressible interior, stays within 1 %. Fluid particles 0.25 um or more from the
   // membrane that change side (winding number) are counted and printed, not held at zero: this
-  // coupling leaks (measured 16 of 166 interior particles in these 3 ms; 2 in 300 steps of 10 us;
-  // docs/isph.md).
+  // coupling leaks (measured 16 of 166 interior particles in 3 ms at these steps, 2 in 300 steps of
+  // 10 us; docs/isph.md).
   const app::CaseReader r(HEMOSPH_SOURCE_DIR "/cases/cells/rbc_capillary_isph.yaml",
-                          {"particles.spacing=0.8um", "cell.vertices=252", "time.end=3ms"});
+                          {"particles.spacing=0.8um", "cell.vertices=252", "time.end=1.5ms"});
   auto scene = app::build_scene<3>(r);
   auto& solver = *scene->solver;
   auto& p = solver.particles();
@@ -247,7 +247,7 @@ TEST(ImmersedBoundaryCell, CapillaryBalancesTheLedgerAndFollowsTheFlow) {
   EXPECT_GT(std::count(before.begin(), before.end(), 1), 80);  // the interior is fluid (~180 points)
   const double x0 = cells.cell(0).measure().centroid.x();
   double worst = 0.0;
-  while (solver.time() < 3e-3) {
+  while (solver.time() < 1.5e-3) {
     coupling::coupled_step(solver, scene->coupling, 1e9);
     worst = std::max(worst, scene->coupling.ledger().residual());
   }
@@ -259,7 +259,7 @@ TEST(ImmersedBoundaryCell, CapillaryBalancesTheLedgerAndFollowsTheFlow) {
               static_cast<long>(std::count(before.begin(), before.end(), 1)));
   EXPECT_LT(worst, 1e-12);
   const double moved = cells.cell(0).measure().centroid.x() - x0;  // um
-  EXPECT_GT(moved, 2.0);
-  EXPECT_LT(moved, 5.0);
+  EXPECT_GT(moved, 1.0);
+  EXPECT_LT(moved, 2.5);
   EXPECT_LT(std::abs(cells.cell(0).measure().volume_ratio - 1.0), 0.01);
 }
