@@ -61,10 +61,10 @@ class Body {
 
   // A body immersed in the fluid (the immersed-boundary form, immersed_boundary_peskin_2002.hpp)
   // has no markers: its forces enter the fluid's rates at every evaluation (spread, which adds to
-  // the particles' acceleration and returns the largest acceleration it added), and after the
-  // fluid's step it moves with the fluid (follow) instead of advancing by its own dynamics.
+  // the particles' acceleration), and after the fluid's step it moves with the fluid (follow) instead of advancing by
+  // its own dynamics.
   virtual bool immersed() const { return false; }
-  virtual double spread(fluid::ParticleSet<D>& /*p*/, const fluid::CellList<D>& /*cells*/) { return 0.0; }
+  virtual void spread(fluid::ParticleSet<D>& /*p*/, const fluid::CellList<D>& /*cells*/) {}
   virtual void follow(const fluid::ParticleSet<D>& /*p*/, double /*dt*/) {}
   // The total force an immersed body put on the fluid in its last spread, summed over the particles
   // (the ledger's fluid side for it).

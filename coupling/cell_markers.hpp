@@ -121,7 +121,7 @@ class CellMarkers final : public Body<3> {
   }
 
   // Immersed: the membranes' forces at the current shapes (N), spread onto the fluid.
-  double spread(fluid::ParticleSet<3>& p, const fluid::CellList<3>& cells) override {
+  void spread(fluid::ParticleSet<3>& p, const fluid::CellList<3>& cells) override {
     std::vector<fluid::Vec<3>> x(positions_.size());
     for (std::size_t k = 0; k < x.size(); ++k) x[k] = kMetre * positions_[k];
     if (const long bad = ib_.weigh(p, cells, domain_, *model_, x); bad >= 0) {
@@ -143,7 +143,7 @@ class CellMarkers final : public Body<3> {
     immersed_forces_.resize(F.size());
     for (std::size_t k = 0; k < F.size(); ++k) immersed_forces_[k] = -F[k];  // the fluid's force on the node
     ib_.mark_normals(p, normals_);
-    return ib_.spread(p, F);
+    ib_.spread(p, F);
   }
   fluid::Vec<3> force_on_fluid() const override { return ib_.on_fluid(); }
   void receive(std::vector<fluid::Vec<3>>&& marker_forces) override {

@@ -97,18 +97,10 @@ class CouplingLayer {
       else if (b->dynamic())
         b->advance(t, dt);
   }
-  // The immersed bodies' forces into the fluid's rates (fluid::Solver::set_immersed_forcing):
-  // returns the largest acceleration they added.
-  double spread(fluid::ParticleSet<D>& p, const fluid::CellList<D>& cells) {
-    double a = 0.0;
+  // The immersed bodies' forces into the fluid's rates (fluid::Solver::set_immersed_forcing).
+  void spread(fluid::ParticleSet<D>& p, const fluid::CellList<D>& cells) {
     for (auto& b : bodies_)
-      if (b->immersed()) a = std::max(a, b->spread(p, cells));
-    return a;
-  }
-  bool has_immersed_bodies() const {
-    for (const auto& b : bodies_)
-      if (b->immersed()) return true;
-    return false;
+      if (b->immersed()) b->spread(p, cells);
   }
   // The smallest of the bodies' coupling limits on the fluid step (s).
   double max_step() const {

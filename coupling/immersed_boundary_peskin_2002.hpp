@@ -72,9 +72,9 @@ class ImmersedBoundary {
     return empty;
   }
 
-  // m_i a_i += sum_k w_ik F_k (N) on the fluid particles of the last weighing. Returns the largest
-  // acceleration added; on_fluid() is then sum_i m_i (added a_i), summed from the particles' side.
-  double spread(fluid::ParticleSet<D>& p, const std::vector<fluid::Vec<D>>& F) {
+  // m_i a_i += sum_k w_ik F_k (N) on the fluid particles of the last weighing; on_fluid() is then
+  // sum_i m_i (added a_i), summed from the particles' side.
+  void spread(fluid::ParticleSet<D>& p, const std::vector<fluid::Vec<D>>& F) {
     touched_.clear();
     if (added_.size() < p.n_real) added_.assign(p.n_real, fluid::Vec<D>::Zero());
     for (std::size_t k = 0; k < lists_.size(); ++k)
@@ -82,15 +82,12 @@ class ImmersedBoundary {
         if (added_[e.particle] == fluid::Vec<D>::Zero()) touched_.push_back(e.particle);
         added_[e.particle] += (e.weight / p.mass[e.particle]) * F[k];
       }
-    double amax = 0.0;
     on_fluid_.setZero();
     for (const std::uint32_t i : touched_) {
       p.acceleration[i] += added_[i];
       on_fluid_ += p.mass[i] * added_[i];
-      amax = std::max(amax, added_[i].norm());
       added_[i].setZero();
     }
-    return amax;
   }
   const fluid::Vec<D>& on_fluid() const { return on_fluid_; }
 

@@ -166,7 +166,7 @@ void Solver<D>::evaluate(double t) {
     try {
       // Not in the force limit: in creeping flow viscosity and pressure balance a spread force
       // within the step, and its steps are bounded by the body's own limit (Body::max_step).
-      immersed_acceleration_ = immersed_(p_, cells_);
+      immersed_(p_, cells_);
     } catch (const SimulationError&) {
       throw;
     } catch (const std::runtime_error& e) {

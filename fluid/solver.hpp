@@ -71,15 +71,14 @@ class Solver {
 
   // Forces of bodies immersed in the fluid (coupling/immersed_boundary_peskin_2002.hpp), added to the
   // rates at every evaluation, after the neighbour search: f adds to the particles' acceleration
-  // and returns the largest acceleration it added (immersed_acceleration()).
-  using ImmersedForcing = std::function<double(ParticleSet<D>&, const CellList<D>&)>;
+  // (the force limit leaves it out: see limits()).
+  using ImmersedForcing = std::function<void(ParticleSet<D>&, const CellList<D>&)>;
   void set_immersed_forcing(ImmersedForcing f) {
     immersed_ = std::move(f);
     p_.membrane_normal.set_active(true);
     p_.membrane_normal.data().assign(p_.position.size(), Vec<D>::Zero());
     fresh_ = false;
   }
-  double immersed_acceleration() const { return immersed_acceleration_; }
 
   // The flow-rate controller's handle on the driving force (1: as the case gives it).
   void set_forcing_scale(double s) {
@@ -128,7 +127,6 @@ class Solver {
   std::uint64_t total_pressure_iterations_ = 0;
   Grid grid_;
   ImmersedForcing immersed_;
-  double immersed_acceleration_ = 0.0;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;
 };

@@ -31,7 +31,7 @@ void add_cells(Draft<3>& d, Scene<3>& S) {
     body->immerse(S.solver->model(), S.solver->domain(), d.mu());
     coupling::CellMarkers* immersed = body.get();
     S.solver->set_immersed_forcing(
-        [immersed](fluid::ParticleSet<3>& p, const fluid::CellList<3>& c) { return immersed->spread(p, c); });
+        [immersed](fluid::ParticleSet<3>& p, const fluid::CellList<3>& c) { immersed->spread(p, c); });
   }
   const auto seeds = body->seeds();
   CellsPart& part = *S.cells;
