@@ -79,7 +79,25 @@ void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
     auto inner = geo.holds_fluid;
     const CellsInFlow* c = &*d.cells;
     geo.holds_fluid = [inner, c](const fluid::Vec<D>& x) { return inner(x) && !c->displaces(x); };
+    const std::size_t before = geo.fluid_points.size();
     std::erase_if(geo.fluid_points, [c](const auto& fp) { return c->displaces(fp.position); });
+    if (!c->immersed && c->population->size() > 0) {
+      // The volume the fluid lacks: the lattice points the cells take beyond their own volume (an
+      // empty interior) or around their membranes (cytoplasm kept). The fluid keeps clear of the
+      // markers, so this is a shell the fluid at rest density cannot fill: where it is a large part
+      // of the fluid it leaves voids (docs/validation.md, the Fahraeus-Lindqvist row).
+      double cells_volume = 0.0;  // m^3
+      for (std::size_t k = 0; k < c->population->size(); ++k)
+        cells_volume += c->population->cell(k).rest().volume() * 1e-18;
+      const std::size_t taken = before - geo.fluid_points.size();
+      const double removed = static_cast<double>(taken) * d.particle_volume();
+      const double lack = removed - (c->cytoplasm ? 0.0 : cells_volume);
+      const double fluid = static_cast<double>(geo.fluid_points.size()) * d.particle_volume();
+      S.notes.push_back(fmt::format(
+          "cells: the fluid lattice gives up {} points ({:.4g} m^3) for cells of {:.4g} m^3{}: a shell of {:.4g} m^3 "
+          "around the membranes, {:.1f} % of the fluid's volume",
+          taken, removed, cells_volume, c->cytoplasm ? " (their cytoplasm kept)" : "", lack, 100.0 * lack / fluid));
+    }
   }
 }
 

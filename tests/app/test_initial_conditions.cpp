@@ -2,8 +2,11 @@
 // initial_conditions (issue 24 item 13): velocity, pressure and solute as expressions of position.
 // The decaying Taylor-Green vortex of cases/examples/taylor_green_2d.yaml starts on its exact
 // field and decays at the Navier-Stokes rate; the pressure and the solute start at their
-// expressions; a bad expression is a located error of the case.
+// expressions; a bad expression is a located error of the case; a scene with red cells states the
+// fluid its cells take.
 #include <gtest/gtest.h>
+
+#include <fmt/format.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +16,7 @@
 #include "app/case/reader.hpp"
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
+#include "coupling/cell_markers.hpp"
 #include "fluid/eos/eos.hpp"
 
 using namespace hemosph::app;
@@ -122,4 +126,38 @@ initial_conditions: {velocity: ["0", "0"]}
 )yaml");
   EXPECT_NE(both.find("fluid.initial_velocity: contradicts initial_conditions.velocity"), std::string::npos) << both;
   EXPECT_NE(with("initial_conditions: {solute: \"1\"}").find("needs the solute section"), std::string::npos);
+}
+
+TEST(InitialConditions, CellsStateTheFluidTheyTake) {
+  // The Fahraeus-Lindqvist tube at its quick resolution (0.8 um, 3 cells of 252 vertices packed by
+  // growth) and the same tube without its cells: the note on the fluid the cells take states the
+  // lattice points missing from the cells' scene and the shell they leave beyond the cells' own
+  // volume (docs/validation.md: 1.8 times the cells' volume at this resolution).
+  const CaseReader cells(HEMOSPH_SOURCE_DIR "/cases/validation/fahraeus_lindqvist_10um.yaml",
+                         {"particles.spacing=0.8 um", "cell.vertices=252"});
+  auto count_fluid = [](const Scene<3>& s) {
+    const auto& p = s.solver->particles();
+    long n = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i) n += p.is_fluid(i) ? 1 : 0;
+    return n;
+  };
+  auto with = build_scene<3>(cells);
+  auto without = build_scene<3>(cells.without({"cell", "cells", "validation"}));
+  ASSERT_TRUE(with->cells.has_value());
+  double volume = 0.0;  // m^3
+  for (std::size_t c = 0; c < with->cells->markers->count(); ++c)
+    volume += with->cells->markers->cell(c).rest().volume() * 1e-18;
+  const long taken = count_fluid(*without) - count_fluid(*with);
+  const double dp3 = std::pow(0.8e-6, 3), shell = taken * dp3 - volume;
+  const double percent = 100.0 * shell / (count_fluid(*with) * dp3);
+  std::string note;
+  for (const auto& n : with->notes)
+    if (n.find("the fluid lattice gives up") != std::string::npos) note = n;
+  ASSERT_FALSE(note.empty());
+  // The note's numbers are the independent count's, as printed ({} and {:.4g}, {:.1f}).
+  EXPECT_NE(note.find(fmt::format("gives up {} points", taken)), std::string::npos) << note;
+  EXPECT_NE(note.find(fmt::format("a shell of {:.4g} m^3", shell)), std::string::npos) << note;
+  EXPECT_NE(note.find(fmt::format("{:.1f} % of the fluid's volume", percent)), std::string::npos) << note;
+  // The shell is the fluid kept 0.75 dp off every vertex: more than half the cells' volume here.
+  EXPECT_GT(shell, 0.5 * volume);
 }
