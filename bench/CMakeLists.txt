@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Throughput benchmarks (not part of the test suite): build/bench/bench_throughput --help
+# Throughput benchmarks: build/bench/bench_throughput --help. The suite runs each once at a tiny
+# size (label bench), so that none of them rots unnoticed.
 add_executable(bench_throughput throughput.cpp)
 target_link_libraries(bench_throughput PRIVATE hemosph_app)
 add_executable(bench_cells cells.cpp)
@@ -8,3 +9,10 @@ target_link_libraries(bench_cells PRIVATE hemosph_bodies fmt::fmt)
 add_executable(bench_coupling coupling.cpp)
 target_link_libraries(bench_coupling PRIVATE hemosph_coupling OpenMP::OpenMP_CXX)
 target_include_directories(bench_coupling PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME bench_throughput_runs COMMAND bench_throughput 3000 --steps 1 --repeats 1 --threads 1 2)
+add_test(NAME bench_throughput_dam_break_busy_runs
+         COMMAND bench_throughput 3000 --scene dam_break --steps 1 --repeats 1 --threads 2 --busy 1)
+add_test(NAME bench_cells_runs COMMAND bench_cells --repeats 1 --steps 2)
+add_test(NAME bench_coupling_runs COMMAND bench_coupling 2 1)
+set_tests_properties(bench_throughput_runs bench_throughput_dam_break_busy_runs bench_cells_runs bench_coupling_runs
+                     PROPERTIES LABELS bench TIMEOUT 300)

@@ -3,7 +3,9 @@
 // warm-up steps, then repeats of timed steps; prints particle-steps/s (median of the repeats, with
 // min and max), pair interactions/s and the time split by stage.
 //   bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]
-//                    [--csv FILE]   (appends one row per count and thread count; tools/performance_chart.py)
+//                    [--busy K] [--csv FILE]   (appends one row per count and thread count; tools/performance_chart.py)
+// --busy K: K other processes spin on the machine's cores while the steps are timed (a shared
+//   machine, or the MPI tests' oversubscription); the row's scene column gets "+busyK".
 // channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
 //   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
 // dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
@@ -12,9 +14,14 @@
 //   particles, Fourtakas diffusion delta = 0.1, artificial viscosity alpha = 0.1.
 #include <fmt/format.h>
 #include <omp.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,8 +44,8 @@ std::unique_ptr<app::Scene<3>> channel(double target_particles) {
   const std::string yaml = fmt::format(R"(
 name: bench_channel_3d
 dimension: 3
-domain: {{min: [0, 0, 0], max: [{L}, {L}, {L}], periodic: [x, z]}}
-particles: {{spacing: {dp}, smoothing_ratio: 1.3, kernel: wendland_c2}}
+domain: {{min: [0, 0, 0], max: [{L} m, {L} m, {L} m], periodic: [x, z]}}
+particles: {{spacing: {dp} m, smoothing_ratio: 1.3, kernel: wendland_c2}}
 fluid: {{kinematic_viscosity: 1.0e-6 m^2/s, sound_speed: 1 m/s}}
 body_force: {{mean: [10 m/s^2, 0, 0]}}
 walls: [{{side: y_min}}, {{side: y_max}}]
@@ -48,6 +55,31 @@ time: {{end: 1 s}}
                                        fmt::arg("L", L), fmt::arg("dp", dp));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
+
+// K processes that spin until the returned guard ends them (they also end with this process).
+class BusyProcesses {
+ public:
+  explicit BusyProcesses(int k) {
+    for (int i = 0; i < k; ++i) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        volatile unsigned long spin = 0;
+        for (;;) spin = spin + 1;
+      }
+      if (pid > 0) pids_.push_back(pid);
+    }
+  }
+  ~BusyProcesses() {
+    for (pid_t pid : pids_) kill(pid, SIGKILL);
+    for (pid_t pid : pids_) waitpid(pid, nullptr, 0);
+  }
+  BusyProcesses(const BusyProcesses&) = delete;
+  BusyProcesses& operator=(const BusyProcesses&) = delete;
+
+ private:
+  std::vector<pid_t> pids_;
+};
 
 // Peak resident memory of this process so far, bytes.
 double peak_rss_bytes() {
@@ -69,9 +101,9 @@ std::unique_ptr<app::Scene<3>> dam_break(double target_particles) {
   const std::string yaml = fmt::format(R"(
 name: bench_dam_break_3d
 dimension: 3
-domain: {{min: [0, 0, 0], max: [0.8, 0.3, 0.5]}}
-particles: {{spacing: {dp}, smoothing_ratio: 1.7320508, kernel: wendland_c2}}
-fluid: {{density: 1000 kg/m^3, region: {{min: [0, 0, 0], max: [0.3, 0.3, 0.3]}}}}
+domain: {{min: [0, 0, 0], max: [0.8 m, 0.3 m, 0.5 m]}}
+particles: {{spacing: {dp} m, smoothing_ratio: 1.7320508, kernel: wendland_c2}}
+fluid: {{density: 1000 kg/m^3, region: {{min: [0, 0, 0], max: [0.3 m, 0.3 m, 0.3 m]}}}}
 gravity: [0, 0, -9.81 m/s^2]
 walls: [{{side: z_min}}, {{side: x_min}}, {{side: x_max}}, {{side: y_min}}, {{side: y_max}}]
 methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1}}
@@ -84,9 +116,16 @@ time: {{end: 1 s}}
 struct Options {
   std::vector<double> counts;
   std::vector<int> threads;
-  int steps = 20, repeats = 3;
-  std::string scene = "channel", csv_path;
+  int steps = 20, repeats = 3, busy = 0;
+  std::string scene = "channel", csv_path, error;
+  bool help = false;
 };
+
+constexpr const char* kUsage =
+    "usage: bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]\n"
+    "                        [--busy K] [--csv FILE]\n"
+    "  N: target particle counts (default 25000 100000); --threads: thread counts (default 1 and all cores);\n"
+    "  --busy K: K other processes spin while the steps are timed (a shared machine).\n";
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -98,12 +137,19 @@ Options parse_options(int argc, char** argv) {
       o.repeats = std::atoi(argv[++k]);
     else if (a == "--scene" && k + 1 < argc)
       o.scene = argv[++k];
+    else if (a == "--busy" && k + 1 < argc)
+      o.busy = std::atoi(argv[++k]);
     else if (a == "--csv" && k + 1 < argc)
       o.csv_path = argv[++k];
     else if (a == "--threads") {
       while (k + 1 < argc && argv[k + 1][0] != '-') o.threads.push_back(std::atoi(argv[++k]));
-    } else
+    } else if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (!a.empty() && (std::isdigit(static_cast<unsigned char>(a[0])) || a[0] == '.')) {
       o.counts.push_back(std::atof(a.c_str()));
+    } else {
+      o.error = "unknown argument '" + a + "'";
+    }
   }
   if (o.counts.empty()) o.counts = {25000, 100000};
   if (o.threads.empty()) o.threads = {1, omp_get_num_procs()};
@@ -119,10 +165,11 @@ struct Row {
   double median() const { return rates[rates.size() / 2]; }
 };
 
-Row measure(app::Scene<3>& scene, int steps, int repeats) {
+Row measure(app::Scene<3>& scene, int steps, int repeats, int busy) {
   auto& solver = *scene.solver;
   solver.initialize();
   for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up
+  const BusyProcesses others(busy);
   Row row;
   row.particles = solver.particles().n_real;
   const auto st0 = solver.stage_seconds();
@@ -150,11 +197,17 @@ Row measure(app::Scene<3>& scene, int steps, int repeats) {
 
 int main(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
+  if (o.help || !o.error.empty()) {
+    if (!o.error.empty()) fmt::print(stderr, "{}\n", o.error);
+    fmt::print(o.help ? stdout : stderr, "{}", kUsage);
+    return o.help ? 0 : 2;
+  }
   if (o.scene != "channel" && o.scene != "dam_break") {
     fmt::print(stderr, "unknown --scene {} (allowed: channel, dam_break)\n", o.scene);
     return 2;
   }
-  fmt::print("scene: {}\n", o.scene);
+  const std::string scene_name = o.busy > 0 ? fmt::format("{}+busy{}", o.scene, o.busy) : o.scene;
+  fmt::print("scene: {}\n", scene_name);
   std::FILE* csv = nullptr;
   if (!o.csv_path.empty()) {
     const bool fresh = !std::filesystem::exists(o.csv_path);
@@ -179,13 +232,13 @@ int main(int argc, char** argv) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
       auto scene = o.scene == "dam_break" ? dam_break(target) : channel(target);
-      const Row row = measure(*scene, o.steps, o.repeats);
+      const Row row = measure(*scene, o.steps, o.repeats, o.busy);
       const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
       fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f}\n",
                  row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
                  100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes);
       if (csv) {
-        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", o.scene,
+        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", scene_name,
                    row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
                    row.neighbour_share, row.rates_share, row.integrate_share, bytes);
         std::fflush(csv);
