@@ -31,8 +31,16 @@ levels="$out/levels.csv"; printf 'force_pN\n0\n100\n' > "$levels"
 "$hemosph" run "$src/cases/cells/rbc_stretch.yaml" --set cell.vertices=252 --set stretch.release=false \
   --set stretch.forces="$levels" --out "$out/cells" >/dev/null 2>&1
 for x in "$out/fluid/snapshots.xdmf" "$out/cells/cells.xdmf"; do
-  timeout 300 xvfb-run -a -s "-screen 0 800x600x24" pvpython --force-offscreen-rendering \
-    "$src/tools/paraview_open.py" "$x" --picture "$x.png"
+  # Up to three tries: on a loaded machine (the suite runs two tests at a time) ParaView sometimes
+  # finds the fresh virtual display not yet accepting ("bad X server connection"); that is xvfb's
+  # start, not what this test checks, and the other failures repeat on every try.
+  for try in 1 2 3; do
+    rm -f "$x.png"
+    if timeout 300 xvfb-run -a -s "-screen 0 800x600x24" pvpython --force-offscreen-rendering \
+         "$src/tools/paraview_open.py" "$x" --picture "$x.png"; then break; fi
+    [ "$try" -lt 3 ] || exit 1
+    echo "pvpython failed (try $try of 3); again in 2 s"; sleep 2
+  done
   # The picture shows the data: more than 1 % of its pixels differ from the background (the
   # orientation axes alone cover 0.1 %).
   /usr/bin/python3 - "$x.png" <<'PY'
