@@ -57,7 +57,7 @@ class CouplingLayer {
   // Body kinematics -> marker particles.
   void publish(fluid::ParticleSet<D>& p) const {
     const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > fluid::kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (fluid::parallel_light_loop(n))
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       if (p.body[i] < 0) continue;
@@ -78,7 +78,7 @@ class CouplingLayer {
     std::vector<std::vector<fluid::Vec<D>>> f(bodies_.size());
     for (std::size_t b = 0; b < bodies_.size(); ++b) f[b].assign(counts_[b], fluid::Vec<D>::Zero());
     const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > fluid::kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (fluid::parallel_light_loop(n))
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       if (p.body[i] >= 0)

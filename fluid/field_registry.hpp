@@ -100,20 +100,20 @@ class Field final : public FieldBase {
   }
   void permute(const std::vector<std::uint32_t>& order) override {
     if (!active()) return;
-    // One scratch array per element type (and thread that sorts), shared by the fields of that
-    // type: a buffer per field would add its whole size again to every particle's memory.
-    // (The workers of the loops below see the sorting thread's buffer through the pointer; named
-    // inside the loops, thread_local would be each worker's own.)
+    // Gathered into the sorting thread's scratch array of the element type, which then trades
+    // places with the field's: no copy back, and the old array is the scratch of the next sort (one
+    // per element type, not per field). The loop's workers see the scratch through the pointer;
+    // named inside the loop, thread_local would be each worker's own.
     thread_local std::vector<T> scratch;
-    scratch.resize(order.size());
-    T* buffer = scratch.data();
-    T* data = data_.data();
+    scratch.resize(data_.size());
+    T* out = scratch.data();
+    const T* in = data_.data();
     const std::uint32_t* from = order.data();
     const auto n = static_cast<std::int64_t>(order.size());
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
-    for (std::int64_t k = 0; k < n; ++k) buffer[k] = data[from[k]];
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
-    for (std::int64_t k = 0; k < n; ++k) data[k] = buffer[k];
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
+    for (std::int64_t k = 0; k < n; ++k) out[k] = in[from[k]];
+    std::copy(data_.begin() + n, data_.end(), scratch.begin() + n);  // entries past order.size() are kept
+    data_.swap(scratch);
   }
   void copy_element(std::size_t dst, std::size_t src) override {
     if (active()) data_[dst] = data_[src];
@@ -121,7 +121,7 @@ class Field final : public FieldBase {
   void copy_elements(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) override {
     if (!active()) return;
     const auto n = static_cast<std::int64_t>(dst.size());
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
     for (std::int64_t k = 0; k < n; ++k) data_[dst[k]] = data_[src[k]];
   }
   std::size_t size() const override { return data_.size(); }

@@ -2,6 +2,8 @@
 #include "fluid/rates.hpp"
 #include "fluid/parallel.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "fluid/boundary/adami_2012.hpp"
@@ -28,7 +30,8 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
   const bool walls_in_kernel = kernel_walls(model.wall_model);
   const auto n = static_cast<std::int64_t>(p.n_real);
   const bool parallel = parallel_pairs(p, model);
-#pragma omp parallel for schedule(static) if (parallel)
+  choose_pair_schedule();
+#pragma omp parallel for schedule(runtime) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const Vec<D> xi = p.position[i];
@@ -52,7 +55,8 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
               const Field<Vec<D>>& velocity) {
   const auto n = static_cast<std::int64_t>(p.n_real);
   const bool parallel = parallel_pairs(p, model);
-#pragma omp parallel for schedule(static) if (parallel)
+  choose_pair_schedule();
+#pragma omp parallel for schedule(runtime) if (parallel)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (!p.is_fluid(i)) {
@@ -91,7 +95,7 @@ void fill_workspace(const ParticleSet<D>& p, RatesWorkspace& ws) {
   const auto n_all = static_cast<std::int64_t>(p.n_total);
   ws.inv_density.resize(p.n_total);
   ws.pressure_over_density2.resize(p.n_total);
-#pragma omp parallel for schedule(static) if (n_all > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n_all))
   for (std::int64_t k = 0; k < n_all; ++k) {
     const auto j = static_cast<std::size_t>(k);
     ws.inv_density[j] = 1.0 / p.density[j];
@@ -115,64 +119,74 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0, max_v = 0.0;
   std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_acc, max_mu, max_nu, max_c, max_v) reduction(+ : pairs) if (parallel)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    pair_terms::Self<D> a;
-    a.i = static_cast<std::size_t>(ii);
-    const std::size_t i = a.i;
-    a.fluid = p.is_fluid(i);
-    a.x = p.position[i];
-    a.v = p.velocity[i];
-    a.vv = viscous_velocity[i];
-    a.rho = p.density[i];
-    a.mu = p.viscosity[i];
-    a.p_over_rho2 = env.p_rho2[i];
-    a.inv_rho = env.inv_rho[i];
-    pair_terms::Sums<D> s;
-    std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
-    std::uint64_t pairs_i = 0;
+  ContentionProbe probe;  // did each thread have its core (parallel.hpp)
+  int threads = 1;
+  choose_pair_schedule();
+#pragma omp parallel reduction(max : max_acc, max_mu, max_nu, max_c, max_v) reduction(+ : pairs) if (parallel)
+  {
+    const ContentionProbe::Thread probe_thread(probe);
+#pragma omp single nowait
+    threads = omp_get_num_threads();
+#pragma omp for schedule(runtime) nowait
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      pair_terms::Self<D> a;
+      a.i = static_cast<std::size_t>(ii);
+      const std::size_t i = a.i;
+      a.fluid = p.is_fluid(i);
+      a.x = p.position[i];
+      a.v = p.velocity[i];
+      a.vv = viscous_velocity[i];
+      a.rho = p.density[i];
+      a.mu = p.viscosity[i];
+      a.p_over_rho2 = env.p_rho2[i];
+      a.inv_rho = env.inv_rho[i];
+      pair_terms::Sums<D> s;
+      std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
+      std::uint64_t pairs_i = 0;
 
-    cells.for_each_neighbour(a.x, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
-      if (j == i) return;
-      const bool fj = p.is_fluid(j);
-      if (!a.fluid && !fj) return;  // wall-wall pairs carry nothing
-      if (set.filter.skip(p, i, j, a.fluid, fj)) return;
-      ++pairs_i;
-      pair_terms::Pair<D> b;
-      b.j = j;
-      b.fluid = fj;
-      b.wall = a.fluid != b.fluid;
-      b.kernel = set.filter.kernel(b.wall);
-      b.r = r;
-      b.r2 = r2;
-      b.rr = std::sqrt(r2);
-      b.gradW = W.gradient_factor(b.rr) * r;
-      b.r_dot_gradW = r.dot(b.gradW);
-      b.vij = a.v - p.velocity[j];
-      b.m_j = p.mass[j];
-      b.inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
-      b.v_kin =
-          b.wall ? (a.fluid ? Vec<D>(a.v - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : b.vij;
-      b.v_dot_r = b.v_kin.dot(r);
-      b.mu_ij = viscosity::monaghan_mu(h, b.v_dot_r, b.inv_r2_eta2);
-      if (b.kernel) s.mu_max = std::max(s.mu_max, std::abs(b.mu_ij));
-      std::apply([&](const auto&... t) { (before_pair(t, s), ...); }, set.terms);
-      std::apply([&](const auto&... t) { (t.pair(env, a, b, s), ...); }, set.terms);
-    });
+      cells.for_each_neighbour(a.x, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+        if (j == i) return;
+        const bool fj = p.is_fluid(j);
+        if (!a.fluid && !fj) return;  // wall-wall pairs carry nothing
+        if (set.filter.skip(p, i, j, a.fluid, fj)) return;
+        ++pairs_i;
+        pair_terms::Pair<D> b;
+        b.j = j;
+        b.fluid = fj;
+        b.wall = a.fluid != b.fluid;
+        b.kernel = set.filter.kernel(b.wall);
+        b.r = r;
+        b.r2 = r2;
+        b.rr = std::sqrt(r2);
+        b.gradW = W.gradient_factor(b.rr) * r;
+        b.r_dot_gradW = r.dot(b.gradW);
+        b.vij = a.v - p.velocity[j];
+        b.m_j = p.mass[j];
+        b.inv_r2_eta2 = 1.0 / (r2 + eta2_monaghan);
+        b.v_kin =
+            b.wall ? (a.fluid ? Vec<D>(a.v - p.position_rate[j]) : Vec<D>(p.position_rate[i] - p.velocity[j])) : b.vij;
+        b.v_dot_r = b.v_kin.dot(r);
+        b.mu_ij = viscosity::monaghan_mu(h, b.v_dot_r, b.inv_r2_eta2);
+        if (b.kernel) s.mu_max = std::max(s.mu_max, std::abs(b.mu_ij));
+        std::apply([&](const auto&... t) { (before_pair(t, s), ...); }, set.terms);
+        std::apply([&](const auto&... t) { (t.pair(env, a, b, s), ...); }, set.terms);
+      });
 
-    pairs += pairs_i;
-    if (a.fluid) {
-      body_force.add(a, s.acc);
-      max_acc = std::max(max_acc, s.acc.norm());
-      max_mu = std::max(max_mu, s.mu_max);
-      max_nu = std::max(max_nu, a.mu / a.rho);
-      max_v = std::max(max_v, a.v.norm());
-      max_c = std::max(max_c, eos_sound_speed(model.eos, a.rho));
-      p.position_rate[i] = a.v + s.xsph;
-    }  // a wall's position_rate is its body's: the owner sets it
-    p.acceleration[i] = s.acc;
-    std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
+      pairs += pairs_i;
+      if (a.fluid) {
+        body_force.add(a, s.acc);
+        max_acc = std::max(max_acc, s.acc.norm());
+        max_mu = std::max(max_mu, s.mu_max);
+        max_nu = std::max(max_nu, a.mu / a.rho);
+        max_v = std::max(max_v, a.v.norm());
+        max_c = std::max(max_c, eos_sound_speed(model.eos, a.rho));
+        p.position_rate[i] = a.v + s.xsph;
+      }  // a wall's position_rate is its body's: the owner sets it
+      p.acceleration[i] = s.acc;
+      std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
+    }
   }
+  probe.finish(threads);
   return RatesStats{max_acc, max_mu, max_c, max_nu, max_v, pairs};
 }
 

@@ -18,7 +18,7 @@ struct RatesStats {
   double max_sound_speed = 0.0;
   double max_kinematic_viscosity = 0.0;
   double max_fluid_speed = 0.0;  // |v|, fluid only (the advection limit of incompressible SPH)
-  std::uint64_t pairs = 0;  // interacting pairs (r < support), counted once per ordered pair
+  std::uint64_t pairs = 0;       // interacting pairs (r < support), counted once per ordered pair
 };
 
 // Per-particle values the pair loop reads instead of dividing per pair; reused between calls.

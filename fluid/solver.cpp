@@ -96,26 +96,20 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
   evaluate(t_);
 }
 
+// What is wrong with particle i: 0 nothing, -1 a non-finite state, a + 1 a fluid particle past the
+// domain's closed sides along axis a (by more than half a spacing).
 template <int D>
-void Solver<D>::check_state() const {
-  // What is wrong with particle i: 0 nothing, -1 a non-finite state, a + 1 a fluid particle past
-  // the domain's closed sides along axis a (by more than half a spacing).
+int Solver<D>::trouble(std::size_t i) const {
   const double tol = 0.5 * m_.dp;
-  auto trouble = [&](std::size_t i) {
-    if (!(p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]))) return -1;
-    if (!p_.is_fluid(i)) return 0;
-    for (int a = 0; a < D; ++a)
-      if (!d_.periodic[a] && (p_.position[i][a] < d_.lo[a] - tol || p_.position[i][a] > d_.hi[a] + tol)) return a + 1;
-    return 0;
-  };
-  // The first particle in trouble (in parallel; the smallest index, whatever the thread count).
-  const auto n = static_cast<std::int64_t>(p_.n_real);
-  std::int64_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n > kParallelParticleLoop)
-  for (std::int64_t i = 0; i < n; ++i)
-    if (trouble(static_cast<std::size_t>(i)) != 0) first = std::min(first, i);
-  if (first == n) return;
-  const auto i = static_cast<std::size_t>(first);
+  if (!(p_.position[i].allFinite() && p_.velocity[i].allFinite() && std::isfinite(p_.density[i]))) return -1;
+  if (!p_.is_fluid(i)) return 0;
+  for (int a = 0; a < D; ++a)
+    if (!d_.periodic[a] && (p_.position[i][a] < d_.lo[a] - tol || p_.position[i][a] > d_.hi[a] + tol)) return a + 1;
+  return 0;
+}
+
+template <int D>
+void Solver<D>::report_trouble(std::size_t i) const {
   const int what = trouble(i);
   if (what < 0)
     throw SimulationError("non-finite position, velocity or density of " + describe(p_, i) +
@@ -134,22 +128,30 @@ void Solver<D>::update_neighbours() {
   const auto t0 = Clock::now();
   const auto n = static_cast<std::int64_t>(p_.n_real);
   p_.resize_images(0);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
-  for (std::int64_t i = 0; i < n; ++i) d_.wrap(p_.position[static_cast<std::size_t>(i)]);
-  check_state();
-  if (m_.density == DensityModel::continuity && m_.integrator != IntegratorKind::isph) {
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
-    for (std::int64_t i = 0; i < n; ++i)
-      p_.pressure[static_cast<std::size_t>(i)] = eos_pressure(m_.eos, p_.density[static_cast<std::size_t>(i)]);
+  // One pass: periodic wrap, the state check (the first particle in trouble, the smallest index
+  // whatever the thread count) and the pressure of the continuity density. Few parallel regions:
+  // each one waits for the slowest thread, which is long when another process holds a core.
+  const bool eos = m_.density == DensityModel::continuity && m_.integrator != IntegratorKind::isph;
+  std::int64_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (parallel_light_loop(n))
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    d_.wrap(p_.position[i]);
+    if (trouble(i) != 0) first = std::min(first, ii);
+    if (eos) p_.pressure[i] = eos_pressure(m_.eos, p_.density[i]);
   }
+  if (first < n) report_trouble(static_cast<std::size_t>(first));
   // Re-sort the particles of the run by cell key for memory locality, then image and list all.
   if (auto bad = cells_.build(p_.position.data().data(), p_.n_real))
     throw SimulationError(describe(p_, *bad) + " is outside the neighbour grid", t_, step_, p_.id[*bad]);
   p_.registry.permute_sorted(cells_.order());
   build_periodic_images(p_, d_, m_.support_radius());
-  if (auto bad = cells_.build(p_.position.data().data(), p_.n_total))
+  if (p_.n_total == p_.n_real) {
+    cells_.adopt_permuted();  // no images: the sorted particles are the list's
+  } else if (auto bad = cells_.build(p_.position.data().data(), p_.n_total)) {
     throw SimulationError("periodic image of particle index " + std::to_string(*bad) + " is outside the neighbour grid",
                           t_, step_);
+  }
   seconds_.neighbours += seconds_since(t0);
 }
 

@@ -105,9 +105,10 @@ class Solver {
  private:
   void evaluate(double t);
   void update_neighbours();
-  void check_state() const;
-  bool verlet_euler_step() const;  // is the next Verlet step one of the periodic Euler steps
-  int implicit_solve(double dt);   // with the operator assembled on the last evaluation
+  int trouble(std::size_t i) const;          // 0, or what is wrong with particle i (see solver.cpp)
+  void report_trouble(std::size_t i) const;  // throws the SimulationError that says it
+  bool verlet_euler_step() const;            // is the next Verlet step one of the periodic Euler steps
+  int implicit_solve(double dt);             // with the operator assembled on the last evaluation
   void isph_step(double dt);
 
   Model<D> m_;

@@ -26,7 +26,8 @@ void adami_2012_wall_state(ParticleSet<D>& p, const CellList<D>& cells, const Ke
                            double rho0, double background_pressure, const Vec<D>& body) {
   const auto n = static_cast<std::int64_t>(p.n_real);
   const double p_floor = eos_pressure(eos, 0.5 * rho0);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+  choose_pair_schedule();
+#pragma omp parallel for schedule(runtime) if (parallel_pair_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto w = static_cast<std::size_t>(ii);
     if (p.is_fluid(w)) continue;

@@ -31,7 +31,7 @@ template <int D>
 void projection_predict(ParticleSet<D>& p, const Model<D>& m, double t, double dt) {
   const Vec<D> drive_change = m.body_force.at(t + 0.5 * dt) - m.body_force.at(t);
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     p.position0[i] = p.position[i];
@@ -47,7 +47,7 @@ void projection_predict(ParticleSet<D>& p, const Model<D>& m, double t, double d
 template <int D>
 void projection_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool implicit_viscosity) {
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];

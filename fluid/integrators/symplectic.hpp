@@ -23,7 +23,7 @@ template <int D>
 void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     p.position0[i] = p.position[i];
@@ -50,7 +50,7 @@ template <int D>
 void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool implicit_viscosity = false) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (p.is_fluid(i)) {

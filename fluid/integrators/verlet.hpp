@@ -24,7 +24,7 @@ template <int D>
 void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
   const bool continuity = m.density == DensityModel::continuity;
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const Vec<D> v_n = p.velocity[i];

@@ -54,7 +54,7 @@ class CellList {
     keys_.resize(n);
     const auto ni = static_cast<std::int64_t>(n);
     std::int64_t bad = ni;  // the first particle outside the grid
-#pragma omp parallel for schedule(static) reduction(min : bad) if (ni > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (parallel_light_loop(ni))
     for (std::int64_t i = 0; i < ni; ++i) {
       const std::int64_t c = cell_of(x[i]);
       if (c < 0) bad = std::min(bad, i);
@@ -67,7 +67,7 @@ class CellList {
     // A cell's start is the first sorted key of that cell or a later one: each key that opens a new
     // cell sets the starts of the cells from just after the previous key's up to its own.
     auto cell = [&](std::int64_t k) { return static_cast<std::uint32_t>(keys_[k] >> 32); };
-#pragma omp parallel for schedule(static) if (ni > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(ni))
     for (std::int64_t k = 0; k < ni; ++k) {
       order_[k] = static_cast<std::uint32_t>(keys_[k] & 0xffffffffu);
       sorted_x_[k] = x[order_[k]];
@@ -77,6 +77,12 @@ class CellList {
     for (std::uint32_t c = n == 0 ? 0u : cell(ni - 1) + 1; c <= n_cells_; ++c)
       cell_start_[c] = static_cast<std::uint32_t>(n);
     return std::nullopt;
+  }
+
+  // After the caller permuted its particles into order() (x_new[k] = x_old[order()[k]]): the list
+  // now describes the permuted particles, with nothing re-sorted (the sorted positions are theirs).
+  void adopt_permuted() {
+    for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
   }
 
   // Particle indices in cell-key order.

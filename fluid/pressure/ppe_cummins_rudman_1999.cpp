@@ -34,7 +34,7 @@ void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const CellList<D>& ce
   wall_particle_ = std::move(u.wall_particle);
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
-  const int T = row_particle_.size() * 64 > kParallelParticleLoop ? sparse_rows::thread_count() : 1;
+  const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? sparse_rows::thread_count() : 1;
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
@@ -218,7 +218,8 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& ce
   // (see the momentum note below and the header).
   const Kernel<Shape, D> W(m.h);
   const auto n = static_cast<std::int64_t>(p.n_real);
-#pragma omp parallel for schedule(static) if (n > kParallelParticleLoop)
+  choose_pair_schedule();
+#pragma omp parallel for schedule(runtime) if (parallel_pair_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const bool fluid_i = p.is_fluid(i);

@@ -28,7 +28,7 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cel
   dt_ = dt;
   adami_ = m.wall_model == WallModel::adami_2012;
   number_unknowns(p);
-  const int T = row_particle_.size() * 64 > kParallelParticleLoop ? thread_count() : 1;
+  const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? thread_count() : 1;
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
@@ -217,7 +217,7 @@ std::vector<Vec<D>> ImplicitMorris<D>::acceleration(const ParticleSet<D>& p) con
 template <int D>
 void ImplicitMorris<D>::wall_reaction(ParticleSet<D>& p) const {
   const auto n_walls = static_cast<std::int64_t>(wall_particle_.size());
-#pragma omp parallel for schedule(static) if (n_walls > kParallelParticleLoop)
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n_walls))
   for (std::int64_t k = 0; k < n_walls; ++k) {
     const std::size_t w = wall_particle_[static_cast<std::size_t>(k)];
     const auto b = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k)]);

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "fluid/parallel.hpp"
 #include "fluid/solver.hpp"
 #include "tests/fluid/jittered_lattice.hpp"
 
@@ -32,13 +33,13 @@ Model<D> test_model(ViscosityModel visc, IntegratorKind integ) {
 }
 
 template <int D>
-std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind integ, unsigned seed) {
+std::unique_ptr<Solver<D>> periodic_box(ViscosityModel visc, IntegratorKind integ, unsigned seed,
+                                        int n = D == 2 ? 12 : 7) {
   Model<D> m = test_model<D>(visc, integ);
   m.artificial_alpha = 0.1;
   m.diffusion = DensityDiffusion::molteni_colagrossi_2009;
   m.xsph_epsilon = 0.3;
   Domain<D> d;
-  const int n = D == 2 ? 12 : 7;
   d.lo = Vec<D>::Zero();
   d.hi = Vec<D>::Constant(n * m.dp);
   d.periodic.fill(true);
@@ -135,10 +136,13 @@ TEST(Conservation, CentralViscosityConservesAngularMomentum) {
   EXPECT_GT(morris, 1e3 * central_2d);
 }
 
+// 14^3 = 2744 particles with ~50 neighbours: above kParallelPairs, so the pair loops run in parallel
+// with dynamically scheduled chunks (kPairChunk), which two runs on two threads hand out differently.
 TEST(Determinism, SameResultForOneAndTwoThreads) {
+  ASSERT_GT(14.0 * 14.0 * 14.0 * 50.0, kParallelPairs);
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    auto s = periodic_box<3>(ViscosityModel::morris_1997, IntegratorKind::symplectic, 5);
+    auto s = periodic_box<3>(ViscosityModel::morris_1997, IntegratorKind::symplectic, 5, 14);
     for (int step = 0; step < 50; ++step) s->advance(1e9);
     std::vector<double> state;
     const auto& p = s->particles();
