@@ -3,6 +3,9 @@
 # size (label bench), so that none of them rots unnoticed.
 add_executable(bench_throughput throughput.cpp)
 target_link_libraries(bench_throughput PRIVATE hemosph_app)
+# What the machine allows the pair loop (memory bandwidth, arithmetic rate per instruction set)
+add_executable(bench_roofline roofline.cpp)
+target_link_libraries(bench_roofline PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
 add_executable(bench_cells cells.cpp)
 target_link_libraries(bench_cells PRIVATE hemosph_bodies fmt::fmt)
 # Cost split fluid / coupling / Bullet of a coupled step with one cell: build/bench/bench_coupling
@@ -13,6 +16,8 @@ add_test(NAME bench_throughput_runs COMMAND bench_throughput 3000 --steps 1 --re
 add_test(NAME bench_throughput_dam_break_busy_runs
          COMMAND bench_throughput 3000 --scene dam_break --steps 1 --repeats 1 --threads 2 --busy 1)
 add_test(NAME bench_cells_runs COMMAND bench_cells --repeats 1 --steps 2)
+add_test(NAME bench_roofline_runs COMMAND bench_roofline --repeats 1 --threads 1)
 add_test(NAME bench_coupling_runs COMMAND bench_coupling 2 1)
 set_tests_properties(bench_throughput_runs bench_throughput_dam_break_busy_runs bench_cells_runs bench_coupling_runs
+                     bench_roofline_runs
                      PROPERTIES LABELS bench TIMEOUT 300)
