@@ -9,13 +9,13 @@
 // the thread that shares that core to be scheduled again: about a time slice, 1-3 ms on this
 // machine, whatever the loop's size. Measured (bench_throughput --busy 1, dam break, 54k particles,
 // 2 threads): with ~40 regions per step (each sorted field permuted in two, light loops parallel)
-// a step took 2.8-3.7x its quiet time, the neighbour update 45-55 % of it. So the main pair loop
+// a step took 2.7-3.7x its quiet time, the neighbour update 45-55 % of it. So the main pair loop
 // measures whether its threads had their cores (ContentionProbe), and while one did not: the light
 // loops, which gain little from a second thread, run serially instead of waiting at their barriers,
 // and the pair loops hand out chunks dynamically, so that the thread with a core of its own takes
 // the larger share (each particle's sums are its own: the results do not depend on the schedule).
-// Fewer regions also help: each sorted field is gathered in one loop (not two), the wrap, state
-// check and pressure share one, and a scene without images is not sorted twice.
+// Fewer regions also help: the wrap, state check and pressure share one loop, and a scene without
+// images is not sorted twice.
 #pragma once
 #include <algorithm>
 #include <atomic>
