@@ -21,7 +21,7 @@ template <int D>
 bool parallel_pairs(const ParticleSet<D>& p, const Model<D>& m) {
   const double s = m.support_radius() / m.dp;
   const double neighbours = D == 2 ? 3.14159 * s * s : 4.18879 * s * s * s;
-  return static_cast<double>(p.n_real) * neighbours > kParallelPairs;
+  return parallel_pair_loop(static_cast<std::int64_t>(p.n_real), neighbours);
 }
 
 // Density by kernel summation, Eq. 2-38 (self contribution included).
@@ -103,6 +103,23 @@ void fill_workspace(const ParticleSet<D>& p, RatesWorkspace& ws) {
   }
 }
 
+// Particle i's own state, as the pair terms read it.
+template <int D, class E>
+pair_terms::Self<D> self_of(const E& env, std::size_t i) {
+  const ParticleSet<D>& p = env.p;
+  pair_terms::Self<D> a;
+  a.i = i;
+  a.fluid = p.is_fluid(i);
+  a.x = p.position[i];
+  a.v = p.velocity[i];
+  a.vv = env.viscous_velocity[i];
+  a.rho = p.density[i];
+  a.mu = p.viscosity[i];
+  a.p_over_rho2 = env.p_rho2[i];
+  a.inv_rho = env.inv_rho[i];
+  return a;
+}
+
 // The pair loop: for each particle of the run, the pair terms of its term set over its neighbours
 // (fluid/pair_terms/), then the body forces, the time-step figures and the terms' results.
 template <class Filter, class... Terms, class Shape, int D>
@@ -120,26 +137,14 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0, max_v = 0.0;
   std::uint64_t pairs = 0;
   ContentionProbe probe;  // did each thread have its core (parallel.hpp)
-  int threads = 1;
   choose_pair_schedule();
 #pragma omp parallel reduction(max : max_acc, max_mu, max_nu, max_c, max_v) reduction(+ : pairs) if (parallel)
   {
     const ContentionProbe::Thread probe_thread(probe);
-#pragma omp single nowait
-    threads = omp_get_num_threads();
 #pragma omp for schedule(runtime) nowait
     for (std::int64_t ii = 0; ii < n; ++ii) {
-      pair_terms::Self<D> a;
-      a.i = static_cast<std::size_t>(ii);
-      const std::size_t i = a.i;
-      a.fluid = p.is_fluid(i);
-      a.x = p.position[i];
-      a.v = p.velocity[i];
-      a.vv = viscous_velocity[i];
-      a.rho = p.density[i];
-      a.mu = p.viscosity[i];
-      a.p_over_rho2 = env.p_rho2[i];
-      a.inv_rho = env.inv_rho[i];
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const pair_terms::Self<D> a = self_of<D>(env, i);
       pair_terms::Sums<D> s;
       std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
       std::uint64_t pairs_i = 0;
@@ -186,7 +191,7 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
     }
   }
-  probe.finish(threads);
+  probe.finish(parallel ? omp_get_max_threads() : 1);
   return RatesStats{max_acc, max_mu, max_c, max_nu, max_v, pairs};
 }
 
