@@ -17,7 +17,6 @@
 // Fewer regions also help: the wrap, state check and pressure share one loop, and a scene without
 // images is not sorted twice.
 #pragma once
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
