@@ -3,9 +3,16 @@
 // warm-up steps, then repeats of timed steps; prints particle-steps/s (median of the repeats, with
 // min and max), pair interactions/s and the time split by stage.
 //   bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]
-//                    [--busy K] [--csv FILE]   (appends one row per count and thread count; tools/performance_chart.py)
+//                    [--busy K] [--skin F] [--csv FILE]   (appends one row per count and thread count;
+//                    tools/performance_chart.py)
 // --busy K: K other processes spin on the machine's cores while the steps are timed (a shared
 //   machine, or the MPI tests' oversubscription); the row's scene column gets "+busyK".
+// --settle T: advance the scene to T seconds of physical time before timing (the dam break's
+//   column collapsing, the channel's flow developing): how often the neighbour lists are rebuilt
+//   depends on how fast the particles move. Rows get "@T s" in the scene column.
+// --skin F: methods.neighbour_skin (the lists' skin as a fraction of the support; the case default
+//   otherwise); the row's scene column gets "+skinF". The table's "eval/list" column says how many
+//   evaluations each neighbour list served.
 // channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
 //   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
 // dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
@@ -37,7 +44,10 @@ using namespace hemosph;
 
 namespace {
 
-std::unique_ptr<app::Scene<3>> channel(double target_particles) {
+// The methods line's extra key, if --skin gave one.
+std::string skin_key(const std::string& skin) { return skin.empty() ? "" : ", neighbour_skin: " + skin; }
+
+std::unique_ptr<app::Scene<3>> channel(double target_particles, const std::string& skin) {
   // Cube-ish channel of n x n x n spacings, n chosen for the target count.
   const int n = std::max(8, static_cast<int>(std::lround(std::cbrt(target_particles))));
   const double dp = 1e-5, L = n * dp;
@@ -49,10 +59,10 @@ particles: {{spacing: {dp} m, smoothing_ratio: 1.3, kernel: wendland_c2}}
 fluid: {{kinematic_viscosity: 1.0e-6 m^2/s, sound_speed: 1 m/s}}
 body_force: {{mean: [10 m/s^2, 0, 0]}}
 walls: [{{side: y_min}}, {{side: y_max}}]
-methods: {{viscosity: morris_1997, density_diffusion: fourtakas_2019}}
+methods: {{viscosity: morris_1997, density_diffusion: fourtakas_2019{skin}}}
 time: {{end: 1 s}}
 )",
-                                       fmt::arg("L", L), fmt::arg("dp", dp));
+                                       fmt::arg("L", L), fmt::arg("dp", dp), fmt::arg("skin", skin_key(skin)));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
@@ -88,7 +98,7 @@ double peak_rss_bytes() {
   return 1024.0 * static_cast<double>(u.ru_maxrss);
 }
 
-std::unique_ptr<app::Scene<3>> dam_break(double target_particles) {
+std::unique_ptr<app::Scene<3>> dam_break(double target_particles, const std::string& skin) {
   // The spacing divides the tank's 0.1 m lengths: dp = 0.1 m / k, k picked for the target count
   // (column 0.027 m^3 / dp^3 plus the five walls, 1.34 m^2 of four layers, 5.36 m^2 / dp^2).
   auto count = [](int k) {
@@ -106,10 +116,10 @@ particles: {{spacing: {dp} m, smoothing_ratio: 1.7320508, kernel: wendland_c2}}
 fluid: {{density: 1000 kg/m^3, region: {{min: [0, 0, 0], max: [0.3 m, 0.3 m, 0.3 m]}}}}
 gravity: [0, 0, -9.81 m/s^2]
 walls: [{{side: z_min}}, {{side: x_min}}, {{side: x_max}}, {{side: y_min}}, {{side: y_max}}]
-methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1}}
+methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1{skin}}}
 time: {{end: 1 s}}
 )",
-                                       fmt::arg("dp", dp));
+                                       fmt::arg("dp", dp), fmt::arg("skin", skin_key(skin)));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
@@ -117,15 +127,18 @@ struct Options {
   std::vector<double> counts;
   std::vector<int> threads;
   int steps = 20, repeats = 3, busy = 0;
-  std::string scene = "channel", csv_path, error;
+  double settle = 0.0;
+  std::string scene = "channel", csv_path, skin, error;
   bool help = false;
 };
 
 constexpr const char* kUsage =
     "usage: bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]\n"
-    "                        [--busy K] [--csv FILE]\n"
+    "                        [--busy K] [--skin F] [--settle T] [--csv FILE]\n"
     "  N: target particle counts (default 25000 100000); --threads: thread counts (default 1 and all cores);\n"
-    "  --busy K: K other processes spin while the steps are timed (a shared machine).\n";
+    "  --busy K: K other processes spin while the steps are timed (a shared machine);\n"
+    "  --skin F: methods.neighbour_skin, the neighbour lists' skin as a fraction of the kernel support;\n"
+    "  --settle T: run T seconds of physical time before the timed steps.\n";
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -139,6 +152,10 @@ Options parse_options(int argc, char** argv) {
       o.scene = argv[++k];
     else if (a == "--busy" && k + 1 < argc)
       o.busy = std::atoi(argv[++k]);
+    else if (a == "--settle" && k + 1 < argc)
+      o.settle = std::atof(argv[++k]);
+    else if (a == "--skin" && k + 1 < argc)
+      o.skin = argv[++k];
     else if (a == "--csv" && k + 1 < argc)
       o.csv_path = argv[++k];
     else if (a == "--threads") {
@@ -162,18 +179,21 @@ struct Row {
   std::size_t particles = 0;
   std::vector<double> rates;
   double pairs_per_s = 0.0, neighbours = 0.0, neighbour_share = 0.0, rates_share = 0.0, integrate_share = 0.0;
+  double evaluations_per_list = 0.0;
   double median() const { return rates[rates.size() / 2]; }
 };
 
-Row measure(app::Scene<3>& scene, int steps, int repeats, int busy) {
+Row measure(app::Scene<3>& scene, int steps, int repeats, int busy, double settle) {
   auto& solver = *scene.solver;
   solver.initialize();
+  while (solver.time() < settle) solver.advance(settle - solver.time());
   for (int s = 0; s < 3; ++s) solver.advance(1e9);  // warm-up
   const BusyProcesses others(busy);
   Row row;
   row.particles = solver.particles().n_real;
   const auto st0 = solver.stage_seconds();
   const auto pairs0 = solver.pair_interactions();
+  const auto rebuilds0 = solver.neighbour_rebuilds(), reuses0 = solver.neighbour_reuses();
   double total_wall = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -190,6 +210,9 @@ Row measure(app::Scene<3>& scene, int steps, int repeats, int busy) {
   row.pairs_per_s = pairs / total_wall;
   row.neighbours = pairs / (2.0 * steps * repeats * static_cast<double>(row.particles));
   row.neighbour_share = nb / sum, row.rates_share = ra / sum, row.integrate_share = in / sum;
+  const auto rebuilds = solver.neighbour_rebuilds() - rebuilds0, reuses = solver.neighbour_reuses() - reuses0;
+  row.evaluations_per_list =
+      static_cast<double>(rebuilds + reuses) / static_cast<double>(std::max<std::uint64_t>(1, rebuilds));
   return row;
 }
 
@@ -206,7 +229,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "unknown --scene {} (allowed: channel, dam_break)\n", o.scene);
     return 2;
   }
-  const std::string scene_name = o.busy > 0 ? fmt::format("{}+busy{}", o.scene, o.busy) : o.scene;
+  std::string scene_name = o.busy > 0 ? fmt::format("{}+busy{}", o.scene, o.busy) : o.scene;
+  if (!o.skin.empty()) scene_name += "+skin" + o.skin;
+  if (o.settle > 0.0) scene_name += fmt::format("@{:g}s", o.settle);
   fmt::print("scene: {}\n", scene_name);
   std::FILE* csv = nullptr;
   if (!o.csv_path.empty()) {
@@ -219,28 +244,31 @@ int main(int argc, char** argv) {
     if (fresh)
       fmt::print(csv,
                  "scene,particles,threads,steps_per_s_median,steps_per_s_min,steps_per_s_max,pairs_per_s,neighbours,"
-                 "neighbour_share,rates_share,integrate_share,bytes_per_particle\n");
+                 "neighbour_share,rates_share,integrate_share,bytes_per_particle,evaluations_per_list\n");
   }
 
   // Memory per particle: the growth of the peak resident memory over the process before any scene,
   // divided by the particles of the run (so periodic images, cell lists and buffers count against
   // them). Counts rise from row to row, so each row's peak is its own.
   const double rss0 = peak_rss_bytes();
-  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8}\n", "particles", "threads",
-             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part");
+  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "particles", "threads",
+             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part",
+             "eval/list");
   for (double target : o.counts) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
-      auto scene = o.scene == "dam_break" ? dam_break(target) : channel(target);
-      const Row row = measure(*scene, o.steps, o.repeats, o.busy);
+      auto scene = o.scene == "dam_break" ? dam_break(target, o.skin) : channel(target, o.skin);
+      const Row row = measure(*scene, o.steps, o.repeats, o.busy, o.settle);
       const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
-      fmt::print("{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f}\n",
-                 row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
-                 100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes);
+      fmt::print(
+          "{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f} "
+          "{:>9.1f}\n",
+          row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
+          100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes, row.evaluations_per_list);
       if (csv) {
-        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f}\n", scene_name,
+        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f},{:.2f}\n", scene_name,
                    row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
-                   row.neighbour_share, row.rates_share, row.integrate_share, bytes);
+                   row.neighbour_share, row.rates_share, row.integrate_share, bytes, row.evaluations_per_list);
         std::fflush(csv);
       }
     }

@@ -19,6 +19,7 @@ enum FieldFlag : unsigned {
   kOutput = 1u << 1,      // written to snapshots
   kCheckpoint = 1u << 2,  // needed to continue a run
   kImaged = 1u << 3,      // copied to periodic images (ghosts) from their source particle
+  kOptional = 1u << 4,    // a checkpoint may lack it (one of an older build): read as NaN, its owner rebuilds it
 };
 
 enum class ElementType { f64, u8, u32, i32 };

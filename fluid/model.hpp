@@ -220,6 +220,11 @@ struct Model {
   double cfl_viscous = 0.125;                                 // Morris et al. 1997: dt <= 0.125 h^2 / nu
   double max_step = std::numeric_limits<double>::infinity();  // a user's cap on dt, s
 
+  // Skin of the neighbour lists (fluid/neighbours/verlet_list.hpp) as a fraction of the kernel
+  // support: lists hold the particles within (1 + skin) of the support and are rebuilt when a
+  // particle has moved half the skin. 0 rebuilds them at every evaluation.
+  double neighbour_skin = 0.1;
+
   double support_radius() const { return kernel_support(kernel) * h; }
   // Gravity plus the driving force where it applies (everywhere unless an inlet slab is set).
   Vec<D> body_acceleration(double t) const { return gravity + body_force.at(t); }

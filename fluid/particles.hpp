@@ -45,7 +45,8 @@ class ParticleSet {
                                                           &solute0,
                                                           &boundary_acceleration,
                                                           &compartment,
-                                                          &membrane_normal})
+                                                          &membrane_normal,
+                                                          &listed_position})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);
@@ -115,10 +116,16 @@ class ParticleSet {
   // tangential to it, so that shifting does not carry fluid through a membrane.
   Field<Vec<D>> membrane_normal{"membrane_normal", "", kSorted};
 
+  // Where each particle was when the neighbour lists were last built (fluid/neighbours/verlet_list.hpp):
+  // the lists hold while no particle has moved half their skin from here. In the checkpoint, so
+  // that a restart builds the lists the stopped run had.
+  Field<Vec<D>> listed_position{"listed_position", "m", kCheckpoint | kOptional};
+
   FieldRegistry registry;
   std::size_t n_real = 0;
   std::size_t n_total = 0;
   std::vector<std::uint32_t> image_source;  // source index of each periodic image
+  std::vector<Vec<D>> image_shift;          // and its position minus the source's
 
   bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
 
@@ -151,6 +158,7 @@ class ParticleSet {
     n_real = n;
     n_total = n;
     image_source.clear();
+    image_shift.clear();
     registry.resize(n);
   }
 
@@ -158,6 +166,7 @@ class ParticleSet {
   void resize_images(std::size_t n_images) {
     n_total = n_real + n_images;
     image_source.resize(n_images);
+    image_shift.resize(n_images);
     registry.resize(n_total);
   }
   // Copies one field from the sources to their images (after a pass that changed it).
@@ -173,9 +182,19 @@ class ParticleSet {
     for (std::size_t k = 0; k < sources.size(); ++k) {
       dst[k] = static_cast<std::uint32_t>(n_real + first + k);
       image_source[first + k] = sources[k];
+      image_shift[first + k] = shifts[k];
     }
     registry.copy_imaged(dst, sources);
     for (std::size_t k = 0; k < sources.size(); ++k) position[dst[k]] = position[sources[k]] + shifts[k];
+  }
+  // Every image again from its source (the sources moved and changed; the images stay as they are
+  // listed): every imaged field copied, the position shifted.
+  void refresh_all_images() {
+    std::vector<std::uint32_t>& dst = image_scratch_;
+    dst.resize(image_source.size());
+    for (std::size_t k = 0; k < dst.size(); ++k) dst[k] = static_cast<std::uint32_t>(n_real + k);
+    registry.copy_imaged(dst, image_source);
+    for (std::size_t k = 0; k < dst.size(); ++k) position[dst[k]] = position[image_source[k]] + image_shift[k];
   }
 
  private:

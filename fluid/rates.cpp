@@ -121,9 +121,10 @@ pair_terms::Self<D> self_of(const E& env, std::size_t i) {
 }
 
 // The pair loop: for each particle of the run, the pair terms of its term set over its neighbours
-// (fluid/pair_terms/), then the body forces, the time-step figures and the terms' results.
+// (the listed candidates within the support now; fluid/pair_terms/), then the body forces, the
+// time-step figures and the terms' results.
 template <class Filter, class... Terms, class Shape, int D>
-RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model, const Kernel<Shape, D>& W,
                      const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
                      const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
   const auto n = static_cast<std::int64_t>(p.n_real);
@@ -132,6 +133,7 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
                                                  viscous_velocity, W};
   const double h = model.h;
   const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
+  const double r2max = W.radius() * W.radius();
   const bool parallel = parallel_pairs(p, model);
 
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0, max_v = 0.0;
@@ -149,11 +151,14 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
       std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
       std::uint64_t pairs_i = 0;
 
-      cells.for_each_neighbour(a.x, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
-        if (j == i) return;
+      for (const std::uint32_t *jp = list.begin(i), *row_end = list.end(i); jp != row_end;
+           ++jp) {  // no wall-wall pairs
+        const std::uint32_t j = *jp;
+        const Vec<D> r = a.x - p.position[j];
+        const double r2 = r.squaredNorm();
+        if (r2 >= r2max) continue;
         const bool fj = p.is_fluid(j);
-        if (!a.fluid && !fj) return;  // wall-wall pairs carry nothing
-        if (set.filter.skip(p, i, j, a.fluid, fj)) return;
+        if (set.filter.skip(p, i, j, a.fluid, fj)) continue;
         ++pairs_i;
         pair_terms::Pair<D> b;
         b.j = j;
@@ -175,7 +180,7 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
         if (b.kernel) s.mu_max = std::max(s.mu_max, std::abs(b.mu_ij));
         std::apply([&](const auto&... t) { (before_pair(t, s), ...); }, set.terms);
         std::apply([&](const auto&... t) { (t.pair(env, a, b, s), ...); }, set.terms);
-      });
+      }
 
       pairs += pairs_i;
       if (a.fluid) {
@@ -196,17 +201,17 @@ RatesStats pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>
 }
 
 template <class Set, class Shape, int D>
-RatesStats run_pair_loop(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+RatesStats run_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model, const Kernel<Shape, D>& W,
                          double time, const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool laminar) {
   const Set set = pair_terms::MakeSet<Set, D>::make(model, laminar);
-  return pair_loop(p, cells, model, W, set, pair_terms::BodyForce<D>(model, time), viscous_velocity, ws);
+  return pair_loop(p, list, model, W, set, pair_terms::BodyForce<D>(model, time), viscous_velocity, ws);
 }
 
 }  // namespace
 
 template <int D>
-RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         RatesWorkspace& workspace, bool lagged_viscosity, bool laminar) {
+RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const VerletList<D>& list, const Model<D>& model,
+                         double time, RatesWorkspace& workspace, bool lagged_viscosity, bool laminar) {
   const Field<Vec<D>>& viscous_velocity = lagged_viscosity ? p.velocity0 : p.velocity;
   return std::visit(
       [&](auto shape) {
@@ -218,16 +223,16 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Mode
                                           model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
         if (pair_terms::plain_terms_suffice(model))
-          return run_pair_loop<pair_terms::PlainTerms<D>>(p, cells, model, W, time, viscous_velocity, workspace,
+          return run_pair_loop<pair_terms::PlainTerms<D>>(p, list, model, W, time, viscous_velocity, workspace,
                                                           laminar);
-        return run_pair_loop<pair_terms::AllTerms<D>>(p, cells, model, W, time, viscous_velocity, workspace, laminar);
+        return run_pair_loop<pair_terms::AllTerms<D>>(p, list, model, W, time, viscous_velocity, workspace, laminar);
       },
       model.kernel);
 }
 
-template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const Model<2>&, double, RatesWorkspace&,
-                                     bool, bool);
-template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const Model<3>&, double, RatesWorkspace&,
-                                     bool, bool);
+template RatesStats compute_rates<2>(ParticleSet<2>&, const CellList<2>&, const VerletList<2>&, const Model<2>&, double,
+                                     RatesWorkspace&, bool, bool);
+template RatesStats compute_rates<3>(ParticleSet<3>&, const CellList<3>&, const VerletList<3>&, const Model<3>&, double,
+                                     RatesWorkspace&, bool, bool);
 
 }  // namespace hemosph::fluid

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The rates of one evaluation (step 3 of DESIGN.md section 3): density rate, acceleration and
-// position rate of every particle of the run, from its neighbours in the cell list. Each particle
-// gathers its own sums (no scatter), so the result does not depend on the thread count.
+// position rate of every particle of the run, from its neighbours: the pair terms over the
+// neighbour lists, the passes before them (summation density, SPS stress, Adami walls) over the
+// cell list. Each particle gathers its own sums (no scatter), so the result does not depend on
+// the thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::fluid {
@@ -28,12 +31,13 @@ struct RatesWorkspace {
 };
 
 // Requires: pressure of all particles (incl. images) up to date, images built, cells built over
-// [0, n_total). With DensityModel::summation the density (and pressure) is computed here first.
-// lagged_viscosity: the laminar and SPS terms use velocity0 (the previous step's velocity) instead
-// of the current one; the Verlet integrator needs it (see integrators/verlet.hpp).
-// laminar = false leaves the laminar (Morris) term out, for the implicit viscosity's first stage.
+// [0, n_total) and their positions current, lists built with a skin no particle has moved half of. With
+// DensityModel::summation the density (and pressure) is computed here first. lagged_viscosity: the laminar and SPS
+// terms use velocity0 (the previous step's velocity) instead of the current one; the Verlet integrator needs it (see
+// integrators/verlet.hpp). laminar = false leaves the laminar (Morris) term out, for the implicit viscosity's first
+// stage.
 template <int D>
-RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, double time,
-                         RatesWorkspace& workspace, bool lagged_viscosity = false, bool laminar = true);
+RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const VerletList<D>& list, const Model<D>& model,
+                         double time, RatesWorkspace& workspace, bool lagged_viscosity = false, bool laminar = true);
 
 }  // namespace hemosph::fluid

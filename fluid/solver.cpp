@@ -35,6 +35,11 @@ std::string describe(const ParticleSet<D>& p, std::size_t i) {
 
 template <int D>
 Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d_(domain) {
+  // The skin, at most what the shortest periodic length leaves beyond the support (images reach
+  // the support plus the skin past a side and must come from within the domain).
+  skin_ = std::max(0.0, m_.neighbour_skin) * m_.support_radius();
+  for (int a = 0; a < D; ++a)
+    if (d_.periodic[a]) skin_ = std::max(0.0, std::min(skin_, d_.hi[a] - d_.lo[a] - m_.support_radius()));
   pair_terms::activate_fields(m_, p_);  // the optional fields the model's pair terms use
   p_.viscous_acceleration.set_active(m_.implicit_viscosity);
   if (m_.compartments &&
@@ -62,11 +67,17 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
 template <int D>
 void Solver<D>::initialize(const std::optional<Grid>& grid) {
   // Cell grid over the domain and every particle (walls sit outside the domain), one support
-  // radius wider for periodic images and for motion on open sides. A restart takes the grid of the
-  // run it continues: the cell order, and with it every sum, is then the same.
-  const double radius = m_.support_radius();
+  // radius (and the lists' skin) wider for periodic images and for motion on open sides. A restart takes the grid of
+  // the run it continues: the cell order, and with it every sum, is then the same. The cells hold the lists' reach,
+  // support plus skin, and so does the margin for images.
+  const double reach = m_.support_radius() + skin_;
   if (grid) {
     grid_ = *grid;
+    for (int a = 0; a < D; ++a) {  // a checkpoint of a run with a smaller skin
+      if (!d_.periodic[a]) continue;
+      grid_.lo[a] = std::min(grid_.lo[a], d_.lo[a] - reach);
+      grid_.hi[a] = std::max(grid_.hi[a], d_.hi[a] + reach);
+    }
   } else {
     Vec<D> lo = d_.lo, hi = d_.hi;
     for (std::size_t i = 0; i < p_.n_real; ++i) {
@@ -79,9 +90,12 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
         hi[a] = d_.hi[a];
       }
     }
-    grid_ = {lo - Vec<D>::Constant(radius), hi + Vec<D>::Constant(radius)};
+    grid_ = {lo - Vec<D>::Constant(reach), hi + Vec<D>::Constant(reach)};
   }
-  cells_.configure(grid_.lo, grid_.hi, radius);
+  cells_.configure(grid_.lo, grid_.hi, reach);
+  // A restart builds the lists of the stopped run from where its particles were then (else the
+  // first evaluation builds them): the run continues as if never stopped, bit for bit.
+  listed_ = grid && restore_neighbours();
   if (m_.implicit_viscosity && !grid)
     for (std::size_t i = 0; i < p_.n_real; ++i) p_.viscous_acceleration[i] = Vec<D>::Zero();
   if (m_.integrator == IntegratorKind::isph && !grid) {
@@ -123,36 +137,96 @@ void Solver<D>::report_trouble(std::size_t i) const {
                         t_, step_, p_.id[i]);
 }
 
+// Before every evaluation: the state check and, while no particle has moved half the lists' skin
+// since they were built, the same lists with the particles' new positions (images refreshed from
+// their sources); otherwise new lists (rebuild_neighbours). Positions stay unwrapped between
+// rebuilds: a particle then lies up to half the skin past a periodic side, which its images match.
 template <int D>
-void Solver<D>::update_neighbours() {
+void Solver<D>::update_neighbours(bool rebuild) {
   const auto t0 = Clock::now();
   const auto n = static_cast<std::int64_t>(p_.n_real);
-  p_.resize_images(0);
-  // One pass: periodic wrap, the state check (the first particle in trouble, the smallest index
-  // whatever the thread count) and the pressure of the continuity density. Few parallel regions:
-  // each one waits for the slowest thread, which is long when another process holds a core.
+  // One pass: the state check (the first particle in trouble, the smallest index whatever the
+  // thread count), the pressure of the continuity density and the largest move since the lists.
+  // Few parallel regions: each one waits for the slowest thread, which is long when another
+  // process holds a core.
   const bool eos = m_.density == DensityModel::continuity && m_.integrator != IntegratorKind::isph;
+  const bool listed = !rebuild && listed_ && list_.rows() == p_.n_real;
+  const Field<Vec<D>>& at = p_.listed_position;
   std::int64_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (parallel_light_loop(n))
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : first) reduction(max : moved2) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    d_.wrap(p_.position[i]);
     if (trouble(i) != 0) first = std::min(first, ii);
     if (eos) p_.pressure[i] = eos_pressure(m_.eos, p_.density[i]);
+    if (listed) moved2 = std::max(moved2, (p_.position[i] - at[i]).squaredNorm());
   }
   if (first < n) report_trouble(static_cast<std::size_t>(first));
-  // Re-sort the particles of the run by cell key for memory locality, then image and list all.
+  if (listed && 4.0 * moved2 <= skin_ * skin_) {
+    p_.refresh_all_images();
+    cells_.refresh_positions(p_.position.data().data());
+    ++reuses_;
+  } else {
+    rebuild_neighbours();
+    ++rebuilds_;
+  }
+  seconds_.neighbours += seconds_since(t0);
+}
+
+// Periodic wrap, the particles of the run re-sorted by cell key for memory locality, images
+// within the support plus the skin, the cells over all, and the lists.
+template <int D>
+void Solver<D>::rebuild_neighbours() {
+  const auto n = static_cast<std::int64_t>(p_.n_real);
+  const double reach = m_.support_radius() + skin_;
+  p_.resize_images(0);
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
+  for (std::int64_t ii = 0; ii < n; ++ii) d_.wrap(p_.position[static_cast<std::size_t>(ii)]);
   if (auto bad = cells_.build(p_.position.data().data(), p_.n_real))
     throw SimulationError(describe(p_, *bad) + " is outside the neighbour grid", t_, step_, p_.id[*bad]);
   p_.registry.permute_sorted(cells_.order());
-  build_periodic_images(p_, d_, m_.support_radius());
+  build_periodic_images(p_, d_, reach);
   if (p_.n_total == p_.n_real) {
     cells_.adopt_permuted();  // no images: the sorted particles are the list's
   } else if (auto bad = cells_.build(p_.position.data().data(), p_.n_total)) {
     throw SimulationError("periodic image of particle index " + std::to_string(*bad) + " is outside the neighbour grid",
                           t_, step_);
   }
-  seconds_.neighbours += seconds_since(t0);
+  std::copy_n(p_.position.data().begin(), p_.n_real, p_.listed_position.data().begin());
+  list_.build(p_, cells_, reach);
+  listed_ = true;
+}
+
+// The lists, images and cells of the last rebuild of a checkpointed run, from where its particles
+// were then (listed_position; already in cell order, which a check confirms), then brought to the
+// particles' present positions. False, with nothing built, for a checkpoint without them.
+template <int D>
+bool Solver<D>::restore_neighbours() {
+  const Field<Vec<D>>& at = p_.listed_position;
+  for (std::size_t i = 0; i < p_.n_real; ++i)
+    if (!at[i].allFinite()) return false;
+  const double reach = m_.support_radius() + skin_;
+  p_.resize_images(0);
+  std::swap(p_.position.data(), p_.listed_position.data());  // build on the listed positions
+  bool sorted = !cells_.build(p_.position.data().data(), p_.n_real).has_value();
+  for (std::size_t k = 0; sorted && k < p_.n_real; ++k) sorted = cells_.order()[k] == k;
+  if (sorted) {
+    build_periodic_images(p_, d_, reach);
+    if (p_.n_total == p_.n_real) {
+      cells_.adopt_permuted();
+    } else {
+      sorted = !cells_.build(p_.position.data().data(), p_.n_total).has_value();
+    }
+  }
+  if (sorted) list_.build(p_, cells_, reach);
+  std::swap(p_.position.data(), p_.listed_position.data());
+  if (!sorted) {
+    p_.resize_images(0);
+    return false;
+  }
+  p_.refresh_all_images();
+  cells_.refresh_positions(p_.position.data().data());
+  return true;
 }
 
 template <int D>
@@ -163,7 +237,7 @@ void Solver<D>::evaluate(double t) {
   // Euler steps, nor at the first step, which is one).
   const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
   // Implicit viscosity: the laminar term is the solve's (see advance()).
-  stats_ = compute_rates(p_, cells_, m_, t, workspace_, lagged, !m_.implicit_viscosity);
+  stats_ = compute_rates(p_, cells_, list_, m_, t, workspace_, lagged, !m_.implicit_viscosity);
   if (immersed_) {
     try {
       // Not in the force limit: in creeping flow viscosity and pressure balance a spread force

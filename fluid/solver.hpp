@@ -12,6 +12,7 @@
 #include "fluid/domain.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
 #include "fluid/pressure/ppe_cummins_rudman_1999.hpp"
 #include "fluid/rates.hpp"
@@ -98,13 +99,20 @@ class Solver {
   std::uint64_t total_pressure_iterations() const { return total_pressure_iterations_; }
   void restore_pressure_iterations(std::uint64_t n) { total_pressure_iterations_ = n; }
 
+  // Neighbour lists: how often they were rebuilt, and how often an evaluation reused them.
+  std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
+  std::uint64_t neighbour_reuses() const { return reuses_; }
+  const VerletList<D>& neighbour_list() const { return list_; }
+
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }
   const StageSeconds& stage_seconds() const { return seconds_; }
 
  private:
   void evaluate(double t);
-  void update_neighbours();
+  void update_neighbours(bool rebuild = false);
+  void rebuild_neighbours();
+  bool restore_neighbours();
   int trouble(std::size_t i) const;          // 0, or what is wrong with particle i (see solver.cpp)
   void report_trouble(std::size_t i) const;  // throws the SimulationError that says it
   bool verlet_euler_step() const;            // is the next Verlet step one of the periodic Euler steps
@@ -115,6 +123,10 @@ class Solver {
   Domain<D> d_;
   ParticleSet<D> p_;
   CellList<D> cells_;
+  VerletList<D> list_;
+  bool listed_ = false;  // list_ holds for the particles (else the next evaluation builds it)
+  double skin_ = 0.0;    // the lists' skin, m
+  std::uint64_t rebuilds_ = 0, reuses_ = 0;
   RatesStats stats_;
   RatesWorkspace workspace_;
   bool fresh_ = false;

@@ -14,7 +14,7 @@ endfunction()
 
 hemosph_test(test_fluid fluid
   fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp
-  fluid/test_forcing_shifting.cpp fluid/test_field_registry.cpp)
+  fluid/test_forcing_shifting.cpp fluid/test_field_registry.cpp fluid/test_verlet_list.cpp)
 
 hemosph_test(test_app app
   app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp app/test_restart.cpp app/test_blow_up.cpp

@@ -6,7 +6,9 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -226,6 +228,12 @@ void read_fields(hid_t root, const std::string& file, fluid::ParticleSet<D>& p, 
   if (fields.id < 0) throw CheckpointError(file + ": not a complete hemosph checkpoint (/fields missing)");
   for (fluid::FieldBase* f : p.registry.fields()) {
     if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
+    if (f->has(fluid::kOptional) && f->element_type() == fluid::ElementType::f64 &&
+        H5Lexists(fields.id, f->name().c_str(), H5P_DEFAULT) <= 0) {
+      std::fill_n(static_cast<double*>(f->raw()), n * static_cast<unsigned long long>(f->components()),
+                  std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
     h5::Handle set{H5Dopen2(fields.id, f->name().c_str(), H5P_DEFAULT), H5Dclose};
     if (set.id < 0)
       throw CheckpointError(fmt::format("{}: field '{}' missing (a checkpoint of other methods?)", file, f->name()));

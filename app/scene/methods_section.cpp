@@ -17,6 +17,7 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.xsph_epsilon = r.quantity("methods.xsph");
   m.integrator = *fluid::choice_by_name(fluid::kIntegrators, r.choice("methods.integrator"));
   m.verlet_reset_steps = static_cast<int>(r.integer("methods.verlet_reset_steps"));
+  m.neighbour_skin = r.quantity("methods.neighbour_skin");
   if (m.integrator == fluid::IntegratorKind::isph) {
     // Incompressible SPH holds the density at rho0: the density keys have nothing to act on.
     for (const char* key : {"methods.density", "methods.density_diffusion", "methods.delta"})

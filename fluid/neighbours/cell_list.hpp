@@ -25,21 +25,23 @@ template <int D>
 class CellList {
  public:
   // A grid covering [lo, hi] for neighbours within `radius`: cells of width radius / split, searched
-  // split cells deep around a particle's own cell, plus `split` empty layers of cells around the grid
-  // so that the stencil never leaves it. split = 2 scans 15.6 r^3 of space per particle instead of
-  // 27 r^3 (3D), 42 % fewer distance tests.
+  // split cells deep around a particle's own cell, plus `split` + 1 empty layers of cells around the
+  // grid so that the stencil never leaves it, even for a query up to one cell outside [lo, hi] (a
+  // particle that moved within its neighbour list's skin). split = 2 scans 15.6 r^3 of space per
+  // particle instead of 27 r^3 (3D), 42 % fewer distance tests.
   void configure(const Vec<D>& lo, const Vec<D>& hi, double radius, int split = 2) {
     split_ = split;
+    margin_ = split + 1;
     cell_ = radius / split;
     inv_cell_ = 1.0 / cell_;
     std::uint64_t total = 1;
     for (int a = 0; a < D; ++a) {
-      dims_[a] = static_cast<std::int64_t>(std::ceil((hi[a] - lo[a]) * inv_cell_)) + 2 * split;
+      dims_[a] = static_cast<std::int64_t>(std::ceil((hi[a] - lo[a]) * inv_cell_)) + 2 * margin_;
       total *= static_cast<std::uint64_t>(dims_[a]);
     }
     if (total >= (std::uint64_t{1} << 32) - 1)
       throw std::invalid_argument("cell grid too large (more than 2^32 cells): domain too big for the kernel support");
-    origin_ = lo - Vec<D>::Constant(split * cell_);
+    origin_ = lo - Vec<D>::Constant(margin_ * cell_);
     n_cells_ = static_cast<std::uint32_t>(total);
     cell_start_.assign(n_cells_ + 1, 0);
   }
@@ -85,6 +87,15 @@ class CellList {
     for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
   }
 
+  // The listed particles moved (to x, indexed as at the build) but stay in the cells of the build:
+  // the distance tests then see where they are now. A query finds every particle within radius - d
+  // when none moved more than d (at most one cell) since the build.
+  void refresh_positions(const Vec<D>* x) {
+    const auto n = static_cast<std::int64_t>(order_.size());
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
+    for (std::int64_t k = 0; k < n; ++k) sorted_x_[k] = x[order_[k]];
+  }
+
   // Particle indices in cell-key order.
   const std::vector<std::uint32_t>& order() const { return order_; }
 
@@ -118,7 +129,7 @@ class CellList {
     std::int64_t lin = 0, stride = 1;
     for (int a = 0; a < D; ++a) {
       const double s = (x[a] - origin_[a]) * inv_cell_;
-      if (!(s >= split_) || s >= static_cast<double>(dims_[a] - split_)) return -1;  // also catches NaN
+      if (!(s >= margin_) || s >= static_cast<double>(dims_[a] - margin_)) return -1;  // also catches NaN
       lin += static_cast<std::int64_t>(s) * stride;
       stride *= dims_[a];
     }
@@ -148,7 +159,7 @@ class CellList {
     }
   }
 
-  int split_ = 2;
+  int split_ = 2, margin_ = 3;
   double cell_ = 1.0, inv_cell_ = 1.0;
   Vec<D> origin_ = Vec<D>::Zero();
   std::array<std::int64_t, D> dims_{};

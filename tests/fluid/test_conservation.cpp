@@ -144,6 +144,8 @@ TEST(Determinism, SameResultForOneAndTwoThreads) {
     omp_set_num_threads(threads);
     auto s = periodic_box<3>(ViscosityModel::morris_1997, IntegratorKind::symplectic, 5, 14);
     for (int step = 0; step < 50; ++step) s->advance(1e9);
+    EXPECT_GE(s->neighbour_rebuilds(), 2u);  // lists rebuilt and reused in between (verlet_list.hpp)
+    EXPECT_GT(s->neighbour_reuses(), s->neighbour_rebuilds());
     std::vector<double> state;
     const auto& p = s->particles();
     std::vector<std::size_t> by_id(p.n_real);
