@@ -51,7 +51,7 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
 
 // Sub-particle-scale stress from the velocity gradient of Eq. 3-5 (fluid particles; walls carry none).
 template <class Shape, int D>
-void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model, const Kernel<Shape, D>& W,
+void sps_pass(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model, const Kernel<Shape, D>& W,
               const Field<Vec<D>>& velocity) {
   const auto n = static_cast<std::int64_t>(p.n_real);
   const bool parallel = parallel_pairs(p, model);
@@ -63,10 +63,9 @@ void sps_pass(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& model
       p.sps_stress[i] = Mat<D>::Zero();
       continue;
     }
-    const Vec<D> xi = p.position[i], vi = velocity[i];
+    const Vec<D> vi = velocity[i];
     Mat<D> grad_v = Mat<D>::Zero();
-    cells.for_each_neighbour(xi, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
-      if (j == i) return;
+    list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       const Vec<D> gradW = W.gradient_factor(std::sqrt(r2)) * r;
       grad_v -= (p.mass[j] / (0.5 * (p.density[i] + p.density[j]))) * (vi - velocity[j]) * gradW.transpose();
     });
@@ -219,9 +218,9 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Verl
         const Kernel<Shape, D> W(model.h);
         if (model.density == DensityModel::summation) summation_density(p, cells, model, W);
         if (model.wall_model == WallModel::adami_2012)
-          boundary::adami_2012_wall_state(p, cells, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
+          boundary::adami_2012_wall_state(p, list, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
                                           model.body_acceleration(time));
-        if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, cells, model, W, viscous_velocity);
+        if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, list, model, W, viscous_velocity);
         if (pair_terms::plain_terms_suffice(model))
           return run_pair_loop<pair_terms::PlainTerms<D>>(p, list, model, W, time, viscous_velocity, workspace,
                                                           laminar);

@@ -279,7 +279,7 @@ void Solver<D>::isph_step(double dt) {
   std::vector<Vec<D>> visc_old;  // implicit viscosity: L v^n per fluid row
   std::vector<Vec<D>> wall_old;  // and the walls' viscous reaction at v^n
   if (m_.implicit_viscosity) {
-    implicit_.assemble(p_, cells_, m_, 0.5 * dt);
+    implicit_.assemble(p_, list_, m_, 0.5 * dt);
     visc_old = implicit_.acceleration(p_);
     implicit_.wall_reaction(p_);
     wall_old.resize(p_.n_real);
@@ -306,7 +306,7 @@ void Solver<D>::isph_step(double dt) {
     seconds_.implicit += seconds_since(t0);
   }
   t0 = Clock::now();
-  ppe_.assemble(p_, cells_, m_, dt, t_);
+  ppe_.assemble(p_, list_, m_, dt, t_);
   last_pressure_ = ppe_.solve(m_.pressure_tolerance, m_.pressure_max_iterations);
   if (!last_pressure_.converged) {
     seconds_.pressure += seconds_since(t0);
@@ -317,7 +317,7 @@ void Solver<D>::isph_step(double dt) {
     throw SimulationError(msg.str(), t_, step_);
   }
   total_pressure_iterations_ += static_cast<std::uint64_t>(last_pressure_.iterations);
-  ppe_.project(p_, cells_, m_, dt);
+  ppe_.project(p_, list_, m_, dt);
   seconds_.pressure += seconds_since(t0);
   t0 = Clock::now();
   integrators::projection_correct(p_, m_, dt, m_.implicit_viscosity);
@@ -361,7 +361,7 @@ double Solver<D>::advance(double dt_max) {
     // Second order and A-stable: |amplification| <= 1 for every mode. (Re-evaluating L at x'
     // instead breaks that for the stiffest modes, which then grow by the operator's change.)
     auto t0 = Clock::now();
-    implicit_.assemble(p_, cells_, m_, 0.5 * dt);
+    implicit_.assemble(p_, list_, m_, 0.5 * dt);
     seconds_.implicit += seconds_since(t0);
     t0 = Clock::now();
     integrators::symplectic_predict(p_, m_, dt);

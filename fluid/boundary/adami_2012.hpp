@@ -13,7 +13,7 @@
 
 #include "fluid/eos/eos.hpp"
 #include "fluid/kernels/kernel.hpp"
-#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/particles.hpp"
 
@@ -22,7 +22,7 @@ namespace hemosph::fluid::boundary {
 // Sets density, pressure and noslip_velocity of every wall particle of the run, then of the images.
 // `body` is the body acceleration felt by the fluid (gravity + driving force); walls do not accelerate.
 template <class Shape, int D>
-void adami_2012_wall_state(ParticleSet<D>& p, const CellList<D>& cells, const Kernel<Shape, D>& W, const Eos& eos,
+void adami_2012_wall_state(ParticleSet<D>& p, const VerletList<D>& list, const Kernel<Shape, D>& W, const Eos& eos,
                            double rho0, double background_pressure, const Vec<D>& body) {
   const auto n = static_cast<std::int64_t>(p.n_real);
   const double p_floor = eos_pressure(eos, 0.5 * rho0);
@@ -33,7 +33,7 @@ void adami_2012_wall_state(ParticleSet<D>& p, const CellList<D>& cells, const Ke
     if (p.is_fluid(w)) continue;
     double sum_w = 0.0, sum_p = 0.0;
     Vec<D> sum_rho_r = Vec<D>::Zero(), sum_v = Vec<D>::Zero();
-    cells.for_each_neighbour(p.position[w], W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
+    list.for_each_neighbour(p, w, W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
       if (!p.is_fluid(f)) return;
       const double wf = W.value(std::sqrt(r2));
       sum_w += wf;

@@ -56,6 +56,20 @@ class VerletList {
     }
   }
 
+  // Calls f(j, x_i - x_j, |x_i - x_j|^2) for every listed j within `radius` of particle i where
+  // both are now (i itself and boundary-boundary pairs are not listed), in the listed order.
+  // radius: at most the support the lists were built for (their radius less the skin).
+  template <class F>
+  void for_each_neighbour(const ParticleSet<D>& p, std::size_t i, double radius, F&& f) const {
+    const double r2max = radius * radius;
+    const Vec<D> xi = p.position[i];
+    for (const std::uint32_t *jp = begin(i), *row_end = end(i); jp != row_end; ++jp) {
+      const Vec<D> r = xi - p.position[*jp];
+      const double r2 = r.squaredNorm();
+      if (r2 < r2max) f(*jp, r, r2);
+    }
+  }
+
   std::size_t rows() const { return count_.size(); }
   // The candidates of particle i.
   const std::uint32_t* begin(std::size_t i) const {

@@ -26,7 +26,7 @@ constexpr double kNullSpaceShift = 1e-10;
 }  // namespace
 
 template <int D>
-void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                                   double t) {
   sparse_rows::FluidAndWalls u;
   u.number(p);
@@ -38,10 +38,10 @@ void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const CellList<D>& ce
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
-        assemble_walls<Shape>(p, cells, m, t, T);
+        assemble_walls<Shape>(p, list, m, t, T);
         sparse_rows::RowBuffers rows(static_cast<std::size_t>(T));
         std::vector<int> row_count(row_particle_.size(), 0);
-        assemble_rows<Shape>(p, cells, m, dt, T, rows, row_count);
+        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count);
         sparse_rows::set_matrix(A_, rows, row_count, T);
       },
       m.kernel);
@@ -51,7 +51,7 @@ void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const CellList<D>& ce
 // r_w = sum_f c_wf p^n_f + (g - a_w) . sum_f c_wf rho_f (x_w - x_f) - p^n_w.
 template <int D>
 template <class Shape>
-void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double t,
+void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double t,
                                         int T) {
   const Kernel<Shape, D> W(m.h);
   const Vec<D> body = m.body_acceleration(t);  // walls do not accelerate (as in boundary/adami_2012.hpp)
@@ -69,7 +69,7 @@ void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const CellList<
       const std::size_t first = buf.size();
       double sum_w = 0.0, sum_p = 0.0;
       Vec<D> sum_rho_r = Vec<D>::Zero();
-      cells.for_each_neighbour(p.position[w], W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
+      list.for_each_neighbour(p, w, W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
         if (!p.is_fluid(f)) return;
         const double wf = W.value(std::sqrt(r2));
         sum_w += wf;
@@ -92,7 +92,7 @@ void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const CellList<
 // k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0.
 template <int D>
 template <class Shape>
-void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                                        int T, sparse_rows::RowBuffers& row_buf, std::vector<int>& row_count) {
   const Kernel<Shape, D> W(m.h);
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
@@ -112,7 +112,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D
       const Vec<D> v_i = p.velocity[i];
       double diag = 0.0, rhs = 0.0, flux = 0.0;  // flux = -rho_i div(v)_i
       double rho_sum = m_i * W.value(0.0);
-      cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+      list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
         if (j == i) return;
         const double rr = std::sqrt(r2);
         const Vec<D> gradW = W.gradient_factor(rr) * r;
@@ -184,13 +184,13 @@ PressureSolveStats PressurePoisson<D>::solve(double tolerance, int max_iteration
 }
 
 template <int D>
-void PressurePoisson<D>::project(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
-  std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, cells, m, dt); }, m.kernel);
+void PressurePoisson<D>::project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt) {
+  std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, list, m, dt); }, m.kernel);
 }
 
 template <int D>
 template <class Shape>
-void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt) {
   const std::size_t n_rows = row_particle_.size();
   // The mean fluid pressure after the step is held at zero (the constant a closed domain leaves free).
   double mass = 0.0, mean = 0.0;
@@ -225,7 +225,7 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const CellList<D>& ce
     const bool fluid_i = p.is_fluid(i);
     const double dp_i = increment_[i];
     Vec<D> acc = Vec<D>::Zero();
-    cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+    list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i || (!fluid_i && !p.is_fluid(j))) return;
       const double c = fluid_i ? p.mass[j] / p.density[j] * (increment_[j] - dp_i)
                                : p.mass[j] / p.density[j] * (dp_i + increment_[j]);

@@ -43,7 +43,7 @@
 #include <Eigen/SparseCore>
 
 #include "fluid/model.hpp"
-#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
 #include "fluid/sparse_rows.hpp"
 
@@ -65,16 +65,16 @@ class PressurePoisson {
  public:
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
-  // Builds the equation on the current positions (cells and images built) and velocities (v* of
+  // Builds the equation on the current positions (neighbour lists and images current) and velocities (v* of
   // the fluid, the walls' prescribed motion), with the body acceleration at time t in the wall
   // condition.
-  void assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, double t);
+  void assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, double t);
   // Solves for the fluid increments from 0 (stats of the assembly included).
   PressureSolveStats solve(double tolerance, int max_iterations);
   // p += dp on every particle (fluid: less the mean of p^{n+1}; walls: the extrapolation); every
   // real particle's acceleration gains -grad(dp)/rho, and the fluid's velocity dt times that:
   // v^{n+1} = v* - dt grad(dp)/rho.
-  void project(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+  void project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt);
 
   const Matrix& matrix() const { return A_; }
   const Eigen::VectorXd& rhs() const { return b_; }
@@ -86,12 +86,12 @@ class PressurePoisson {
     double c;  // Adami weight c_wf
   };
   template <class Shape>
-  void assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double t, int threads);
+  void assemble_walls(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double t, int threads);
   template <class Shape>
-  void assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, int threads,
+  void assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, int threads,
                      sparse_rows::RowBuffers& rows, std::vector<int>& row_count);
   template <class Shape>
-  void apply_gradient(ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+  void apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt);
 
   Matrix A_;
   Eigen::VectorXd b_, x_;

@@ -24,7 +24,7 @@ std::size_t source_of(const ParticleSet<D>& p, std::uint32_t j) {
 }
 
 template <int D>
-void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt) {
+void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt) {
   dt_ = dt;
   adami_ = m.wall_model == WallModel::adami_2012;
   number_unknowns(p);
@@ -32,10 +32,10 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const CellList<D>& cel
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
-        assemble_walls<Shape>(p, cells, m, T);
+        assemble_walls<Shape>(p, list, m, T);
         RowBuffers rows(static_cast<std::size_t>(T));
         std::vector<int> row_count(row_particle_.size(), 0);
-        assemble_rows<Shape>(p, cells, m, dt, T, rows, row_count);
+        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count);
         sparse_rows::set_matrix(A_, rows, row_count, T);
       },
       m.kernel);
@@ -54,7 +54,7 @@ void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
 
 template <int D>
 template <class Shape>
-void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, int T) {
+void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, int T) {
   const Kernel<Shape, D> W(m.h);
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
   const std::size_t n_walls = wall_particle_.size();
@@ -72,7 +72,7 @@ void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D
       const std::size_t first = buf.size();
       const double inv_rho_w = 1.0 / p.density[w];
       double sum_w = 0.0;
-      cells.for_each_neighbour(p.position[w], W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
+      list.for_each_neighbour(p, w, W.radius(), [&](std::uint32_t f, const Vec<D>& r, double r2) {
         if (!p.is_fluid(f)) return;
         const double rr = std::sqrt(r2);
         const double wf = W.value(rr);
@@ -95,7 +95,7 @@ void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const CellList<D
 
 template <int D>
 template <class Shape>
-void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt,
+void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                                       int T, RowBuffers& row_buf, std::vector<int>& row_count) {
   const Kernel<Shape, D> W(m.h);
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
@@ -113,7 +113,7 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const CellList<D>
       const double m_i = p.mass[i], inv_rho_i = 1.0 / p.density[i], mu_i = p.viscosity[i];
       double diag = 0.0;
       Vec<D> rhs = Vec<D>::Zero();
-      cells.for_each_neighbour(p.position[i], W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
+      list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
         if (j == i) return;
         const double rr = std::sqrt(r2);
         const double r_dot_gradW = r.dot(W.gradient_factor(rr) * r);

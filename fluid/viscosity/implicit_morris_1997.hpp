@@ -28,7 +28,7 @@
 #include <Eigen/SparseCore>
 
 #include "fluid/model.hpp"
-#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
 #include "fluid/sparse_rows.hpp"
 
@@ -46,8 +46,8 @@ class ImplicitMorris {
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
   // Builds A = M + dt L and the wall part of the right-hand side from the current evaluation:
-  // cells built on the current positions, density and images up to date.
-  void assemble(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt);
+  // neighbour lists current, density and images up to date.
+  void assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt);
 
   // Replaces the fluid velocities v* by the solution of A v = M v* + wall terms, warm-started from
   // v* + dt a_visc with the viscous acceleration of the previous solve (p.viscous_acceleration),
@@ -77,10 +77,10 @@ class ImplicitMorris {
   void number_unknowns(const ParticleSet<D>& p);
   // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
   template <class Shape>
-  void assemble_walls(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, int threads);
+  void assemble_walls(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, int threads);
   // Pass 2, fluid rows: each row's entries into the threads' buffers, and the walls' right-hand side.
   template <class Shape>
-  void assemble_rows(const ParticleSet<D>& p, const CellList<D>& cells, const Model<D>& m, double dt, int threads,
+  void assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, int threads,
                      RowBuffers& rows, std::vector<int>& row_count);
 
   Matrix A_;
