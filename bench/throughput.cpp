@@ -179,7 +179,7 @@ struct Row {
   std::size_t particles = 0;
   std::vector<double> rates;
   double pairs_per_s = 0.0, neighbours = 0.0, neighbour_share = 0.0, rates_share = 0.0, integrate_share = 0.0;
-  double evaluations_per_list = 0.0;
+  double evaluations_per_list = 0.0, list_bytes = 0.0;
   double median() const { return rates[rates.size() / 2]; }
 };
 
@@ -211,6 +211,7 @@ Row measure(app::Scene<3>& scene, int steps, int repeats, int busy, double settl
   row.neighbours = pairs / (2.0 * steps * repeats * static_cast<double>(row.particles));
   row.neighbour_share = nb / sum, row.rates_share = ra / sum, row.integrate_share = in / sum;
   const auto rebuilds = solver.neighbour_rebuilds() - rebuilds0, reuses = solver.neighbour_reuses() - reuses0;
+  row.list_bytes = static_cast<double>(solver.neighbour_list().bytes()) / static_cast<double>(row.particles);
   row.evaluations_per_list =
       static_cast<double>(rebuilds + reuses) / static_cast<double>(std::max<std::uint64_t>(1, rebuilds));
   return row;
@@ -244,16 +245,17 @@ int main(int argc, char** argv) {
     if (fresh)
       fmt::print(csv,
                  "scene,particles,threads,steps_per_s_median,steps_per_s_min,steps_per_s_max,pairs_per_s,neighbours,"
-                 "neighbour_share,rates_share,integrate_share,bytes_per_particle,evaluations_per_list\n");
+                 "neighbour_share,rates_share,integrate_share,bytes_per_particle,list_bytes_per_particle,"
+                 "evaluations_per_list\n");
   }
 
   // Memory per particle: the growth of the peak resident memory over the process before any scene,
   // divided by the particles of the run (so periodic images, cell lists and buffers count against
   // them). Counts rise from row to row, so each row's peak is its own.
   const double rss0 = peak_rss_bytes();
-  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "particles", "threads",
-             "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part",
-             "eval/list");
+  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8} {:>9} {:>9}\n", "particles",
+             "threads", "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part",
+             "list B/p", "eval/list");
   for (double target : o.counts) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
@@ -262,13 +264,15 @@ int main(int argc, char** argv) {
       const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
       fmt::print(
           "{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f} "
-          "{:>9.1f}\n",
+          "{:>9.0f} {:>9.1f}\n",
           row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
-          100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes, row.evaluations_per_list);
+          100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes, row.list_bytes,
+          row.evaluations_per_list);
       if (csv) {
-        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f},{:.2f}\n", scene_name,
-                   row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
-                   row.neighbour_share, row.rates_share, row.integrate_share, bytes, row.evaluations_per_list);
+        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f},{:.0f},{:.2f}\n",
+                   scene_name, row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s,
+                   row.neighbours, row.neighbour_share, row.rates_share, row.integrate_share, bytes, row.list_bytes,
+                   row.evaluations_per_list);
         std::fflush(csv);
       }
     }

@@ -138,13 +138,11 @@ RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D
   double max_acc = 0.0, max_mu = 0.0, max_nu = 0.0, max_c = 0.0, max_v = 0.0;
   std::uint64_t pairs = 0;
   ContentionProbe probe;  // did each thread have its core (parallel.hpp)
-  choose_pair_schedule();
+  const bool contended = g_cores_contended.load(std::memory_order_relaxed);
 #pragma omp parallel reduction(max : max_acc, max_mu, max_nu, max_c, max_v) reduction(+ : pairs) if (parallel)
   {
     const ContentionProbe::Thread probe_thread(probe);
-#pragma omp for schedule(runtime) nowait
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
+    auto particle = [&](std::size_t i) {
       const pair_terms::Self<D> a = self_of<D>(env, i);
       pair_terms::Sums<D> s;
       std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
@@ -193,6 +191,15 @@ RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D
       }  // a wall's position_rate is its body's: the owner sets it
       p.acceleration[i] = s.acc;
       std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
+    };
+    // Each thread a contiguous share of equal work (the lists' lengths) while the cores are free;
+    // chunks handed out dynamically while one is contended (parallel.hpp).
+    if (contended) {
+#pragma omp for schedule(dynamic, kPairChunk) nowait
+      for (std::int64_t ii = 0; ii < n; ++ii) particle(static_cast<std::size_t>(ii));
+    } else {
+      const auto [first, last] = list.share(omp_get_thread_num(), omp_get_num_threads());
+      for (std::size_t i = first; i < last; ++i) particle(i);
     }
   }
   probe.finish(parallel ? omp_get_max_threads() : 1);

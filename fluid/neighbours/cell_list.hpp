@@ -100,29 +100,37 @@ class CellList {
   const std::vector<std::uint32_t>& order() const { return order_; }
 
   // Calls f(j, x - x_j, |x - x_j|^2) for every listed particle j with |x - x_j| < radius, where
-  // radius is at most the cell size (the positions are those of the last build). f sees x's own
-  // entry too, at distance 0, if x is a listed particle.
+  // radius is at most the configured radius (the positions are those of the last build or refresh).
+  // f sees x's own entry too, at distance 0, if x is a listed particle.
   template <class F>
   void for_each_neighbour(const Vec<D>& x, double radius, F&& f) const {
     const double r2max = radius * radius;
-    std::array<std::int64_t, D> c{};
-    for (int a = 0; a < D; ++a) c[a] = static_cast<std::int64_t>(std::floor((x[a] - origin_[a]) * inv_cell_));
-    auto row = [&](std::int64_t centre) {
-      const std::uint32_t begin = cell_start_[centre - split_], end = cell_start_[centre + split_ + 1];
+    for_each_row(x, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t k = begin; k < end; ++k) {
         const Vec<D> r = x - sorted_x_[k];
         const double r2 = r.squaredNorm();
         if (r2 < r2max) f(order_[k], r, r2);
       }
-    };
+    });
+  }
+
+  // Calls row(begin, end) for each row of cells around x: together the sorted entries [begin, end)
+  // (sorted_positions(), order()) hold every listed particle within the configured radius of x.
+  template <class F>
+  void for_each_row(const Vec<D>& x, F&& row) const {
+    std::array<std::int64_t, D> c{};
+    for (int a = 0; a < D; ++a) c[a] = static_cast<std::int64_t>(std::floor((x[a] - origin_[a]) * inv_cell_));
+    auto one = [&](std::int64_t centre) { row(cell_start_[centre - split_], cell_start_[centre + split_ + 1]); };
     const std::int64_t w = split_;
     if constexpr (D == 2) {
-      for (std::int64_t dy = -w; dy <= w; ++dy) row(c[0] + dims_[0] * (c[1] + dy));
+      for (std::int64_t dy = -w; dy <= w; ++dy) one(c[0] + dims_[0] * (c[1] + dy));
     } else {
       for (std::int64_t dz = -w; dz <= w; ++dz)
-        for (std::int64_t dy = -w; dy <= w; ++dy) row(c[0] + dims_[0] * ((c[1] + dy) + dims_[1] * (c[2] + dz)));
+        for (std::int64_t dy = -w; dy <= w; ++dy) one(c[0] + dims_[0] * ((c[1] + dy) + dims_[1] * (c[2] + dz)));
     }
   }
+  // The listed positions in cell-key order (entry k is particle order()[k]).
+  const Vec<D>* sorted_positions() const { return sorted_x_.data(); }
 
  private:
   std::int64_t cell_of(const Vec<D>& x) const {

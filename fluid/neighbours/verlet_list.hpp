@@ -4,15 +4,16 @@
 // particles within r + s of it, and the list serves every evaluation until some particle has moved
 // more than s / 2 since the list was built (the Solver checks that). Then two particles that are
 // now within r were within r + s at the build. A pass over the list tests the current distances.
-// Each thread writes the rows of the blocks of particles it scans into a buffer of its own, which
-// the rows then stay in (no copy into one array, no second pass): 4 bytes per candidate plus 12 per
-// particle. A row's content does not depend on which thread found it, so each particle's sums run
-// in the same order on any thread count or schedule.
+// The rows of each block of 256 particles are one array of their exact size (one pass: a thread
+// scans a block into a scratch array, then copies it): 4 bytes per candidate plus 8 per particle.
+// A row's content does not depend on which thread found it, so each particle's sums run in the
+// same order on any thread count or schedule.
 #pragma once
 #include <omp.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fluid/neighbours/cell_list.hpp"
@@ -31,29 +32,57 @@ class VerletList {
     const std::int64_t blocks = (n + kBlock - 1) / kBlock;
     start_.resize(p.n_real);
     count_.resize(p.n_real);
-    block_buffer_.resize(static_cast<std::size_t>(blocks));
-    buffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    block_rows_.resize(static_cast<std::size_t>(blocks));
     const bool parallel = parallel_pair_loop(n);
+    const double r2max = radius * radius;
+    const Vec<D>* xs = cells.sorted_positions();
+    const std::uint32_t* order = cells.order().data();
+    const std::uint8_t* kind = p.kind.data().data();
+    const auto fluid = static_cast<std::uint8_t>(Kind::fluid);
 #pragma omp parallel if (parallel)
     {
-      const int t = omp_get_thread_num();
-      std::vector<std::uint32_t>& buffer = buffers_[static_cast<std::size_t>(t)];
-      buffer.clear();
+      std::vector<std::uint32_t> scratch;  // one block's rows, then copied to their exact size
       // Blocks one at a time: a thread whose core is taken by another process scans fewer.
 #pragma omp for schedule(dynamic, 1)
       for (std::int64_t b = 0; b < blocks; ++b) {
-        block_buffer_[static_cast<std::size_t>(b)] = t;
+        std::size_t used = 0;
         for (std::int64_t ii = b * kBlock; ii < std::min(n, (b + 1) * kBlock); ++ii) {
           const auto i = static_cast<std::size_t>(ii);
-          start_[i] = buffer.size();
-          const bool fluid_i = p.is_fluid(i);
-          cells.for_each_neighbour(p.position[i], radius, [&](std::uint32_t j, const Vec<D>&, double) {
-            if (j != i && (fluid_i || p.is_fluid(j))) buffer.push_back(j);
+          const auto self = static_cast<std::uint32_t>(i);
+          const Vec<D> xi = p.position[i];
+          const bool fluid_i = kind[i] == fluid;
+          start_[i] = static_cast<std::uint32_t>(used);
+          // Each candidate written, and kept by advancing past it: no branch to mispredict.
+          cells.for_each_row(xi, [&](std::uint32_t begin, std::uint32_t end) {
+            if (scratch.size() < used + (end - begin)) scratch.resize(2 * (used + (end - begin)));
+            std::uint32_t* out = scratch.data();
+            for (std::uint32_t k = begin; k < end; ++k) {
+              const std::uint32_t j = order[k];
+              out[used] = j;
+              const bool near = (xi - xs[k]).squaredNorm() < r2max;
+              used += near & (fluid_i ? j != self : kind[j] == fluid);
+            }
           });
-          count_[i] = static_cast<std::uint32_t>(buffer.size() - start_[i]);
+          count_[i] = static_cast<std::uint32_t>(used - start_[i]);
         }
+        // A block that outgrows its array gets 1/8 to spare: fewer reallocations as particles move
+        // (each leaves a hole in the heap).
+        std::vector<std::uint32_t>& rows = block_rows_[static_cast<std::size_t>(b)];
+        if (rows.capacity() < used) rows.reserve(used + used / 8);
+        rows.assign(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(used));
       }
     }
+    split_work(omp_get_max_threads());
+  }
+
+  // Particles [first, last) of thread t of T: contiguous shares of about equal work (candidates
+  // plus a per-particle part), so that a static split is balanced where the particles' neighbour
+  // counts differ (walls, free surfaces). Equal counts of particles for a team size the lists
+  // were not split for.
+  std::pair<std::size_t, std::size_t> share(int t, int T) const {
+    if (T == 1) return {0, rows()};
+    if (static_cast<std::size_t>(T) + 1 != splits_.size()) return {rows() * t / T, rows() * (t + 1) / T};
+    return {splits_[static_cast<std::size_t>(t)], splits_[static_cast<std::size_t>(t) + 1]};
   }
 
   // Calls f(j, x_i - x_j, |x_i - x_j|^2) for every listed j within `radius` of particle i where
@@ -73,26 +102,40 @@ class VerletList {
   std::size_t rows() const { return count_.size(); }
   // The candidates of particle i.
   const std::uint32_t* begin(std::size_t i) const {
-    return buffers_[static_cast<std::size_t>(block_buffer_[i / kBlock])].data() + start_[i];
+    return block_rows_[i / static_cast<std::size_t>(kBlock)].data() + start_[i];
   }
   const std::uint32_t* end(std::size_t i) const { return begin(i) + count_[i]; }
   std::size_t candidates() const {
     std::size_t c = 0;
-    for (const auto& b : buffers_) c += b.size();
+    for (std::uint32_t k : count_) c += k;
     return c;
   }
   std::size_t bytes() const {
-    std::size_t b = start_.capacity() * sizeof(std::uint64_t) + count_.capacity() * sizeof(std::uint32_t);
-    for (const auto& buffer : buffers_) b += buffer.capacity() * sizeof(std::uint32_t);
+    std::size_t b = (start_.capacity() + count_.capacity()) * sizeof(std::uint32_t);
+    for (const auto& rows : block_rows_) b += rows.capacity() * sizeof(std::uint32_t) + sizeof(rows);
     return b;
   }
 
  private:
+  void split_work(int T) {
+    constexpr double kPerParticle = 8.0;  // the work of a particle beyond its candidates, in candidates
+    double total = 0.0;
+    for (std::uint32_t c : count_) total += c + kPerParticle;
+    splits_.assign(static_cast<std::size_t>(T) + 1, rows());
+    splits_[0] = 0;
+    double sum = 0.0;
+    int t = 1;
+    for (std::size_t i = 0; i < rows() && t < T; ++i) {
+      sum += count_[i] + kPerParticle;
+      while (t < T && sum >= total * t / T) splits_[static_cast<std::size_t>(t++)] = i + 1;
+    }
+  }
+
   static constexpr std::int64_t kBlock = 256;
-  std::vector<std::uint64_t> start_;  // where particle i's row begins in its block's buffer
-  std::vector<std::uint32_t> count_;  // and how many candidates it has
-  std::vector<int> block_buffer_;     // the buffer (the thread) each block of kBlock particles is in
-  std::vector<std::vector<std::uint32_t>> buffers_;
+  std::vector<std::uint32_t> start_;                    // where particle i's row begins in its block's rows
+  std::vector<std::uint32_t> count_;                    // and how many candidates it has
+  std::vector<std::vector<std::uint32_t>> block_rows_;  // the rows of each block of kBlock particles
+  std::vector<std::size_t> splits_;                     // share(): the first particle of each thread's share
 };
 
 }  // namespace hemosph::fluid
