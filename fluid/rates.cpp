@@ -126,7 +126,6 @@ template <class Filter, class... Terms, class Shape, int D>
 RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model, const Kernel<Shape, D>& W,
                      const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
                      const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws) {
-  const auto n = static_cast<std::int64_t>(p.n_real);
   fill_workspace(p, ws);
   const pair_terms::Env<Kernel<Shape, D>, D> env{p, ws.inv_density.data(), ws.pressure_over_density2.data(),
                                                  viscous_velocity, W};
@@ -148,9 +147,8 @@ RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D
       std::apply([&](const auto&... t) { (start_term(t, env, a, s), ...); }, set.terms);
       std::uint64_t pairs_i = 0;
 
-      for (const std::uint32_t *jp = list.begin(i), *row_end = list.end(i); jp != row_end;
-           ++jp) {  // no wall-wall pairs
-        const std::uint32_t j = *jp;
+      for (const std::uint32_t *jp = list.begin(i), *row_end = list.end(i); jp != row_end; ++jp) {
+        const std::uint32_t j = *jp;  // no wall-wall pairs are listed
         const Vec<D> r = a.x - p.position[j];
         const double r2 = r.squaredNorm();
         if (r2 >= r2max) continue;
@@ -192,15 +190,7 @@ RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D
       p.acceleration[i] = s.acc;
       std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);
     };
-    // Each thread a contiguous share of equal work (the lists' lengths) while the cores are free;
-    // chunks handed out dynamically while one is contended (parallel.hpp).
-    if (contended) {
-#pragma omp for schedule(dynamic, kPairChunk) nowait
-      for (std::int64_t ii = 0; ii < n; ++ii) particle(static_cast<std::size_t>(ii));
-    } else {
-      const auto [first, last] = list.share(omp_get_thread_num(), omp_get_num_threads());
-      for (std::size_t i = first; i < last; ++i) particle(i);
-    }
+    list.for_each_of_this_thread(contended, particle);
   }
   probe.finish(parallel ? omp_get_max_threads() : 1);
   return RatesStats{max_acc, max_mu, max_c, max_nu, max_v, pairs};

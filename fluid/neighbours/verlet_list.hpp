@@ -85,6 +85,21 @@ class VerletList {
     return {splits_[static_cast<std::size_t>(t)], splits_[static_cast<std::size_t>(t) + 1]};
   }
 
+  // Inside a parallel region: f(i) for this thread's particles, its share() while the cores are
+  // free (the same particles at every evaluation, which keeps its caches), chunks of kPairChunk
+  // handed out dynamically while one is contended (parallel.hpp). Every thread must call it.
+  template <class F>
+  void for_each_of_this_thread(bool contended, F&& f) const {
+    if (contended) {
+      const auto n = static_cast<std::int64_t>(rows());
+#pragma omp for schedule(dynamic, kPairChunk) nowait
+      for (std::int64_t ii = 0; ii < n; ++ii) f(static_cast<std::size_t>(ii));
+    } else {
+      const auto [first, last] = share(omp_get_thread_num(), omp_get_num_threads());
+      for (std::size_t i = first; i < last; ++i) f(i);
+    }
+  }
+
   // Calls f(j, x_i - x_j, |x_i - x_j|^2) for every listed j within `radius` of particle i where
   // both are now (i itself and boundary-boundary pairs are not listed), in the listed order.
   // radius: at most the support the lists were built for (their radius less the skin).
