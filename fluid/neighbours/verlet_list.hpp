@@ -120,11 +120,6 @@ class VerletList {
     return block_rows_[i / static_cast<std::size_t>(kBlock)].data() + start_[i];
   }
   const std::uint32_t* end(std::size_t i) const { return begin(i) + count_[i]; }
-  std::size_t candidates() const {
-    std::size_t c = 0;
-    for (std::uint32_t k : count_) c += k;
-    return c;
-  }
   std::size_t bytes() const {
     std::size_t b = (start_.capacity() + count_.capacity()) * sizeof(std::uint32_t);
     for (const auto& rows : block_rows_) b += rows.capacity() * sizeof(std::uint32_t) + sizeof(rows);
