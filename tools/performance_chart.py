@@ -25,7 +25,10 @@ def main():
 
     fig, (ax_cost, ax_split) = plt.subplots(1, 2, figsize=(11, 4.2))
     styles = {("channel", "1"): ("C0", "o-"), ("channel", "2"): ("C0", "s--"),
-              ("dam_break", "1"): ("C3", "o-"), ("dam_break", "2"): ("C3", "s--")}
+              ("dam_break", "1"): ("C3", "o-"), ("dam_break", "2"): ("C3", "s--"),
+              # the dam break run 0.1 s first (bench_throughput --settle 0.1): its particles move,
+              # so the neighbour lists are rebuilt as in a run, not never as at rest
+              ("dam_break@0.1s", "1"): ("C2", "o-"), ("dam_break@0.1s", "2"): ("C2", "s--")}
     for (scene, threads), (colour, style) in styles.items():
         sel = sorted((r for r in rows if r["scene"] == scene and r["threads"] == threads),
                      key=lambda r: int(r["particles"]))
