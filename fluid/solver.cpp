@@ -142,7 +142,7 @@ void Solver<D>::report_trouble(std::size_t i) const {
 // their sources); otherwise new lists (rebuild_neighbours). Positions stay unwrapped between
 // rebuilds: a particle then lies up to half the skin past a periodic side, which its images match.
 template <int D>
-void Solver<D>::update_neighbours(bool rebuild) {
+void Solver<D>::update_neighbours() {
   const auto t0 = Clock::now();
   const auto n = static_cast<std::int64_t>(p_.n_real);
   // One pass: the state check (the first particle in trouble, the smallest index whatever the
@@ -150,7 +150,7 @@ void Solver<D>::update_neighbours(bool rebuild) {
   // Few parallel regions: each one waits for the slowest thread, which is long when another
   // process holds a core.
   const bool eos = m_.density == DensityModel::continuity && m_.integrator != IntegratorKind::isph;
-  const bool listed = !rebuild && listed_ && list_.rows() == p_.n_real;
+  const bool listed = listed_ && list_.rows() == p_.n_real;
   const Field<Vec<D>>& at = p_.listed_position;
   std::int64_t first = n;
   double moved2 = 0.0;

@@ -110,7 +110,7 @@ class Solver {
 
  private:
   void evaluate(double t);
-  void update_neighbours(bool rebuild = false);
+  void update_neighbours();
   void rebuild_neighbours();
   bool restore_neighbours();
   int trouble(std::size_t i) const;          // 0, or what is wrong with particle i (see solver.cpp)
