@@ -33,6 +33,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+# xsimd (header-only; its CMake package names an xtl library Debian does not ship): the header only.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)  # expressions in case files
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -3,7 +3,8 @@
 // warm-up steps, then repeats of timed steps; prints particle-steps/s (median of the repeats, with
 // min and max), pair interactions/s and the time split by stage.
 //   bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]
-//                    [--busy K] [--skin F] [--csv FILE]   (appends one row per count and thread count;
+//                    [--busy K] [--skin F] [--pair-loop L] [--csv FILE]   (appends one row per count and
+//                    thread count;
 //                    tools/performance_chart.py)
 // --busy K: K other processes spin on the machine's cores while the steps are timed (a shared
 //   machine, or the MPI tests' oversubscription); the row's scene column gets "+busyK".
@@ -13,6 +14,8 @@
 // --skin F: methods.neighbour_skin (the lists' skin as a fraction of the support; the case default
 //   otherwise); the row's scene column gets "+skinF". The table's "eval/list" column says how many
 //   evaluations each neighbour list served.
+// --pair-loop L: methods.pair_loop (auto, scalar, avx2, avx512: fluid/vector_pair_loop.hpp); the
+//   row's scene column gets "+L".
 // channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
 //   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
 // dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
@@ -44,10 +47,12 @@ using namespace hemosph;
 
 namespace {
 
-// The methods line's extra key, if --skin gave one.
-std::string skin_key(const std::string& skin) { return skin.empty() ? "" : ", neighbour_skin: " + skin; }
+// The methods line's extra keys, from --skin and --pair-loop.
+std::string extra_keys(const std::string& skin, const std::string& loop) {
+  return (skin.empty() ? "" : ", neighbour_skin: " + skin) + (loop.empty() ? "" : ", pair_loop: " + loop);
+}
 
-std::unique_ptr<app::Scene<3>> channel(double target_particles, const std::string& skin) {
+std::unique_ptr<app::Scene<3>> channel(double target_particles, const std::string& keys) {
   // Cube-ish channel of n x n x n spacings, n chosen for the target count.
   const int n = std::max(8, static_cast<int>(std::lround(std::cbrt(target_particles))));
   const double dp = 1e-5, L = n * dp;
@@ -59,10 +64,10 @@ particles: {{spacing: {dp} m, smoothing_ratio: 1.3, kernel: wendland_c2}}
 fluid: {{kinematic_viscosity: 1.0e-6 m^2/s, sound_speed: 1 m/s}}
 body_force: {{mean: [10 m/s^2, 0, 0]}}
 walls: [{{side: y_min}}, {{side: y_max}}]
-methods: {{viscosity: morris_1997, density_diffusion: fourtakas_2019{skin}}}
+methods: {{viscosity: morris_1997, density_diffusion: fourtakas_2019{keys}}}
 time: {{end: 1 s}}
 )",
-                                       fmt::arg("L", L), fmt::arg("dp", dp), fmt::arg("skin", skin_key(skin)));
+                                       fmt::arg("L", L), fmt::arg("dp", dp), fmt::arg("keys", keys));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
@@ -98,7 +103,7 @@ double peak_rss_bytes() {
   return 1024.0 * static_cast<double>(u.ru_maxrss);
 }
 
-std::unique_ptr<app::Scene<3>> dam_break(double target_particles, const std::string& skin) {
+std::unique_ptr<app::Scene<3>> dam_break(double target_particles, const std::string& keys) {
   // The spacing divides the tank's 0.1 m lengths: dp = 0.1 m / k, k picked for the target count
   // (column 0.027 m^3 / dp^3 plus the five walls, 1.34 m^2 of four layers, 5.36 m^2 / dp^2).
   auto count = [](int k) {
@@ -116,10 +121,10 @@ particles: {{spacing: {dp} m, smoothing_ratio: 1.7320508, kernel: wendland_c2}}
 fluid: {{density: 1000 kg/m^3, region: {{min: [0, 0, 0], max: [0.3 m, 0.3 m, 0.3 m]}}}}
 gravity: [0, 0, -9.81 m/s^2]
 walls: [{{side: z_min}}, {{side: x_min}}, {{side: x_max}}, {{side: y_min}}, {{side: y_max}}]
-methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1{skin}}}
+methods: {{viscosity: artificial, artificial_alpha: 0.1, density_diffusion: fourtakas_2019, delta: 0.1{keys}}}
 time: {{end: 1 s}}
 )",
-                                       fmt::arg("dp", dp), fmt::arg("skin", skin_key(skin)));
+                                       fmt::arg("dp", dp), fmt::arg("keys", keys));
   return app::build_scene<3>(app::CaseReader::from_string(yaml, "bench"));
 }
 
@@ -128,16 +133,17 @@ struct Options {
   std::vector<int> threads;
   int steps = 20, repeats = 3, busy = 0;
   double settle = 0.0;
-  std::string scene = "channel", csv_path, skin, error;
+  std::string scene = "channel", csv_path, skin, pair_loop, error;
   bool help = false;
 };
 
 constexpr const char* kUsage =
     "usage: bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]\n"
-    "                        [--busy K] [--skin F] [--settle T] [--csv FILE]\n"
+    "                        [--busy K] [--skin F] [--pair-loop L] [--settle T] [--csv FILE]\n"
     "  N: target particle counts (default 25000 100000); --threads: thread counts (default 1 and all cores);\n"
     "  --busy K: K other processes spin while the steps are timed (a shared machine);\n"
     "  --skin F: methods.neighbour_skin, the neighbour lists' skin as a fraction of the kernel support;\n"
+    "  --pair-loop L: methods.pair_loop (auto, scalar, avx2, avx512);\n"
     "  --settle T: run T seconds of physical time before the timed steps.\n";
 
 Options parse_options(int argc, char** argv) {
@@ -156,6 +162,8 @@ Options parse_options(int argc, char** argv) {
       o.settle = std::atof(argv[++k]);
     else if (a == "--skin" && k + 1 < argc)
       o.skin = argv[++k];
+    else if (a == "--pair-loop" && k + 1 < argc)
+      o.pair_loop = argv[++k];
     else if (a == "--csv" && k + 1 < argc)
       o.csv_path = argv[++k];
     else if (a == "--threads") {
@@ -232,6 +240,7 @@ int main(int argc, char** argv) {
   }
   std::string scene_name = o.busy > 0 ? fmt::format("{}+busy{}", o.scene, o.busy) : o.scene;
   if (!o.skin.empty()) scene_name += "+skin" + o.skin;
+  if (!o.pair_loop.empty()) scene_name += "+" + o.pair_loop;
   if (o.settle > 0.0) scene_name += fmt::format("@{:g}s", o.settle);
   fmt::print("scene: {}\n", scene_name);
   std::FILE* csv = nullptr;
@@ -259,7 +268,8 @@ int main(int argc, char** argv) {
   for (double target : o.counts) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
-      auto scene = o.scene == "dam_break" ? dam_break(target, o.skin) : channel(target, o.skin);
+      const std::string keys = extra_keys(o.skin, o.pair_loop);
+      auto scene = o.scene == "dam_break" ? dam_break(target, keys) : channel(target, keys);
       const Row row = measure(*scene, o.steps, o.repeats, o.busy, o.settle);
       const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
       fmt::print(

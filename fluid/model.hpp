@@ -21,6 +21,7 @@ enum class ViscosityModel { artificial, morris_1997, laminar_sps, monaghan_2005 
 enum class DensityModel { continuity, summation };
 enum class DensityDiffusion { none, molteni_colagrossi_2009, fourtakas_2019 };
 enum class IntegratorKind { symplectic, verlet, isph };
+enum class PairLoop { automatic, scalar, avx2, avx512 };
 enum class WallModel { dynamic, adami_2012, lennard_jones, monaghan_repulsive };
 
 // Walls whose particles are in the kernel sums (continuity, pressure, viscosity, the density
@@ -224,6 +225,10 @@ struct Model {
   // support: lists hold the particles within (1 + skin) of the support and are rebuilt when a
   // particle has moved half the skin. 0 rebuilds them at every evaluation.
   double neighbour_skin = 0.1;
+
+  // The pair loop's instruction set (fluid/vector_pair_loop.hpp): automatic takes the widest vector
+  // loop the CPU runs for the term sets it covers; scalar is the reference loop on every CPU.
+  PairLoop pair_loop = PairLoop::automatic;
 
   double support_radius() const { return kernel_support(kernel) * h; }
   // Gravity plus the driving force where it applies (everywhere unless an inlet slab is set).

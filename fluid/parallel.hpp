@@ -63,7 +63,8 @@ class ContentionProbe {
   class Thread {
    public:
     explicit Thread(ContentionProbe& probe) : probe_(probe), wall0_(Clock::now()), cpu0_(cpu_seconds()) {}
-    ~Thread() {
+    // Inlined wherever used: the vector pair loop's files (fluid/pair_loop.hpp) must not emit a copy.
+    [[gnu::always_inline]] ~Thread() {
       const double wall = std::chrono::duration<double>(Clock::now() - wall0_).count();
       if (wall < 1e-4) return;  // too short to tell
       const double share = (cpu_seconds() - cpu0_) / wall;

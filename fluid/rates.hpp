@@ -28,6 +28,7 @@ struct RatesStats {
 struct RatesWorkspace {
   std::vector<double> inv_density;             // 1 / rho
   std::vector<double> pressure_over_density2;  // p / rho^2
+  std::vector<double> fluid_flag;              // 1 for a fluid particle, 0 for a boundary one (vector loop only)
 };
 
 // Requires: pressure of all particles (incl. images) up to date, images built, cells built over

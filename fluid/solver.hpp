@@ -104,6 +104,13 @@ class Solver {
   std::uint64_t neighbour_reuses() const { return reuses_; }
   const VerletList<D>& neighbour_list() const { return list_; }
 
+  // The pair loop of the evaluations from now on (Model::pair_loop): the tests compare the loops on
+  // one state, the benchmark times them.
+  void set_pair_loop(PairLoop loop) {
+    m_.pair_loop = loop;
+    fresh_ = false;
+  }
+
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }
   const StageSeconds& stage_seconds() const { return seconds_; }

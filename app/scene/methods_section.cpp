@@ -5,8 +5,24 @@
 
 #include "app/case/vectors.hpp"
 #include "app/scene/draft.hpp"
+#include "fluid/vector_pair_loop.hpp"
 
 namespace hemosph::app::scene {
+
+// methods.pair_loop, refused where it names an instruction set this CPU lacks.
+template <int D>
+void read_pair_loop(const CaseReader& r, fluid::Model<D>& m) {
+  const std::string loop = r.choice("methods.pair_loop");
+  m.pair_loop = loop == "scalar"   ? fluid::PairLoop::scalar
+                : loop == "avx2"   ? fluid::PairLoop::avx2
+                : loop == "avx512" ? fluid::PairLoop::avx512
+                                   : fluid::PairLoop::automatic;
+  try {
+    (void)fluid::chosen_vector_isa(m.pair_loop);
+  } catch (const std::invalid_argument& e) {
+    r.fail("methods.pair_loop", e.what());
+  }
+}
 
 template <int D>
 void read_methods(const CaseReader& r, Draft<D>& d) {
@@ -18,6 +34,7 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.integrator = *fluid::choice_by_name(fluid::kIntegrators, r.choice("methods.integrator"));
   m.verlet_reset_steps = static_cast<int>(r.integer("methods.verlet_reset_steps"));
   m.neighbour_skin = r.quantity("methods.neighbour_skin");
+  read_pair_loop(r, m);
   if (m.integrator == fluid::IntegratorKind::isph) {
     // Incompressible SPH holds the density at rho0: the density keys have nothing to act on.
     for (const char* key : {"methods.density", "methods.density_diffusion", "methods.delta"})

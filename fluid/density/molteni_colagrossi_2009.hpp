@@ -8,9 +8,9 @@
 namespace hemosph::fluid::density {
 
 // The j-term; density_difference is rho_j - rho_i (Fourtakas et al. 2019 pass its dynamic part),
-// inv_r2_eta2 = 1/(|x_ij|^2 + 0.01 h^2).
-inline double diffusion_term(double delta_h_c0, double density_difference, double r_dot_gradW, double inv_r2_eta2,
-                             double volume_j) {
+// inv_r2_eta2 = 1/(|x_ij|^2 + 0.01 h^2). R: double, or a batch of the vector pair loop.
+template <class R>
+R diffusion_term(double delta_h_c0, R density_difference, R r_dot_gradW, R inv_r2_eta2, R volume_j) {
   return delta_h_c0 * 2.0 * density_difference * (-r_dot_gradW) * inv_r2_eta2 * volume_j;
 }
 

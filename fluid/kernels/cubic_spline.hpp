@@ -6,6 +6,8 @@
 #pragma once
 #include <numbers>
 
+#include "fluid/lanes.hpp"
+
 namespace hemosph::fluid::kernels {
 
 struct CubicSpline {
@@ -33,13 +35,11 @@ struct CubicSpline {
     }
     return 0.0;
   }
-  static constexpr double dw_over_q(double q) {
-    if (q < 1.0) return -3.0 + 2.25 * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -0.75 * t * t / q;
-    }
-    return 0.0;
+  // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
+  template <class R>
+  static constexpr R dw_over_q(R q) {
+    const R t = 2.0 - q;
+    return select(q < 1.0, -3.0 + 2.25 * q, select(q < 2.0, -0.75 * t * t / q, R(0.0)));
   }
 };
 

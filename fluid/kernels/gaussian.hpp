@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "fluid/lanes.hpp"
+
 namespace hemosph::fluid::kernels {
 
 struct Gaussian {
@@ -24,7 +26,12 @@ struct Gaussian {
   }
   static double w(double q) { return q < support ? std::exp(-q * q) : 0.0; }
   static double dw(double q) { return q < support ? -2.0 * q * std::exp(-q * q) : 0.0; }
-  static double dw_over_q(double q) { return q < support ? -2.0 * std::exp(-q * q) : 0.0; }
+  // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch (its exp is xsimd's).
+  template <class R>
+  static R dw_over_q(R q) {
+    using std::exp;
+    return select(q < support, -2.0 * exp(-q * q), R(0.0));
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

@@ -32,13 +32,15 @@ class Kernel {
   double value(double r) const { return norm_ * Shape::w(r * inv_h_); }
   double derivative(double r) const { return norm_ * inv_h_ * Shape::dw(r * inv_h_); }  // dW/dr
   // grad_i W_ij = gradient_factor(r) * (x_i - x_j) = (dW/dr / r) (x_i - x_j). Shapes that can give
-  // dw/dq / q without a division (Wendland, cubic, Lucy, Gaussian) provide dw_over_q.
-  double gradient_factor(double r) const {
-    const double q = r * inv_h_;
+  // dw/dq / q without a division (Wendland, cubic, Lucy, Gaussian) provide dw_over_q. R: double,
+  // or a batch of the vector pair loop (fluid/lanes.hpp).
+  template <class R>
+  R gradient_factor(R r) const {
+    const R q = r * inv_h_;
     if constexpr (requires { Shape::dw_over_q(q); }) {
       return norm_ * inv_h_ * inv_h_ * Shape::dw_over_q(q);
     } else {
-      return q > 0.0 ? norm_ * inv_h_ * inv_h_ * Shape::dw(q) / q : 0.0;
+      return select(q > 0.0, norm_ * inv_h_ * inv_h_ * Shape::dw(q) / q, R(0.0));
     }
   }
 

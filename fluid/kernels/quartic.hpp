@@ -6,6 +6,8 @@
 #pragma once
 #include <numbers>
 
+#include "fluid/lanes.hpp"
+
 namespace hemosph::fluid::kernels {
 
 struct Quartic {
@@ -23,16 +25,21 @@ struct Quartic {
     if (q < 0.5) s += 10.0 * pow4(0.5 - q);
     return s;
   }
-  static constexpr double dw(double q) {
-    double s = 0.0;
-    if (q < 2.5) s -= 4.0 * pow3(2.5 - q);
-    if (q < 1.5) s += 20.0 * pow3(1.5 - q);
-    if (q < 0.5) s -= 40.0 * pow3(0.5 - q);
+  // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
+  template <class R>
+  static constexpr R dw(R q) {
+    R s = 0.0;
+    s -= when(q < 2.5, 4.0 * pow3(2.5 - q));
+    s += when(q < 1.5, 20.0 * pow3(1.5 - q));
+    s -= when(q < 0.5, 40.0 * pow3(0.5 - q));
     return s;
   }
 
  private:
-  static constexpr double pow3(double x) { return x * x * x; }
+  template <class R>
+  static constexpr R pow3(R x) {
+    return x * x * x;
+  }
   static constexpr double pow4(double x) { return x * x * x * x; }
 };
 

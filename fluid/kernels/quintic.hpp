@@ -8,6 +8,8 @@
 #pragma once
 #include <numbers>
 
+#include "fluid/lanes.hpp"
+
 namespace hemosph::fluid::kernels {
 
 struct Quintic {
@@ -25,16 +27,21 @@ struct Quintic {
     if (q < 1.0) s += 15.0 * pow5(1.0 - q);
     return s;
   }
-  static constexpr double dw(double q) {
-    double s = 0.0;
-    if (q < 3.0) s -= 5.0 * pow4(3.0 - q);
-    if (q < 2.0) s += 30.0 * pow4(2.0 - q);
-    if (q < 1.0) s -= 75.0 * pow4(1.0 - q);
+  // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
+  template <class R>
+  static constexpr R dw(R q) {
+    R s = 0.0;
+    s -= when(q < 3.0, 5.0 * pow4(3.0 - q));
+    s += when(q < 2.0, 30.0 * pow4(2.0 - q));
+    s -= when(q < 1.0, 75.0 * pow4(1.0 - q));
     return s;
   }
 
  private:
-  static constexpr double pow4(double x) { return x * x * x * x; }
+  template <class R>
+  static constexpr R pow4(R x) {
+    return x * x * x * x;
+  }
   static constexpr double pow5(double x) { return x * x * x * x * x; }
 };
 

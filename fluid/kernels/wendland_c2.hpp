@@ -5,6 +5,8 @@
 #pragma once
 #include <numbers>
 
+#include "fluid/lanes.hpp"
+
 namespace hemosph::fluid::kernels {
 
 struct WendlandC2 {
@@ -26,10 +28,11 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * q * t * t * t;
   }
-  static constexpr double dw_over_q(double q) {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return -5.0 * t * t * t;
+  // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
+  template <class R>
+  static constexpr R dw_over_q(R q) {
+    const R t = 1.0 - 0.5 * q;
+    return select(q >= 2.0, R(0.0), -5.0 * t * t * t);
   }
 };
 

@@ -16,11 +16,13 @@ struct ArtificialViscosity {
   explicit ArtificialViscosity(const Model<D>& m)
       : on(m.viscosity == ViscosityModel::artificial), alpha(m.artificial_alpha), c0(m.c0) {}
 
-  template <class E>
-  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
-    if (!on || !b.kernel) return;
-    const double pi_ij = viscosity::monaghan_pi(alpha, c0, b.mu_ij, b.v_dot_r, 0.5 * (a.rho + e.p.density[b.j]));
-    s.acc -= (b.m_j * pi_ij) * b.gradW;
+  template <class E, class L>
+  void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
+    if (!on) return;
+    using Real = typename L::Real;
+    const Real pi_ij =
+        viscosity::monaghan_pi<Real>(alpha, c0, b.mu_ij, b.v_dot_r, 0.5 * (a.rho + gather(e.p.density, b)));
+    s.acc -= when(b.kernel, b.m_j * pi_ij) * b.gradW;
   }
 };
 

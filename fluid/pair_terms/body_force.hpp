@@ -24,7 +24,8 @@ struct BodyForce {
         porous_hi(m.porous_hi),
         forcing(m.body_force) {}
 
-  void add(const Self<D>& a, Vec<D>& acc) const {
+  // Inlined wherever used: the vector pair loop's files (fluid/pair_loop.hpp) must not emit a copy.
+  [[gnu::always_inline]] void add(const Self<D>& a, Vec<D>& acc) const {
     acc += gravity;
     if (inverse_permeability > 0.0 && in_box<D>(a.x, porous_lo, porous_hi))
       acc += darcy_drag<D>(a.v, a.mu / a.rho, inverse_permeability);

@@ -15,9 +15,9 @@ struct Continuity {
 
   explicit Continuity(const Model<D>& m) : rate(m.density == DensityModel::continuity) {}
 
-  template <class E>
-  void pair(const E&, const Self<D>&, const Pair<D>& b, Sums<D>& s) const {
-    if (b.kernel) s.drho += b.m_j * b.v_kin.dot(b.gradW);
+  template <class E, class L>
+  void pair(const E&, const Self<D, L>&, const Pair<D, L>& b, Sums<D, L>& s) const {
+    s.drho += when(b.kernel, b.m_j * dot(b.v_kin, b.gradW));
   }
   void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
     p.density_rate[a.i] = rate ? s.drho : 0.0;

@@ -25,12 +25,13 @@ struct DensityDiffusionTerm {
         inv_c0_squared(1.0 / (m.c0 * m.c0)),
         gravity(m.gravity) {}
 
-  template <class E>
-  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
-    if (!on || !b.kernel || b.wall) return;
-    double drho_ji = e.p.density[b.j] - a.rho;
+  template <class E, class L>
+  void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
+    if (!on) return;
+    typename L::Real drho_ji = gather(e.p.density, b) - a.rho;
     if (hydrostatic) drho_ji -= density::hydrostatic_density_difference<D>(rho0, inv_c0_squared, gravity, b.r);
-    s.drho += density::diffusion_term(delta_h_c0, drho_ji, b.r_dot_gradW, b.inv_r2_eta2, b.m_j * e.inv_rho[b.j]);
+    s.drho += when(b.kernel && !b.wall, density::diffusion_term(delta_h_c0, drho_ji, b.r_dot_gradW, b.inv_r2_eta2,
+                                                                b.m_j * gather(e.inv_rho, b)));
   }
 };
 

@@ -34,32 +34,46 @@ struct LaminarViscosity {
     p.noslip_velocity.set_active(m.wall_model == WallModel::adami_2012);
   }
 
-  template <class E>
-  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
+  template <class E, class L>
+  void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
     if (!on) return;
+    using Real = typename L::Real;
+    using V = typename L::template Vector<D>;
     const auto& vv = e.viscous_velocity;
-    Vec<D> v_visc;
-    if (!b.wall) {
-      v_visc = a.vv - vv[b.j];
-    } else if (Any && adami) {
-      v_visc = a.fluid ? Vec<D>(a.vv - e.p.noslip_velocity[b.j]) : Vec<D>(e.p.noslip_velocity[a.i] - vv[b.j]);
-    } else {  // Morris et al. (1997): the fluid velocity extrapolated through the wall surface
-      v_visc = a.vv - vv[b.j];
-      const std::size_t w = a.fluid ? b.j : a.i;
-      const Vec<D> x_fluid_minus_wall = a.fluid ? b.r : Vec<D>(-b.r);
-      const double d_fluid = x_fluid_minus_wall.dot(e.p.wall_normal[w]) - e.p.wall_distance[w];
-      v_visc *= viscosity::morris_noslip_beta(d_fluid, e.p.wall_distance[w], beta_max);
+    V v_visc = a.vv - gather(vv, b);
+    if (any_lane(b.wall)) v_visc = select(b.wall, wall_velocity(e, a, b, v_visc), v_visc);
+    const Real inv_r2_visc = eta2 == eta2_monaghan ? b.inv_r2_eta2 : Real(1.0 / (b.r2 + eta2));
+    const Real mu_j = gather(e.p.viscosity, b);
+    const Real inv_rho_i_rho_j = a.inv_rho * gather(e.inv_rho, b);
+    if constexpr (Any) {
+      if (central) {
+        s.acc += when(b.active, b.m_j * viscosity::central_coefficient<D>(a.mu, mu_j, inv_rho_i_rho_j, inv_r2_visc) *
+                                    dot(v_visc, b.r)) *
+                 b.gradW;
+        return;
+      }
     }
-    const double inv_r2_visc = eta2 == eta2_monaghan ? b.inv_r2_eta2 : 1.0 / (b.r2 + eta2);
-    const double mu_j = e.p.viscosity[b.j];
-    if (Any && central)
-      s.acc += (b.m_j * viscosity::central_coefficient<D>(a.mu, mu_j, a.inv_rho * e.inv_rho[b.j], inv_r2_visc) *
-                v_visc.dot(b.r)) *
-               b.gradW;
-    else
-      s.acc +=
-          (b.m_j * viscosity::morris_coefficient(a.mu, mu_j, a.inv_rho * e.inv_rho[b.j], b.r_dot_gradW, inv_r2_visc)) *
-          v_visc;
+    s.acc +=
+        when(b.active, b.m_j * viscosity::morris_coefficient(a.mu, mu_j, inv_rho_i_rho_j, b.r_dot_gradW, inv_r2_visc)) *
+        v_visc;
+  }
+
+ private:
+  // v_i - v_j of a wall pair: with Adami's walls the wall's no-slip velocity, else Morris et al.
+  // (1997): the fluid velocity extrapolated through the wall surface (v_ij = the fluid pair's).
+  template <class E, class L, class V>
+  V wall_velocity(const E& e, const Self<D, L>& a, const Pair<D, L>& b, const V& v_ij) const {
+    if constexpr (Any) {
+      if (adami)
+        return a.fluid ? V(a.vv - gather(e.p.noslip_velocity, b))
+                       : V(broadcast(b, e.p.noslip_velocity[a.i]) - gather(e.viscous_velocity, b));
+    }
+    // The wall particle w is j seen from fluid i, i itself seen from a fluid j.
+    const V normal = a.fluid ? V(gather(e.p.wall_normal, b)) : V(broadcast(b, e.p.wall_normal[a.i]));
+    const typename L::Real d_wall = a.fluid ? gather(e.p.wall_distance, b) : broadcast(b, e.p.wall_distance[a.i]);
+    const V x_fluid_minus_wall = a.fluid ? b.r : V(-b.r);
+    const typename L::Real d_fluid = dot(x_fluid_minus_wall, normal) - d_wall;
+    return viscosity::morris_noslip_beta(d_fluid, d_wall, beta_max) * v_ij;
   }
 };
 

@@ -13,17 +13,17 @@ template <int D>
 struct PressureGradient {
   bool difference = false;  // incompressible SPH
   explicit PressureGradient(const Model<D>& m) : difference(m.integrator == IntegratorKind::isph) {}
-  template <class E>
-  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
-    if (!b.kernel) return;
+  template <class E, class L>
+  void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
     if (!difference) {
-      s.acc -= (b.m_j * (a.p_over_rho2 + e.p_rho2[b.j])) * b.gradW;
+      s.acc -= when(b.kernel, b.m_j * (a.p_over_rho2 + gather(e.p_rho2, b))) * b.gradW;
       return;
     }
     // Fluid i: -1/rho_i sum_j V_j (p_j - p_i) grad W; wall i: the symmetric form, the reaction
     // of what its fluid gets plus the fluid pairs' residual it stands for (the pressure's push on it).
-    const double p_i = e.p.pressure[a.i], p_j = e.p.pressure[b.j];
-    s.acc -= (b.m_j * e.inv_rho[b.j] * a.inv_rho * (a.fluid ? p_j - p_i : p_i + p_j)) * b.gradW;
+    const double p_i = e.p.pressure[a.i];
+    const typename L::Real p_j = gather(e.p.pressure, b);
+    s.acc -= when(b.kernel, b.m_j * gather(e.inv_rho, b) * a.inv_rho * (a.fluid ? p_j - p_i : p_i + p_j)) * b.gradW;
   }
 };
 

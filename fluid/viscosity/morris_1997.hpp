@@ -12,14 +12,16 @@
 // particles never come closer than about dp/2, so the guard is not needed for stability.
 #pragma once
 #include <algorithm>
+#include "fluid/lanes.hpp"
 
 namespace hemosph::fluid::viscosity {
 
 // Coefficient K with dv_i/dt += m_j K v_ij, from 1/(rho_i rho_j) and 1/(r^2 + eta^2) (computed once
 // per particle and pair). Symmetric in i and j (each product is of an i/j pair), so the pair force
 // is exactly antisymmetric.
-inline double morris_coefficient(double mu_i, double mu_j, double inv_rho_i_rho_j, double r_dot_gradW,
-                                 double inv_r2_eta2) {
+// R: double, or a batch of the vector pair loop (fluid/lanes.hpp), here and below.
+template <class R>
+R morris_coefficient(R mu_i, R mu_j, R inv_rho_i_rho_j, R r_dot_gradW, R inv_r2_eta2) {
   return (mu_i + mu_j) * r_dot_gradW * (inv_rho_i_rho_j * inv_r2_eta2);
 }
 
@@ -28,9 +30,10 @@ inline double morris_coefficient(double mu_i, double mu_j, double inv_rho_i_rho_
 // A marker on the surface itself (d_wall = 0: a membrane vertex, fluid on both sides) extrapolates
 // nothing: beta = 1 whichever side the fluid particle is on (beta_max there made a fluid particle
 // behind a vertex's tangent plane exchange ten times the viscous force with it, unstable).
-inline double morris_noslip_beta(double d_fluid, double d_wall, double beta_max) {
-  if (d_wall == 0.0) return 1.0;
-  return d_fluid > 0.0 ? std::min(beta_max, 1.0 + d_wall / d_fluid) : beta_max;
+template <class R>
+R morris_noslip_beta(R d_fluid, R d_wall, double beta_max) {
+  return select(d_wall == 0.0, R(1.0),
+                select(d_fluid > 0.0, lane_min(R(beta_max), 1.0 + d_wall / d_fluid), R(beta_max)));
 }
 
 }  // namespace hemosph::fluid::viscosity
