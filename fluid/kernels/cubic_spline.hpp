@@ -19,13 +19,10 @@ struct CubicSpline {
   static constexpr double sigma(int dim) {
     return dim == 1 ? 2.0 / 3.0 : dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi;
   }
-  static constexpr double w(double q) {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
+  template <class R>
+  static constexpr R w(R q) {
+    const R t = 2.0 - q;
+    return select(q < 1.0, 1.0 - 1.5 * q * q + 0.75 * q * q * q, select(q < 2.0, 0.25 * t * t * t, R(0.0)));
   }
   static constexpr double dw(double q) {
     if (q < 1.0) return -3.0 * q + 2.25 * q * q;

@@ -24,7 +24,11 @@ struct Gaussian {
     if (dim == 2) return 1.0 / (pi * (1.0 - e9));
     return 1.0 / (std::pow(pi, 1.5) * (std::erf(3.0) - 6.0 / std::sqrt(pi) * e9));
   }
-  static double w(double q) { return q < support ? std::exp(-q * q) : 0.0; }
+  template <class R>
+  static R w(R q) {
+    using std::exp;
+    return select(q < support, exp(-q * q), R(0.0));
+  }
   static double dw(double q) { return q < support ? -2.0 * q * std::exp(-q * q) : 0.0; }
   // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch (its exp is xsimd's).
   template <class R>

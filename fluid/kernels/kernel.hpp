@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <variant>
 
 #include <vector>
@@ -29,13 +30,30 @@ class Kernel {
 
   double h() const { return h_; }
   double radius() const { return radius_; }  // support radius k h
-  double value(double r) const { return norm_ * Shape::w(r * inv_h_); }
+  double value(double r) const { return value_of(r); }
+  template <class R>
+  requires(!std::is_arithmetic_v<R>) R value(const R& r)
+  const {  // a batch of the vector pair loop (fluid/lanes.hpp)
+    return value_of(r);
+  }
   double derivative(double r) const { return norm_ * inv_h_ * Shape::dw(r * inv_h_); }  // dW/dr
   // grad_i W_ij = gradient_factor(r) * (x_i - x_j) = (dW/dr / r) (x_i - x_j). Shapes that can give
-  // dw/dq / q without a division (Wendland, cubic, Lucy, Gaussian) provide dw_over_q. R: double,
-  // or a batch of the vector pair loop (fluid/lanes.hpp).
+  // dw/dq / q without a division (Wendland, cubic, Lucy, Gaussian) provide dw_over_q.
+  double gradient_factor(double r) const { return gradient_factor_of(r); }
   template <class R>
-  R gradient_factor(R r) const {
+  requires(!std::is_arithmetic_v<R>) R gradient_factor(const R& r)
+  const {  // a batch of the vector pair loop (fluid/lanes.hpp)
+    return gradient_factor_of(r);
+  }
+
+ private:
+  // R: double, or a batch (select is then xsimd's).
+  template <class R>
+  R value_of(const R& r) const {
+    return norm_ * Shape::w(r * inv_h_);
+  }
+  template <class R>
+  R gradient_factor_of(const R& r) const {
     const R q = r * inv_h_;
     if constexpr (requires { Shape::dw_over_q(q); }) {
       return norm_ * inv_h_ * inv_h_ * Shape::dw_over_q(q);
@@ -44,7 +62,6 @@ class Kernel {
     }
   }
 
- private:
   double h_, inv_h_, radius_, norm_;
 };
 

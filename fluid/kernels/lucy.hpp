@@ -17,10 +17,10 @@ struct Lucy {
   static constexpr double sigma(int dim) {
     return dim == 1 ? 1.25 : dim == 2 ? 5.0 / std::numbers::pi : 105.0 / (16.0 * std::numbers::pi);
   }
-  static constexpr double w(double q) {
-    if (q >= 1.0) return 0.0;
-    const double t = 1.0 - q;
-    return (1.0 + 3.0 * q) * t * t * t;
+  template <class R>
+  static constexpr R w(R q) {
+    const R t = 1.0 - q;
+    return select(q >= 1.0, R(0.0), (1.0 + 3.0 * q) * t * t * t);
   }
   // d/dq [(1 + 3q)(1 - q)^3] = 3(1 - q)^3 - 3(1 + 3q)(1 - q)^2 = -12 q (1 - q)^2
   static constexpr double dw(double q) {

@@ -18,11 +18,12 @@ struct Quartic {
   static constexpr double sigma(int dim) {
     return dim == 1 ? 1.0 / 24.0 : dim == 2 ? 96.0 / (1199.0 * std::numbers::pi) : 1.0 / (20.0 * std::numbers::pi);
   }
-  static constexpr double w(double q) {
-    double s = 0.0;
-    if (q < 2.5) s += pow4(2.5 - q);
-    if (q < 1.5) s -= 5.0 * pow4(1.5 - q);
-    if (q < 0.5) s += 10.0 * pow4(0.5 - q);
+  template <class R>
+  static constexpr R w(R q) {
+    R s = 0.0;
+    s += when(q < 2.5, pow4(2.5 - q));
+    s -= when(q < 1.5, 5.0 * pow4(1.5 - q));
+    s += when(q < 0.5, 10.0 * pow4(0.5 - q));
     return s;
   }
   // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
@@ -40,7 +41,10 @@ struct Quartic {
   static constexpr R pow3(R x) {
     return x * x * x;
   }
-  static constexpr double pow4(double x) { return x * x * x * x; }
+  template <class R>
+  static constexpr R pow4(R x) {
+    return x * x * x * x;
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

@@ -20,11 +20,12 @@ struct Quintic {
   static constexpr double sigma(int dim) {
     return dim == 1 ? 1.0 / 120.0 : dim == 2 ? 7.0 / (478.0 * std::numbers::pi) : 1.0 / (120.0 * std::numbers::pi);
   }
-  static constexpr double w(double q) {
-    double s = 0.0;
-    if (q < 3.0) s += pow5(3.0 - q);
-    if (q < 2.0) s -= 6.0 * pow5(2.0 - q);
-    if (q < 1.0) s += 15.0 * pow5(1.0 - q);
+  template <class R>
+  static constexpr R w(R q) {
+    R s = 0.0;
+    s += when(q < 3.0, pow5(3.0 - q));
+    s -= when(q < 2.0, 6.0 * pow5(2.0 - q));
+    s += when(q < 1.0, 15.0 * pow5(1.0 - q));
     return s;
   }
   // Also over lanes (fluid/lanes.hpp): the vector pair loop's q is a batch.
@@ -42,7 +43,10 @@ struct Quintic {
   static constexpr R pow4(R x) {
     return x * x * x * x;
   }
-  static constexpr double pow5(double x) { return x * x * x * x * x; }
+  template <class R>
+  static constexpr R pow5(R x) {
+    return x * x * x * x * x;
+  }
 };
 
 }  // namespace hemosph::fluid::kernels

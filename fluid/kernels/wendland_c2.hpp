@@ -17,10 +17,10 @@ struct WendlandC2 {
   static constexpr double sigma(int dim) {
     return dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi);
   }
-  static constexpr double w(double q) {
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return t * t * t * t * (2.0 * q + 1.0);
+  template <class R>
+  static constexpr R w(R q) {
+    const R t = 1.0 - 0.5 * q;
+    return select(q >= 2.0, R(0.0), t * t * t * t * (2.0 * q + 1.0));
   }
   // d/dq = -5 q (1 - q/2)^3
   static constexpr double dw(double q) {

@@ -27,10 +27,10 @@ struct ShiftingDiagnostics {
   void start(const E& e, const Self<D>& a, Sums<D>& s) const {
     s.conc = a.fluid ? e.p.mass[a.i] * a.inv_rho * e.W.value(0.0) : 0.0;
   }
-  template <class E>
-  void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
+  template <class E, class L>
+  void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
     if (!on || !a.fluid) return;
-    const double V_j = b.m_j * e.inv_rho[b.j];
+    const typename L::Real V_j = when(b.active, b.m_j * gather(e.inv_rho, b));
     s.grad_c += V_j * b.gradW;
     s.divergence -= V_j * b.r_dot_gradW;
     s.conc += V_j * e.W.value(b.rr);

@@ -3,9 +3,10 @@
 // reference loop, on one state of each method combination of the plain term set the shipped cases
 // run: both kernels the cases use and the other four, 2D and 3D, artificial and Morris viscosity,
 // the three density diffusions, continuity and summation density, still and moving dynamic walls (Couette),
-// obstacles, gravity. Each loop evaluates the rates of the same state (after a few steps of the
-// scalar loop, so that velocities, densities and pressures vary); the pairs counted must be equal
-// and the accelerations and density rates agree to round-off.
+// obstacles, gravity, a vessel's void diagnostics and the shifting sums of incompressible SPH. Each
+// loop evaluates the rates of the same state (after a few steps of the scalar loop, so that
+// velocities, densities and pressures vary); the pairs counted must be equal and the accelerations,
+// density rates, kernel sums and their gradients agree to round-off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +25,7 @@ namespace {
 
 struct Rates {
   std::vector<double> acc, drho;
+  std::vector<double> conc, grad_c;  // the void and shifting sums, where the case has them
   std::uint64_t pairs = 0;
   double max_mu = 0.0;
 };
@@ -39,6 +41,9 @@ Rates rates_with(fluid::Solver<D>& s, PairLoop loop) {
   for (std::size_t i = 0; i < p.n_real; ++i) {
     for (int a = 0; a < D; ++a) r.acc.push_back(p.acceleration[i][a]);
     r.drho.push_back(p.density_rate[i]);
+    if (p.concentration.active()) r.conc.push_back(p.concentration[i]);
+    if (p.concentration_gradient.active())
+      for (int a = 0; a < D; ++a) r.grad_c.push_back(p.concentration_gradient[i][a]);
   }
   return r;
 }
@@ -110,6 +115,11 @@ void expect_loops_agree(const std::string& file, std::vector<std::string> sets, 
     EXPECT_LE(acc, kRoundOff) << what << ": acceleration";
     EXPECT_LE(drho, kRoundOff) << what << ": density rate";
     EXPECT_NEAR(vector.max_mu, scalar.max_mu, kRoundOff * scalar.max_mu) << what;
+    // Kernel sums: a term is V_j W_ij, below 1; their gradients: V_j |grad W| < 1 / h.
+    EXPECT_LE(largest_difference(vector.conc, scalar.conc), kRoundOff) << what << ": kernel sum";
+    EXPECT_LE(largest_difference(vector.grad_c, scalar.grad_c) * s.model().h, kRoundOff) << what << ": its gradient";
+    if (!scalar.conc.empty())
+      std::printf("  %s: kernel sum %.2e\n", what.c_str(), largest_difference(vector.conc, scalar.conc));
     ::testing::Test::RecordProperty(what, std::to_string(std::max(acc, drho)));
     std::printf("  %s: acceleration %.2e, density rate %.2e of a term\n", what.c_str(), acc, drho);
   }
@@ -142,4 +152,9 @@ TEST(VectorPairLoop, MovingWallCylinderArrayAndTube) {
   expect_loops_agree<2>("cases/validation/couette_2d.yaml", {"particles.spacing=50 um"}, 20);
   expect_loops_agree<2>("cases/validation/cylinder_array_phi020_2d.yaml", {}, 10);
   expect_loops_agree<3>("cases/validation/poiseuille_3d.yaml", {}, 5);
+}
+
+TEST(VectorPairLoop, VesselVoidDiagnosticsAndIsphShifting) {
+  expect_loops_agree<3>("cases/validation/stenosis_lubrication_75_tube.yaml", {"particles.spacing=5 um"}, 5);
+  expect_loops_agree<2>("cases/validation/poiseuille_2d_isph.yaml", {"particles.spacing=50 um"}, 5);
 }
