@@ -40,7 +40,9 @@ struct LaminarViscosity {
     using Real = typename L::Real;
     using V = typename L::template Vector<D>;
     const auto& vv = e.viscous_velocity;
-    V v_visc = a.vv - gather(vv, b);
+    // v_i - v_j again where the viscous terms see the current velocity (not Verlet's lagged one):
+    // the vector loop saves the gathers.
+    V v_visc = &vv == &e.p.velocity ? b.vij : V(a.vv - gather(vv, b));
     if (any_lane(b.wall)) v_visc = select(b.wall, wall_velocity(e, a, b, v_visc), v_visc);
     const Real inv_r2_visc = eta2 == eta2_monaghan ? b.inv_r2_eta2 : Real(1.0 / (b.r2 + eta2));
     const Real mu_j = gather(e.p.viscosity, b);
