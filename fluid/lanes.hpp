@@ -40,6 +40,5 @@ struct Always {
   constexpr operator bool() const { return true; }
 };
 constexpr double when(Always, double a) { return a; }
-constexpr bool operator&(Always, bool b) { return b; }
 
 }  // namespace hemosph::fluid
