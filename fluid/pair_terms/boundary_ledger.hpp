@@ -18,12 +18,15 @@ struct BoundaryLedger {
     p.boundary_acceleration.set_active(m.track_boundary_force);
   }
 
-  void before_pair(Sums<D>& s) const {
+  // Per lane in the vector loop: a lane's sums hold its own pairs only.
+  template <class L>
+  void before_pair(Sums<D, L>& s) const {
     if (on) s.acc_pair_start = s.acc;
   }
-  template <class E>
-  void pair(const E&, const Self<D>&, const Pair<D>& b, Sums<D>& s) const {
-    if (on && b.wall) s.acc_boundary += s.acc - s.acc_pair_start;
+  template <class E, class L>
+  void pair(const E&, const Self<D, L>&, const Pair<D, L>& b, Sums<D, L>& s) const {
+    using V = typename L::template Vector<D>;
+    if (on && any_lane(b.wall)) s.acc_boundary += select(b.wall, V(s.acc - s.acc_pair_start), V(V::Zero()));
   }
   void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
     if (on) p.boundary_acceleration[a.i] = a.fluid ? s.acc_boundary : Vec<D>::Zero();

@@ -274,6 +274,7 @@ std::uint64_t lane_neighbours(const E& env, const VerletList<D>& list, const Ker
     b.kernel = b.active;
     complete_pair(env, al, W, h, eta2_monaghan, b);
     sl.mu_max = lane_max(sl.mu_max, when(b.kernel, lane_abs(b.mu_ij)));
+    std::apply([&](const auto&... t) { (before_pair(t, sl), ...); }, set.terms);
     std::apply([&](const auto&... t) { (t.pair(env, al, b, sl), ...); }, set.terms);
   }
   add_lanes(sl, s);

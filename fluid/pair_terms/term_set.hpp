@@ -3,9 +3,9 @@
 // A term set is a pair filter (which pairs interact, and which of them enter the kernel sums) and
 // the pair terms in the order they add up (fluid/pair_terms/pair.hpp says what a term is).
 //   PlainTerms: continuity or summation, pressure, artificial or Morris viscosity, density
-//     diffusion, dynamic walls, the shifting and void diagnostics. The benchmark scenes and the
-//     vessel cases without cells take it; its loop has every other branch compiled out, and it has
-//     the vector loop (fluid/vector_pair_loop.hpp): its terms are written over lanes.
+//     diffusion, dynamic walls, the coupling ledger, the shifting and void diagnostics. The
+//     benchmark scenes, the vessel cases and the cells with empty interiors take it; its loop has every other branch
+//     compiled out, and it has the vector loop (fluid/vector_pair_loop.hpp): its terms are written over lanes.
 //   AllTerms: every term, each switched by the model at run time.
 #pragma once
 #include <tuple>
@@ -90,8 +90,9 @@ struct MakeSet<TermSet<Filter, Terms...>, D> {
 };
 
 template <int D>
-using PlainTerms = TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>,
-                           ArtificialViscosity<D>, LaminarViscosity<D, false>, ShiftingDiagnostics<D>>;
+using PlainTerms =
+    TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>, ArtificialViscosity<D>,
+            LaminarViscosity<D, false>, BoundaryLedger<D>, ShiftingDiagnostics<D>>;
 template <int D>
 using AllTerms = TermSet<ModelPairs, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>,
                          ArtificialViscosity<D>, RepulsiveWall<D>, LaminarViscosity<D, true>, SpsStress<D>,
@@ -101,8 +102,7 @@ using AllTerms = TermSet<ModelPairs, Continuity<D>, DensityDiffusionTerm<D>, Pre
 template <int D>
 bool plain_terms_suffice(const Model<D>& m) {
   const bool plain_viscosity = m.viscosity == ViscosityModel::artificial || m.viscosity == ViscosityModel::morris_1997;
-  return m.wall_model == WallModel::dynamic && plain_viscosity && m.xsph_epsilon == 0.0 && !m.solute &&
-         !m.track_boundary_force && !m.compartments;
+  return m.wall_model == WallModel::dynamic && plain_viscosity && m.xsph_epsilon == 0.0 && !m.solute && !m.compartments;
 }
 
 // Switches on the optional particle fields the model's terms use (the solver calls it once).

@@ -3,7 +3,8 @@
 // reference loop, on one state of each method combination of the plain term set the shipped cases
 // run: both kernels the cases use and the other four, 2D and 3D, artificial and Morris viscosity,
 // the three density diffusions, continuity and summation density, still and moving dynamic walls (Couette),
-// obstacles, gravity, a vessel's void diagnostics and the shifting sums of incompressible SPH. Each
+// obstacles, gravity, a vessel's void diagnostics, red cells' markers with the coupling ledger, and
+// the shifting sums of incompressible SPH. Each
 // loop evaluates the rates of the same state (after a few steps of the scalar loop, so that
 // velocities, densities and pressures vary); the pairs counted must be equal and the accelerations,
 // density rates, kernel sums and their gradients agree to round-off.
@@ -26,6 +27,7 @@ namespace {
 struct Rates {
   std::vector<double> acc, drho;
   std::vector<double> conc, grad_c;  // the void and shifting sums, where the case has them
+  std::vector<double> acc_boundary;  // the coupling ledger's share of the walls (cells' markers)
   std::uint64_t pairs = 0;
   double max_mu = 0.0;
 };
@@ -44,6 +46,8 @@ Rates rates_with(fluid::Solver<D>& s, PairLoop loop) {
     if (p.concentration.active()) r.conc.push_back(p.concentration[i]);
     if (p.concentration_gradient.active())
       for (int a = 0; a < D; ++a) r.grad_c.push_back(p.concentration_gradient[i][a]);
+    if (p.boundary_acceleration.active())
+      for (int a = 0; a < D; ++a) r.acc_boundary.push_back(p.boundary_acceleration[i][a]);
   }
   return r;
 }
@@ -113,6 +117,8 @@ void expect_loops_agree(const std::string& file, std::vector<std::string> sets, 
     const double acc = largest_difference(vector.acc, scalar.acc) / scale.acc;
     const double drho = largest_difference(vector.drho, scalar.drho) / scale.drho;
     EXPECT_LE(acc, kRoundOff) << what << ": acceleration";
+    EXPECT_LE(largest_difference(vector.acc_boundary, scalar.acc_boundary) / scale.acc, kRoundOff)
+        << what << ": the walls' share";
     EXPECT_LE(drho, kRoundOff) << what << ": density rate";
     EXPECT_NEAR(vector.max_mu, scalar.max_mu, kRoundOff * scalar.max_mu) << what;
     // Kernel sums: a term is V_j W_ij, below 1; their gradients: V_j |grad W| < 1 / h.
@@ -152,6 +158,10 @@ TEST(VectorPairLoop, MovingWallCylinderArrayAndTube) {
   expect_loops_agree<2>("cases/validation/couette_2d.yaml", {"particles.spacing=50 um"}, 20);
   expect_loops_agree<2>("cases/validation/cylinder_array_phi020_2d.yaml", {}, 10);
   expect_loops_agree<3>("cases/validation/poiseuille_3d.yaml", {}, 5);
+}
+
+TEST(VectorPairLoop, CellsMarkersAndTheCouplingLedger) {
+  expect_loops_agree<3>("cases/vessels/stenosis_75_cells_quick.yaml", {}, 3);
 }
 
 TEST(VectorPairLoop, VesselVoidDiagnosticsAndIsphShifting) {
