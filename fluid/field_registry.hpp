@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "fluid/parallel.hpp"
 
 namespace hemosph::fluid {
@@ -43,7 +45,9 @@ class FieldBase {
   // this[k] = old this[order[k]] for k < order.size(); entries past order.size() are kept.
   virtual void permute(const std::vector<std::uint32_t>& order) = 0;
   virtual void copy_element(std::size_t dst, std::size_t src) = 0;
-  virtual void copy_elements(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) = 0;
+  // this[dst[k]] = this[src[k]] for k in [first, last) (no parallel region: the caller's).
+  virtual void copy_elements(const std::uint32_t* dst, const std::uint32_t* src, std::size_t first,
+                             std::size_t last) = 0;
   virtual std::size_t size() const = 0;
   virtual ElementType element_type() const = 0;
   virtual int components() const = 0;  // scalars per particle
@@ -121,11 +125,9 @@ class Field final : public FieldBase {
   void copy_element(std::size_t dst, std::size_t src) override {
     if (active()) data_[dst] = data_[src];
   }
-  void copy_elements(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) override {
+  void copy_elements(const std::uint32_t* dst, const std::uint32_t* src, std::size_t first, std::size_t last) override {
     if (!active()) return;
-    const auto n = static_cast<std::int64_t>(dst.size());
-#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
-    for (std::int64_t k = 0; k < n; ++k) data_[dst[k]] = data_[src[k]];
+    for (std::size_t k = first; k < last; ++k) data_[dst[k]] = data_[src[k]];
   }
   std::size_t size() const override { return data_.size(); }
   ElementType element_type() const override { return detail::ElementTraits<T>::type; }
@@ -152,10 +154,22 @@ class FieldRegistry {
     for (auto* f : fields_)
       if (f->has(kImaged)) f->copy_element(dst, src);
   }
-  // copy_imaged for a batch: dst[k] from src[k], field by field (the images of one periodic axis).
+  // copy_imaged for a batch: dst[k] from src[k] (the images of one periodic axis, or all of them).
+  // One parallel region for all the fields, sized by the whole copy: field by field, a small
+  // scene's images (a few thousand) stayed serial, and the image refresh of every evaluation with
+  // them (at 29k particles it did not scale from one thread to two).
   void copy_imaged(const std::vector<std::uint32_t>& dst, const std::vector<std::uint32_t>& src) {
+    std::vector<FieldBase*> imaged;
     for (auto* f : fields_)
-      if (f->has(kImaged)) f->copy_elements(dst, src);
+      if (f->has(kImaged) && f->active()) imaged.push_back(f);
+    const std::size_t n = dst.size();
+    const auto work = static_cast<std::int64_t>(n * imaged.size());
+#pragma omp parallel if (parallel_light_loop(work))
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto T = static_cast<std::size_t>(omp_get_num_threads());
+      for (auto* f : imaged) f->copy_elements(dst.data(), src.data(), n * t / T, n * (t + 1) / T);
+    }
   }
   FieldBase* find(const std::string& name) const {
     for (auto* f : fields_)

@@ -194,7 +194,13 @@ class ParticleSet {
     dst.resize(image_source.size());
     for (std::size_t k = 0; k < dst.size(); ++k) dst[k] = static_cast<std::uint32_t>(n_real + k);
     registry.copy_imaged(dst, image_source);
-    for (std::size_t k = 0; k < dst.size(); ++k) position[dst[k]] = position[image_source[k]] + image_shift[k];
+    const auto n = static_cast<std::int64_t>(dst.size());
+// An image's position (read, shift, write) costs about what eight scalar field copies do.
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n * 8))
+    for (std::int64_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      position[dst[i]] = position[image_source[i]] + image_shift[i];
+    }
   }
 
  private:

@@ -99,12 +99,13 @@ RatesStats run_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Mod
   const Set set = pair_terms::MakeSet<Set, D>::make(model, laminar);
   const pair_terms::BodyForce<D> body_force(model, time);
   const bool parallel = parallel_pairs(p, model);
-  if constexpr (std::is_same_v<Set, pair_terms::PlainTerms<D>>) {
+  if constexpr (std::is_same_v<Set, pair_terms::PlainTerms<D>> || std::is_same_v<Set, pair_terms::LedgerTerms<D>>) {
     if (const auto isa = chosen_vector_isa(model.pair_loop)) {
       fill_workspace(p, ws, true);
       if (*isa == VectorIsa::avx512)
-        return vector_pair_loop<VectorIsa::avx512>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
-      return vector_pair_loop<VectorIsa::avx2>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
+        return vector_pair_loop<VectorIsa::avx512, Set>(p, list, model, W, set, body_force, viscous_velocity, ws,
+                                                        parallel);
+      return vector_pair_loop<VectorIsa::avx2, Set>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
     }
   }
   fill_workspace(p, ws, false);
@@ -126,6 +127,9 @@ RatesStats compute_rates(ParticleSet<D>& p, const CellList<D>& cells, const Verl
           boundary::adami_2012_wall_state(p, list, W, model.eos, model.rho0, eos_pressure(model.eos, model.rho0),
                                           model.body_acceleration(time));
         if (model.viscosity == ViscosityModel::laminar_sps) sps_pass(p, list, model, W, viscous_velocity);
+        if (pair_terms::plain_terms_suffice(model) && model.track_boundary_force)
+          return run_pair_loop<pair_terms::LedgerTerms<D>>(p, list, model, W, time, viscous_velocity, workspace,
+                                                           laminar);
         if (pair_terms::plain_terms_suffice(model))
           return run_pair_loop<pair_terms::PlainTerms<D>>(p, list, model, W, time, viscous_velocity, workspace,
                                                           laminar);

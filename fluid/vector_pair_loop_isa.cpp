@@ -19,31 +19,31 @@ constexpr VectorIsa kIsa = VectorIsa::avx2;
 #endif
 }  // namespace
 
-template <VectorIsa I, int D, class Shape>
+template <VectorIsa I, class Set, int D, class Shape>
 RatesStats vector_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model,
-                            const Kernel<Shape, D>& W, const pair_terms::PlainTerms<D>& set,
-                            const pair_terms::BodyForce<D>& body_force, const Field<Vec<D>>& viscous_velocity,
-                            const RatesWorkspace& ws, bool parallel) {
+                            const Kernel<Shape, D>& W, const Set& set, const pair_terms::BodyForce<D>& body_force,
+                            const Field<Vec<D>>& viscous_velocity, const RatesWorkspace& ws, bool parallel) {
   static_assert(I == kIsa);
   return pair_loop<pair_terms::SimdLanes<Arch>>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
 }
 
-// Every kernel, in 2D and 3D.
-#define HEMOSPH_VECTOR_PAIR_LOOP(D, SHAPE)                                                                        \
-  template RatesStats vector_pair_loop<kIsa, D, SHAPE>(ParticleSet<D>&, const VerletList<D>&, const Model<D>&,    \
-                                                       const Kernel<SHAPE, D>&, const pair_terms::PlainTerms<D>&, \
-                                                       const pair_terms::BodyForce<D>&, const Field<Vec<D>>&,     \
-                                                       const RatesWorkspace&, bool);                              \
-  template RatesStats vector_pair_loop<kIsa, D + 1, SHAPE>(                                                       \
-      ParticleSet<D + 1>&, const VerletList<D + 1>&, const Model<D + 1>&, const Kernel<SHAPE, D + 1>&,            \
-      const pair_terms::PlainTerms<D + 1>&, const pair_terms::BodyForce<D + 1>&, const Field<Vec<D + 1>>&,        \
-      const RatesWorkspace&, bool);
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::CubicSpline)
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::Quartic)
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::Quintic)
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::Lucy)
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::Gaussian)
-HEMOSPH_VECTOR_PAIR_LOOP(2, kernels::WendlandC2)
+// Both plain sets, every kernel, 2D and 3D.
+#define HEMOSPH_VECTOR_PAIR_LOOP(SET, D, SHAPE)                                                                   \
+  template RatesStats vector_pair_loop<kIsa, pair_terms::SET<D>, D, SHAPE>(                                       \
+      ParticleSet<D>&, const VerletList<D>&, const Model<D>&, const Kernel<SHAPE, D>&, const pair_terms::SET<D>&, \
+      const pair_terms::BodyForce<D>&, const Field<Vec<D>>&, const RatesWorkspace&, bool);
+#define HEMOSPH_VECTOR_PAIR_LOOPS(SHAPE)          \
+  HEMOSPH_VECTOR_PAIR_LOOP(PlainTerms, 2, SHAPE)  \
+  HEMOSPH_VECTOR_PAIR_LOOP(PlainTerms, 3, SHAPE)  \
+  HEMOSPH_VECTOR_PAIR_LOOP(LedgerTerms, 2, SHAPE) \
+  HEMOSPH_VECTOR_PAIR_LOOP(LedgerTerms, 3, SHAPE)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::CubicSpline)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::Quartic)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::Quintic)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::Lucy)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::Gaussian)
+HEMOSPH_VECTOR_PAIR_LOOPS(kernels::WendlandC2)
+#undef HEMOSPH_VECTOR_PAIR_LOOPS
 #undef HEMOSPH_VECTOR_PAIR_LOOP
 
 }  // namespace hemosph::fluid

@@ -4,7 +4,8 @@
 // the pair terms in the order they add up (fluid/pair_terms/pair.hpp says what a term is).
 //   PlainTerms: continuity or summation, pressure, artificial or Morris viscosity, density
 //     diffusion, dynamic walls, the coupling ledger, the shifting and void diagnostics. The
-//     benchmark scenes, the vessel cases and the cells with empty interiors take it; its loop has every other branch
+//     benchmark scenes and the vessel cases take it, and as LedgerTerms (with the coupling ledger)
+//     the cells with empty interiors; its loop has every other branch
 //     compiled out, and it has the vector loop (fluid/vector_pair_loop.hpp): its terms are written over lanes.
 //   AllTerms: every term, each switched by the model at run time.
 #pragma once
@@ -90,7 +91,13 @@ struct MakeSet<TermSet<Filter, Terms...>, D> {
 };
 
 template <int D>
-using PlainTerms =
+using PlainTerms = TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>,
+                           ArtificialViscosity<D>, LaminarViscosity<D, false>, ShiftingDiagnostics<D>>;
+// The plain terms and the coupling ledger (marker-coupled bodies: Model::track_boundary_force), a
+// set of its own: the ledger's per-lane snapshots held registers that cost the plain set's vector
+// loop 4 % where no ledger is kept.
+template <int D>
+using LedgerTerms =
     TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>, ArtificialViscosity<D>,
             LaminarViscosity<D, false>, BoundaryLedger<D>, ShiftingDiagnostics<D>>;
 template <int D>
