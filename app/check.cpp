@@ -19,18 +19,6 @@
 namespace hemosph::app {
 namespace {
 
-template <int D>
-std::size_t field_bytes(const fluid::ParticleSet<D>& p) {
-  std::size_t bytes = 0;
-  for (const auto* f : p.registry.fields())
-    if (f->active())
-      bytes += f->size() * static_cast<std::size_t>(f->components()) *
-               (f->element_type() == fluid::ElementType::f64  ? 8
-                : f->element_type() == fluid::ElementType::u8 ? 1
-                                                              : 4);
-  return bytes;
-}
-
 std::string human_bytes(double b) {
   return b > 1e9   ? fmt::format("{:.2f} GB", b / 1e9)
          : b > 1e6 ? fmt::format("{:.1f} MB", b / 1e6)
@@ -100,10 +88,14 @@ class CheckReport {
               cells.count(), cells.cell(0).nodes(), cells.cells().stable_time_step() * 1e-6, cells.last_substeps());
       }
     }
-    const double bytes =
-        static_cast<double>(field_bytes(solver.particles())) + 16.0 * static_cast<double>(solver.particles().n_total);
-    o_ << fmt::format("memory: about {} ({:.0f} bytes per particle incl. periodic images and the neighbour list)\n",
-                      human_bytes(bytes), bytes / static_cast<double>(n));
+    const auto use = solver.memory();
+    const double bytes = static_cast<double>(use.without_lists() + use.lists);
+    o_ << fmt::format(
+        "memory: about {} ({:.0f} bytes per particle: fields {:.0f}, neighbour lists {:.0f}, cells, images and "
+        "workspace {:.0f})\n",
+        human_bytes(bytes), bytes / static_cast<double>(n), static_cast<double>(use.fields) / static_cast<double>(n),
+        static_cast<double>(use.lists) / static_cast<double>(n),
+        static_cast<double>(use.without_lists() - use.fields) / static_cast<double>(n));
     o_ << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
                       fluid::kernel_name(m_.kernel), m_.h, m_.h / m_.dp, m_.support_radius(), neighbours);
     return per_step;

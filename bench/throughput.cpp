@@ -134,17 +134,18 @@ struct Options {
   int steps = 20, repeats = 3, busy = 0;
   double settle = 0.0;
   std::string scene = "channel", csv_path, skin, pair_loop, error;
-  bool help = false;
+  bool help = false, fields = false;
 };
 
 constexpr const char* kUsage =
     "usage: bench_throughput [N ...] [--scene channel|dam_break] [--steps S] [--repeats R] [--threads T ...]\n"
-    "                        [--busy K] [--skin F] [--pair-loop L] [--settle T] [--csv FILE]\n"
+    "                        [--busy K] [--skin F] [--pair-loop L] [--settle T] [--fields] [--csv FILE]\n"
     "  N: target particle counts (default 25000 100000); --threads: thread counts (default 1 and all cores);\n"
     "  --busy K: K other processes spin while the steps are timed (a shared machine);\n"
     "  --skin F: methods.neighbour_skin, the neighbour lists' skin as a fraction of the kernel support;\n"
     "  --pair-loop L: methods.pair_loop (auto, scalar, avx2, avx512);\n"
-    "  --settle T: run T seconds of physical time before the timed steps.\n";
+    "  --settle T: run T seconds of physical time before the timed steps;\n"
+    "  --fields: after each row, the bytes per particle the solver holds, field by field.\n";
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -164,6 +165,8 @@ Options parse_options(int argc, char** argv) {
       o.skin = argv[++k];
     else if (a == "--pair-loop" && k + 1 < argc)
       o.pair_loop = argv[++k];
+    else if (a == "--fields")
+      o.fields = true;
     else if (a == "--csv" && k + 1 < argc)
       o.csv_path = argv[++k];
     else if (a == "--threads") {
@@ -187,7 +190,7 @@ struct Row {
   std::size_t particles = 0;
   std::vector<double> rates;
   double pairs_per_s = 0.0, neighbours = 0.0, neighbour_share = 0.0, rates_share = 0.0, integrate_share = 0.0;
-  double evaluations_per_list = 0.0, list_bytes = 0.0;
+  double evaluations_per_list = 0.0, list_bytes = 0.0, held_bytes = 0.0, field_bytes = 0.0;
   double median() const { return rates[rates.size() / 2]; }
 };
 
@@ -219,10 +222,27 @@ Row measure(app::Scene<3>& scene, int steps, int repeats, int busy, double settl
   row.neighbours = pairs / (2.0 * steps * repeats * static_cast<double>(row.particles));
   row.neighbour_share = nb / sum, row.rates_share = ra / sum, row.integrate_share = in / sum;
   const auto rebuilds = solver.neighbour_rebuilds() - rebuilds0, reuses = solver.neighbour_reuses() - reuses0;
-  row.list_bytes = static_cast<double>(solver.neighbour_list().bytes()) / static_cast<double>(row.particles);
+  const auto use = solver.memory();
+  const auto per_particle = [&](std::size_t b) { return static_cast<double>(b) / static_cast<double>(row.particles); };
+  row.list_bytes = per_particle(use.lists);
+  row.held_bytes = per_particle(use.without_lists());
+  row.field_bytes = per_particle(use.fields);
   row.evaluations_per_list =
       static_cast<double>(rebuilds + reuses) / static_cast<double>(std::max<std::uint64_t>(1, rebuilds));
   return row;
+}
+
+// What the solver holds between steps, per particle of the run: each field that holds memory, then
+// the other per-particle structures.
+void print_fields(const fluid::Solver<3>& solver) {
+  const auto& p = solver.particles();
+  const double n = static_cast<double>(p.n_real);
+  for (const auto* f : p.registry.fields())
+    if (f->bytes() > 0) fmt::print("    {:<24} {:6.1f} B/p\n", f->name(), static_cast<double>(f->bytes()) / n);
+  const auto use = solver.memory();
+  fmt::print("    {:<24} {:6.1f} B/p\n    {:<24} {:6.1f} B/p\n    {:<24} {:6.1f} B/p\n    {:<24} {:6.1f} B/p\n",
+             "(periodic images)", use.images / n, "(cell list)", use.cells / n, "(pair-loop workspace)",
+             use.workspace / n, "(neighbour lists)", use.lists / n);
 }
 
 }  // namespace
@@ -255,34 +275,37 @@ int main(int argc, char** argv) {
       fmt::print(csv,
                  "scene,particles,threads,steps_per_s_median,steps_per_s_min,steps_per_s_max,pairs_per_s,neighbours,"
                  "neighbour_share,rates_share,integrate_share,bytes_per_particle,list_bytes_per_particle,"
-                 "evaluations_per_list\n");
+                 "evaluations_per_list,held_bytes_per_particle,field_bytes_per_particle\n");
   }
 
   // Memory per particle: the growth of the peak resident memory over the process before any scene,
   // divided by the particles of the run (so periodic images, cell lists and buffers count against
   // them). Counts rise from row to row, so each row's peak is its own.
   const double rss0 = peak_rss_bytes();
-  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8} {:>9} {:>9}\n", "particles",
-             "threads", "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %", "integ %", "B/part",
-             "list B/p", "eval/list");
+  fmt::print("{:>9} {:>7} {:>14} {:>14} {:>14} {:>12} {:>10} {:>9} {:>9} {:>9} {:>8} {:>9} {:>9} {:>8} {:>9}\n",
+             "particles", "threads", "p-steps/s med", "min", "max", "pairs/s", "neighbours", "nbr %", "rates %",
+             "integ %", "B/part", "list B/p", "eval/list", "held B/p", "fields B/p");
   for (double target : o.counts) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
       const std::string keys = extra_keys(o.skin, o.pair_loop);
       auto scene = o.scene == "dam_break" ? dam_break(target, keys) : channel(target, keys);
       const Row row = measure(*scene, o.steps, o.repeats, o.busy, o.settle);
+      if (o.fields) print_fields(*scene->solver);
       const double bytes = (peak_rss_bytes() - rss0) / static_cast<double>(row.particles);
       fmt::print(
           "{:>9} {:>7} {:>14.4g} {:>14.4g} {:>14.4g} {:>12.4g} {:>10.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>8.0f} "
-          "{:>9.0f} {:>9.1f}\n",
+          "{:>9.0f} {:>9.1f} {:>8.0f} {:>9.0f}\n",
           row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s, row.neighbours,
           100 * row.neighbour_share, 100 * row.rates_share, 100 * row.integrate_share, bytes, row.list_bytes,
-          row.evaluations_per_list);
+          row.evaluations_per_list, row.held_bytes, row.field_bytes);
       if (csv) {
-        fmt::print(csv, "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f},{:.0f},{:.2f}\n",
-                   scene_name, row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s,
-                   row.neighbours, row.neighbour_share, row.rates_share, row.integrate_share, bytes, row.list_bytes,
-                   row.evaluations_per_list);
+        fmt::print(
+            csv,
+            "{},{},{},{:.5g},{:.5g},{:.5g},{:.5g},{:.2f},{:.4f},{:.4f},{:.4f},{:.0f},{:.0f},{:.2f},{:.0f},{:.0f}\n",
+            scene_name, row.particles, t, row.median(), row.rates.front(), row.rates.back(), row.pairs_per_s,
+            row.neighbours, row.neighbour_share, row.rates_share, row.integrate_share, bytes, row.list_bytes,
+            row.evaluations_per_list, row.held_bytes, row.field_bytes);
         std::fflush(csv);
       }
     }

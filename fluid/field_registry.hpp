@@ -42,8 +42,13 @@ class FieldBase {
   void set_active(bool a) { active_ = a; }
 
   virtual void resize(std::size_t n) = 0;
-  // this[k] = old this[order[k]] for k < order.size(); entries past order.size() are kept.
-  virtual void permute(const std::vector<std::uint32_t>& order) = 0;
+  virtual void shrink_to_fit() = 0;
+  // Bytes the field holds (its capacity; 0 once released by an inactive field).
+  virtual std::size_t bytes() const = 0;
+  virtual std::size_t element_bytes() const = 0;
+  // this[k] = old this[order[k]] for k < order.size(); entries past order.size() are kept. scratch:
+  // room for order.size() elements, shared by all the fields that are sorted.
+  virtual void permute(const std::vector<std::uint32_t>& order, void* scratch) = 0;
   virtual void copy_element(std::size_t dst, std::size_t src) = 0;
   // this[dst[k]] = this[src[k]] for k in [first, last) (no parallel region: the caller's).
   virtual void copy_elements(const std::uint32_t* dst, const std::uint32_t* src, std::size_t first,
@@ -93,6 +98,8 @@ struct ElementTraits<T> {
 
 template <class T>
 class Field final : public FieldBase {
+  static_assert(alignof(T) <= alignof(std::max_align_t), "permute_sorted's scratch is aligned for max_align_t");
+
  public:
   using FieldBase::FieldBase;
   T& operator[](std::size_t i) { return data_[i]; }
@@ -103,17 +110,17 @@ class Field final : public FieldBase {
   void resize(std::size_t n) override {
     if (active()) data_.resize(n);
   }
-  void permute(const std::vector<std::uint32_t>& order) override {
+  void shrink_to_fit() override {
+    if (active())
+      data_.shrink_to_fit();
+    else
+      std::vector<T>().swap(data_);
+  }
+  std::size_t bytes() const override { return data_.capacity() * sizeof(T); }
+  std::size_t element_bytes() const override { return sizeof(T); }
+  void permute(const std::vector<std::uint32_t>& order, void* scratch) override {
     if (!active()) return;
-    // One scratch array per element type (and thread that sorts), shared by the fields of that
-    // type: a buffer per field would add its whole size again to every particle's memory. Copied
-    // back rather than swapped in: swapping saved 2 % of a step but cost 20-50 bytes per particle
-    // (the arrays' capacities drift apart and reallocate). The workers of the loops below see the
-    // sorting thread's buffer through the pointer; named inside the loops, thread_local would be
-    // each worker's own.
-    thread_local std::vector<T> scratch;
-    scratch.resize(order.size());
-    T* out = scratch.data();
+    T* out = static_cast<T*>(scratch);
     const T* in = data_.data();
     const std::uint32_t* from = order.data();
     const auto n = static_cast<std::int64_t>(order.size());
@@ -146,9 +153,28 @@ class FieldRegistry {
   void resize(std::size_t n) {
     for (auto* f : fields_) f->resize(n);
   }
+  // The sorted fields permuted through one scratch array, as large as the largest of them and
+  // released afterwards: a scratch array per element type kept between sorts held 41 bytes per
+  // particle (3D) for a copy made once per neighbour rebuild. Its elements are max_align_t, so it
+  // is aligned for every field's element (Eigen's fixed-size vectors included).
   void permute_sorted(const std::vector<std::uint32_t>& order) {
+    std::size_t widest = 0;
     for (auto* f : fields_)
-      if (f->has(kSorted)) f->permute(order);
+      if (f->has(kSorted) && f->active()) widest = std::max(widest, f->element_bytes());
+    std::vector<std::max_align_t> scratch((order.size() * widest + sizeof(std::max_align_t) - 1) /
+                                          sizeof(std::max_align_t));
+    for (auto* f : fields_)
+      if (f->has(kSorted)) f->permute(order, scratch.data());
+  }
+  // Each field's capacity to its size (the particles were added one at a time, which leaves up to
+  // twice the room), and the inactive ones released.
+  void shrink_to_fit() {
+    for (auto* f : fields_) f->shrink_to_fit();
+  }
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for (auto* f : fields_) b += f->bytes();
+    return b;
   }
   void copy_imaged(std::size_t dst, std::size_t src) {
     for (auto* f : fields_)

@@ -162,6 +162,12 @@ class ParticleSet {
     registry.resize(n);
   }
 
+  // Bytes of the images' bookkeeping (their sources, shifts and the copy's index scratch).
+  std::size_t image_bytes() const {
+    return (image_source.capacity() + image_scratch_.capacity()) * sizeof(std::uint32_t) +
+           image_shift.capacity() * sizeof(Vec<D>);
+  }
+
   // Drops the images and appends a new set; the caller fills their fields through copy_images().
   void resize_images(std::size_t n_images) {
     n_total = n_real + n_images;

@@ -93,6 +93,7 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
     grid_ = {lo - Vec<D>::Constant(reach), hi + Vec<D>::Constant(reach)};
   }
   cells_.configure(grid_.lo, grid_.hi, reach);
+  p_.registry.shrink_to_fit();
   // A restart builds the lists of the stopped run from where its particles were then (else the
   // first evaluation builds them): the run continues as if never stopped, bit for bit.
   listed_ = grid && restore_neighbours();
@@ -187,7 +188,7 @@ void Solver<D>::rebuild_neighbours() {
   p_.registry.permute_sorted(cells_.order());
   build_periodic_images(p_, d_, reach);
   if (p_.n_total == p_.n_real) {
-    cells_.adopt_permuted();  // no images: the sorted particles are the list's
+    cells_.adopt_permuted(p_.position.data().data());  // no images: the sorted particles are the list's
   } else if (auto bad = cells_.build(p_.position.data().data(), p_.n_total)) {
     throw SimulationError("periodic image of particle index " + std::to_string(*bad) + " is outside the neighbour grid",
                           t_, step_);
@@ -213,7 +214,7 @@ bool Solver<D>::restore_neighbours() {
   if (sorted) {
     build_periodic_images(p_, d_, reach);
     if (p_.n_total == p_.n_real) {
-      cells_.adopt_permuted();
+      cells_.adopt_permuted(p_.position.data().data());
     } else {
       sorted = !cells_.build(p_.position.data().data(), p_.n_total).has_value();
     }
@@ -391,6 +392,17 @@ double Solver<D>::advance(double dt_max) {
   particle_steps_ += p_.n_real;
   fresh_ = false;
   return dt;
+}
+
+template <int D>
+typename Solver<D>::MemoryUse Solver<D>::memory() const {
+  MemoryUse m;
+  m.fields = p_.registry.bytes();
+  m.images = p_.image_bytes();
+  m.cells = cells_.bytes();
+  m.workspace = workspace_.bytes();
+  m.lists = list_.bytes();
+  return m;
 }
 
 template class Solver<2>;

@@ -51,7 +51,8 @@ class Solver {
   };
   void initialize(const std::optional<Grid>& grid = std::nullopt);
   const Grid& grid() const { return grid_; }
-  // The neighbour grid of the last evaluation (its positions are the particles' then).
+  // The neighbour grid of the last evaluation (its positions are the particles' then; without
+  // periodic images the grid reads the particles' own positions, the present ones).
   const CellList<D>& cell_list() const { return cells_; }
   // Continue from a checkpoint: the clock and counters of the run that wrote it (call before
   // initialize, after the particle fields are restored).
@@ -110,6 +111,18 @@ class Solver {
     m_.pair_loop = loop;
     fresh_ = false;
   }
+
+  // Bytes the solver holds between steps, by what holds them (capacities, not sizes; the implicit
+  // solvers' matrices, built only by the cases that use them, are not counted).
+  struct MemoryUse {
+    std::size_t fields = 0;     // the particles' fields (images included)
+    std::size_t images = 0;     // the images' sources and shifts
+    std::size_t cells = 0;      // the cell list: its order, cell starts and sorted positions
+    std::size_t workspace = 0;  // the pair loop's per-particle values (1/rho, p/rho^2, ...)
+    std::size_t lists = 0;      // the neighbour lists
+    std::size_t without_lists() const { return fields + images + cells + workspace; }
+  };
+  MemoryUse memory() const;
 
   std::uint64_t pair_interactions() const { return pairs_total_; }
   std::uint64_t particle_updates() const { return particle_steps_; }

@@ -66,6 +66,7 @@ class CellList {
     radix_sort_high_bits();
     order_.resize(n);
     sorted_x_.resize(n);
+    xs_ = sorted_x_.data();
     // A cell's start is the first sorted key of that cell or a later one: each key that opens a new
     // cell sets the starts of the cells from just after the previous key's up to its own.
     auto cell = [&](std::int64_t k) { return static_cast<std::uint32_t>(keys_[k] >> 32); };
@@ -78,22 +79,38 @@ class CellList {
     }
     for (std::uint32_t c = n == 0 ? 0u : cell(ni - 1) + 1; c <= n_cells_; ++c)
       cell_start_[c] = static_cast<std::uint32_t>(n);
+    // The keys are the sort's, needed again only by the next build: released (16 bytes per particle).
     return std::nullopt;
   }
 
-  // After the caller permuted its particles into order() (x_new[k] = x_old[order()[k]]): the list
-  // now describes the permuted particles, with nothing re-sorted (the sorted positions are theirs).
-  void adopt_permuted() {
+  // After the caller permuted its particles into order() (x_new[k] = x_old[order()[k]]; x is
+  // x_new): the list now describes the permuted particles, with nothing re-sorted. Their positions
+  // are the sorted ones, so the list reads them where they are (x, which must stay valid until the
+  // next build or refresh_positions) instead of keeping a copy (24 bytes per particle in 3D).
+  void adopt_permuted(const Vec<D>* x) {
     for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
+    std::vector<Vec<D>>().swap(sorted_x_);
+    xs_ = x;
   }
 
   // The listed particles moved (to x, indexed as at the build) but stay in the cells of the build:
   // the distance tests then see where they are now. A query finds every particle within radius - d
-  // when none moved more than d (at most one cell) since the build.
+  // when none moved more than d (at most one cell) since the build. After adopt_permuted only the
+  // pointer changes (x must then stay valid until the next build or refresh).
   void refresh_positions(const Vec<D>* x) {
+    if (sorted_x_.empty()) {
+      xs_ = x;
+      return;
+    }
     const auto n = static_cast<std::int64_t>(order_.size());
 #pragma omp parallel for schedule(static) if (parallel_light_loop(n))
     for (std::int64_t k = 0; k < n; ++k) sorted_x_[k] = x[order_[k]];
+  }
+
+  // Bytes the list holds between builds.
+  std::size_t bytes() const {
+    return (keys_.capacity() + scratch_.capacity()) * sizeof(std::uint64_t) +
+           (order_.capacity() + cell_start_.capacity()) * sizeof(std::uint32_t) + sorted_x_.capacity() * sizeof(Vec<D>);
   }
 
   // Particle indices in cell-key order.
@@ -107,7 +124,7 @@ class CellList {
     const double r2max = radius * radius;
     for_each_row(x, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t k = begin; k < end; ++k) {
-        const Vec<D> r = x - sorted_x_[k];
+        const Vec<D> r = x - xs_[k];
         const double r2 = r.squaredNorm();
         if (r2 < r2max) f(order_[k], r, r2);
       }
@@ -130,7 +147,7 @@ class CellList {
     }
   }
   // The listed positions in cell-key order (entry k is particle order()[k]).
-  const Vec<D>* sorted_positions() const { return sorted_x_.data(); }
+  const Vec<D>* sorted_positions() const { return xs_; }
 
  private:
   std::int64_t cell_of(const Vec<D>& x) const {
@@ -174,7 +191,8 @@ class CellList {
   std::uint32_t n_cells_ = 0;
   std::vector<std::uint64_t> keys_, scratch_;
   std::vector<std::uint32_t> order_;
-  std::vector<Vec<D>> sorted_x_;
+  std::vector<Vec<D>> sorted_x_;  // empty after adopt_permuted
+  const Vec<D>* xs_ = nullptr;    // the listed positions in cell-key order: sorted_x_ or the caller's
   std::vector<std::uint32_t> cell_start_;
 };
 
