@@ -64,6 +64,9 @@ class Body {
   // the particles' acceleration), and after the fluid's step it moves with the fluid (follow) instead of advancing by
   // its own dynamics.
   virtual bool immersed() const { return false; }
+  // Whether spread() is called at every evaluation: the immersed bodies, and bodies with markers
+  // that also push the fluid directly (a membrane barrier, membrane_barrier.hpp).
+  virtual bool spreads() const { return immersed(); }
   virtual void spread(fluid::ParticleSet<D>& /*p*/, const fluid::CellList<D>& /*cells*/) {}
   virtual void follow(const fluid::ParticleSet<D>& /*p*/, double /*dt*/) {}
   // The total force an immersed body put on the fluid in its last spread, summed over the particles

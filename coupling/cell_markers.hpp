@@ -40,6 +40,7 @@
 #include "coupling/body.hpp"
 #include "coupling/immersed_boundary_peskin_2002.hpp"
 #include "coupling/implicit_node_drag.hpp"
+#include "coupling/membrane_barrier.hpp"
 #include "fluid/model.hpp"
 
 namespace hemosph::coupling {
@@ -73,6 +74,15 @@ class CellMarkers final : public Body<3> {
     drive_ = {};
   }
   bool immersed() const override { return model_ != nullptr; }
+
+  // Markers with an empty interior: a barrier that holds the fluid off the membranes' surfaces
+  // (membrane_barrier.hpp), range (m), strength, the fluid's sound speed and domain.
+  void set_barrier(double range, double strength, double sound_speed, const fluid::Domain<3>& domain) {
+    if (immersed()) throw std::invalid_argument("a membrane barrier needs the marker coupling");
+    barrier_.configure(range, strength, sound_speed, domain);
+  }
+  const MembraneBarrier& barrier() const { return barrier_; }
+  bool spreads() const override { return immersed() || barrier_.on(); }
 
   const char* kind() const override { return "cell"; }
   bool rewrites_positions() const override { return true; }
@@ -120,10 +130,16 @@ class CellMarkers final : public Body<3> {
     stable_us_ = cells_->stable_time_step();
   }
 
-  // Immersed: the membranes' forces at the current shapes (N), spread onto the fluid.
+  // Immersed: the membranes' forces at the current shapes (N), spread onto the fluid. Markers with a
+  // barrier: the barrier's push on the fluid near the membranes (its reactions join the markers'
+  // forces in receive()).
   void spread(fluid::ParticleSet<3>& p, const fluid::CellList<3>& cells) override {
     std::vector<fluid::Vec<3>> x(positions_.size());
     for (std::size_t k = 0; k < x.size(); ++k) x[k] = kMetre * positions_[k];
+    if (!immersed()) {
+      barrier_.apply(p, cells, x, normals_, offsets_, cells_->cell(0).rest().triangles);
+      return;
+    }
     if (const long bad = ib_.weigh(p, cells, domain_, *model_, x); bad >= 0) {
       const auto k = static_cast<std::size_t>(bad);
       const auto c = static_cast<std::size_t>(cells_->cell_of_node()[k]);
@@ -148,6 +164,8 @@ class CellMarkers final : public Body<3> {
   fluid::Vec<3> force_on_fluid() const override { return ib_.on_fluid(); }
   void receive(std::vector<fluid::Vec<3>>&& marker_forces) override {
     if (immersed()) marker_forces = immersed_forces_;
+    if (barrier_.on() && barrier_.reactions().size() == marker_forces.size())
+      for (std::size_t k = 0; k < marker_forces.size(); ++k) marker_forces[k] += barrier_.reactions()[k];
     Body<3>::receive(std::move(marker_forces));
   }
 
@@ -339,6 +357,7 @@ class CellMarkers final : public Body<3> {
   ImmersedBoundary<3> ib_;
   std::vector<fluid::Vec<3>> immersed_forces_;
   double stiffness_ = 0.0;
+  MembraneBarrier barrier_;
 };
 
 }  // namespace hemosph::coupling

@@ -97,10 +97,11 @@ class CouplingLayer {
       else if (b->dynamic())
         b->advance(t, dt);
   }
-  // The immersed bodies' forces into the fluid's rates (fluid::Solver::set_immersed_forcing).
+  // The immersed bodies' forces (and the barriers of bodies with markers) into the fluid's rates
+  // (fluid::Solver::set_immersed_forcing).
   void spread(fluid::ParticleSet<D>& p, const fluid::CellList<D>& cells) {
     for (auto& b : bodies_)
-      if (b->immersed()) b->spread(p, cells);
+      if (b->spreads()) b->spread(p, cells);
   }
   // The smallest of the bodies' coupling limits on the fluid step (s).
   double max_step() const {

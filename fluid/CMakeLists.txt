@@ -17,6 +17,10 @@ foreach(isa avx2 avx512)
   target_include_directories(hemosph_fluid_${isa} PRIVATE ${PROJECT_SOURCE_DIR})
   target_include_directories(hemosph_fluid_${isa} SYSTEM PRIVATE ${XSIMD_INCLUDE_DIR})
   set_target_properties(hemosph_fluid_${isa} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Eigen aligns its fixed-size types to the widest vector the flags allow (a 2x2 matrix to 32 bytes
+  # with AVX, 16 in the baseline): held to the baseline's 16 so that every type has one layout and
+  # one allocation in the whole program (a static_assert in fluid/field_registry.hpp checks it).
+  target_compile_definitions(hemosph_fluid_${isa} PRIVATE EIGEN_MAX_ALIGN_BYTES=16)
   target_sources(hemosph_fluid PRIVATE $<TARGET_OBJECTS:hemosph_fluid_${isa}>)
 endforeach()
 target_compile_definitions(hemosph_fluid_avx2 PRIVATE HEMOSPH_VECTOR_ISA_AVX2)

@@ -81,7 +81,7 @@ hemosph_cli_test(paraview_opens_xdmf app/paraview_open.sh 900 SKIP_RETURN_CODE 7
 # invariance, determinism, the added-mass limit.
 hemosph_test(test_coupling coupling coupling/test_coupling.cpp coupling/test_coupling_cases.cpp)
 hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp coupling/test_cytoplasm.cpp
-             coupling/test_immersed_boundary.cpp)
+             coupling/test_immersed_boundary.cpp coupling/test_membrane_barrier.cpp)
 
 # Drug particles in porous media (fluid/brownian_drug.hpp, bodies/porous/): the walk, the matrix,
 # the cases.

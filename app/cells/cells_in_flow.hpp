@@ -3,8 +3,9 @@
 // (`cells.at`) or at a haematocrit in a vessel's lumen (random sequential addition, seeded), their
 // contact with each other and with the vessel wall, and which fluid lattice points they displace
 // (those closer to a vertex than 0.75 spacings, and those inside a membrane unless the interior is
-// filled with cytoplasm: `cell.interior`; none under the immersed-boundary coupling, whose fluid
-// fills the cells). 3D only.
+// filled with cytoplasm: `cell.interior`; with a membrane barrier, `cells.barrier_range`, those
+// inside, those within barrier_range - dp/2 of a triangle and those within dp/2 of a vertex; none under the
+// immersed-boundary coupling, whose fluid fills the cells). 3D only.
 #pragma once
 #include <memory>
 #include <string>
@@ -36,7 +37,12 @@ struct CellsInFlow {
   std::vector<bodies::Positions> vertices;  // um, per cell, at placement
   std::vector<Eigen::Vector3d> lo, hi;      // bounding boxes (um) grown by the clearance
   double clearance = 0.0;                   // um
-  double period_x = 0.0;                    // um; 0: not periodic
+  // cells.barrier_range (um; 0: none) and cells.barrier_strength. With a barrier the lattice is
+  // cleared within barrier_range - dp/2 of the membranes' triangles (clearance is then that).
+  double barrier_range = 0.0;
+  double barrier_strength = 1.0;
+  double vertex_clearance = 0.0;  // um; with a barrier: half a spacing (no fluid point on a marker)
+  double period_x = 0.0;          // um; 0: not periodic
 };
 
 // Reads `cell` (membrane) and `cells` (placement, contact); masses scaled by `inertia_scale`.

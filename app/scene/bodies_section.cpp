@@ -33,6 +33,12 @@ void add_cells(Draft<3>& d, Scene<3>& S) {
     S.solver->set_immersed_forcing(
         [immersed](fluid::ParticleSet<3>& p, const fluid::CellList<3>& c) { immersed->spread(p, c); });
   }
+  if (cells.barrier_range > 0.0) {
+    body->set_barrier(cells.barrier_range * 1e-6, cells.barrier_strength, S.solver->model().c0, S.solver->domain());
+    coupling::CellMarkers* barrier = body.get();
+    S.solver->set_immersed_forcing(
+        [barrier](fluid::ParticleSet<3>& p, const fluid::CellList<3>& c) { barrier->spread(p, c); });
+  }
   const auto seeds = body->seeds();
   CellsPart& part = *S.cells;
   for (std::size_t c = 0; c < body->count(); ++c) part.start_x.push_back(body->cell(c).measure().centroid.x() * 1e-6);
