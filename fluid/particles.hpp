@@ -147,8 +147,8 @@ class ParticleSet {
     acceleration[i] = Vec<D>::Zero();
     density_rate[i] = 0.0;
     position_rate[i] = Vec<D>::Zero();
-    // The integrator's start-of-step state: Verlet never writes position0, and a checkpoint holds it.
-    position0[i] = x;
+    // The integrator's start-of-step state (the Verlet integrator has no position0: Solver).
+    if (position0.active()) position0[i] = x;
     velocity0[i] = Vec<D>::Zero();
     density0[i] = rho;
     return i;

@@ -42,6 +42,9 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
     if (d_.periodic[a]) skin_ = std::max(0.0, std::min(skin_, d_.hi[a] - d_.lo[a] - m_.support_radius()));
   pair_terms::activate_fields(m_, p_);  // the optional fields the model's pair terms use
   p_.viscous_acceleration.set_active(m_.implicit_viscosity);
+  // The Verlet scheme keeps the previous step's velocity and density, not its position (24 bytes
+  // per particle in 3D).
+  p_.position0.set_active(m_.integrator != IntegratorKind::verlet);
   if (m_.compartments &&
       (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps || m_.wall_model == WallModel::adami_2012))
     throw std::invalid_argument(
