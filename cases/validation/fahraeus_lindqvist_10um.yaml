@@ -14,7 +14,8 @@
 # quick variant (0.8 um, 252-vertex cells) takes about 12 minutes in all.
 # Status: the row FAILS (docs/validation.md): 0.31 against 1.20 quick, still transient at 0.5 um.
 # Under test: the membrane barrier with a wider kernel, --set cells.barrier_range=0.8
-# --set particles.smoothing_ratio=1.5, gives 1.00 against 1.19 quick (16 % low; not yet at 0.5 um).
+# --set particles.smoothing_ratio=1.5, gives 1.00 / 1.06 / 1.24 against 1.19 / 1.24 / 1.21 quick
+# (seeds 1-3: -16, -15, +2 %; not yet at 0.5 um).
 name: fahraeus_lindqvist_10um
 dimension: 3
 vessel:
