@@ -63,27 +63,19 @@ std::size_t CellsInFlow::tag_cytoplasm(fluid::ParticleSet<3>& p) const {
 
 bool CellsInFlow::displaces(const Eigen::Vector3d& x_m) const {
   if (immersed) return false;
-  if (barrier_range > 0.0) {  // inside, or within the clearance of a triangle
-    const auto& triangles = population->cell(0).rest().triangles;
-    for (std::size_t c = 0; c < vertices.size(); ++c) {
-      const Eigen::Vector3d x = near_image(*this, c, x_m);
-      if (!in_box(*this, c, x)) continue;
-      const auto& v = vertices[c];
-      for (const auto& q : v)  // a point on a marker: half a spacing clear of each vertex
-        if ((q - x).squaredNorm() < vertex_clearance * vertex_clearance) return true;
-      for (const auto& t : triangles) {
-        const auto tp = bodies::closest_point_on_triangle(
-            x, v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]);
-        if ((tp.point - x).squaredNorm() < clearance * clearance) return true;
-      }
-    }
-    return inside(x_m) >= 0;
-  }
+  const auto& triangles = population->cell(0).rest().triangles;
   for (std::size_t c = 0; c < vertices.size(); ++c) {
     const Eigen::Vector3d x = near_image(*this, c, x_m);
     if (!in_box(*this, c, x)) continue;
-    for (const auto& v : vertices[c])
-      if ((v - x).squaredNorm() < clearance * clearance) return true;
+    const auto& v = vertices[c];
+    for (const auto& q : v)
+      if ((q - x).squaredNorm() < vertex_clearance * vertex_clearance) return true;
+    if (surface_clearance > 0.0)  // a barrier: within its clearance of a triangle
+      for (const auto& t : triangles) {
+        const auto tp = bodies::closest_point_on_triangle(
+            x, v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]);
+        if ((tp.point - x).squaredNorm() < surface_clearance * surface_clearance) return true;
+      }
   }
   return !cytoplasm && inside(x_m) >= 0;
 }
@@ -238,7 +230,7 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   out.cytoplasm = r.choice("cell.interior") == "cytoplasm";
   out.immersed = r.choice("cells.coupling") == "immersed_boundary";
   out.cytoplasm_viscosity = r.quantity("cell.cytoplasm_viscosity");
-  out.clearance = 0.75 * dp / kUm;
+  out.vertex_clearance = 0.75 * dp / kUm;
   if (const double b = r.quantity("cells.barrier_range"); b > 0.0) {
     if (out.immersed)
       r.fail("cells.barrier_range", "needs cells.coupling: markers (the immersed boundary has fluid on both sides)");
@@ -251,16 +243,16 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
                          b));
     out.barrier_range = b * dp / kUm;
     out.barrier_strength = r.quantity("cells.barrier_strength");
-    out.clearance = (b - 0.5) * dp / kUm;
-    out.vertex_clearance = 0.5 * dp / kUm;
+    out.surface_clearance = (b - 0.5) * dp / kUm;
+    out.vertex_clearance = 0.5 * dp / kUm;  // no lattice point on a marker
   }
   for (std::size_t c = 0; c < out.population->size(); ++c) {
     const auto x = out.population->cell(c).positions();
     Eigen::Vector3d lo = x.front(), hi = x.front();
     for (const auto& q : x) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
     out.vertices.push_back(x);
-    out.lo.push_back(lo.array() - std::max(out.clearance, out.vertex_clearance));
-    out.hi.push_back(hi.array() + std::max(out.clearance, out.vertex_clearance));
+    out.lo.push_back(lo.array() - std::max(out.surface_clearance, out.vertex_clearance));
+    out.hi.push_back(hi.array() + std::max(out.surface_clearance, out.vertex_clearance));
   }
   const double edge = checked_membrane_edge(r, mesh, dp);
   out.notes.push_back(fmt::format(

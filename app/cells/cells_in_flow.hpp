@@ -35,14 +35,14 @@ struct CellsInFlow {
   double cytoplasm_viscosity = 0.0;  // Pa s
 
   std::vector<bodies::Positions> vertices;  // um, per cell, at placement
-  std::vector<Eigen::Vector3d> lo, hi;      // bounding boxes (um) grown by the clearance
-  double clearance = 0.0;                   // um
+  std::vector<Eigen::Vector3d> lo, hi;      // bounding boxes (um) grown by the clearances
+  double vertex_clearance = 0.0;            // um: 0.75 dp, or dp/2 with a barrier
   // cells.barrier_range (um; 0: none) and cells.barrier_strength. With a barrier the lattice is
-  // cleared within barrier_range - dp/2 of the membranes' triangles (clearance is then that).
+  // also cleared within barrier_range - dp/2 of the membranes' triangles (surface_clearance).
   double barrier_range = 0.0;
   double barrier_strength = 1.0;
-  double vertex_clearance = 0.0;  // um; with a barrier: half a spacing (no fluid point on a marker)
-  double period_x = 0.0;          // um; 0: not periodic
+  double surface_clearance = 0.0;  // um; 0 without a barrier
+  double period_x = 0.0;           // um; 0: not periodic
 };
 
 // Reads `cell` (membrane) and `cells` (placement, contact); masses scaled by `inertia_scale`.
