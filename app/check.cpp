@@ -108,7 +108,7 @@ class CheckReport {
     const double f = m_.gravity.norm() + m_.body_force.peak_magnitude();
     // The viscous limit takes the most viscous fluid (a cell's cytoplasm may be 5x the plasma).
     double nu_max = sc.kinematic_viscosity;
-    for (std::size_t i = 0; i < S_.solver->particles().n_real; ++i)
+    for (std::size_t i = 0; S_.solver->particles().viscosity.active() && i < S_.solver->particles().n_real; ++i)
       if (S_.solver->particles().is_fluid(i))
         nu_max = std::max(nu_max, S_.solver->particles().viscosity[i] / S_.solver->particles().density[i]);
     const double nu_limit = m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max;

@@ -50,6 +50,9 @@ class Body {
   // True where the markers' positions and normals come from the body on every publish (otherwise
   // the integrator moves them by their position_rate).
   virtual bool rewrites_positions() const { return false; }
+  // False for a body whose markers never move (their position_rate is zero throughout): the
+  // particles then need not hold a position_rate (fluid::ParticleSet::hold_position_rate).
+  virtual bool moves() const { return true; }
   // True where the body moves in response to the forces (its momentum enters the ledger).
   virtual bool dynamic() const { return false; }
   virtual void kinematics(std::size_t marker, MarkerKinematics<D>& out) const = 0;

@@ -41,10 +41,13 @@ class CouplingLayer {
   int add_body(std::unique_ptr<Body<D>> body, const std::vector<MarkerSeed<D>>& seeds, fluid::ParticleSet<D>& p,
                double rho0, double mu, double volume) {
     const int index = static_cast<int>(bodies_.size());
+    if (body->moves()) p.hold_position_rate();
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       const std::size_t i = p.add(fluid::Kind::boundary, seeds[k].position, rho0 * volume, rho0, mu, index);
-      p.wall_normal[i] = seeds[k].normal;
-      p.wall_distance[i] = seeds[k].depth;
+      if (p.wall_normal.active()) {
+        p.wall_normal[i] = seeds[k].normal;
+        p.wall_distance[i] = seeds[k].depth;
+      }
       if (marker_of_id_.size() <= p.id[i]) marker_of_id_.resize(p.id[i] + 1, kNone);
       marker_of_id_[p.id[i]] = static_cast<std::uint32_t>(k);
     }
@@ -65,10 +68,10 @@ class CouplingLayer {
       MarkerKinematics<D> m;
       b.kinematics(marker_of_id_[p.id[i]], m);
       p.velocity[i] = m.velocity;
-      p.position_rate[i] = m.position_rate;
+      if (p.position_rate.active()) p.position_rate[i] = m.position_rate;  // else the body stays (Body::moves)
       if (b.rewrites_positions()) {
         p.position[i] = m.position;
-        p.wall_normal[i] = m.normal;
+        if (p.wall_normal.active()) p.wall_normal[i] = m.normal;
       }
     }
   }

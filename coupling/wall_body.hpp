@@ -16,6 +16,7 @@ class WallBody final : public Body<D> {
   explicit WallBody(const bodies::Wall<D>& wall)
       : Body<D>(wall.name), velocity_(wall.velocity), moves_(wall.particles_move) {}
   const char* kind() const override { return "wall"; }
+  bool moves() const override { return moves_; }
   void kinematics(std::size_t, MarkerKinematics<D>& out) const override {
     out.velocity = velocity_;
     out.position_rate = moves_ ? velocity_ : fluid::Vec<D>::Zero();

@@ -199,6 +199,9 @@ struct Model {
   bool solute = false;                // carry a solute concentration (fluid/solute_diffusion.hpp)
   bool track_boundary_force = false;  // store each fluid particle's acceleration from boundary pairs (ledger)
   bool compartments = false;          // fluid pairs of different ParticleSet::compartment do not interact (cytoplasm)
+  // Hold the walls' surface geometry (ParticleSet::wall_normal, wall_distance) for readers other
+  // than the physics (wall probes, validation monitors); the terms that use it hold it themselves.
+  bool wall_geometry = false;
   // Darcy-Brinkman porous medium (fluid/darcy_brinkman.hpp): drag -nu/K v on fluid inside the box.
   double inverse_permeability = 0.0;  // 1/K, 1/m^2; 0 = none
   Vec<D> porous_lo = Vec<D>::Constant(-std::numeric_limits<double>::infinity());

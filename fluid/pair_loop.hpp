@@ -59,7 +59,7 @@ pair_terms::Self<D> self_of(const E& env, std::size_t i) {
   a.v = p.velocity[i];
   a.vv = env.viscous_velocity[i];
   a.rho = p.density[i];
-  a.mu = p.viscosity[i];
+  a.mu = p.viscosity.active() ? p.viscosity[i] : 0.0;  // held where a term reads it (Solver)
   a.p_over_rho2 = env.p_rho2[i];
   a.inv_rho = env.inv_rho[i];
   return a;
@@ -88,8 +88,11 @@ template <class L, class Shape, int D, class E>
   b.inv_r2_eta2 = 1.0 / (b.r2 + eta2_monaghan);
   b.v_kin = b.vij;
   if (any_lane(b.wall)) {
-    const V v_wall =
-        a.fluid ? V(a.v - gather(p.position_rate, b)) : V(broadcast(b, p.position_rate[a.i]) - gather(p.velocity, b));
+    // A wall particle's own motion; without position_rate walls stay (ParticleSet::motion).
+    const V v_wall = p.position_rate.active()
+                         ? (a.fluid ? V(a.v - gather(p.position_rate, b))
+                                    : V(broadcast(b, p.position_rate[a.i]) - gather(p.velocity, b)))
+                         : (a.fluid ? V(a.v) : V(-gather(p.velocity, b)));
     b.v_kin = select(b.wall, v_wall, b.vij);
   }
   b.v_dot_r = dot(b.v_kin, b.r);
@@ -155,7 +158,7 @@ RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D
         max_nu = std::max(max_nu, a.mu / a.rho);
         max_v = std::max(max_v, a.v.norm());
         max_c = std::max(max_c, eos_sound_speed(model.eos, a.rho));
-        p.position_rate[i] = a.v + s.xsph;
+        if (p.position_rate.active()) p.position_rate[i] = a.v + s.xsph;
       }  // a wall's position_rate is its body's: the owner sets it
       p.acceleration[i] = s.acc;
       std::apply([&](const auto&... t) { (finish_term(t, a, s, p), ...); }, set.terms);

@@ -70,12 +70,13 @@ class ParticleSet {
   Field<double> density{"density", "kg/m^3", kState};
   Field<double> pressure{"pressure", "Pa", kSorted | kOutput | kImaged};
   Field<double> mass{"mass", "kg", kSorted | kCheckpoint | kImaged};
-  Field<double> viscosity{"dynamic_viscosity", "Pa*s", kSorted | kCheckpoint | kImaged};
+  Field<double> viscosity{"dynamic_viscosity", "Pa*s", kSorted | kCheckpoint | kImaged};  // not with artificial
   Field<std::uint8_t> kind{"kind", "", kState};
   Field<std::uint32_t> id{"id", "", kState};
   Field<std::int32_t> body{"body", "", kState};  // owning body for boundary particles, -1 for fluid
   // Boundary particles: unit normal of the wall surface they sit behind (pointing into the fluid) and
-  // their distance behind it; used by the no-slip velocity extrapolation of Morris et al. (1997).
+  // their distance behind it; used by the no-slip velocity extrapolation of Morris et al. (1997),
+  // the repulsive walls and the wall probes, and held only for them (hold_wall_geometry).
   Field<Vec<D>> wall_normal{"wall_normal", "", kSorted | kCheckpoint | kImaged};
   Field<double> wall_distance{"wall_distance", "m", kSorted | kCheckpoint | kImaged};
   // Wall velocity seen by the viscous term under the Adami et al. (2012) wall model.
@@ -85,9 +86,12 @@ class ParticleSet {
   Field<Vec<D>> acceleration{"acceleration", "m/s^2", kSorted};
   Field<double> density_rate{"density_rate", "kg/(m^3*s)", kSorted};
   // dx/dt: of fluid incl. XSPH (Eq. 3-8), from the last evaluation; of boundary particles their
-  // motion, set by the body that owns them (zero for a surface that slides in place).
+  // motion, set by the body that owns them (zero for a surface that slides in place). Held only
+  // where some particle moves otherwise than a fluid particle by its velocity and a boundary
+  // particle not at all (XSPH, a body that moves its markers: hold_position_rate); motion() reads it.
   Field<Vec<D>> position_rate{"position_rate", "m/s", kSorted | kCheckpoint | kImaged};
-  // Integrator state at the start of the step (symplectic) or the previous step (Verlet).
+  // Integrator state at the start of the step (symplectic) or the previous step (Verlet). The
+  // symplectic corrector needs the start position only with position_rate (start_position_with_rate).
   Field<Vec<D>> position0{"position_start", "m", kSorted | kCheckpoint};
   Field<Vec<D>> velocity0{"velocity_start", "m/s", kSorted | kCheckpoint | kImaged};
   Field<double> density0{"density_start", "kg/m^3", kSorted | kCheckpoint};
@@ -129,6 +133,35 @@ class ParticleSet {
 
   bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
 
+  // How particle i moves (dx/dt): its position_rate where held, else a fluid particle's velocity and
+  // a boundary particle's zero.
+  Vec<D> motion(std::size_t i) const {
+    if (position_rate.active()) return position_rate[i];
+    return is_fluid(i) ? velocity[i] : Vec<D>::Zero();
+  }
+  // Holds position_rate from now on (a body that moves its markers was added), filled with the
+  // motion so far, and the start position where the integrator then needs it.
+  void hold_position_rate() {
+    if (position_rate.active()) return;
+    position_rate.set_active(true);
+    position_rate.resize(n_total);
+    for (std::size_t i = 0; i < n_total; ++i) position_rate[i] = is_fluid(i) ? velocity[i] : Vec<D>::Zero();
+    if (start_position_with_rate && !position0.active()) {
+      position0.set_active(true);
+      position0.resize(n_total);
+      for (std::size_t i = 0; i < n_total; ++i) position0[i] = position[i];
+    }
+  }
+  bool start_position_with_rate = false;  // set by the solver (the symplectic scheme)
+  void hold_wall_geometry() {
+    if (wall_normal.active()) return;
+    wall_normal.set_active(true);
+    wall_distance.set_active(true);
+    wall_normal.resize(n_total);
+    wall_distance.resize(n_total);
+    for (std::size_t i = 0; i < n_total; ++i) wall_normal[i] = Vec<D>::Zero(), wall_distance[i] = 0.0;
+  }
+
   // Appends one particle of the run (not an image); returns its index.
   std::size_t add(Kind k, const Vec<D>& x, double m, double rho, double mu, std::int32_t body_id = -1) {
     const std::size_t i = n_real;
@@ -138,16 +171,18 @@ class ParticleSet {
     density[i] = rho;
     pressure[i] = 0.0;
     mass[i] = m;
-    viscosity[i] = mu;
+    if (viscosity.active()) viscosity[i] = mu;
     kind[i] = static_cast<std::uint8_t>(k);
     id[i] = static_cast<std::uint32_t>(i);
     body[i] = body_id;
-    wall_normal[i] = Vec<D>::Zero();
-    wall_distance[i] = 0.0;
+    if (wall_normal.active()) {
+      wall_normal[i] = Vec<D>::Zero();
+      wall_distance[i] = 0.0;
+    }
     acceleration[i] = Vec<D>::Zero();
     density_rate[i] = 0.0;
-    position_rate[i] = Vec<D>::Zero();
-    // The integrator's start-of-step state (the Verlet integrator has no position0: Solver).
+    if (position_rate.active()) position_rate[i] = Vec<D>::Zero();
+    // The integrator's start-of-step state (not always held: Solver).
     if (position0.active()) position0[i] = x;
     velocity0[i] = Vec<D>::Zero();
     density0[i] = rho;

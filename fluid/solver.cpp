@@ -40,11 +40,22 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
   skin_ = std::max(0.0, m_.neighbour_skin) * m_.support_radius();
   for (int a = 0; a < D; ++a)
     if (d_.periodic[a]) skin_ = std::max(0.0, std::min(skin_, d_.hi[a] - d_.lo[a] - m_.support_radius()));
+  // The dynamic viscosity only where the momentum equation or the Darcy drag takes it (an artificial
+  // viscosity does not).
+  p_.viscosity.set_active(m_.viscosity != ViscosityModel::artificial || m_.inverse_permeability > 0.0);
+  p_.wall_normal.set_active(false);
+  p_.wall_distance.set_active(false);
+  if (m_.wall_geometry) p_.hold_wall_geometry();
   pair_terms::activate_fields(m_, p_);  // the optional fields the model's pair terms use
   p_.viscous_acceleration.set_active(m_.implicit_viscosity);
-  // The Verlet scheme keeps the previous step's velocity and density, not its position (24 bytes
-  // per particle in 3D).
-  p_.position0.set_active(m_.integrator != IntegratorKind::verlet);
+  // position_rate only where a particle moves otherwise than by its velocity (XSPH here; a body that
+  // moves its markers asks for it: CouplingLayer::add_body). The symplectic corrector needs the
+  // start position only with it (x^{n+1} = x' + dt/2 v^{n+1} otherwise), the Verlet scheme never,
+  // the projection always: 24 bytes per particle each in 3D.
+  p_.position_rate.set_active(m_.xsph_epsilon != 0.0);
+  p_.start_position_with_rate = m_.integrator == IntegratorKind::symplectic;
+  p_.position0.set_active(m_.integrator == IntegratorKind::isph ||
+                          (p_.start_position_with_rate && p_.position_rate.active()));
   if (m_.compartments &&
       (m_.implicit_viscosity || m_.viscosity == ViscosityModel::laminar_sps || m_.wall_model == WallModel::adami_2012))
     throw std::invalid_argument(

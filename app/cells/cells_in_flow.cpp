@@ -55,7 +55,7 @@ std::size_t CellsInFlow::tag_cytoplasm(fluid::ParticleSet<3>& p) const {
     const int c = inside(p.position[i]);
     if (c < 0) continue;
     p.compartment[i] = static_cast<std::uint32_t>(c + 1);
-    p.viscosity[i] = cytoplasm_viscosity;
+    if (p.viscosity.active()) p.viscosity[i] = cytoplasm_viscosity;  // an artificial viscosity takes none
     ++tagged;
   }
   return tagged;

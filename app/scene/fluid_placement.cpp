@@ -38,6 +38,8 @@ void for_each_lattice_point(const CaseReader& r, const Geometry<D>& geo, double 
 
 template <int D>
 void place_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
+  // The wall probe of a vessel and the validation monitors read the walls' surface geometry.
+  if (S.layout.vessel || r.has("validation")) d.model.wall_geometry = true;
   const fluid::Model<D>& m = d.model;
   const Geometry<D>& geo = d.geometry;
   S.solver = std::make_unique<fluid::Solver<D>>(m, geo.domain);

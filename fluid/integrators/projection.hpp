@@ -59,7 +59,7 @@ void projection_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
         if (p.membrane_normal.active()) shift -= shift.dot(p.membrane_normal[i]) * p.membrane_normal[i];
         p.position[i] += shift;
       }
-    } else {
+    } else if (p.position_rate.active()) {
       p.position[i] = p.position0[i] + dt * p.position_rate[i];
     }
     if (m.solute) p.solute[i] += dt * p.solute_rate[i];

@@ -7,6 +7,8 @@
 //              rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -dt D'/rho'
 // (xdot - v is the XSPH correction, Eq. 3-8). Walls keep their prescribed velocity and move by their
 // position_rate; their density follows continuity (dynamic boundary, section 4.5.2), floored at rho0.
+// Where no particle holds a position_rate (fluid moves with its velocity, walls stay), the
+// corrector's position is x' + dt/2 v^{n+1}, the same x^{n+1} without the start position.
 // A solute (fluid/solute_diffusion.hpp) advances by the midpoint rule with the same two evaluations.
 #pragma once
 #include <algorithm>
@@ -22,18 +24,22 @@ namespace hemosph::fluid::integrators {
 template <int D>
 void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
   const bool continuity = m.density == DensityModel::continuity;
+  const bool rate = p.position_rate.active();
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    p.position0[i] = p.position[i];
+    if (rate) p.position0[i] = p.position[i];
     p.velocity0[i] = p.velocity[i];
     p.density0[i] = p.density[i];
     if (m.solute) {
       p.solute0[i] = p.solute[i];
       p.solute[i] += 0.5 * dt * p.solute_rate[i];
     }
-    p.position[i] += 0.5 * dt * p.position_rate[i];
+    if (rate)
+      p.position[i] += 0.5 * dt * p.position_rate[i];
+    else if (p.is_fluid(i))
+      p.position[i] += 0.5 * dt * p.velocity[i];
     if (p.is_fluid(i)) p.velocity[i] += 0.5 * dt * p.acceleration[i];
     if (continuity) {
       double rho = p.density[i] + 0.5 * dt * p.density_rate[i];
@@ -49,6 +55,7 @@ void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
 template <int D>
 void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool implicit_viscosity = false) {
   const bool continuity = m.density == DensityModel::continuity;
+  const bool rate = p.position_rate.active();
   const auto n = static_cast<std::int64_t>(p.n_real);
 #pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
@@ -57,13 +64,16 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
       const Vec<D> v_half = p.velocity[i];
       if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
       p.velocity[i] = p.velocity0[i] + dt * p.acceleration[i];
-      p.position[i] =
-          p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
+      if (rate)
+        p.position[i] =
+            p.position0[i] + (0.5 * dt) * (p.velocity0[i] + p.velocity[i]) + dt * (p.position_rate[i] - v_half);
+      else
+        p.position[i] += (0.5 * dt) * p.velocity[i];
       if (m.shifting)
         p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], p.velocity[i].norm(),
                                             m.h, dt, m.shifting_A, m.shifting_free_surface);
     } else {
-      p.position[i] = p.position0[i] + dt * p.position_rate[i];
+      if (rate) p.position[i] = p.position0[i] + dt * p.position_rate[i];
       if (implicit_viscosity) p.acceleration[i] += p.viscous_acceleration[i];
     }
     if (m.solute) p.solute[i] = p.solute0[i] + dt * p.solute_rate[i];  // midpoint rule

@@ -30,13 +30,13 @@ void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
     const Vec<D> v_n = p.velocity[i];
     const double rho_n = p.density[i];
     if (p.is_fluid(i)) {
-      p.position[i] += dt * p.position_rate[i] + (0.5 * dt * dt) * p.acceleration[i];
+      p.position[i] += dt * p.motion(i) + (0.5 * dt * dt) * p.acceleration[i];
       if (m.shifting)
         p.position[i] += lind_2012_shift<D>(p.concentration_gradient[i], p.position_divergence[i], v_n.norm(), m.h, dt,
                                             m.shifting_A, m.shifting_free_surface);
       p.velocity[i] =
           euler ? Vec<D>(v_n + dt * p.acceleration[i]) : Vec<D>(p.velocity0[i] + 2.0 * dt * p.acceleration[i]);
-    } else {
+    } else if (p.position_rate.active()) {
       p.position[i] += dt * p.position_rate[i];
     }
     if (continuity) {

@@ -32,6 +32,10 @@ struct LaminarViscosity {
 
   static void activate(const Model<D>& m, ParticleSet<D>& p) {
     p.noslip_velocity.set_active(m.wall_model == WallModel::adami_2012);
+    // Morris's extrapolation reads the wall surface (the implicit solve's too).
+    const bool laminar = m.viscosity == ViscosityModel::morris_1997 || m.viscosity == ViscosityModel::laminar_sps ||
+                         m.viscosity == ViscosityModel::monaghan_2005;
+    if ((laminar && m.wall_model != WallModel::adami_2012) || m.implicit_viscosity) p.hold_wall_geometry();
   }
 
   template <class E, class L>

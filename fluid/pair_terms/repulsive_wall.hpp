@@ -27,6 +27,10 @@ struct RepulsiveWall {
         lj_p2(m.lj_p2),
         coefficient(m.repulsive_coefficient) {}
 
+  static void activate(const Model<D>& m, ParticleSet<D>& p) {
+    if (!kernel_walls(m.wall_model)) p.hold_wall_geometry();
+  }
+
   template <class E>
   void pair(const E& e, const Self<D>& a, const Pair<D>& b, Sums<D>& s) const {
     if (!b.wall || b.kernel) return;

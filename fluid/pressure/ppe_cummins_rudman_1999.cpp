@@ -129,7 +129,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
           row.add(row_of_[src], -k);
           return;
         }
-        flux += p.mass[j] * (v_i - p.position_rate[src]).dot(gradW);  // the wall's own motion
+        flux += p.mass[j] * (v_i - p.motion(src)).dot(gradW);  // the wall's own motion
         const auto slot = static_cast<std::size_t>(wall_of_[src]);
         rhs += k * wall_offset_[slot];
         for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {

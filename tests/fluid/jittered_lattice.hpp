@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Test scenes: n^D fluid particles on a lattice of spacing dp jittered by 0.1 dp, density within
+// Test scenes: a water-like model at dp = 0.1 m (h = 1.3 dp, c0 = 10 m/s, Tait); n^D fluid particles on a lattice of spacing dp jittered by 0.1 dp, density within
 // 0.2 % of rho0, random velocities of scale v_scale and per-particle viscosities from mu(rng); and
 // the total momentum of a particle set.
 #pragma once
@@ -8,6 +8,18 @@
 #include <random>
 
 #include "fluid/solver.hpp"
+
+template <int D>
+hemosph::fluid::Model<D> water_like_model(hemosph::fluid::ViscosityModel visc) {
+  hemosph::fluid::Model<D> m;
+  m.dp = 0.1;
+  m.h = 1.3 * m.dp;
+  m.rho0 = 1000.0;
+  m.c0 = 10.0;
+  m.eos = hemosph::fluid::eos::Tait{m.rho0, m.c0, 7.0, 0.0};
+  m.viscosity = visc;
+  return m;
+}
 
 template <int D, class Viscosity>
 void add_jittered_lattice(hemosph::fluid::Solver<D>& s, int n, double v_scale, std::mt19937_64& rng, Viscosity&& mu) {

@@ -21,13 +21,7 @@ namespace {
 // Water-like fluid at dp = 0.1 m, h = 1.3 dp, c0 = 10 m/s.
 template <int D>
 Model<D> test_model(ViscosityModel visc, IntegratorKind integ) {
-  Model<D> m;
-  m.dp = 0.1;
-  m.h = 1.3 * m.dp;
-  m.rho0 = 1000.0;
-  m.c0 = 10.0;
-  m.eos = eos::Tait{m.rho0, m.c0, 7.0, 0.0};
-  m.viscosity = visc;
+  Model<D> m = water_like_model<D>(visc);
   m.integrator = integ;
   return m;
 }

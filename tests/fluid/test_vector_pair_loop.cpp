@@ -69,7 +69,7 @@ TermScale term_scale(const fluid::Solver<D>& s, const Rates& ref) {
   for (std::size_t i = 0; i < p.n_real; ++i) {
     p_max = std::max(p_max, std::abs(p.pressure[i]) / p.density[i]);
     v_max = std::max(v_max, p.velocity[i].norm());
-    nu_max = std::max(nu_max, p.viscosity[i] / p.density[i]);
+    if (p.viscosity.active()) nu_max = std::max(nu_max, p.viscosity[i] / p.density[i]);  // not with artificial
     rho_lo = std::min(rho_lo, p.density[i]);
     rho_hi = std::max(rho_hi, p.density[i]);
   }

@@ -16,13 +16,7 @@ namespace {
 // n^3 water-like particles at dp = 0.1 m in a fully periodic box, lists with the given skin (a
 // fraction of the support radius).
 std::unique_ptr<Solver<3>> box(int n, double v_scale, double skin) {
-  Model<3> m;
-  m.dp = 0.1;
-  m.h = 1.3 * m.dp;
-  m.rho0 = 1000.0;
-  m.c0 = 10.0;
-  m.eos = eos::Tait{m.rho0, m.c0, 7.0, 0.0};
-  m.viscosity = ViscosityModel::morris_1997;
+  Model<3> m = water_like_model<3>(ViscosityModel::morris_1997);
   m.neighbour_skin = skin;
   Domain<3> d;
   d.lo = Vec<3>::Zero();
