@@ -247,3 +247,10 @@ TEST(Isph, WomersleyAlpha3QuickCasePasses) { expect_quick_case_passes("womersley
 TEST(Isph, Poiseuille3DQuickCasePasses) { expect_quick_case_passes("poiseuille_3d_isph", 8); }
 TEST(Isph, CylinderArrayQuickCasePasses) { expect_quick_case_passes("cylinder_array_phi020_2d_isph", 5); }
 TEST(Isph, Stenosis75QuickCasePasses) { expect_quick_case_passes("stenosis_lubrication_75_2d_isph", 8); }
+TEST(Isph, CylinderArraysAtEverySolidFractionQuickCasesPass) {
+  for (const char* phi : {"010", "030", "040", "050", "060"})
+    expect_quick_case_passes(std::string("cylinder_array_phi") + phi + "_2d_isph", 5);
+}
+TEST(Isph, WomersleyLowAlphaQuickCasePasses) { expect_quick_case_passes("womersley_channel_lowalpha_2d_isph", 16); }
+TEST(Isph, WomersleyPipeQuickCasePasses) { expect_quick_case_passes("womersley_pipe_3d_isph", 16); }
+TEST(Isph, SphereArrayQuickCasePasses) { expect_quick_case_passes("sphere_array_hasimoto_3d_isph", 4); }
