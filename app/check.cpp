@@ -7,13 +7,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
 #include "app/validation/time_compression.hpp"
 #include "coupling/cell_markers.hpp"
 #include "coupling/coupled_step.hpp"
+#include "fluid/decomposition/slab_decomposition.hpp"
 #include "fluid/time_step.hpp"
 
 namespace hemosph::app {
@@ -36,7 +40,8 @@ std::string human_time(double s) {
 template <int D>
 class CheckReport {
  public:
-  CheckReport(const CaseReader& r, Scene<D>& S, std::ostream& o) : r_(r), S_(S), o_(o), m_(S.solver->model()) {}
+  CheckReport(const CaseReader& r, Scene<D>& S, std::ostream& o, const std::vector<int>& ranks)
+      : r_(r), S_(S), o_(o), m_(S.solver->model()), ranks_(ranks) {}
 
   int write() {
     for (const auto& w : factors_above_stable(m_)) warn(w);
@@ -46,7 +51,8 @@ class CheckReport {
                       S_.layout.boundary_count, particles(), S_.layout.wall_layers);
     const double per_step = calibrate();
     const double dt = limits();
-    cost(dt, per_step);
+    const double wall = cost(dt, per_step);
+    if (!ranks_.empty()) decomposition(wall);
     compression();
     numbers();
     o_ << (warnings_ ? fmt::format("{} warning(s)\n", warnings_) : std::string("case is valid\n"));
@@ -182,7 +188,8 @@ class CheckReport {
     return dt;
   }
 
-  void cost(double dt, double per_step) {
+  // Prints the step count and the estimated wall time; returns the time.
+  double cost(double dt, double per_step) {
     const double steps = std::ceil(S_.run.end_time / dt);
     const double evals = m_.integrator == fluid::IntegratorKind::symplectic ? 2.0 : 1.0;
     o_ << fmt::format("steps to t = {:g} s: {:.4g} ({} rate evaluation{} per step{})\n", S_.run.end_time, steps, evals,
@@ -202,6 +209,60 @@ class CheckReport {
             "a full {:g} s period is not affordable here with the explicit {} limit ({}); run a window of it "
             "(quasi-steady flow), or lift the limit",
             T, L_.viscous <= 1.01 * dt ? "viscous" : L_.dominant(), human_time(per_period * per_step)));
+    }
+    return steps * per_step;
+  }
+
+  // The slab decomposition a run on N ranks would take (fluid/decomposition/slab_decomposition.hpp):
+  // slabs along the vessel's axis (else the domain's longest), cut by particle count; the halo is
+  // every particle within the lists' reach (support plus skin) of a slab. The time is the largest
+  // rank's share of this machine's estimate at the same threads per rank, the halo exchange not
+  // included (its volume is printed).
+  void decomposition(double wall) {
+    const auto& solver = *S_.solver;
+    const auto& p = solver.particles();
+    const auto& dom = solver.domain();
+    int axis = 0;
+    if (!S_.layout.vessel) {
+      fluid::Vec<D> lo = fluid::Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (std::size_t i = 0; i < p.n_real; ++i) lo = lo.cwiseMin(p.position[i]), hi = hi.cwiseMax(p.position[i]);
+      (hi - lo).maxCoeff(&axis);
+    }
+    std::optional<std::pair<double, double>> period;
+    if (dom.periodic[static_cast<std::size_t>(axis)]) period = std::make_pair(dom.lo[axis], dom.hi[axis]);
+    std::vector<double> x(p.n_real);
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      x[i] = p.position[i][axis];
+      if (period) {  // into [lo, hi), as the solver wraps them
+        const double L = period->second - period->first;
+        x[i] -= L * std::floor((x[i] - period->first) / L);
+        if (x[i] >= period->second) x[i] = period->first;
+      }
+    }
+    std::size_t imaged_bytes = 0;
+    for (const auto* f : p.registry.fields())
+      if (f->active() && f->has(fluid::kImaged)) imaged_bytes += f->element_bytes();
+    const double reach = m_.support_radius() * (1.0 + std::max(0.0, m_.neighbour_skin));
+    o_ << fmt::format(
+        "domain decomposition (the plan of a multi-rank run; this build runs on one): slabs along {}{}, halo "
+        "reach {:.4g} m (support + skin), {} bytes per halo particle\n",
+        "xyz"[axis], period ? " (periodic)" : "", reach, imaged_bytes);
+    o_ << "    ranks  particles of the largest rank (over the mean)  largest halo  all halos / particles  "
+          "estimated wall time\n";
+    for (const int N : ranks_) {
+      try {
+        const auto s = fluid::decompose_slabs(x, static_cast<std::size_t>(N), reach, period);
+        const double share = static_cast<double>(s.max_owned()) / static_cast<double>(p.n_real);
+        o_ << fmt::format("  {:>7}  {:>29} ({:>+6.1f} %)  {:>12}  {:>19.1f} %  {}\n", N, s.max_owned(),
+                          100.0 * s.imbalance(), s.max_halo(), 100.0 * s.halo_fraction(), human_time(wall * share));
+        if (s.max_halo() > s.max_owned())
+          warn(
+              fmt::format("{} ranks: a rank receives more halo ({}) than it owns ({}); slabs this thin cost more "
+                          "in exchange than they save",
+                          N, s.max_halo(), s.max_owned()));
+      } catch (const std::invalid_argument& e) {
+        warn(fmt::format("{} ranks: {}", N, e.what()));
+      }
     }
   }
 
@@ -275,6 +336,7 @@ class CheckReport {
   Scene<D>& S_;
   std::ostream& o_;
   const fluid::Model<D>& m_;
+  std::vector<int> ranks_;
   fluid::TimeStepLimits L_;
   int warnings_ = 0, calib_steps_ = 0;
 };
@@ -282,11 +344,11 @@ class CheckReport {
 }  // namespace
 
 template <int D>
-int check_scene(const CaseReader& r, Scene<D>& S, std::ostream& o) {
-  return CheckReport<D>(r, S, o).write();
+int check_scene(const CaseReader& r, Scene<D>& S, std::ostream& o, const std::vector<int>& ranks) {
+  return CheckReport<D>(r, S, o, ranks).write();
 }
 
-template int check_scene<2>(const CaseReader&, Scene<2>&, std::ostream&);
-template int check_scene<3>(const CaseReader&, Scene<3>&, std::ostream&);
+template int check_scene<2>(const CaseReader&, Scene<2>&, std::ostream&, const std::vector<int>&);
+template int check_scene<3>(const CaseReader&, Scene<3>&, std::ostream&, const std::vector<int>&);
 
 }  // namespace hemosph::app

@@ -4,6 +4,7 @@
 // estimated wall time (from a few calibration steps of the case itself) and the dimensionless numbers.
 #pragma once
 #include <ostream>
+#include <vector>
 
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
@@ -12,7 +13,8 @@ namespace hemosph::app {
 
 // Prints the report of a scene built from the reader's case; returns the number of warnings. Takes
 // a few calibration steps of the scene (the flow experiment's check, app/experiment.hpp).
+// ranks: rank counts for which to print the domain decomposition's plan (slabs, halos, cost).
 template <int D>
-int check_scene(const CaseReader& reader, Scene<D>& scene, std::ostream& out);
+int check_scene(const CaseReader& reader, Scene<D>& scene, std::ostream& out, const std::vector<int>& ranks = {});
 
 }  // namespace hemosph::app

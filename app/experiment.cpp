@@ -24,8 +24,8 @@ class FlowExperiment final : public Experiment {
   explicit FlowExperiment(const CaseReader& r) : Experiment(r.case_name()), reader_(r) {
     with_dimension(r.dimension(), [&]<int D>() { scene_ = build_scene<D>(r); });
   }
-  int check(std::ostream& out) override {
-    return std::visit([&](auto& s) { return check_scene(reader_, *s, out); }, scene_);
+  int check(std::ostream& out, const CheckOptions& options) override {
+    return std::visit([&](auto& s) { return check_scene(reader_, *s, out, options.ranks); }, scene_);
   }
   RunOutcome run(const RunOptions& options) override {
     return std::visit([&](auto& s) { return run_scene(*s, options); }, scene_);
@@ -42,7 +42,10 @@ template <RunOutcome (*Run)(const CaseReader&, const std::string&, std::ostream&
 class DriverExperiment final : public Experiment {
  public:
   explicit DriverExperiment(const CaseReader& r) : Experiment(r.case_name()), reader_(r) {}
-  int check(std::ostream& out) override { return Check(reader_, out); }
+  int check(std::ostream& out, const CheckOptions& options) override {
+    if (!options.ranks.empty()) out << "--ranks: " << name() << " has no fluid particles to decompose\n";
+    return Check(reader_, out);
+  }
   RunOutcome run(const RunOptions& options) override {
     if (!options.restart.empty())
       throw InputError("--restart: only flow cases write checkpoints; run " + name() + " again instead");

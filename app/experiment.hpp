@@ -17,6 +17,11 @@
 
 namespace hemosph::app {
 
+// What `hemosph check` is asked beyond the case: the rank counts to plan a domain decomposition for.
+struct CheckOptions {
+  std::vector<int> ranks;
+};
+
 class Experiment {
  public:
   virtual ~Experiment() = default;
@@ -24,7 +29,7 @@ class Experiment {
   const std::string& name() const { return name_; }
   // `hemosph check`: validates the case and prints what running it will cost; returns the number
   // of warnings. It may advance the experiment (calibration steps): run a fresh one afterwards.
-  virtual int check(std::ostream& out) = 0;
+  virtual int check(std::ostream& out, const CheckOptions& options) = 0;
   // Runs to the end, writing the outputs and summary.json into options.out_dir.
   virtual RunOutcome run(const RunOptions& options) = 0;
 

@@ -39,6 +39,7 @@ struct Command {
   int threads = 0;
   std::string case_file, out_dir, restart, schema_key;
   std::vector<std::string> sets, folders;
+  std::vector<int> ranks;
   bool full = false, overwrite = false, verbose = false;
 };
 
@@ -68,6 +69,12 @@ void define_cli(CLI::App& cli, Command& c) {
       ->excludes("--restart");
   c.check = cli.add_subcommand("check", "Validate a case and estimate its cost without running it");
   add_case_options(c.check, c);
+  c.check
+      ->add_option("--ranks", c.ranks,
+                   "Also plan a domain decomposition for these rank counts (comma-separated): particles and halo "
+                   "per rank, estimated time")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   c.validate = cli.add_subcommand("validate", "Run the validation cases and print the table");
   c.validate->add_flag("--full", c.full, "Full-resolution variants (long); default: the quick variants");
   c.validate->add_option(
@@ -120,7 +127,7 @@ ExitStatus dispatch(const Command& c) {
   }
   if (*c.check) {  // warnings are printed, not failures
     const CaseReader reader(c.case_file, c.sets);
-    make_experiment(reader)->check(std::cout);
+    make_experiment(reader)->check(std::cout, CheckOptions{c.ranks});
     return ExitStatus::success;
   }
   if (*c.validate) {

@@ -26,7 +26,7 @@ namespace {
 void load(const std::string& file) {
   const CaseReader r(file);
   std::ostringstream sink;
-  make_experiment(r)->check(sink);
+  make_experiment(r)->check(sink, CheckOptions{});
 }
 
 }  // namespace
