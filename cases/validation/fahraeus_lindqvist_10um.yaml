@@ -15,7 +15,8 @@
 # Status: the row FAILS (docs/validation.md): 0.31 against 1.20 quick, still transient at 0.5 um.
 # Under test: the membrane barrier with a wider kernel, --set cells.barrier_range=0.8
 # --set particles.smoothing_ratio=1.5, gives 1.00 / 1.06 / 1.24 against 1.19 / 1.24 / 1.21 quick
-# (seeds 1-3: -16, -15, +2 %; not yet at 0.5 um).
+# (seeds 1-3: -16, -15, +2 %; not yet at 0.5 um); with vessel.length=32um (six cells) 1.06 / 1.02
+# against 1.205 / 1.197 (-12, -15 %): the cells' excess viscosity is a third of the fit's.
 name: fahraeus_lindqvist_10um
 dimension: 3
 vessel:
