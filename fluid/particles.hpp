@@ -153,6 +153,8 @@ class ParticleSet {
     }
   }
   bool start_position_with_rate = false;  // set by the solver (the symplectic scheme)
+  // Holds wall_normal and wall_distance (zero until the bodies' seeds set them): asked by the
+  // solver before any particle is added, for the terms and the probes that read them.
   void hold_wall_geometry() {
     if (wall_normal.active()) return;
     wall_normal.set_active(true);
