@@ -114,9 +114,10 @@ class CheckReport {
     const double f = m_.gravity.norm() + m_.body_force.peak_magnitude();
     // The viscous limit takes the most viscous fluid (a cell's cytoplasm may be 5x the plasma).
     double nu_max = sc.kinematic_viscosity;
-    for (std::size_t i = 0; S_.solver->particles().viscosity.active() && i < S_.solver->particles().n_real; ++i)
-      if (S_.solver->particles().is_fluid(i))
-        nu_max = std::max(nu_max, S_.solver->particles().viscosity[i] / S_.solver->particles().density[i]);
+    const auto& ps = S_.solver->particles();
+    if (ps.viscosity.active())  // an artificial viscosity holds none
+      for (std::size_t i = 0; i < ps.n_real; ++i)
+        if (ps.is_fluid(i)) nu_max = std::max(nu_max, ps.viscosity[i] / ps.density[i]);
     const double nu_limit = m_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : nu_max;
     L_ = fluid::time_step_limits(m_, m_.c0, sc.velocity, f, nu_limit, sc.velocity);
     const bool isph = m_.integrator == fluid::IntegratorKind::isph;
@@ -232,17 +233,14 @@ class CheckReport {
     if (dom.periodic[static_cast<std::size_t>(axis)]) period = std::make_pair(dom.lo[axis], dom.hi[axis]);
     std::vector<double> x(p.n_real);
     for (std::size_t i = 0; i < p.n_real; ++i) {
-      x[i] = p.position[i][axis];
-      if (period) {  // into [lo, hi), as the solver wraps them
-        const double L = period->second - period->first;
-        x[i] -= L * std::floor((x[i] - period->first) / L);
-        if (x[i] >= period->second) x[i] = period->first;
-      }
+      fluid::Vec<D> y = p.position[i];
+      dom.wrap(y);  // into [lo, hi) along the periodic axes
+      x[i] = y[axis];
     }
     std::size_t imaged_bytes = 0;
     for (const auto* f : p.registry.fields())
       if (f->active() && f->has(fluid::kImaged)) imaged_bytes += f->element_bytes();
-    const double reach = m_.support_radius() * (1.0 + std::max(0.0, m_.neighbour_skin));
+    const double reach = m_.support_radius() + solver.skin();  // what the lists and the images reach
     o_ << fmt::format(
         "domain decomposition (the plan of a multi-rank run; this build runs on one): slabs along {}{}, halo "
         "reach {:.4g} m (support + skin), {} bytes per halo particle\n",

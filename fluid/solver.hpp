@@ -39,6 +39,9 @@ class Solver {
   const Model<D>& model() const { return m_; }
   const Domain<D>& domain() const { return d_; }
   double time() const { return t_; }
+  // The neighbour lists' skin (m): methods.neighbour_skin of the support, capped where a periodic
+  // length is short. The lists and the periodic images reach the support plus this.
+  double skin() const { return skin_; }
   // Time of the state the last rates were evaluated at: after a symplectic step the midpoint
   // t - dt/2, so the forces on walls and bodies (from those rates) belong to it.
   double rates_time() const { return rates_t_; }
