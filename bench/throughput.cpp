@@ -16,6 +16,8 @@
 //   evaluations each neighbour list served.
 // --pair-loop L: methods.pair_loop (auto, scalar, avx2, avx512: fluid/vector_pair_loop.hpp); the
 //   row's scene column gets "+L".
+// --pairs P: methods.pairs (auto, once, both: each pair evaluated once, or gathered by both
+//   particles; fluid/pairs_once_loop.hpp); the row's scene column gets "+pairs_P".
 // channel: periodic along x and z between walls of dynamic boundary particles, Wendland C2 with
 //   h = 1.3 dp (about 72 neighbours within 2h), symplectic, Morris viscosity, Fourtakas diffusion.
 // dam_break: the reference setting other codes publish figures for (the DualSPHysics 3D dam-break
@@ -47,9 +49,10 @@ using namespace hemosph;
 
 namespace {
 
-// The methods line's extra keys, from --skin and --pair-loop.
-std::string extra_keys(const std::string& skin, const std::string& loop) {
-  return (skin.empty() ? "" : ", neighbour_skin: " + skin) + (loop.empty() ? "" : ", pair_loop: " + loop);
+// The methods line's extra keys, from --skin, --pair-loop and --pairs.
+std::string extra_keys(const std::string& skin, const std::string& loop, const std::string& pairs) {
+  return (skin.empty() ? "" : ", neighbour_skin: " + skin) + (loop.empty() ? "" : ", pair_loop: " + loop) +
+         (pairs.empty() ? "" : ", pairs: " + pairs);
 }
 
 std::unique_ptr<app::Scene<3>> channel(double target_particles, const std::string& keys) {
@@ -133,7 +136,7 @@ struct Options {
   std::vector<int> threads;
   int steps = 20, repeats = 3, busy = 0;
   double settle = 0.0;
-  std::string scene = "channel", csv_path, skin, pair_loop, error;
+  std::string scene = "channel", csv_path, skin, pair_loop, pairs, error;
   bool help = false, fields = false;
 };
 
@@ -144,6 +147,7 @@ constexpr const char* kUsage =
     "  --busy K: K other processes spin while the steps are timed (a shared machine);\n"
     "  --skin F: methods.neighbour_skin, the neighbour lists' skin as a fraction of the kernel support;\n"
     "  --pair-loop L: methods.pair_loop (auto, scalar, avx2, avx512);\n"
+    "  --pairs P: methods.pairs (auto, once, both);\n"
     "  --settle T: run T seconds of physical time before the timed steps;\n"
     "  --fields: after each row, the bytes per particle the solver holds, field by field.\n";
 
@@ -165,6 +169,8 @@ Options parse_options(int argc, char** argv) {
       o.skin = argv[++k];
     else if (a == "--pair-loop" && k + 1 < argc)
       o.pair_loop = argv[++k];
+    else if (a == "--pairs" && k + 1 < argc)
+      o.pairs = argv[++k];
     else if (a == "--fields")
       o.fields = true;
     else if (a == "--csv" && k + 1 < argc)
@@ -261,6 +267,7 @@ int main(int argc, char** argv) {
   std::string scene_name = o.busy > 0 ? fmt::format("{}+busy{}", o.scene, o.busy) : o.scene;
   if (!o.skin.empty()) scene_name += "+skin" + o.skin;
   if (!o.pair_loop.empty()) scene_name += "+" + o.pair_loop;
+  if (!o.pairs.empty()) scene_name += "+pairs_" + o.pairs;
   if (o.settle > 0.0) scene_name += fmt::format("@{:g}s", o.settle);
   fmt::print("scene: {}\n", scene_name);
   std::FILE* csv = nullptr;
@@ -288,7 +295,7 @@ int main(int argc, char** argv) {
   for (double target : o.counts) {
     for (int t : o.threads) {
       omp_set_num_threads(t);
-      const std::string keys = extra_keys(o.skin, o.pair_loop);
+      const std::string keys = extra_keys(o.skin, o.pair_loop, o.pairs);
       auto scene = o.scene == "dam_break" ? dam_break(target, keys) : channel(target, keys);
       const Row row = measure(*scene, o.steps, o.repeats, o.busy, o.settle);
       if (o.fields) print_fields(*scene->solver);

@@ -22,6 +22,10 @@ enum class DensityModel { continuity, summation };
 enum class DensityDiffusion { none, molteni_colagrossi_2009, fourtakas_2019 };
 enum class IntegratorKind { symplectic, verlet, isph };
 enum class PairLoop { automatic, scalar, avx2, avx512 };
+// How the pair loop visits pairs: both = each particle gathers over all its neighbours
+// (fluid/pair_loop.hpp); once = each pair evaluated once for both particles (fluid/pairs_once_loop.hpp);
+// automatic = once where the model's terms allow it (fluid/pair_terms/term_set.hpp).
+enum class PairEvaluation { automatic, both, once };
 enum class WallModel { dynamic, adami_2012, lennard_jones, monaghan_repulsive };
 
 // Walls whose particles are in the kernel sums (continuity, pressure, viscosity, the density
@@ -232,6 +236,7 @@ struct Model {
   // The pair loop's instruction set (fluid/vector_pair_loop.hpp): automatic takes the widest vector
   // loop the CPU runs for the term sets it covers; scalar is the reference loop on every CPU.
   PairLoop pair_loop = PairLoop::automatic;
+  PairEvaluation pairs = PairEvaluation::automatic;
 
   double support_radius() const { return kernel_support(kernel) * h; }
   // Gravity plus the driving force where it applies (everywhere unless an inlet slab is set).

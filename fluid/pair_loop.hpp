@@ -10,6 +10,8 @@
 //     written over lanes and whose filter is EveryPair.
 // Both keep each particle's sums in a fixed order (its row's order), so results do not depend on the
 // thread count; the two loops differ from each other in the order of the sums (last bits).
+// fluid/pairs_once_loop.hpp is the third: each pair once, over half lists, for the terms that have a
+// pair_once.
 //
 // Everything here has internal linkage: the instruction-set files compile it with their own flags,
 // and no copy of it may be shared with code compiled for the baseline x86-64.
@@ -62,6 +64,7 @@ pair_terms::Self<D> self_of(const E& env, std::size_t i) {
   a.mu = p.viscosity.active() ? p.viscosity[i] : 0.0;  // held where a term reads it (Solver)
   a.p_over_rho2 = env.p_rho2[i];
   a.inv_rho = env.inv_rho[i];
+  a.m = p.mass[i];
   return a;
 }
 
@@ -132,7 +135,7 @@ std::uint64_t scalar_neighbours(const E& env, const VerletList<D>& list, const K
 template <class L, class Filter, class... Terms, class Shape, int D>
 RatesStats pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model, const Kernel<Shape, D>& W,
                      const pair_terms::TermSet<Filter, Terms...>& set, const pair_terms::BodyForce<D>& body_force,
-                     const Field<Vec<D>>& viscous_velocity, const RatesWorkspace& ws, bool parallel) {
+                     const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool parallel) {
   const pair_terms::Env<Kernel<Shape, D>, D> env{p, ws.inv_density.data(), ws.pressure_over_density2.data(),
                                                  viscous_velocity, W};
   const double h = model.h;

@@ -10,6 +10,7 @@
 #include "fluid/pair_loop.hpp"
 #include "fluid/pair_terms/body_force.hpp"
 #include "fluid/pair_terms/term_set.hpp"
+#include "fluid/pairs_once_loop.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/vector_pair_loop.hpp"
 #include "fluid/viscosity/sps_dalrymple_rogers_2006.hpp"
@@ -99,6 +100,9 @@ RatesStats run_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Mod
   const Set set = pair_terms::MakeSet<Set, D>::make(model, laminar);
   const pair_terms::BodyForce<D> body_force(model, time);
   const bool parallel = parallel_pairs(p, model);
+  if constexpr (!pair_terms::kPairsOnce<Set>) {
+    if (list.once()) throw std::logic_error("half neighbour lists for a term set without pair_once");
+  }
   if constexpr (std::is_same_v<Set, pair_terms::PlainTerms<D>> || std::is_same_v<Set, pair_terms::LedgerTerms<D>>) {
     if (const auto isa = chosen_vector_isa(model.pair_loop)) {
       fill_workspace(p, ws, true);
@@ -109,6 +113,11 @@ RatesStats run_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Mod
     }
   }
   fill_workspace(p, ws, false);
+  if constexpr (pair_terms::kPairsOnce<Set>) {
+    if (list.once())
+      return pairs_once_loop<pair_terms::ScalarLanes>(p, list, model, W, set, body_force, viscous_velocity, ws,
+                                                      parallel);
+  }
   return pair_loop<pair_terms::ScalarLanes>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
 }
 

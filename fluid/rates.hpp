@@ -29,8 +29,10 @@ struct RatesWorkspace {
   std::vector<double> inv_density;             // 1 / rho
   std::vector<double> pressure_over_density2;  // p / rho^2
   std::vector<double> fluid_flag;              // 1 for a fluid particle, 0 for a boundary one (vector loop only)
+  std::vector<double> next_slab;               // the shares from the slab below (fluid/pairs_once_loop.hpp)
   std::size_t bytes() const {
-    return (inv_density.capacity() + pressure_over_density2.capacity() + fluid_flag.capacity()) * sizeof(double);
+    return (inv_density.capacity() + pressure_over_density2.capacity() + fluid_flag.capacity() + next_slab.capacity()) *
+           sizeof(double);
   }
 };
 

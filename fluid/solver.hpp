@@ -114,6 +114,15 @@ class Solver {
     m_.pair_loop = loop;
     fresh_ = false;
   }
+  // How pairs are visited (Model::pairs); the next evaluation builds lists for it (which re-sorts
+  // the particles: compare states by id).
+  void set_pairs(PairEvaluation pairs) {
+    m_.pairs = pairs;
+    listed_ = false;
+    fresh_ = false;
+  }
+  // Whether the lists are half lists (each pair evaluated once).
+  bool pairs_once() const { return list_.once(); }
 
   // Bytes the solver holds between steps, by what holds them (capacities, not sizes; the implicit
   // solvers' matrices, built only by the cases that use them, are not counted).

@@ -31,6 +31,6 @@ std::optional<VectorIsa> chosen_vector_isa(PairLoop requested);
 template <VectorIsa I, class Set, int D, class Shape>
 RatesStats vector_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model,
                             const Kernel<Shape, D>& W, const Set& set, const pair_terms::BodyForce<D>& body_force,
-                            const Field<Vec<D>>& viscous_velocity, const RatesWorkspace& ws, bool parallel);
+                            const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool parallel);
 
 }  // namespace hemosph::fluid

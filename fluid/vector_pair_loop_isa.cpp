@@ -22,8 +22,13 @@ constexpr VectorIsa kIsa = VectorIsa::avx2;
 template <VectorIsa I, class Set, int D, class Shape>
 RatesStats vector_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& model,
                             const Kernel<Shape, D>& W, const Set& set, const pair_terms::BodyForce<D>& body_force,
-                            const Field<Vec<D>>& viscous_velocity, const RatesWorkspace& ws, bool parallel) {
+                            const Field<Vec<D>>& viscous_velocity, RatesWorkspace& ws, bool parallel) {
   static_assert(I == kIsa);
+  if constexpr (pair_terms::kPairsOnce<Set>) {
+    if (list.once())
+      return pairs_once_loop<pair_terms::SimdLanes<Arch>>(p, list, model, W, set, body_force, viscous_velocity, ws,
+                                                          parallel);
+  }
   return pair_loop<pair_terms::SimdLanes<Arch>>(p, list, model, W, set, body_force, viscous_velocity, ws, parallel);
 }
 
@@ -31,7 +36,7 @@ RatesStats vector_pair_loop(ParticleSet<D>& p, const VerletList<D>& list, const 
 #define HEMOSPH_VECTOR_PAIR_LOOP(SET, D, SHAPE)                                                                   \
   template RatesStats vector_pair_loop<kIsa, pair_terms::SET<D>, D, SHAPE>(                                       \
       ParticleSet<D>&, const VerletList<D>&, const Model<D>&, const Kernel<SHAPE, D>&, const pair_terms::SET<D>&, \
-      const pair_terms::BodyForce<D>&, const Field<Vec<D>>&, const RatesWorkspace&, bool);
+      const pair_terms::BodyForce<D>&, const Field<Vec<D>>&, RatesWorkspace&, bool);
 #define HEMOSPH_VECTOR_PAIR_LOOPS(SHAPE)          \
   HEMOSPH_VECTOR_PAIR_LOOP(PlainTerms, 2, SHAPE)  \
   HEMOSPH_VECTOR_PAIR_LOOP(PlainTerms, 3, SHAPE)  \

@@ -15,7 +15,7 @@ endfunction()
 hemosph_test(test_fluid fluid
   fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp
   fluid/test_forcing_shifting.cpp fluid/test_field_registry.cpp fluid/test_verlet_list.cpp
-  fluid/test_fields_by_need.cpp fluid/test_slab_decomposition.cpp
+  fluid/test_fields_by_need.cpp fluid/test_slab_decomposition.cpp fluid/test_pairs_once.cpp
   fluid/test_vector_pair_loop.cpp)
 # The vector pair loop's objects share no inline code with the baseline build (the script says why).
 add_test(NAME isa_objects_share_no_code COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fluid/isa_objects_share_no_code.sh

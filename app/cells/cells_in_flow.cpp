@@ -144,9 +144,15 @@ std::vector<bodies::CellPlacement> packed_placements(const CaseReader& r, const 
   const double ht = r.quantity("cells.haematocrit");
   const auto seed = static_cast<unsigned>(r.integer("cells.seed"));
   const bool growth = r.choice("cells.packing") == "growth";
-  if (std::lround(ht * lumen.volume() / mesh.volume()) < 1)
+  const long needed = std::lround(ht * lumen.volume() / mesh.volume());
+  if (needed < 1)
     r.fail("cells.haematocrit", fmt::format("= {:g} is less than one cell ({:.3g} um^3) in the lumen ({:.4g} um^3)", ht,
                                             mesh.volume(), lumen.volume()));
+  if (needed > r.integer("cells.max_count"))
+    r.fail("cells.haematocrit",
+           fmt::format("= {:g} needs {} cells in the lumen ({:.4g} um^3), more than cells.max_count = {} (raise it if "
+                       "that many are meant)",
+                       ht, needed, lumen.volume(), r.integer("cells.max_count")));
   bodies::PlacementResult placed;
   std::string how;
   if (growth) {

@@ -24,6 +24,15 @@ void read_pair_loop(const CaseReader& r, fluid::Model<D>& m) {
   }
 }
 
+// methods.pairs: once is refused where the model's terms need each particle's full list.
+template <int D>
+void read_pairs(const CaseReader& r, fluid::Model<D>& m) {
+  const std::string pairs = r.choice("methods.pairs");
+  m.pairs = pairs == "both"   ? fluid::PairEvaluation::both
+            : pairs == "once" ? fluid::PairEvaluation::once
+                              : fluid::PairEvaluation::automatic;
+}
+
 template <int D>
 void read_methods(const CaseReader& r, Draft<D>& d) {
   fluid::Model<D>& m = d.model;
@@ -35,6 +44,7 @@ void read_methods(const CaseReader& r, Draft<D>& d) {
   m.verlet_reset_steps = static_cast<int>(r.integer("methods.verlet_reset_steps"));
   m.neighbour_skin = r.quantity("methods.neighbour_skin");
   read_pair_loop(r, m);
+  read_pairs(r, m);
   if (m.integrator == fluid::IntegratorKind::isph) {
     // Incompressible SPH holds the density at rho0: the density keys have nothing to act on.
     for (const char* key : {"methods.density", "methods.density_diffusion", "methods.delta"})

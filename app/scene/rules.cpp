@@ -7,6 +7,7 @@
 #include <array>
 
 #include "app/scene/draft.hpp"
+#include "fluid/pair_terms/term_set.hpp"
 
 namespace hemosph::app::scene {
 namespace {
@@ -143,16 +144,31 @@ void isph_scope(const CaseReader& r, const Draft<D>& d) {
                        d.geometry.open_side));
 }
 
+// methods.pairs: once needs every pair term to have its j-side (fluid/pair_terms/term_set.hpp).
+template <int D>
+void pairs_once_scope(const CaseReader& r, const Draft<D>& d) {
+  const auto& m = d.model;
+  if (m.pairs != fluid::PairEvaluation::once || fluid::pair_terms::pairs_once_applies(m)) return;
+  const char* why = m.integrator == fluid::IntegratorKind::isph ? "methods.integrator is isph"
+                    : m.implicit_viscosity                      ? "the viscosity is implicit"
+                    : m.track_boundary_force ? "a body is coupled through the boundary ledger (free obstacles, cells)"
+                                             : "the case needs terms beyond the plain set (walls other than dynamic, a "
+                                               "viscosity other than artificial or morris_1997, XSPH, solute or "
+                                               "compartments)";
+  r.fail("methods.pairs", fmt::format("once is not available here: {}; use auto or both", why));
+}
+
 }  // namespace
 
 template <int D>
 void check_cross_section_rules(const CaseReader& r, const Draft<D>& d) {
-  constexpr std::array<Rule<D>, 6> rules{artificial_viscosity_needs_alpha<D>,
+  constexpr std::array<Rule<D>, 7> rules{artificial_viscosity_needs_alpha<D>,
                                          implicit_viscosity_needs<D>,
                                          wall_force_shape<D>,
                                          free_obstacles_fit<D>,
                                          cells_fit<D>,
-                                         isph_scope<D>};
+                                         isph_scope<D>,
+                                         pairs_once_scope<D>};
   for (const Rule<D> rule : rules) rule(r, d);
 }
 

@@ -8,6 +8,10 @@
 // scans a block into a scratch array, then copies it): 4 bytes per candidate plus 8 per particle.
 // A row's content does not depend on which thread found it, so each particle's sums run in the
 // same order on any thread count or schedule.
+// Half lists (build with once = true; fluid/pairs_once_loop.hpp): each pair of two particles of the
+// run is listed once, in the row of the particle in the lower slab (fluid/neighbours/pair_slabs.hpp),
+// or of the lower index within one slab; pairs with a periodic image stay in the row of the particle
+// of the run (its partner's source lists the pair with the other image).
 #pragma once
 #include <omp.h>
 
@@ -17,6 +21,7 @@
 #include <vector>
 
 #include "fluid/neighbours/cell_list.hpp"
+#include "fluid/neighbours/pair_slabs.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/particles.hpp"
 
@@ -27,50 +32,16 @@ class VerletList {
  public:
   // Lists, for each particle i of the run, every j != i within `radius` of the cell list's
   // positions, leaving out pairs of two boundary particles (no pair term acts between them).
-  void build(const ParticleSet<D>& p, const CellList<D>& cells, double radius) {
-    const auto n = static_cast<std::int64_t>(p.n_real);
-    const std::int64_t blocks = (n + kBlock - 1) / kBlock;
-    start_.resize(p.n_real);
-    count_.resize(p.n_real);
-    block_rows_.resize(static_cast<std::size_t>(blocks));
-    const bool parallel = parallel_pair_loop(n);
-    const double r2max = radius * radius;
-    const Vec<D>* xs = cells.sorted_positions();
-    const std::uint32_t* order = cells.order().data();
-    const std::uint8_t* kind = p.kind.data().data();
-    const auto fluid = static_cast<std::uint8_t>(Kind::fluid);
-#pragma omp parallel if (parallel)
-    {
-      std::vector<std::uint32_t> scratch;  // one block's rows, then copied to their exact size
-      // Blocks one at a time: a thread whose core is taken by another process scans fewer.
-#pragma omp for schedule(dynamic, 1)
-      for (std::int64_t b = 0; b < blocks; ++b) {
-        std::size_t used = 0;
-        for (std::int64_t ii = b * kBlock; ii < std::min(n, (b + 1) * kBlock); ++ii) {
-          const auto i = static_cast<std::size_t>(ii);
-          const auto self = static_cast<std::uint32_t>(i);
-          const Vec<D> xi = p.position[i];
-          const bool fluid_i = kind[i] == fluid;
-          start_[i] = static_cast<std::uint32_t>(used);
-          // Each candidate written, and kept by advancing past it: no branch to mispredict.
-          cells.for_each_row(xi, [&](std::uint32_t begin, std::uint32_t end) {
-            if (scratch.size() < used + (end - begin)) scratch.resize(2 * (used + (end - begin)));
-            std::uint32_t* out = scratch.data();
-            for (std::uint32_t k = begin; k < end; ++k) {
-              const std::uint32_t j = order[k];
-              out[used] = j;
-              const bool near = (xi - xs[k]).squaredNorm() < r2max;
-              used += near & (fluid_i ? j != self : kind[j] == fluid);
-            }
-          });
-          count_[i] = static_cast<std::uint32_t>(used - start_[i]);
-        }
-        // A block that outgrows its array gets 1/8 to spare: fewer reallocations as particles move
-        // (each leaves a hole in the heap).
-        std::vector<std::uint32_t>& rows = block_rows_[static_cast<std::size_t>(b)];
-        if (rows.capacity() < used) rows.reserve(used + used / 8);
-        rows.assign(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(used));
-      }
+  // once: half lists over slabs of the present positions.
+  void build(const ParticleSet<D>& p, const CellList<D>& cells, double radius, bool once = false) {
+    once_ = once;
+    if (once) {
+      slabs_.assign(p.position.data().data(), p.n_real, radius);
+      scan<true>(p, cells, radius);
+    } else {
+      slabs_ = PairSlabs<D>{};
+      rank_ = {};
+      scan<false>(p, cells, radius);
     }
     split_work(omp_get_max_threads());
   }
@@ -115,6 +86,9 @@ class VerletList {
   }
 
   std::size_t rows() const { return count_.size(); }
+  // Whether the rows are half lists, and their slabs.
+  bool once() const { return once_; }
+  const PairSlabs<D>& slabs() const { return slabs_; }
   // The candidates of particle i.
   const std::uint32_t* begin(std::size_t i) const {
     return block_rows_[i / static_cast<std::size_t>(kBlock)].data() + start_[i];
@@ -123,10 +97,75 @@ class VerletList {
   std::size_t bytes() const {
     std::size_t b = (start_.capacity() + count_.capacity()) * sizeof(std::uint32_t);
     for (const auto& rows : block_rows_) b += rows.capacity() * sizeof(std::uint32_t) + sizeof(rows);
-    return b;
+    return b + slabs_.bytes() + rank_.capacity() * sizeof(std::uint64_t);
   }
 
  private:
+  template <bool Once>
+  void scan(const ParticleSet<D>& p, const CellList<D>& cells, double radius) {
+    const auto n = static_cast<std::int64_t>(p.n_real);
+    const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+    start_.resize(p.n_real);
+    count_.resize(p.n_real);
+    block_rows_.resize(static_cast<std::size_t>(blocks));
+    const bool parallel = parallel_pair_loop(n);
+    const double r2max = radius * radius;
+    const Vec<D>* xs = cells.sorted_positions();
+    const std::uint32_t* order = cells.order().data();
+    const std::uint8_t* kind = p.kind.data().data();
+    const auto fluid = static_cast<std::uint8_t>(Kind::fluid);
+    // Half lists: each candidate's rank (slab, then index; an image's above all) in the cell
+    // list's order, so that keeping the pair is one comparison with the row's own rank.
+    if constexpr (Once) {
+      rank_.resize(p.n_total);
+      const auto entries = static_cast<std::int64_t>(p.n_total);
+#pragma omp parallel for schedule(static) if (parallel_light_loop(entries))
+      for (std::int64_t k = 0; k < entries; ++k) {
+        const std::uint32_t j = order[k];
+        rank_[static_cast<std::size_t>(k)] = j < p.n_real ? rank_of(j) : ~std::uint64_t{0};
+      }
+    }
+    const std::uint64_t* rank = rank_.data();
+#pragma omp parallel if (parallel)
+    {
+      std::vector<std::uint32_t> scratch;  // one block's rows, then copied to their exact size
+      // Blocks one at a time: a thread whose core is taken by another process scans fewer.
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        std::size_t used = 0;
+        for (std::int64_t ii = b * kBlock; ii < std::min(n, (b + 1) * kBlock); ++ii) {
+          const auto i = static_cast<std::size_t>(ii);
+          const auto self = static_cast<std::uint32_t>(i);
+          const Vec<D> xi = p.position[i];
+          const bool fluid_i = kind[i] == fluid;
+          [[maybe_unused]] const std::uint64_t rank_i = Once ? rank_of(self) : 0;
+          start_[i] = static_cast<std::uint32_t>(used);
+          // Each candidate written, and kept by advancing past it: no branch to mispredict.
+          cells.for_each_row(xi, [&](std::uint32_t begin, std::uint32_t end) {
+            if (scratch.size() < used + (end - begin)) scratch.resize(2 * (used + (end - begin)));
+            std::uint32_t* out = scratch.data();
+            for (std::uint32_t k = begin; k < end; ++k) {
+              const std::uint32_t j = order[k];
+              out[used] = j;
+              const bool near = (xi - xs[k]).squaredNorm() < r2max;
+              if constexpr (Once)  // the lower rank's row (which also leaves out j = i)
+                used += near & (rank[k] > rank_i) & (fluid_i | (kind[j] == fluid));
+              else
+                used += near & (fluid_i ? j != self : kind[j] == fluid);
+            }
+          });
+          count_[i] = static_cast<std::uint32_t>(used - start_[i]);
+        }
+        // A block that outgrows its array gets 1/8 to spare: fewer reallocations as particles move
+        // (each leaves a hole in the heap).
+        std::vector<std::uint32_t>& rows = block_rows_[static_cast<std::size_t>(b)];
+        if (rows.capacity() < used) rows.reserve(used + used / 8);
+        rows.assign(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(used));
+      }
+    }
+  }
+  std::uint64_t rank_of(std::uint32_t i) const { return (std::uint64_t{slabs_.slab(i)} << 32) | i; }
+
   void split_work(int T) {
     constexpr double kPerParticle = 8.0;  // the work of a particle beyond its candidates, in candidates
     double total = 0.0;
@@ -146,6 +185,9 @@ class VerletList {
   std::vector<std::uint32_t> count_;                    // and how many candidates it has
   std::vector<std::vector<std::uint32_t>> block_rows_;  // the rows of each block of kBlock particles
   std::vector<std::size_t> splits_;                     // share(): the first particle of each thread's share
+  bool once_ = false;
+  PairSlabs<D> slabs_;               // of half lists
+  std::vector<std::uint64_t> rank_;  // of half lists: scan()'s ranks in the cell list's order
 };
 
 }  // namespace hemosph::fluid

@@ -24,6 +24,16 @@ struct ArtificialViscosity {
         viscosity::monaghan_pi<Real>(alpha, c0, b.mu_ij, b.v_dot_r, 0.5 * (a.rho + gather(e.p.density, b)));
     s.acc -= when(b.kernel, b.m_j * pi_ij) * b.gradW;
   }
+  // Each pair once: Pi_ij is symmetric, grad_j W_ji = -grad_i W_ij.
+  template <class E, class L>
+  void pair_once(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    if (!on) return;
+    using Real = typename L::Real;
+    const Real c = when(
+        b.kernel, viscosity::monaghan_pi<Real>(alpha, c0, b.mu_ij, b.v_dot_r, 0.5 * (a.rho + gather(e.p.density, b))));
+    s.acc -= (b.m_j * c) * b.gradW;
+    r.acc += (a.m * c) * b.gradW;
+  }
 };
 
 }  // namespace hemosph::fluid::pair_terms

@@ -19,8 +19,18 @@ struct Continuity {
   void pair(const E&, const Self<D, L>&, const Pair<D, L>& b, Sums<D, L>& s) const {
     s.drho += when(b.kernel, b.m_j * dot(b.v_kin, b.gradW));
   }
+  // Each pair once: the same v_ij . grad_i W_ij for j (v_ji . grad_j W_ji), with i's mass.
+  template <class E, class L>
+  void pair_once(const E&, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    const typename L::Real q = when(b.kernel, dot(b.v_kin, b.gradW));
+    s.drho += b.m_j * q;
+    r.drho += a.m * q;
+  }
   void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
     p.density_rate[a.i] = rate ? s.drho : 0.0;
+  }
+  void settle(const Self<D>& a, ParticleSet<D>& p) const {
+    if (!rate) p.density_rate[a.i] = 0.0;
   }
 };
 

@@ -33,6 +33,18 @@ struct DensityDiffusionTerm {
     s.drho += when(b.kernel && !b.wall, density::diffusion_term(delta_h_c0, drho_ji, b.r_dot_gradW, b.inv_r2_eta2,
                                                                 b.m_j * gather(e.inv_rho, b)));
   }
+  // Each pair once: for j the density difference changes sign (the hydrostatic part is odd in
+  // r_ij too), r . grad W and 1 / (r^2 + eta^2) stay, and the volume is i's.
+  template <class E, class L>
+  void pair_once(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    if (!on) return;
+    typename L::Real drho_ji = gather(e.p.density, b) - a.rho;
+    if (hydrostatic) drho_ji -= density::hydrostatic_density_difference<D>(rho0, inv_c0_squared, gravity, b.r);
+    const auto pairs = b.kernel && !b.wall;
+    s.drho += when(pairs, density::diffusion_term(delta_h_c0, drho_ji, b.r_dot_gradW, b.inv_r2_eta2,
+                                                  b.m_j * gather(e.inv_rho, b)));
+    r.drho += when(pairs, density::diffusion_term(delta_h_c0, -drho_ji, b.r_dot_gradW, b.inv_r2_eta2, a.m * a.inv_rho));
+  }
 };
 
 }  // namespace hemosph::fluid::pair_terms

@@ -41,16 +41,7 @@ struct LaminarViscosity {
   template <class E, class L>
   void pair(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s) const {
     if (!on) return;
-    using Real = typename L::Real;
-    using V = typename L::template Vector<D>;
-    const auto& vv = e.viscous_velocity;
-    // v_i - v_j again where the viscous terms see the current velocity (not Verlet's lagged one):
-    // the vector loop saves the gathers.
-    V v_visc = &vv == &e.p.velocity ? b.vij : V(a.vv - gather(vv, b));
-    if (any_lane(b.wall)) v_visc = select(b.wall, wall_velocity(e, a, b, v_visc), v_visc);
-    const Real inv_r2_visc = eta2 == eta2_monaghan ? b.inv_r2_eta2 : Real(1.0 / (b.r2 + eta2));
-    const Real mu_j = gather(e.p.viscosity, b);
-    const Real inv_rho_i_rho_j = a.inv_rho * gather(e.inv_rho, b);
+    const auto [v_visc, inv_r2_visc, mu_j, inv_rho_i_rho_j] = shared(e, a, b);
     if constexpr (Any) {
       if (central) {
         s.acc += when(b.active, b.m_j * viscosity::central_coefficient<D>(a.mu, mu_j, inv_rho_i_rho_j, inv_r2_visc) *
@@ -63,8 +54,53 @@ struct LaminarViscosity {
         when(b.active, b.m_j * viscosity::morris_coefficient(a.mu, mu_j, inv_rho_i_rho_j, b.r_dot_gradW, inv_r2_visc)) *
         v_visc;
   }
+  // Each pair once: both forms are odd in v_ij with coefficients symmetric in i and j (a wall
+  // pair's extrapolated velocity too: the same beta from both sides).
+  template <class E, class L>
+  void pair_once(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    if (!on) return;
+    using Real = typename L::Real;
+    const auto [v_visc, inv_r2_visc, mu_j, inv_rho_i_rho_j] = shared(e, a, b);
+    if constexpr (Any) {
+      if (central) {
+        const Real c = when(
+            b.active, viscosity::central_coefficient<D>(a.mu, mu_j, inv_rho_i_rho_j, inv_r2_visc) * dot(v_visc, b.r));
+        s.acc += (b.m_j * c) * b.gradW;
+        r.acc -= (a.m * c) * b.gradW;
+        return;
+      }
+    }
+    const Real c =
+        when(b.active, viscosity::morris_coefficient(a.mu, mu_j, inv_rho_i_rho_j, b.r_dot_gradW, inv_r2_visc));
+    s.acc += (b.m_j * c) * v_visc;
+    r.acc -= (a.m * c) * v_visc;
+  }
 
  private:
+  // What both forms read of a pair: v_i - v_j as the viscous terms see it, 1 / (r^2 + eta^2), mu_j
+  // and 1 / (rho_i rho_j).
+  template <class E, class L>
+  auto shared(const E& e, const Self<D, L>& a, const Pair<D, L>& b) const {
+    using Real = typename L::Real;
+    struct Shared {
+      typename L::template Vector<D> v_visc;
+      Real inv_r2_visc, mu_j, inv_rho_i_rho_j;
+    };
+    return Shared{velocity_difference(e, a, b), eta2 == eta2_monaghan ? b.inv_r2_eta2 : Real(1.0 / (b.r2 + eta2)),
+                  gather(e.p.viscosity, b), a.inv_rho * gather(e.inv_rho, b)};
+  }
+  // v_i - v_j as the viscous terms see it: the current or Verlet's lagged velocity, a wall
+  // particle's no-slip velocity.
+  template <class E, class L>
+  typename L::template Vector<D> velocity_difference(const E& e, const Self<D, L>& a, const Pair<D, L>& b) const {
+    using V = typename L::template Vector<D>;
+    const auto& vv = e.viscous_velocity;
+    // v_i - v_j again where the viscous terms see the current velocity (not Verlet's lagged one):
+    // the vector loop saves the gathers.
+    V v_visc = &vv == &e.p.velocity ? b.vij : V(a.vv - gather(vv, b));
+    if (any_lane(b.wall)) v_visc = select(b.wall, wall_velocity(e, a, b, v_visc), v_visc);
+    return v_visc;
+  }
   // v_i - v_j of a wall pair: with Adami's walls the wall's no-slip velocity, else Morris et al.
   // (1997): the fluid velocity extrapolated through the wall surface (v_ij = the fluid pair's).
   template <class E, class L, class V>

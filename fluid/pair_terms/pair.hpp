@@ -9,6 +9,10 @@
 //   start(env, self, sums)         optional: the sums' value before the first pair (a self term);
 //   before_pair(sums)              optional: called before the pair terms of each pair.
 //   activate(model, particles)     optional, static: switches on the optional fields it uses.
+// and, to run in the loop that evaluates each pair once (fluid/pairs_once_loop.hpp),
+//   pair_once(env, self, pair, sums, reaction)  i's share into sums as pair() adds it, and j's share
+//                                  of the same pair into reaction (no pair is seen from j);
+//   settle(self, particles)        optional: turns the sums the loop left in i's fields into results.
 // Terms run in the order of their term set (fluid/pair_terms/term_set.hpp); that order is the order
 // of the floating-point sums, so changing it changes results in the last bits.
 //
@@ -50,6 +54,7 @@ struct Self {
   Vector vv;  // the velocity the viscous terms see (v, or the lagged velocity of Verlet)
   Real rho = 0.0, mu = 0.0;
   Real p_over_rho2 = 0.0, inv_rho = 0.0;
+  Real m = 0.0;  // mass (the reactions of fluid/pairs_once_loop.hpp)
 };
 
 // One neighbour j of i (r = x_i - x_j, 0 < |r| < support), or one per lane. Every field is set by

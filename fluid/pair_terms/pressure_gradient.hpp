@@ -25,6 +25,14 @@ struct PressureGradient {
     const typename L::Real p_j = gather(e.p.pressure, b);
     s.acc -= when(b.kernel, b.m_j * gather(e.inv_rho, b) * a.inv_rho * (a.fluid ? p_j - p_i : p_i + p_j)) * b.gradW;
   }
+  // Each pair once (Eq. 2-47 only: the loop is not run under incompressible SPH): j gets the
+  // opposite push, with i's mass.
+  template <class E, class L>
+  void pair_once(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    const typename L::Real c = when(b.kernel, a.p_over_rho2 + gather(e.p_rho2, b));
+    s.acc -= (b.m_j * c) * b.gradW;
+    r.acc += (a.m * c) * b.gradW;
+  }
 };
 
 }  // namespace hemosph::fluid::pair_terms

@@ -35,6 +35,28 @@ struct ShiftingDiagnostics {
     s.divergence -= V_j * b.r_dot_gradW;
     s.conc += V_j * e.W.value(b.rr);
   }
+  // Each pair once: j's sums are fluid j's, with i's volume (grad_j W_ji = -grad_i W_ij).
+  template <class E, class L>
+  void pair_once(const E& e, const Self<D, L>& a, const Pair<D, L>& b, Sums<D, L>& s, Sums<D, L>& r) const {
+    if (!on) return;
+    using Real = typename L::Real;
+    const Real W_ij = e.W.value(b.rr);
+    if (a.fluid) {
+      const Real V_j = when(b.active, b.m_j * gather(e.inv_rho, b));
+      s.grad_c += V_j * b.gradW;
+      s.divergence -= V_j * b.r_dot_gradW;
+      s.conc += V_j * W_ij;
+    }
+    const Real V_i = when(b.active && b.fluid, a.m * a.inv_rho);
+    r.grad_c -= V_i * b.gradW;
+    r.divergence -= V_i * b.r_dot_gradW;
+    r.conc += V_i * W_ij;
+  }
+  void settle(const Self<D>& a, ParticleSet<D>& p) const {
+    if (a.fluid) return;
+    if (shifting) p.position_divergence[a.i] = static_cast<double>(D);
+    if (on) p.concentration[a.i] = 1.0;
+  }
   void finish(const Self<D>& a, const Sums<D>& s, ParticleSet<D>& p) const {
     if (shifting) {
       p.concentration_gradient[a.i] = s.grad_c;

@@ -17,6 +17,7 @@
 
 #include "fluid/pair_loop.hpp"
 #include "fluid/pair_terms/pair.hpp"
+#include "fluid/pairs_once_loop.hpp"
 
 // The lane forms of fluid/lanes.hpp's operations, found by argument-dependent lookup on the batch.
 namespace xsimd {
@@ -143,12 +144,20 @@ struct SimdLanes {
       return Real(
           _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, j.reg, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8));
   }
-  static int count(const Mask& m) {
+  static void store(Index j, std::uint32_t* out) {
     if constexpr (width == 8)
-      return __builtin_popcount(static_cast<unsigned>(static_cast<__mmask8>(m)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), j.reg);
     else
-      return __builtin_popcount(static_cast<unsigned>(_mm256_movemask_pd(m)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out), j.reg);
   }
+  // The set lanes as bits (lane k: bit k).
+  static unsigned bits(const Mask& m) {
+    if constexpr (width == 8)
+      return static_cast<unsigned>(static_cast<__mmask8>(m));
+    else
+      return static_cast<unsigned>(_mm256_movemask_pd(m));
+  }
+  static int count(const Mask& m) { return __builtin_popcount(bits(m)); }
   // Lanes [0, n).
   static Mask first(int n) {
     alignas(64) std::array<double, width> lane{};
@@ -217,6 +226,7 @@ pair_terms::Self<D, L> lanes_of(const pair_terms::Self<D>& a) {
   l.mu = a.mu;
   l.p_over_rho2 = a.p_over_rho2;
   l.inv_rho = a.inv_rho;
+  l.m = a.m;
   return l;
 }
 
@@ -237,12 +247,35 @@ template <class L, int D>
   s.mu_max = std::max(s.mu_max, L::largest(l.mu_max));
 }
 
+// Candidates [k, k + width) of particle i's row of n into b (the row's last lanes: i itself in the
+// unused ones, r = 0: finite, masked out), their indices also into j: b.j, b.jD, b.r, b.r2 and
+// b.active (within the support). False where no lane is.
+template <class L, int D>
+[[gnu::always_inline]] inline bool load_lanes(const ParticleSet<D>& p, const std::uint32_t* row, int n, int k,
+                                              const pair_terms::Self<D, L>& al, double r2max, pair_terms::Pair<D, L>& b,
+                                              std::uint32_t* j) {
+  constexpr int W_lanes = L::width;
+  if (k + W_lanes <= n) {
+    b.j = L::load(row + k);
+    b.active = typename L::Mask(true);
+  } else {
+    std::fill(j, j + W_lanes, static_cast<std::uint32_t>(al.i));
+    std::copy(row + k, row + n, j);
+    b.j = L::load(j);
+    b.active = L::first(n - k);
+  }
+  b.jD = L::times(b.j, D);
+  b.r = al.x - gather(p.position, b);
+  b.r2 = dot(b.r, b.r);
+  b.active = b.active && (b.r2 < r2max);
+  return xsimd::any(b.active);
+}
+
 template <class L, class Filter, class... Terms, class Shape, int D, class E>
 std::uint64_t lane_neighbours(const E& env, const VerletList<D>& list, const Kernel<Shape, D>& W, double h,
                               const pair_terms::TermSet<Filter, Terms...>& set, const double* fluid_flag,
                               const pair_terms::Self<D>& a, pair_terms::Sums<D>& s) {
   static_assert(std::is_same_v<Filter, pair_terms::EveryPair>, "the vector loop filters no pairs");
-  constexpr int W_lanes = L::width;
   const ParticleSet<D>& p = env.p;
   const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10, also the guard of the density diffusion
   const double r2max = W.radius() * W.radius();
@@ -250,24 +283,11 @@ std::uint64_t lane_neighbours(const E& env, const VerletList<D>& list, const Ker
   pair_terms::Sums<D, L> sl;
   const std::uint32_t* row = list.begin(a.i);
   const int n = static_cast<int>(list.end(a.i) - row);
+  alignas(64) std::array<std::uint32_t, L::width> last;
   std::uint64_t pairs = 0;
-  for (int k = 0; k < n; k += W_lanes) {
+  for (int k = 0; k < n; k += L::width) {
     pair_terms::Pair<D, L> b;
-    if (k + W_lanes <= n) {
-      b.j = L::load(row + k);
-      b.active = typename L::Mask(true);
-    } else {  // the row's last lanes: i itself in the unused ones (r = 0: finite, masked out)
-      alignas(64) std::array<std::uint32_t, W_lanes> last;
-      last.fill(static_cast<std::uint32_t>(a.i));
-      std::copy(row + k, row + n, last.begin());
-      b.j = L::load(last.data());
-      b.active = L::first(n - k);
-    }
-    b.jD = L::times(b.j, D);
-    b.r = al.x - gather(p.position, b);
-    b.r2 = dot(b.r, b.r);
-    b.active = b.active && (b.r2 < r2max);
-    if (!xsimd::any(b.active)) continue;
+    if (!load_lanes(p, row, n, k, al, r2max, b, last.data())) continue;
     pairs += static_cast<std::uint64_t>(L::count(b.active));
     b.fluid = L::gather(fluid_flag, b.j) > 0.5;
     b.wall = a.fluid ? !b.fluid : b.fluid;
@@ -276,6 +296,69 @@ std::uint64_t lane_neighbours(const E& env, const VerletList<D>& list, const Ker
     sl.mu_max = lane_max(sl.mu_max, when(b.kernel, lane_abs(b.mu_ij)));
     std::apply([&](const auto&... t) { (before_pair(t, sl), ...); }, set.terms);
     std::apply([&](const auto&... t) { (t.pair(env, al, b, sl), ...); }, set.terms);
+  }
+  add_lanes(sl, s);
+  return pairs;
+}
+
+// Each pair of particle i's half row once, a register's width at a time: i's shares summed over
+// the lanes into s, each lane's j share added to its fields (lane by lane, in lane order; a row lists
+// each j once).
+template <class L, class Filter, class... Terms, class Shape, int D, class E>
+std::uint64_t lane_pairs_once(const E& env, const VerletList<D>& list, const Kernel<Shape, D>& W, double h,
+                              const pair_terms::TermSet<Filter, Terms...>& set, const double* fluid_flag,
+                              const pair_terms::Self<D>& a, pair_terms::Sums<D>& s, const PairSums<D>& out) {
+  static_assert(std::is_same_v<Filter, pair_terms::EveryPair>, "the vector loop filters no pairs");
+  constexpr int W_lanes = L::width;
+  const ParticleSet<D>& p = env.p;
+  const double eta2_monaghan = 0.01 * h * h;  // Eq. 3-10
+  const double r2max = W.radius() * W.radius();
+  const pair_terms::Self<D, L> al = lanes_of<L>(a);
+  pair_terms::Sums<D, L> sl;
+  const std::uint32_t* row = list.begin(a.i);
+  const int n = static_cast<int>(list.end(a.i) - row);
+  alignas(64) std::array<std::uint32_t, W_lanes> j;
+  alignas(64) std::array<std::array<double, W_lanes>, D> acc;
+  alignas(64) std::array<std::array<double, W_lanes>, D> grad_c;
+  alignas(64) std::array<double, W_lanes> drho, divergence, conc;
+  // Lane l's share as PairSums::add reads it.
+  struct LaneShare {
+    const std::array<std::array<double, L::width>, D>&acc_, &grad_c_;
+    const std::array<double, L::width>&drho_, &divergence_, &conc_;
+    std::size_t l;
+    double acc(int c) const { return acc_[static_cast<std::size_t>(c)][l]; }
+    double drho() const { return drho_[l]; }
+    double grad_c(int c) const { return grad_c_[static_cast<std::size_t>(c)][l]; }
+    double divergence() const { return divergence_[l]; }
+    double conc() const { return conc_[l]; }
+  };
+  const std::uint32_t slab_i = out.slab[a.i];
+  std::uint64_t pairs = 0;
+  for (int k = 0; k < n; k += W_lanes) {
+    pair_terms::Pair<D, L> b;
+    if (!load_lanes(p, row, n, k, al, r2max, b, j.data())) continue;
+    b.fluid = L::gather(fluid_flag, b.j) > 0.5;
+    b.wall = a.fluid ? !b.fluid : b.fluid;
+    b.kernel = b.active;
+    complete_pair(env, al, W, h, eta2_monaghan, b);
+    sl.mu_max = lane_max(sl.mu_max, when(b.kernel, lane_abs(b.mu_ij)));
+    pair_terms::Sums<D, L> r;
+    std::apply([&](const auto&... t) { (t.pair_once(env, al, b, sl, r), ...); }, set.terms);
+    L::store(b.j, j.data());
+    for (int c = 0; c < D; ++c) r.acc.c[c].store_aligned(acc[static_cast<std::size_t>(c)].data());
+    r.drho.store_aligned(drho.data());
+    if (out.grad_c)
+      for (int c = 0; c < D; ++c) r.grad_c.c[c].store_aligned(grad_c[static_cast<std::size_t>(c)].data());
+    if (out.divergence) r.divergence.store_aligned(divergence.data());
+    if (out.conc) r.conc.store_aligned(conc.data());
+    for (unsigned live = L::bits(b.active); live != 0; live &= live - 1) {
+      const auto l = static_cast<std::size_t>(__builtin_ctz(live));
+      const std::size_t jl = j[l];
+      ++pairs;
+      if (jl >= out.n_real) continue;  // an image's share is its source's own pair
+      ++pairs;
+      out.add(jl, out.slab[jl] != slab_i, LaneShare{acc, grad_c, drho, divergence, conc, l});
+    }
   }
   add_lanes(sl, s);
   return pairs;

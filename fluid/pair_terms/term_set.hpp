@@ -112,6 +112,29 @@ bool plain_terms_suffice(const Model<D>& m) {
   return m.wall_model == WallModel::dynamic && plain_viscosity && m.xsph_epsilon == 0.0 && !m.solute && !m.compartments;
 }
 
+// The term sets whose every term has a pair_once (fluid/pairs_once_loop.hpp).
+template <class Set>
+inline constexpr bool kPairsOnce = false;
+template <int D>
+inline constexpr bool kPairsOnce<TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>,
+                                         ArtificialViscosity<D>, LaminarViscosity<D, false>, ShiftingDiagnostics<D>>> =
+    true;
+static_assert(kPairsOnce<PlainTerms<3>>);
+
+// Whether a model's pairs can be evaluated once: the plain set without the coupling ledger, the
+// pressure of Eq. 2-47 (not incompressible SPH's difference form) and the viscosity explicit (the
+// implicit solve and the pressure projection read full lists).
+template <int D>
+bool pairs_once_applies(const Model<D>& m) {
+  return plain_terms_suffice(m) && !m.track_boundary_force && m.integrator != IntegratorKind::isph &&
+         !m.implicit_viscosity;
+}
+// Whether this model's pairs are evaluated once (Model::pairs).
+template <int D>
+bool pairs_once(const Model<D>& m) {
+  return m.pairs != PairEvaluation::both && pairs_once_applies(m);
+}
+
 // Switches on the optional particle fields the model's terms use (the solver calls it once).
 template <int D>
 void activate_fields(const Model<D>& m, ParticleSet<D>& p) {

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Test scenes: a water-like model at dp = 0.1 m (h = 1.3 dp, c0 = 10 m/s, Tait); n^D fluid particles on a lattice of spacing dp jittered by 0.1 dp, density within
-// 0.2 % of rho0, random velocities of scale v_scale and per-particle viscosities from mu(rng); and
-// the total momentum of a particle set.
+// Test scenes: a water-like model at dp = 0.1 m (h = 1.3 dp, c0 = 10 m/s, Tait); n^D fluid particles on a lattice of
+// spacing dp jittered by 0.1 dp, density within 0.2 % of rho0, random velocities of scale v_scale and per-particle
+// viscosities from mu(rng); and the total momentum of a particle set.
 #pragma once
 #include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "fluid/solver.hpp"
 
@@ -42,6 +43,21 @@ void add_jittered_lattice(hemosph::fluid::Solver<D>& s, int n, double v_scale, s
       k[a] = 0;
     }
   }
+}
+
+// Positions, velocities and densities of the particles of the run in id order (the solver re-sorts
+// them at each list build): the state two runs are compared by.
+template <int D>
+std::vector<double> state_by_id(const hemosph::fluid::ParticleSet<D>& p) {
+  std::vector<std::size_t> by_id(p.n_real);
+  for (std::size_t i = 0; i < p.n_real; ++i) by_id[p.id[i]] = i;
+  std::vector<double> state;
+  for (std::size_t i : by_id) {
+    for (int a = 0; a < D; ++a) state.push_back(p.position[i][a]);
+    for (int a = 0; a < D; ++a) state.push_back(p.velocity[i][a]);
+    state.push_back(p.density[i]);
+  }
+  return state;
 }
 
 template <int D>

@@ -140,16 +140,7 @@ TEST(Determinism, SameResultForOneAndTwoThreads) {
     for (int step = 0; step < 50; ++step) s->advance(1e9);
     EXPECT_GE(s->neighbour_rebuilds(), 2u);  // lists rebuilt and reused in between (verlet_list.hpp)
     EXPECT_GT(s->neighbour_reuses(), s->neighbour_rebuilds());
-    std::vector<double> state;
-    const auto& p = s->particles();
-    std::vector<std::size_t> by_id(p.n_real);
-    for (std::size_t i = 0; i < p.n_real; ++i) by_id[p.id[i]] = i;
-    for (std::size_t i : by_id) {
-      for (int a = 0; a < 3; ++a) state.push_back(p.position[i][a]);
-      for (int a = 0; a < 3; ++a) state.push_back(p.velocity[i][a]);
-      state.push_back(p.density[i]);
-    }
-    return state;
+    return state_by_id(s->particles());
   };
   const int before = omp_get_max_threads();
   const auto one = run(1), two = run(2), two_again = run(2);

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The vector pair loop (fluid/vector_pair_loop.hpp: AVX2 and AVX-512 lanes) against the scalar
-// reference loop, on one state of each method combination of the plain term set the shipped cases
-// run: both kernels the cases use and the other four, 2D and 3D, artificial and Morris viscosity,
-// the three density diffusions, continuity and summation density, still and moving dynamic walls (Couette),
-// obstacles, gravity, a vessel's void diagnostics, red cells' markers with the coupling ledger, and
-// the shifting sums of incompressible SPH. Each
-// loop evaluates the rates of the same state (after a few steps of the scalar loop, so that
-// velocities, densities and pressures vary); the pairs counted must be equal and the accelerations,
-// density rates, kernel sums and their gradients agree to round-off.
+// The fast pair loops against the scalar reference loop (methods.pair_loop: scalar, pairs: both):
+// the vector loop (fluid/vector_pair_loop.hpp: AVX2 and AVX-512 lanes) and the loop that evaluates
+// each pair once (fluid/pairs_once_loop.hpp, scalar and vector), where each applies, on one state of each method
+// combination of the plain term set the shipped cases run: both kernels the cases use and the other four, 2D and 3D,
+// artificial and Morris viscosity, the three density diffusions, continuity and summation density, still and moving
+// dynamic walls (Couette), obstacles, gravity, a vessel's void diagnostics, red cells' markers with the coupling
+// ledger, and the shifting sums of incompressible SPH. Each loop evaluates the rates of the same state (after a few
+// steps of the scalar loop, so that velocities, densities and pressures vary); the pairs counted must be equal and the
+// accelerations, density rates, kernel sums and their gradients agree to round-off. Where pairs once does not apply
+// (the coupling ledger, incompressible SPH) its lists must not be half lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,32 +21,39 @@
 #include "fluid/vector_pair_loop.hpp"
 
 using namespace hemosph;
+using fluid::PairEvaluation;
 using fluid::PairLoop;
 
 namespace {
 
 struct Rates {
   std::vector<double> acc, drho;
-  std::vector<double> conc, grad_c;  // the void and shifting sums, where the case has them
-  std::vector<double> acc_boundary;  // the coupling ledger's share of the walls (cells' markers)
+  std::vector<double> conc, grad_c, divergence;  // the void and shifting sums, where the case has them
+  std::vector<double> acc_boundary;              // the coupling ledger's share of the walls (cells' markers)
   std::uint64_t pairs = 0;
   double max_mu = 0.0;
 };
 
+// The rates of the present state, particle by particle in id order (a change of the pair
+// evaluation rebuilds the lists, which re-sorts the particles).
 template <int D>
-Rates rates_with(fluid::Solver<D>& s, PairLoop loop) {
+Rates rates_with(fluid::Solver<D>& s, PairLoop loop, PairEvaluation pairs = PairEvaluation::both) {
   s.set_pair_loop(loop);
+  if (pairs != s.model().pairs) s.set_pairs(pairs);
   Rates r;
   const auto& st = s.current_rates();
   r.pairs = st.pairs;
   r.max_mu = st.max_mu;
   const auto& p = s.particles();
-  for (std::size_t i = 0; i < p.n_real; ++i) {
+  std::vector<std::size_t> by_id(p.n_real);
+  for (std::size_t i = 0; i < p.n_real; ++i) by_id[p.id[i]] = i;
+  for (const std::size_t i : by_id) {
     for (int a = 0; a < D; ++a) r.acc.push_back(p.acceleration[i][a]);
     r.drho.push_back(p.density_rate[i]);
     if (p.concentration.active()) r.conc.push_back(p.concentration[i]);
     if (p.concentration_gradient.active())
       for (int a = 0; a < D; ++a) r.grad_c.push_back(p.concentration_gradient[i][a]);
+    if (p.position_divergence.active()) r.divergence.push_back(p.position_divergence[i]);
     if (p.boundary_acceleration.active())
       for (int a = 0; a < D; ++a) r.acc_boundary.push_back(p.boundary_acceleration[i][a]);
   }
@@ -88,15 +96,17 @@ double largest_difference(const std::vector<double>& x, const std::vector<double
 }
 
 // The loops sum each particle's 20-150 pair terms in different orders (the vector loop per lane,
-// then the lanes pairwise) with the same operations otherwise (no fused multiply-adds, the same
-// kernel and term code): at most about 150 x 1.1e-16 = 1.7e-14 of a term's size; 1e-13 leaves room
-// for terms larger than the scale (measured: at most 1e-15). A wrong lane, mask or gather gives
-// differences of order 1.
+// then the lanes pairwise; pairs once: i's half row, then the shares of the rows that list i) with
+// the same operations otherwise (no fused multiply-adds, the same kernel and term code; pairs once
+// multiplies a term's mass last): at most about 150 x 1.1e-16 = 1.7e-14 of a term's size; 1e-13
+// leaves room for terms larger than the scale (measured: at most 1e-15). A wrong lane, mask,
+// gather or share (a pair counted twice or not at all, a sign) gives differences of order 1.
 constexpr double kRoundOff = 1e-13;
 
 template <int D>
 void expect_loops_agree(const std::string& file, std::vector<std::string> sets, int steps) {
   sets.push_back("methods.pair_loop=scalar");
+  sets.push_back("methods.pairs=both");
   const app::CaseReader reader(std::string(HEMOSPH_SOURCE_DIR) + "/" + file, sets);
   auto scene = app::build_scene<D>(reader);
   fluid::Solver<D>& s = *scene->solver;
@@ -107,12 +117,28 @@ void expect_loops_agree(const std::string& file, std::vector<std::string> sets, 
   const Rates scalar = rates_with(s, PairLoop::scalar);
   const TermScale scale = term_scale(s, scalar);
   const auto best = fluid::best_vector_isa();
-  if (!best) GTEST_SKIP() << "this CPU runs no vector loop (no AVX2)";
-  std::vector<PairLoop> loops{PairLoop::avx2};
-  if (*best == fluid::VectorIsa::avx512) loops.push_back(PairLoop::avx512);
-  for (PairLoop loop : loops) {
-    const Rates vector = rates_with(s, loop);
-    const std::string what = file + " " + (loop == PairLoop::avx2 ? "avx2" : "avx512");
+  struct Loop {
+    PairLoop loop;
+    PairEvaluation pairs;
+    std::string name;
+  };
+  std::vector<Loop> loops;
+  if (best) loops.push_back({PairLoop::avx2, PairEvaluation::both, "avx2"});
+  if (best == fluid::VectorIsa::avx512) loops.push_back({PairLoop::avx512, PairEvaluation::both, "avx512"});
+  const bool once = fluid::pair_terms::pairs_once_applies(s.model());
+  if (once) {
+    loops.push_back({PairLoop::scalar, PairEvaluation::once, "scalar, pairs once"});
+    if (best) loops.push_back({PairLoop::avx2, PairEvaluation::once, "avx2, pairs once"});
+    if (best == fluid::VectorIsa::avx512)
+      loops.push_back({PairLoop::avx512, PairEvaluation::once, "avx512, pairs once"});
+  } else {
+    (void)rates_with(s, PairLoop::scalar, PairEvaluation::automatic);
+    EXPECT_FALSE(s.pairs_once()) << file << ": half lists where pairs once does not apply";
+  }
+  for (const Loop& l : loops) {
+    const Rates vector = rates_with(s, l.loop, l.pairs);
+    EXPECT_EQ(s.pairs_once(), l.pairs == PairEvaluation::once);
+    const std::string what = file + " " + l.name;
     EXPECT_EQ(vector.pairs, scalar.pairs) << what;
     const double acc = largest_difference(vector.acc, scalar.acc) / scale.acc;
     const double drho = largest_difference(vector.drho, scalar.drho) / scale.drho;
@@ -124,11 +150,14 @@ void expect_loops_agree(const std::string& file, std::vector<std::string> sets, 
     // Kernel sums: a term is V_j W_ij, below 1; their gradients: V_j |grad W| < 1 / h.
     EXPECT_LE(largest_difference(vector.conc, scalar.conc), kRoundOff) << what << ": kernel sum";
     EXPECT_LE(largest_difference(vector.grad_c, scalar.grad_c) * s.model().h, kRoundOff) << what << ": its gradient";
+    // The divergence of position: terms V_j r . grad W, below D.
+    EXPECT_LE(largest_difference(vector.divergence, scalar.divergence), kRoundOff) << what << ": divergence";
     if (!scalar.conc.empty())
       std::printf("  %s: kernel sum %.2e\n", what.c_str(), largest_difference(vector.conc, scalar.conc));
     ::testing::Test::RecordProperty(what, std::to_string(std::max(acc, drho)));
     std::printf("  %s: acceleration %.2e, density rate %.2e of a term\n", what.c_str(), acc, drho);
   }
+  if (loops.empty()) GTEST_SKIP() << "this CPU runs no vector loop (no AVX2) and pairs once does not apply";
 }
 
 const std::string kDamBreak = "cases/examples/dam_break_3d.yaml";
@@ -138,6 +167,7 @@ const std::string kPoiseuille = "cases/validation/poiseuille_2d.yaml";
 
 TEST(VectorPairLoop, DamBreak3dArtificialViscosityFourtakasWendland) {
   expect_loops_agree<3>(kDamBreak, {"particles.spacing=50 mm"}, 20);
+  expect_loops_agree<3>(kDamBreak, {"particles.spacing=50 mm", "methods.shifting=lind_2012"}, 10);
 }
 
 TEST(VectorPairLoop, DamBreak3dMolteniColagrossiAndEveryOtherKernel) {
@@ -152,6 +182,7 @@ TEST(VectorPairLoop, DamBreak3dMolteniColagrossiAndEveryOtherKernel) {
 TEST(VectorPairLoop, Poiseuille2dMorrisWallsQuintic) {
   expect_loops_agree<2>(kPoiseuille, {"particles.spacing=50 um"}, 20);
   expect_loops_agree<2>(kPoiseuille, {"particles.spacing=50 um", "methods.density=summation"}, 20);
+  expect_loops_agree<2>(kPoiseuille, {"particles.spacing=50 um", "methods.integrator=verlet"}, 20);
 }
 
 TEST(VectorPairLoop, MovingWallCylinderArrayAndTube) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/case/case_error.hpp"
 #include "app/case/reader.hpp"
@@ -17,11 +18,15 @@
 namespace hemosph::fuzz {
 
 // Loads the text as a case and builds its scene. Returns false, with the message, if anything but
-// a CaseError escapes. Particle counts are capped so that a mutated spacing cannot exhaust memory.
+// a CaseError escapes. Particle and cell counts are capped so that a mutated spacing cannot exhaust
+// memory and a mutated haematocrit or vessel cannot start an hours-long packing.
 inline bool load_case_text(const std::string& text, const std::string& name, std::string& unexpected,
                            bool* built = nullptr) {
   try {
-    const app::CaseReader r = app::CaseReader::from_string(text, name, {"particles.max_count=200000"});
+    // The cell cap only where the case has cells (a --set would create the section).
+    std::vector<std::string> caps{"particles.max_count=200000"};
+    if (app::CaseReader::from_string(text, name, caps).has("cells")) caps.push_back("cells.max_count=100");
+    const app::CaseReader r = app::CaseReader::from_string(text, name, caps);
     app::with_dimension(r.dimension(), [&]<int D>() { (void)app::build_scene<D>(r); });
     if (built) *built = true;
   } catch (const app::CaseError&) {
