@@ -208,7 +208,7 @@ void Solver<D>::rebuild_neighbours() {
                           t_, step_);
   }
   std::copy_n(p_.position.data().begin(), p_.n_real, p_.listed_position.data().begin());
-  list_.build(p_, cells_, reach, pair_terms::pairs_once(m_));
+  list_.build(p_, cells_, reach, pair_terms::pairs_once_slabs(m_));
   listed_ = true;
 }
 
@@ -233,7 +233,7 @@ bool Solver<D>::restore_neighbours() {
       sorted = !cells_.build(p_.position.data().data(), p_.n_total).has_value();
     }
   }
-  if (sorted) list_.build(p_, cells_, reach, pair_terms::pairs_once(m_));
+  if (sorted) list_.build(p_, cells_, reach, pair_terms::pairs_once_slabs(m_));
   std::swap(p_.position.data(), p_.listed_position.data());
   if (!sorted) {
     p_.resize_images(0);

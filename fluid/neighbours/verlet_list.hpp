@@ -32,11 +32,15 @@ class VerletList {
  public:
   // Lists, for each particle i of the run, every j != i within `radius` of the cell list's
   // positions, leaving out pairs of two boundary particles (no pair term acts between them).
-  // once: half lists over slabs of the present positions.
-  void build(const ParticleSet<D>& p, const CellList<D>& cells, double radius, bool once = false) {
-    once_ = once;
-    if (once) {
+  // min_slabs > 0: half lists over slabs of the present positions where there are at least that
+  // many slabs (fluid/pair_terms/term_set.hpp, pairs_once_slabs), else full lists.
+  void build(const ParticleSet<D>& p, const CellList<D>& cells, double radius, std::size_t min_slabs = 0) {
+    once_ = false;
+    if (min_slabs > 0) {
       slabs_.assign(p.position.data().data(), p.n_real, radius);
+      once_ = slabs_.count() >= min_slabs;
+    }
+    if (once_) {
       scan<true>(p, cells, radius);
     } else {
       slabs_ = PairSlabs<D>{};

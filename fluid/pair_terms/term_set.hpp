@@ -129,10 +129,18 @@ bool pairs_once_applies(const Model<D>& m) {
   return plain_terms_suffice(m) && !m.track_boundary_force && m.integrator != IntegratorKind::isph &&
          !m.implicit_viscosity;
 }
-// Whether this model's pairs are evaluated once (Model::pairs).
+// How many slabs the half lists ask for (fluid/neighbours/verlet_list.hpp): 0 for full lists;
+// once: 1 (any number); automatic: 3D only, and at least kPairsOnceSlabs slabs (else the lists are
+// full). Measured (same binary, docs/performance.md): 3D scenes of 11-64 slabs gain 1.10-1.24x on two
+// threads; the 3D Poiseuille case, whose periodic depth makes too few slabs to share between the
+// threads, ran 1.63x slower, and every 2D case tried 1.05-1.3x slower (half rows of 10-14 pairs
+// leave 8-lane chunks half empty, and the per-particle passes weigh more).
+inline constexpr std::size_t kPairsOnceSlabs = 8;
 template <int D>
-bool pairs_once(const Model<D>& m) {
-  return m.pairs != PairEvaluation::both && pairs_once_applies(m);
+std::size_t pairs_once_slabs(const Model<D>& m) {
+  if (m.pairs == PairEvaluation::both || !pairs_once_applies(m)) return 0;
+  if (m.pairs == PairEvaluation::once) return 1;
+  return D == 3 ? kPairsOnceSlabs : 0;
 }
 
 // Switches on the optional particle fields the model's terms use (the solver calls it once).

@@ -172,7 +172,7 @@ TEST(PairsOnce, SameStateBitForBitOnOneAndTwoThreads) {
   ASSERT_GT(14.0 * 14.0 * 14.0 * 50.0, kParallelPairs);
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    auto s = box(14, 9, true, PairEvaluation::automatic);
+    auto s = box(14, 9, true, PairEvaluation::once);  // 4 slabs: automatic would keep full lists
     for (int step = 0; step < 50; ++step) s->advance(1e9);
     EXPECT_TRUE(s->pairs_once());
     EXPECT_GE(s->neighbour_rebuilds(), 2u);
