@@ -141,6 +141,15 @@ TEST(Restart, ImplicitViscosityContinuesBitForBit) {
                              4e-3);
 }
 
+TEST(Restart, PairsOnceContinuesBitForBit) {
+  // Each pair once: the restored lists rebuild the same slabs from the listed positions, so every
+  // particle receives its shares in the same order.
+  expect_restart_is_exact<2>(kCases + "examples/lid_driven_cavity_2d.yaml",
+                             {"particles.spacing=40 um", "methods.pairs=once", "methods.wall_model=dynamic",
+                              "output.interval=1 ms", "output.probe_interval=0.25 ms"},
+                             4e-3);
+}
+
 TEST(Restart, IncompressibleContinuesBitForBit) {
   // isph: the pressure is state (the incremental projection continues from it) and the checkpoint
   // keeps it. The cavity at Re = 1 (lid 1 mm/s): isph is for creeping flow (docs/isph.md).
