@@ -116,10 +116,8 @@ bool plain_terms_suffice(const Model<D>& m) {
 template <class Set>
 inline constexpr bool kPairsOnce = false;
 template <int D>
-inline constexpr bool kPairsOnce<TermSet<EveryPair, Continuity<D>, DensityDiffusionTerm<D>, PressureGradient<D>,
-                                         ArtificialViscosity<D>, LaminarViscosity<D, false>, ShiftingDiagnostics<D>>> =
-    true;
-static_assert(kPairsOnce<PlainTerms<3>>);
+inline constexpr bool kPairsOnce<PlainTerms<D>> = true;
+static_assert(kPairsOnce<PlainTerms<3>> && !kPairsOnce<LedgerTerms<3>>);
 
 // Whether a model's pairs can be evaluated once: the plain set without the coupling ledger, the
 // pressure of Eq. 2-47 (not incompressible SPH's difference form) and the viscosity explicit (the
