@@ -9,8 +9,8 @@
 // particle gets its sums in one order on any thread count or schedule (the determinism and restart
 // tests hold bit for bit), and the slabs need no colours and one barrier. That order differs from
 // the gathering loop's (fluid/pair_loop.hpp): the two agree to round-off, not bit for bit.
-// Measured against two colours of slabs written in place (four barriers, half the slabs per
-// phase): dam break 54k, 2 threads, 2.32e6 vs 2.02e6 particle-steps/s (docs/performance.md).
+// Measured against two colours of slabs written in place (the even slabs side by side, then the
+// odd ones; four barriers): dam break 54k, 2 threads, 2.45e6 vs 2.31-2.34e6 particle-steps/s.
 //
 // Run for the plain term set only (no coupling ledger, Eq. 2-47's pressure, explicit viscosity:
 // fluid/pair_terms/term_set.hpp, pairs_once_applies), whose terms all have a pair_once. As in

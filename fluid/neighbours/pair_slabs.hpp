@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: MIT
 // Slabs for evaluating each pair once with sums that do not depend on the thread count
-// (fluid/pairs_once_loop.hpp). The particles of the run are cut into slabs across the axis of their
-// largest extent, each at least the lists' radius thick, so that two particles within that radius
-// lie in the same slab or in neighbouring ones. A pair is listed once, in the row of the particle in
-// the lower slab (or of the lower index within a slab), so a slab's rows add reactions only to
-// particles of its own slab and of the next one: the even slabs can run side by side, then the odd
-// ones (two colours, a barrier between), each slab by one thread in index order. Every particle then
-// receives its contributions in one order, fixed by the slabs, whatever the thread count or
-// schedule. The slabs depend on the listed positions only (a restart rebuilds the same ones).
+// (fluid/pairs_once_loop.hpp). The particles of the run are cut into slabs across the cell list's
+// slowest axis (z in 3D, y in 2D: the particles are sorted by cell with that axis outermost, so a
+// slab's particles are contiguous in memory and two threads' slabs share no cache lines; slabs
+// across the longest axis interleaved with their neighbours' and measured 13 % slower), each at
+// least the lists' radius thick, so that two particles within that radius lie in the same slab or
+// in neighbouring ones. A pair is listed once, in the row of the particle in the lower slab (or of
+// the lower index within a slab), so a slab's rows add shares only to particles of its own slab and
+// of the next one. Each slab runs on one thread in index order; the slabs depend on the listed
+// positions only (a restart rebuilds the same ones).
 //
 // The partition: positions binned at a quarter of the radius along the axis, bins gathered into
 // slabs of at least four bins (the radius) and about n / kSlabs particles, a short last slab merged
-// into the one before it. kSlabs does not depend on the thread count (that would change the sums):
-// 64 slabs leave 32 per colour to share out dynamically, enough to balance a few threads where
-// the particles crowd into part of the domain (a settled dam break).
+// into the one before it. kSlabs does not depend on the thread count (that would change the sums);
+// 64 leaves enough slabs to share out dynamically where the domain is deep enough.
 #pragma once
 #include <algorithm>
 #include <cmath>
