@@ -96,11 +96,14 @@ class CheckReport {
     }
     const auto use = solver.memory();
     const double bytes = static_cast<double>(use.without_lists() + use.lists);
+    const std::string lists = solver.pairs_once() ? fmt::format("half lists: each pair once over {} slabs",
+                                                                solver.neighbour_list().slabs().count())
+                                                  : std::string("full lists: each particle gathers its pairs");
     o_ << fmt::format(
-        "memory: about {} ({:.0f} bytes per particle: fields {:.0f}, neighbour lists {:.0f}, cells, images and "
+        "memory: about {} ({:.0f} bytes per particle: fields {:.0f}, neighbour lists {:.0f} ({}), cells, images and "
         "workspace {:.0f})\n",
         human_bytes(bytes), bytes / static_cast<double>(n), static_cast<double>(use.fields) / static_cast<double>(n),
-        static_cast<double>(use.lists) / static_cast<double>(n),
+        static_cast<double>(use.lists) / static_cast<double>(n), lists,
         static_cast<double>(use.without_lists() - use.fields) / static_cast<double>(n));
     o_ << fmt::format("kernel {}: h = {:.4g} m (h/dp = {:.3g}), support {:.4g} m, {:.1f} neighbours per particle\n",
                       fluid::kernel_name(m_.kernel), m_.h, m_.h / m_.dp, m_.support_radius(), neighbours);
