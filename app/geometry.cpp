@@ -319,6 +319,17 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
   for (int a = 0; a < D; ++a) estimate *= (domain.hi[a] - domain.lo[a]) / dp + 2.0 * layers;
   require_affordable(r, estimate);
 
+  if (r.has("open_boundaries")) {
+    const std::string axis = r.choice("open_boundaries.axis");
+    g.open_axis = axis[0] - 'x';
+    if (g.open_axis >= D) r.fail("open_boundaries.axis", fmt::format("'{}' does not exist in {}D", axis, D));
+    if (domain.periodic[static_cast<std::size_t>(g.open_axis)])
+      r.fail("open_boundaries.axis",
+             fmt::format("'{}' is periodic in domain.periodic: an open axis has an inlet and an outlet instead", axis));
+    // Each buffer zone a whole number of spacings, at least the kernel support (the fluid at a plane
+    // then has its full support).
+    g.open_buffer = std::ceil(support / dp - 1e-9) * dp;
+  }
   std::vector<bodies::BoxFace> faces;
   std::set<std::string> sides;
   for (std::size_t w = 0; w < r.list_size("walls"); ++w) {
@@ -332,6 +343,10 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     if (domain.periodic[static_cast<std::size_t>(face.axis)])
       r.fail(base + ".side", fmt::format("'{}' is on the periodic axis {}: a wall there contradicts domain.periodic",
                                          side, axis_name(face.axis)));
+    if (face.axis == g.open_axis)
+      r.fail(base + ".side", fmt::format("'{}' is on the open axis {}: its sides are the inlet and the outlet of "
+                                         "open_boundaries",
+                                         side, axis_name(face.axis)));
     wall.velocity = to_vec<D>(r.vector(base + ".velocity"));
     if (wall.velocity[face.axis] != 0.0)
       r.fail(base + ".velocity", "has a component normal to the wall; a wall can only slide along itself");
@@ -342,7 +357,7 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     g.walls.push_back(std::move(wall));
   }
   for (int a = 0; a < D; ++a)
-    if (!domain.periodic[static_cast<std::size_t>(a)])
+    if (!domain.periodic[static_cast<std::size_t>(a)] && a != g.open_axis)
       for (const char* end : {"_min", "_max"})
         if (!sides.count(std::string(axis_name(a)) + end) && g.open_side.empty())
           g.open_side = std::string(axis_name(a)) + end;
@@ -350,6 +365,7 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
     const bool both =
         sides.count(std::string(axis_name(a)) + "_min") && sides.count(std::string(axis_name(a)) + "_max");
     if (both) g.gap = std::min(g.gap, domain.hi[a] - domain.lo[a]);
+    g.walled_both[static_cast<std::size_t>(a)] = both;
     const bool upper_wall = sides.count(std::string(axis_name(a)) + "_max") > 0;
     if (!domain.periodic[static_cast<std::size_t>(a)] && !upper_wall) continue;
     require_whole(r, "particles.spacing",
@@ -361,7 +377,12 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
                          axis_name(a), domain.hi[a] - domain.lo[a], support));
   }
   if (std::isfinite(g.gap)) g.conduit = Conduit::channel;
-  bodies::fill_box_walls<D>(g.walls, faces, domain.lo, domain.hi, domain.periodic, dp, layers);
+  {
+    // The walls across an open axis reach over its buffer zones.
+    fluid::Vec<D> wall_lo = domain.lo, wall_hi = domain.hi;
+    if (g.open_axis >= 0) wall_lo[g.open_axis] -= g.open_buffer, wall_hi[g.open_axis] += g.open_buffer;
+    bodies::fill_box_walls<D>(g.walls, faces, wall_lo, wall_hi, domain.periodic, dp, layers);
+  }
 
   g.region_lo = r.has("fluid.region.min") ? to_vec<D>(r.vector("fluid.region.min")) : domain.lo;
   g.region_hi = r.has("fluid.region.max") ? to_vec<D>(r.vector("fluid.region.max")) : domain.hi;
@@ -378,6 +399,8 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
 
 template <int D>
 Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int layers) {
+  if (r.has("open_boundaries"))
+    r.fail("open_boundaries", "takes a `domain` box so far: a vessel is a periodic segment (give domain and walls)");
   for (const char* other : {"domain", "walls", "fluid.region", "obstacles"})
     if (r.has(other))
       r.fail(other, "contradicts `vessel`: the vessel defines the domain, its wall and where the fluid is");

@@ -4,6 +4,7 @@
 // the scene gets the domain, the walls with their particles, where fluid goes on the lattice, and
 // the flow scales the geometry implies.
 #pragma once
+#include <array>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -32,6 +33,10 @@ struct Geometry {
   std::string open_side;  // a side of the domain neither periodic nor walled ("y_max"), where the fluid may have a free
                           // surface; empty if none
   Conduit conduit = Conduit::none;
+  // open_boundaries: the open axis (-1: none) and the thickness of its buffer zones (m).
+  int open_axis = -1;
+  double open_buffer = 0.0;
+  std::array<bool, 3> walled_both{};  // a box's axes with walls on both sides
   std::optional<bodies::VesselProfile> vessel;
   double solid_volume = 0.0;        // of the obstacles and matrix grains (area in 2D)
   std::vector<int> obstacle_walls;  // walls that are obstacles or the porous matrix

@@ -367,6 +367,19 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   j["wall_seconds"] = out.wall_seconds;
   j["threads"] = omp_get_max_threads();
   j["particles"] = solver_.particles().n_real;
+  if (solver_.model().open_boundary) {  // what crossed the inlet and the outlet
+    const auto& L = solver_.open_boundary_ledger();
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < solver_.particles().n_real; ++i) fluid += solver_.particles().is_fluid(i) ? 1 : 0;
+    j["open_boundaries"] = {{"fluid_particles_now", fluid},
+                            {"entered", L.entered},
+                            {"left", L.left},
+                            {"created", L.created},
+                            {"removed", L.removed},
+                            {"mass_in_kg", L.mass_in},
+                            {"mass_out_kg", L.mass_out},
+                            {"list_rebuilds_for_transfers", L.transfers}};
+  }
   j["particle_steps_per_second"] = out.particle_steps_per_second;
   j["pair_interactions_per_second"] =
       static_cast<double>(solver_.pair_interactions()) / std::max(out.wall_seconds, 1e-9);

@@ -61,9 +61,10 @@ struct ValidationSpec {
   std::optional<double> force_tolerance;
   std::optional<double> phase_tolerance;  // degrees
   std::optional<double> noise_tolerance;
-  std::string regime;                     // rbc_shear: the expected regime, empty = report only
-  std::optional<double> permeability;     // brinkman_channel with a resolved matrix: its measured K
-  std::optional<double> darcy_tolerance;  // ... and the tolerance of its core-against-Darcy row
+  std::optional<double> pressure_tolerance;  // open_channel_poiseuille: the pressure gradient and outlet pressure rows
+  std::string regime;                        // rbc_shear: the expected regime, empty = report only
+  std::optional<double> permeability;        // brinkman_channel with a resolved matrix: its measured K
+  std::optional<double> darcy_tolerance;     // ... and the tolerance of its core-against-Darcy row
   std::shared_ptr<const CaseReader> reader;  // the case as read, for a validation's reference run
 };
 

@@ -197,6 +197,18 @@ class FieldRegistry {
       for (auto* f : imaged) f->copy_elements(dst.data(), src.data(), n * t / T, n * (t + 1) / T);
     }
   }
+  // Every active field of row src copied into row dst (a particle duplicated: open boundaries).
+  void copy_row(std::size_t dst, std::size_t src) {
+    for (auto* f : fields_) f->copy_element(dst, src);
+  }
+  // Only the rows `kept` stay, in that order (ascending: each row moves down or stays), every field
+  // with them; the rest are dropped (particles removed: open boundaries).
+  void keep_rows(const std::vector<std::uint32_t>& kept) {
+    for (auto* f : fields_)
+      if (f->active())
+        for (std::size_t k = 0; k < kept.size(); ++k) f->copy_element(k, kept[k]);
+    resize(kept.size());
+  }
   FieldBase* find(const std::string& name) const {
     for (auto* f : fields_)
       if (f->name() == name) return f;

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fluid/boundary/open_boundary.hpp"
 #include "fluid/eos/eos.hpp"
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/vec.hpp"
@@ -220,6 +221,9 @@ struct Model {
 
   Vec<D> gravity = Vec<D>::Zero();  // conservative part, balanced by hydrostatic pressure
   Forcing<D> body_force;            // driving part (pressure-gradient substitute, pulsatile)
+
+  // An open axis with an inlet and an outlet buffer zone (fluid/boundary/buffer_zones_tafuni_2018.hpp).
+  std::optional<OpenBoundary<D>> open_boundary;
 
   IntegratorKind integrator = IntegratorKind::symplectic;
   int verlet_reset_steps = 40;

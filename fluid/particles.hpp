@@ -191,6 +191,22 @@ class ParticleSet {
     return i;
   }
 
+  // Appends a copy of particle src of the run (every field; the caller gives it its id and place);
+  // returns its index. The images are dropped: the next neighbour rebuild makes them again.
+  std::size_t append_copy(std::size_t src) {
+    const std::size_t i = n_real;
+    set_real_count(n_real + 1);
+    registry.copy_row(i, src);
+    return i;
+  }
+  // Keeps only the particles `kept` (ascending indices of the run), dropping the others and the images.
+  void keep(const std::vector<std::uint32_t>& kept) {
+    image_source.clear();
+    image_shift.clear();
+    registry.keep_rows(kept);
+    n_real = n_total = kept.size();
+  }
+
   void set_real_count(std::size_t n) {
     n_real = n;
     n_total = n;

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "fluid/boundary/buffer_zones_tafuni_2018.hpp"
 #include "fluid/integrators/projection.hpp"
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
@@ -27,7 +29,12 @@ std::string describe(const ParticleSet<D>& p, std::size_t i) {
   s << (p.is_fluid(i) ? "fluid" : "boundary") << " particle id " << p.id[i] << " at (";
   for (int a = 0; a < D; ++a) s << (a ? ", " : "") << p.position[i][a];
   s << ") m";
-  if (!p.is_fluid(i)) s << " of body " << p.body[i];
+  if (p.body[i] == kInletBuffer)
+    s << " of the inlet buffer";
+  else if (p.body[i] == kOutletBuffer)
+    s << " of the outlet buffer";
+  else if (!p.is_fluid(i))
+    s << " of body " << p.body[i];
   return s.str();
 }
 
@@ -71,6 +78,17 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
     if (m_.track_boundary_force)
       throw std::invalid_argument("isph does not couple cells or free bodies yet (their ledger lacks the projection)");
     p_.pressure.add_flag(kCheckpoint);  // the incremental projection's state
+  }
+  if (m_.open_boundary) {
+    // The buffers act on the fluid as dynamic boundary particles do; they move with their velocity.
+    if (m_.wall_model != WallModel::dynamic)
+      throw std::invalid_argument("open boundaries take dynamic boundary particles (methods.wall_model: dynamic)");
+    if (m_.integrator != IntegratorKind::symplectic)
+      throw std::invalid_argument("open boundaries take the symplectic integrator so far");
+    if (m_.compartments || m_.track_boundary_force)
+      throw std::invalid_argument("open boundaries do not take cells or free bodies yet");
+    if (d_.periodic[m_.open_boundary->axis]) throw std::invalid_argument("the open axis cannot be periodic");
+    p_.hold_position_rate();
   }
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::monaghan_2005)
     throw std::invalid_argument("implicit viscosity takes the Morris operator, not the central form of monaghan_2005");
@@ -120,6 +138,10 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
       p_.pressure[i] = eos_pressure(m_.eos, p_.density[i]);
       p_.density[i] = m_.rho0;
     }
+  }
+  if (m_.open_boundary && !grid) {  // ids are unique: the next new particle's is past every one
+    ledger_.next_id = 0;
+    for (std::size_t i = 0; i < p_.n_real; ++i) ledger_.next_id = std::max(ledger_.next_id, p_.id[i] + 1);
   }
   fresh_ = false;
   evaluate(t_);
@@ -248,6 +270,10 @@ template <int D>
 void Solver<D>::evaluate(double t) {
   update_neighbours();
   const auto t0 = Clock::now();
+  if (m_.open_boundary) {
+    buffer_zones::extrapolate(p_, cells_, *m_.open_boundary, m_, t);
+    if (p_.n_total > p_.n_real) p_.refresh_all_images();
+  }
   // Verlet's leapfrog steps take the viscous terms at the previous step's velocity (not at the
   // Euler steps, nor at the first step, which is one).
   const bool lagged = m_.integrator == IntegratorKind::verlet && !verlet_euler_step();
@@ -404,6 +430,14 @@ double Solver<D>::advance(double dt_max) {
   t_ += dt;
   ++step_;
   particle_steps_ += p_.n_real;
+  // Open boundaries: particles past the inlet or the outlet plane change sides between steps; the
+  // next evaluation then builds new lists.
+  if (m_.open_boundary && buffer_zones::transfer(p_, *m_.open_boundary, ledger_)) {
+    listed_ = false;
+    // The listed positions no longer describe lists of these particles: a checkpoint written now
+    // must not restore them (restore_neighbours refuses non-finite ones), as this run rebuilds.
+    if (p_.n_real > 0) p_.listed_position[0] = Vec<D>::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
   fresh_ = false;
   return dt;
 }

@@ -103,6 +103,10 @@ class Solver {
   std::uint64_t total_pressure_iterations() const { return total_pressure_iterations_; }
   void restore_pressure_iterations(std::uint64_t n) { total_pressure_iterations_ = n; }
 
+  // Open boundaries: what crossed the inlet and the outlet so far (restored from a checkpoint).
+  const OpenBoundaryLedger& open_boundary_ledger() const { return ledger_; }
+  void restore_open_boundary_ledger(const OpenBoundaryLedger& L) { ledger_ = L; }
+
   // Neighbour lists: how often they were rebuilt, and how often an evaluation reused them.
   std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
   std::uint64_t neighbour_reuses() const { return reuses_; }
@@ -172,6 +176,7 @@ class Solver {
   std::uint64_t total_pressure_iterations_ = 0;
   Grid grid_;
   ImmersedForcing immersed_;
+  OpenBoundaryLedger ledger_;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;
 };

@@ -13,7 +13,7 @@ function(hemosph_test name label)
 endfunction()
 
 hemosph_test(test_fluid fluid
-  fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp
+  fluid/test_kernels.cpp fluid/test_neighbours.cpp fluid/test_eos.cpp fluid/test_conservation.cpp fluid/test_buffer_zones.cpp
   fluid/test_forcing_shifting.cpp fluid/test_field_registry.cpp fluid/test_verlet_list.cpp
   fluid/test_fields_by_need.cpp fluid/test_slab_decomposition.cpp fluid/test_pairs_once.cpp
   fluid/test_vector_pair_loop.cpp)
@@ -67,7 +67,7 @@ hemosph_test(test_validation validation
   validation/test_morris_1997.cpp validation/test_hydrostatic.cpp validation/test_womersley.cpp
   validation/test_stenosis.cpp validation/test_vessels.cpp validation/test_implicit_viscosity.cpp validation/test_isph.cpp
   validation/test_time_compression.cpp validation/test_cylinder_array.cpp validation/test_pries_fits.cpp
-  validation/test_solute_diffusion.cpp validation/test_cell_rotation.cpp)
+  validation/test_solute_diffusion.cpp validation/test_cell_rotation.cpp validation/test_open_boundaries.cpp)
 
 # The full-resolution validation table: ctest -L full, or build/hemosph validate --full. Hours on
 # 2 cores (rbc_shear at 0.5 um alone is 7.2 h by `hemosph check`, rbc_capillary 78 min).

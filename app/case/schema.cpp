@@ -210,6 +210,17 @@ std::vector<KeySpec> build_schema() {
   s.push_back(vector("walls[].velocity", dim::velocity, "m/s", "0", "Velocity of the wall surface sliding along itself (tangential). Along a periodic axis the particles translate with it (an endless plate); otherwise the surface slides in place (a lid)."));
   s.push_back(computed(simple("walls[].name", ValueKind::text, "", "Name in probes and summaries."), "the side"));
 
+  s.push_back(optional(section("open_boundaries", "An open flow axis of a `domain` box (docs/open_boundaries.md): an inlet buffer zone outside its lower side where a velocity profile enters, an outlet buffer zone outside its upper side held at a pressure (Tafuni et al. 2018). Particles are created at the inlet and removed past the outlet; the axis is neither periodic nor walled, and the walls across it extend over the buffers. Dynamic walls and the symplectic integrator.")));
+  s.push_back(choice("open_boundaries.axis", {"x", "y", "z"}, "x", "The flow axis: inlet at its lower side, outlet at its upper side."));
+  s.push_back(optional(section("open_boundaries.inlet", "The inlet: the velocity that enters (required with open_boundaries).")));
+  s.push_back(choice("open_boundaries.inlet.profile", {"parabolic", "uniform"}, "parabolic", "Velocity across the inlet: parabolic (developed laminar flow of the mean speed: 3/2 U (1 - s^2) between the walls of a channel, which needs walls on both sides of exactly one cross axis) or uniform."));
+  s.push_back(non_negative(quantity("open_boundaries.inlet.mean_speed", dim::velocity, "m/s", "", "Mean speed U through the inlet (the flow rate over the cross-section); the inflow is U(t) = mean_speed + amplitude sin(2 pi t / period + phase).")));
+  s.push_back(quantity("open_boundaries.inlet.amplitude", dim::velocity, "m/s", "0", "Oscillating part of the mean speed (|amplitude| <= mean_speed: no backflow at the inlet)."));
+  s.push_back(positive(quantity("open_boundaries.inlet.period", dim::time, "s", "0.8 s", "Period of the oscillating part (one heartbeat).")));
+  s.push_back(quantity("open_boundaries.inlet.phase", dim::none, "rad", "0", "Phase of the oscillating part (rad, or deg with unit)."));
+  s.push_back(optional(section("open_boundaries.outlet", "The outlet: the pressure it is held at.")));
+  s.push_back(quantity("open_boundaries.outlet.pressure", dim::pressure, "Pa", "0", "Pressure held in the outlet buffer, relative to fluid.background_pressure (the pressure field there reads background + this)."));
+
   s.push_back(section("methods", "Numerical methods, by name."));
   s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model. " + meanings_of(kViscosityModels) + "."), "morris_1997; monaghan_2005 with free obstacles"));
   s.push_back(non_negative(quantity("methods.artificial_alpha", dim::none, "", "0.01", "alpha of the artificial viscosity (Eq. 3-9).")));
@@ -343,6 +354,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(optional(positive(quantity("validation.darcy_tolerance", dim::none, "", "", "brinkman_channel with a resolved matrix: tolerance of the row comparing the core cells with Darcy's law at validation.permeability; default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.force_tolerance", dim::none, "", "", "Tolerance of force-balance rows (hydrostatic: wall force vs fluid weight); default: tolerance."))));
   s.push_back(optional(positive(quantity("validation.noise_tolerance", dim::none, "", "", "Tolerance of wall-pressure noise rows; default: tolerance (hydrostatic), 0.01 of the wall shear stress scale (start-up and Womersley flows)."))));
+  s.push_back(optional(positive(quantity("validation.pressure_tolerance", dim::none, "", "", "open_channel_poiseuille: tolerance of the pressure-gradient row (relative) and of the outlet-pressure row (relative to the pressure drop over the channel); default: 0.05."))));
   s.push_back(optional(positive(quantity("validation.phase_tolerance", dim::none, "rad", "", "Tolerance of phase rows (Womersley), an angle: e.g. 2 deg; default 2 deg."))));
   s.push_back(optional(choice("validation.regime", {"tumbling", "tank-treading"}, "", "rbc_shear: the regime the cell must show (without it the regime is reported only).")));
   s.push_back(optional(positive(quantity("validation.transient_tolerance", dim::none, "", "", "Tolerance of the start-up (unsteady) rows."))));

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "app/case/reader.hpp"
@@ -102,6 +103,14 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
     const unsigned long long pressure_its = solver.total_pressure_iterations();
     attr(root, "pressure_iterations", H5T_NATIVE_ULLONG, pressure_its);
     attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
+    if (solver.model().open_boundary) {  // what crossed the planes, and the next particle's id
+      const auto& L = solver.open_boundary_ledger();
+      const unsigned long long counts[5] = {L.entered, L.left, L.created, L.removed, L.transfers};
+      const double masses[2] = {L.mass_in, L.mass_out};
+      h5::write_dataset(root, "open_boundary_counts", H5T_NATIVE_ULLONG, counts, 5, 1);
+      h5::write_dataset(root, "open_boundary_masses", H5T_NATIVE_DOUBLE, masses, 2, 1);
+      attr(root, "open_boundary_next_id", H5T_NATIVE_UINT, L.next_id);
+    }
     const long long k_out = loop.k_out, k_probe = loop.k_probe;
     const unsigned long long next_extra = loop.next_extra;
     attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
@@ -207,7 +216,8 @@ unsigned long long check_identity(hid_t root, const std::string& file, const Sce
   if (dim != D) throw CheckpointError(fmt::format("{}: a {}D checkpoint for a {}D case", file, dim, D));
   const auto n = read_attr<unsigned long long>(root, "particles", H5T_NATIVE_ULLONG, file);
   const std::size_t n_real = s.solver->particles().n_real;
-  if (n != n_real)
+  // With open boundaries particles come and go: the count is the run's, not the case's.
+  if (n != n_real && !s.solver->model().open_boundary)
     throw CheckpointError(
         fmt::format("{}: {} particles, but the case makes {}: a checkpoint of another case or of "
                     "other parameters",
@@ -284,6 +294,23 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   read_vector("grid_lo", grid.lo);
   read_vector("grid_hi", grid.hi);
   auto& solver = *s.solver;
+  if (solver.model().open_boundary) {
+    solver.particles().set_real_count(n);
+    fluid::OpenBoundaryLedger L;
+    unsigned long long counts[5] = {0, 0, 0, 0, 0};
+    double masses[2] = {0.0, 0.0};
+    for (auto [name, type, data] :
+         {std::tuple{"open_boundary_counts", H5T_NATIVE_ULLONG, static_cast<void*>(counts)},
+          std::tuple{"open_boundary_masses", H5T_NATIVE_DOUBLE, static_cast<void*>(masses)}}) {
+      h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
+      if (set.id < 0 || H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
+    }
+    L.entered = counts[0], L.left = counts[1], L.created = counts[2], L.removed = counts[3], L.transfers = counts[4];
+    L.mass_in = masses[0], L.mass_out = masses[1];
+    L.next_id = read_attr<unsigned>(root, "open_boundary_next_id", H5T_NATIVE_UINT, file);
+    solver.restore_open_boundary_ledger(L);
+  }
   read_fields(root, file, solver.particles(), n);
   read_body_states(root, file, s);
   solver.restore_clock(read_attr<double>(root, "time", H5T_NATIVE_DOUBLE, file),

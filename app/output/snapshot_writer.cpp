@@ -65,9 +65,21 @@ void SnapshotWriter::annotate(const std::string& provenance_json) {
 template <int D>
 void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uint64_t step) {
   const std::size_t n = p.n_real;
-  // Rows in id order (ids are 0..n-1), so that a particle keeps its row across frames.
+  // Rows in id order, so that a particle keeps its row across frames while the particles stay the
+  // same (ids 0..n-1: the row is the id); with open boundaries particles come and go, and each
+  // frame's rows are its particles sorted by id (the `id` field names them).
   std::vector<std::size_t> row(n);
-  for (std::size_t i = 0; i < n; ++i) row[i] = p.id[i];
+  bool identity = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    row[i] = p.id[i];
+    identity = identity && p.id[i] < n;
+  }
+  if (!identity) {
+    std::vector<std::uint32_t> by_id(n);
+    for (std::size_t i = 0; i < n; ++i) by_id[i] = static_cast<std::uint32_t>(i);
+    std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+    for (std::size_t k = 0; k < n; ++k) row[by_id[k]] = k;
+  }
 
   H5Handle file{H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
   check(file.id, "open " + h5_);

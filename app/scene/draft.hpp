@@ -48,6 +48,8 @@ RunSettings read_run_settings(const CaseReader& r);  // run_settings.cpp
 template <int D>
 void read_resolution(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // resolution.cpp
 template <int D>
+void read_open_boundaries(const CaseReader& r, Draft<D>& d);  // open_boundaries_section.cpp
+template <int D>
 void read_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // fluid_section.cpp
 template <int D>
 void read_forcing(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // forcing.cpp
@@ -64,6 +66,8 @@ template <int D>
 void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // bodies_section.cpp
 template <int D>
 void place_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // fluid_placement.cpp
+template <int D>
+void place_buffers(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // open_boundaries_section.cpp
 template <int D>
 void place_solute(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // solute_start.cpp
 template <int D>

@@ -41,6 +41,7 @@ std::optional<ValidationSpec> read_validation(const CaseReader& r) {
   v.permeability = r.optional_quantity("validation.permeability");
   v.darcy_tolerance = r.optional_quantity("validation.darcy_tolerance");
   v.noise_tolerance = r.optional_quantity("validation.noise_tolerance");
+  v.pressure_tolerance = r.optional_quantity("validation.pressure_tolerance");
   if (auto regime = r.optional_text("validation.regime")) v.regime = *regime;
   if (auto ph = r.optional_quantity("validation.phase_tolerance")) v.phase_tolerance = *ph * 180.0 / std::numbers::pi;
   v.reader = std::make_shared<const CaseReader>(r);

@@ -37,6 +37,20 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
           dp_range);
     }
   }
+  // An open channel is driven by its pressure drop, 12 mu U L / H^2 at the peak inlet speed (plane
+  // Poiseuille flow of mean U through a gap H over the length L): it must not compress the fluid by
+  // more than 1 % either.
+  if (const auto& ob = m.open_boundary; ob && nu > 0.0) {
+    const double U = ob->mean_speed + std::abs(ob->amplitude), L = ob->outlet - ob->inlet;
+    const double gap = std::isfinite(d.geometry.gap) ? d.geometry.gap : L;
+    const double dp_drop = 12.0 * nu * m.rho0 * U * L / (gap * gap);
+    const double c_pressure = std::sqrt(dp_drop / (0.01 * m.rho0));
+    if (c_pressure > c0) {
+      c0 = c_pressure;
+      how = fmt::format("raised so that the open channel's viscous pressure drop {:.3g} Pa changes the density by 1 %",
+                        dp_drop);
+    }
+  }
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
   // the pressure settle sooner (one crossing of the domain takes L/c0) with smaller density
   // errors: raise c0 to where the acoustic limit meets the viscous one.
@@ -65,6 +79,19 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   }
   const double gamma = r.quantity("fluid.gamma");
   d.background = r.quantity("fluid.background_pressure");
+  if (m.open_boundary) {
+    // The fluid starts at rest at the background pressure; an outlet held far from it would
+    // compress the fluid by more than the 1 % the sound speed is chosen for (Eq. 3-19).
+    const double gauge = m.open_boundary->outlet_pressure, limit = 0.01 * m.rho0 * m.c0 * m.c0;
+    if (std::abs(gauge) > limit)
+      r.fail("open_boundaries.outlet.pressure",
+             fmt::format("{:.4g} Pa relative to the background changes the density by {:.3g} % at the sound speed "
+                         "{:.4g} m/s (at most 1 %: |p| <= 0.01 rho0 c0^2 = {:.4g} Pa). It is a gauge pressure: "
+                         "an absolute outlet pressure (e.g. 30 mmHg) is the reference of the reported pressures, "
+                         "not a pressure the weakly compressible fluid is held at",
+                         gauge, 100.0 * gauge / (m.rho0 * m.c0 * m.c0), m.c0, limit));
+    m.open_boundary->outlet_pressure += d.background;  // as the pressure field reads it
+  }
   if (r.choice("fluid.eos") == "tait")
     m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, d.background};
   else

@@ -18,7 +18,7 @@ struct FlowValidation {
 };
 
 template <int D>
-constexpr std::array<FlowValidation<D>, 14> kFlowValidations{{
+constexpr std::array<FlowValidation<D>, 15> kFlowValidations{{
     {"morris1997_poiseuille", "start-up plane Poiseuille flow against its series solution (Morris et al. 1997)",
      [](const Scene<D>& s) { return make_startup_channel_monitor(s, false); }},
     {"morris1997_couette", "start-up plane Couette flow against its series solution (Morris et al. 1997)",
@@ -37,6 +37,10 @@ constexpr std::array<FlowValidation<D>, 14> kFlowValidations{{
      [](const Scene<D>& s) { return make_diffusion_erfc_monitor(s); }},
     {"sphere_array", "drag of a dilute periodic array of spheres (Hasimoto 1959)",
      [](const Scene<D>& s) { return make_sphere_array_monitor(s); }},
+    {"open_channel_poiseuille",
+     "plane Poiseuille flow through an open channel (inlet and outlet buffers): profile, pressure gradient, outlet "
+     "pressure, mass balance",
+     [](const Scene<D>& s) { return make_open_channel_monitor(s); }},
     {"brinkman_channel", "channel through a porous medium against the Brinkman profile",
      [](const Scene<D>& s) { return make_brinkman_channel_monitor(s); }},
     {"jeffery_rotation", "a free body rotating in shear against Jeffery's orbit",

@@ -8,6 +8,7 @@
 // Broken checkpoints are refused with a message naming the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -65,9 +66,12 @@ Final run(const std::string& case_file, std::vector<std::string> sets, double en
   EXPECT_TRUE(o.completed) << o.error;
   Final f;
   const auto& p = scene->solver->particles();
+  // Particles in id order (open boundaries create and remove them: ids are unique, not 0..n-1).
   std::vector<std::size_t> row(p.n_real);
-  for (std::size_t i = 0; i < p.n_real; ++i) row[p.id[i]] = i;
+  for (std::size_t i = 0; i < p.n_real; ++i) row[i] = i;
+  std::sort(row.begin(), row.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
   for (std::size_t k = 0; k < p.n_real; ++k) {
+    f.state.push_back(static_cast<double>(p.id[row[k]]));
     const std::size_t i = row[k];
     for (int a = 0; a < D; ++a) f.state.push_back(p.position[i][a]);
     for (int a = 0; a < D; ++a) f.state.push_back(p.velocity[i][a]);
@@ -148,6 +152,14 @@ TEST(Restart, PairsOnceContinuesBitForBit) {
                              {"particles.spacing=40 um", "methods.pairs=once", "methods.wall_model=dynamic",
                               "output.interval=1 ms", "output.probe_interval=0.25 ms"},
                              4e-3);
+}
+
+TEST(Restart, OpenChannelContinuesBitForBit) {
+  // Inlet and outlet buffers: particles are created and removed on the way (about 10 cross each
+  // plane by T), so the checkpoint carries a particle count of its own, the buffers' ledger and the
+  // next id; the ids compared above are the same set.
+  expect_restart_is_exact<2>(kCases + "examples/open_channel_2d.yaml",
+                             {"output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
 }
 
 TEST(Restart, IncompressibleContinuesBitForBit) {

@@ -1,0 +1,35 @@
+# A plane channel with a real inlet and outlet (docs/open_boundaries.md): plasma-like fluid between
+# walls 1 mm apart, fed through an inlet buffer with a parabolic profile whose mean speed pulses
+# with the 0.8 s heartbeat (1 +- 0.5 mm/s), and drained through an outlet buffer held at the
+# background pressure (gauge 0; pressures are relative in the weakly compressible fluid). Particles are created at the inlet and removed past the outlet;
+# the probes show the flow and the wall forces over two beats. About 10 s on 2 cores.
+name: open_channel_2d
+dimension: 2
+domain:
+  min: [0 mm, 0 mm]
+  max: [3 mm, 1 mm]
+particles:
+  spacing: 50 um            # H/20
+  smoothing_ratio: 1.0
+  kernel: quintic
+fluid:
+  density: 1025 kg/m^3      # plasma
+  kinematic_viscosity: 1.2e-6 m^2/s
+walls:
+  - side: y_min
+  - side: y_max
+open_boundaries:
+  axis: x
+  inlet:
+    profile: parabolic
+    mean_speed: 1 mm/s
+    amplitude: 0.5 mm/s
+    period: 0.8 s
+  outlet:
+    pressure: 0 Pa
+methods:
+  viscosity: morris_1997
+time:
+  end: 1.6 s                # two heartbeats
+output:
+  interval: 0.05 s

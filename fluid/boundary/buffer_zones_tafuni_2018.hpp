@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+// Inflow and outflow buffer zones of Tafuni, Dominguez, Vacondio & Crespo (2018, Comput. Methods
+// Appl. Mech. Engrg. 342:604): layers of buffer particles, at least a kernel support thick, outside
+// the inlet and the outlet plane of an open axis (fluid/boundary/open_boundary.hpp). The fluid sees
+// them as neighbours with a velocity and a density (as dynamic boundary particles, so every pair
+// term applies unchanged); they themselves move with their velocity and take the values the
+// method prescribes:
+//   inlet:  velocity prescribed (the profile), density extrapolated from the fluid;
+//   outlet: velocity extrapolated; density from the prescribed pressure (equation of state) at the
+//           plane, continued into the buffer with the fluid's density gradient along the axis.
+// Extrapolated values come from the mirror image x_g of the buffer particle across its plane (the
+// ghost node of Tafuni et al.): a linear fit f(x) = f_g + grad f_g . (x - x_g) to the fluid
+// particles within the support of x_g, weighted by V_j W(x_g - x_j) (a moving-least-squares fit,
+// Dilts 1999, exact for linear fields as the corrected interpolation of Liu & Liu 2006 that Tafuni
+// et al. use), evaluated at the buffer particle: f_b = f_g + grad f_g . (x_b - x_g). Where the fit is
+// singular (too few fluid particles around x_g) the Shepard mean f_g is taken with no gradient.
+// Conversions (between steps, transfer()): an inlet buffer particle that crosses the inlet plane
+// becomes fluid and a copy of it goes in one buffer thickness upstream (the inflow), a fluid particle
+// past the outlet plane becomes an outlet buffer particle, and buffer particles past the far end of
+// their zone are removed; fluid that flows back into a buffer becomes a buffer particle and buffer
+// particles pushed into the domain become fluid. Particle ids stay unique (OpenBoundaryLedger::next_id).
+#pragma once
+#include <Eigen/Dense>
+
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+#include "fluid/boundary/open_boundary.hpp"
+#include "fluid/eos/eos.hpp"
+#include "fluid/kernels/kernel.hpp"
+#include "fluid/model.hpp"
+#include "fluid/neighbours/cell_list.hpp"
+#include "fluid/parallel.hpp"
+#include "fluid/particles.hpp"
+
+namespace hemosph::fluid::buffer_zones {
+
+// Where a particle is along the open axis.
+enum class Zone { before_inlet_buffer, inlet_buffer, domain, outlet_buffer, past_outlet_buffer };
+
+template <int D>
+Zone zone_of(const OpenBoundary<D>& ob, double x) {
+  if (x < ob.inlet - ob.buffer) return Zone::before_inlet_buffer;
+  if (x < ob.inlet) return Zone::inlet_buffer;
+  if (x < ob.outlet) return Zone::domain;
+  if (x < ob.outlet + ob.buffer) return Zone::outlet_buffer;
+  return Zone::past_outlet_buffer;
+}
+
+// How far particle i is past the plane it has to be converted or removed at (negative: it stays what
+// it is).
+template <int D>
+double overshoot(const ParticleSet<D>& p, const OpenBoundary<D>& ob, std::size_t i) {
+  const double x = p.position[i][ob.axis];
+  const std::int32_t body = p.body[i];
+  if (p.is_fluid(i)) return std::max(ob.inlet - x, x - ob.outlet);
+  if (body == kInletBuffer) return std::max(x - ob.inlet, (ob.inlet - ob.buffer) - x);
+  if (body == kOutletBuffer) return std::max(ob.outlet - x, x - (ob.outlet + ob.buffer));
+  return -1.0;  // walls, obstacles
+}
+
+// The conversions and removals, if some particle is past its plane by the margin (then every
+// particle past its plane is converted, so that the lists are rebuilt once for all). Returns whether
+// the particles changed (their lists then need a rebuild). Between steps only.
+template <int D>
+bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& L) {
+  const auto n = static_cast<std::int64_t>(p.n_real);
+  double worst = -1.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (parallel_light_loop(n))
+  for (std::int64_t ii = 0; ii < n; ++ii) worst = std::max(worst, overshoot(p, ob, static_cast<std::size_t>(ii)));
+  if (!(worst >= ob.margin) || worst < 0.0) return false;
+  const std::size_t n0 = p.n_real;
+  std::vector<std::uint32_t> kept;
+  kept.reserve(n0 + n0 / 8);
+  std::vector<std::uint32_t> spawn_from;
+  for (std::size_t i = 0; i < n0; ++i) {
+    const Zone z = zone_of(ob, p.position[i][ob.axis]);
+    const double m = p.mass[i];
+    bool keep = true;
+    auto to_fluid = [&] {
+      p.kind[i] = static_cast<std::uint8_t>(Kind::fluid);
+      p.body[i] = -1;
+    };
+    auto to_buffer = [&](std::int32_t b) {
+      p.kind[i] = static_cast<std::uint8_t>(Kind::boundary);
+      p.body[i] = b;
+    };
+    if (p.is_fluid(i)) {
+      if (z == Zone::inlet_buffer || z == Zone::before_inlet_buffer) {
+        L.mass_in -= m;
+        to_buffer(kInletBuffer);
+        keep = z == Zone::inlet_buffer;
+      } else if (z == Zone::outlet_buffer || z == Zone::past_outlet_buffer) {
+        L.mass_out += m;
+        ++L.left;
+        to_buffer(kOutletBuffer);
+        keep = z == Zone::outlet_buffer;
+      }
+    } else if (p.body[i] == kInletBuffer) {
+      if (z == Zone::domain || z == Zone::outlet_buffer || z == Zone::past_outlet_buffer) {
+        L.mass_in += m;
+        ++L.entered;
+        to_fluid();
+        spawn_from.push_back(static_cast<std::uint32_t>(i));  // the inflow: its copy one buffer upstream
+      } else if (z == Zone::before_inlet_buffer) {
+        keep = false;
+      }
+    } else if (p.body[i] == kOutletBuffer) {
+      if (z == Zone::domain || z == Zone::inlet_buffer || z == Zone::before_inlet_buffer) {
+        L.mass_out -= m;
+        to_fluid();
+      } else if (z == Zone::past_outlet_buffer) {
+        keep = false;
+      }
+    }
+    if (keep) kept.push_back(static_cast<std::uint32_t>(i));
+  }
+  L.removed += n0 - kept.size();
+  if (kept.size() < n0) {
+    // The spawn sources move down with the kept rows: find each one's new index.
+    std::vector<std::uint32_t> moved(n0, 0);
+    for (std::size_t k = 0; k < kept.size(); ++k) moved[kept[k]] = static_cast<std::uint32_t>(k);
+    for (auto& s : spawn_from) s = moved[s];
+    p.keep(kept);
+  }
+  for (const std::uint32_t src : spawn_from) {
+    const std::size_t j = p.append_copy(src);
+    p.kind[j] = static_cast<std::uint8_t>(Kind::boundary);
+    p.body[j] = kInletBuffer;
+    p.id[j] = L.next_id++;
+    p.position[j][ob.axis] -= ob.buffer;
+    if (p.position0.active()) p.position0[j] = p.position[j];
+    p.velocity0[j] = p.velocity[j];
+    p.density0[j] = p.density[j];
+    ++L.created;
+  }
+  ++L.transfers;
+  return true;
+}
+
+// The buffer particles' values at time t from the fluid around their ghost nodes (the cell list of
+// the present positions) and the prescriptions; their pressure from the equation of state and their
+// motion (position_rate) their velocity.
+template <int D>
+void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary<D>& ob, const Model<D>& m, double t) {
+  using Fit = Eigen::Matrix<double, D + 1, D + 1>;
+  using Col = Eigen::Matrix<double, D + 1, 1>;
+  const double rho_out = eos_density(m.eos, ob.outlet_pressure);
+  const auto n = static_cast<std::int64_t>(p.n_real);
+  std::visit(
+      [&](const auto& shape) {
+        const Kernel<std::decay_t<decltype(shape)>, D> W(m.h);
+        const double radius = W.radius(), inv_h = 1.0 / m.h;
+#pragma omp parallel for schedule(dynamic, 64) if (parallel_light_loop(n))
+        for (std::int64_t ii = 0; ii < n; ++ii) {
+          const auto b = static_cast<std::size_t>(ii);
+          const std::int32_t body = p.body[b];
+          if (!is_buffer(body) || p.is_fluid(b)) continue;
+          const bool inlet = body == kInletBuffer;
+          const Vec<D> xb = p.position[b];
+          Vec<D> xg = xb;
+          const double plane = inlet ? ob.inlet : ob.outlet;
+          xg[ob.axis] = 2.0 * plane - xb[ob.axis];
+          // Rows q_j = (1, (x_j - x_g)/h); fields f_j = (rho_j, v_j).
+          Fit M = Fit::Zero(), B = Fit::Zero();
+          cells.for_each_neighbour(xg, radius, [&](std::uint32_t j, const Vec<D>& r, double r2) {
+            if (!p.is_fluid(j)) return;
+            const double w = p.mass[j] / p.density[j] * W.value(std::sqrt(r2));
+            Col q;
+            q[0] = 1.0;
+            q.template tail<D>() = -r * inv_h;
+            Col f;
+            f[0] = p.density[j];
+            f.template tail<D>() = p.velocity[j];
+            M.noalias() += w * q * q.transpose();
+            B.noalias() += w * q * f.transpose();
+          });
+          if (inlet) {
+            p.velocity[b] = ob.inlet_velocity(xb, t);
+            if (p.position_rate.active()) p.position_rate[b] = p.velocity[b];
+          } else {
+            p.density[b] = rho_out;
+            p.pressure[b] = eos_pressure(m.eos, rho_out);
+          }
+          if (!(M(0, 0) > 0.0)) continue;  // no fluid near the ghost node: the other values stay
+          Col at_b;
+          at_b[0] = 1.0;
+          at_b.template tail<D>() = (xb - xg) * inv_h;
+          Col value;
+          double drho_dn = 0.0;  // the fluid's density gradient along the axis at the ghost node
+          const Eigen::FullPivLU<Fit> lu(M);
+          if (lu.rcond() > 1e-8) {
+            const Fit c = lu.solve(B);
+            value = c.transpose() * at_b;  // f_g + grad f_g . (x_b - x_g)
+            drho_dn = c(1 + ob.axis, 0) * inv_h;
+          } else {
+            value = B.row(0).transpose() / M(0, 0);  // Shepard: f_g, no gradient
+          }
+          if (inlet) {
+            p.density[b] = value[0];
+            p.pressure[b] = eos_pressure(m.eos, value[0]);
+          } else {
+            // The prescribed pressure holds at the plane; the buffer continues the fluid's gradient
+            // past it. (Held flat over the buffer, it raised the pressure at the plane by half the
+            // gradient over the buffer's thickness: 4 % of the drop of the open Poiseuille case.)
+            p.density[b] = rho_out + drho_dn * (xb[ob.axis] - ob.outlet);
+            p.pressure[b] = eos_pressure(m.eos, p.density[b]);
+            // Linear, as Tafuni et al.: the ghost node's value alone (zero gradient along the axis)
+            // raised the outlet's pressure error in the open Poiseuille case from 4.6 % to 10 % of the drop.
+            p.velocity[b] = value.template tail<D>();
+            if (p.position_rate.active()) p.position_rate[b] = p.velocity[b];
+          }
+        }
+      },
+      m.kernel);
+}
+
+}  // namespace hemosph::fluid::buffer_zones

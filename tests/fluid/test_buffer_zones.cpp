@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// Open boundaries (fluid/boundary/buffer_zones_tafuni_2018.hpp): the ghost-node fit reproduces a
+// linear field exactly in both buffers (the inlet's density, the outlet's velocity), the
+// conversions keep ids unique and the ledger's masses, and a uniform stream through an open box
+// keeps its speed, its particle count and its mass balance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "fluid/boundary/buffer_zones_tafuni_2018.hpp"
+#include "fluid/solver.hpp"
+
+using namespace hemosph::fluid;
+
+namespace {
+
+constexpr double kDp = 0.1;
+
+// An open box along x, [0, nx dp] x [0, ny dp], with y periodic or not; fluid on the lattice and
+// three layers of buffer at each end; uniform inlet of speed U.
+struct OpenBox {
+  std::unique_ptr<Solver<2>> solver;
+  OpenBoundary<2> ob;
+};
+
+OpenBox open_box(int nx, int ny, bool periodic_y, double U, std::function<void(ParticleSet<2>&, std::size_t)> fill) {
+  Model<2> m;
+  m.dp = kDp;
+  m.h = 1.3 * kDp;
+  m.rho0 = 1000.0;
+  m.c0 = 10.0;
+  // A background pressure (a tenth of rho0 c0^2): the pressure force then reacts to any disorder of
+  // the particles, the buffers' included.
+  m.eos = eos::Linear{1000.0, 10.0, 1e4};
+  m.viscosity = ViscosityModel::morris_1997;
+  OpenBoundary<2> ob;
+  ob.axis = 0;
+  ob.inlet = 0.0;
+  ob.outlet = nx * kDp;
+  ob.buffer = 3 * kDp;  // >= the Wendland support 2h = 2.6 dp
+  ob.mean_speed = U;
+  ob.outlet_pressure = 1e4;  // the background: the rest density
+  m.open_boundary = ob;
+  Domain<2> d;
+  d.lo = Vec<2>::Zero();
+  d.hi = Vec<2>(nx * kDp, ny * kDp);
+  d.periodic = {false, periodic_y};
+  auto s = std::make_unique<Solver<2>>(m, d);
+  auto& p = s->particles();
+  const double mass = m.rho0 * kDp * kDp;
+  for (int i = -3; i < nx + 3; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const Vec<2> x((i + 0.5) * kDp, (j + 0.5) * kDp);
+      const bool in = i < 0, out = i >= nx;
+      const std::size_t k = p.add(in || out ? Kind::boundary : Kind::fluid, x, mass, m.rho0, 1e-3 * 1.0,
+                                  in    ? kInletBuffer
+                                  : out ? kOutletBuffer
+                                        : -1);
+      p.velocity[k] = Vec<2>(U, 0.0);
+      if (p.position_rate.active()) p.position_rate[k] = p.velocity[k];
+      fill(p, k);
+    }
+  return {std::move(s), ob};
+}
+
+}  // namespace
+
+TEST(BufferZones, GhostFitReproducesALinearFieldInBothBuffers) {
+  // rho = rho0 (1 + a x + b y), v = (U + c x + e y, f x): linear, so the kernel-weighted linear fit
+  // around each ghost node and its extrapolation to the buffer particle are exact (to round-off),
+  // even where the support is cut by the box's open sides (y not periodic).
+  const double a = 0.01, b = -0.02, U = 0.1, c = 0.03, e = 0.05, f = -0.04;
+  auto box = open_box(12, 8, false, U, [&](ParticleSet<2>& p, std::size_t k) {
+    const Vec<2> x = p.position[k];
+    if (!p.is_fluid(k)) return;
+    p.density[k] = 1000.0 * (1.0 + a * x[0] + b * x[1]);
+    p.velocity[k] = Vec<2>(U + c * x[0] + e * x[1], f * x[0]);
+  });
+  box.solver->initialize();  // the first evaluation fills the buffers
+  const auto& p = box.solver->particles();
+  std::size_t inlet = 0, outlet = 0;
+  for (std::size_t k = 0; k < p.n_real; ++k) {
+    const Vec<2> x = p.position[k];
+    if (p.body[k] == kInletBuffer) {
+      ++inlet;
+      EXPECT_NEAR(p.density[k], 1000.0 * (1.0 + a * x[0] + b * x[1]), 1e-9) << "inlet density at " << x.transpose();
+      EXPECT_EQ(p.velocity[k], Vec<2>(U, 0.0));  // prescribed (uniform profile)
+    } else if (p.body[k] == kOutletBuffer) {
+      ++outlet;
+      EXPECT_NEAR(p.velocity[k][0], U + c * x[0] + e * x[1], 1e-12) << "outlet velocity at " << x.transpose();
+      EXPECT_NEAR(p.velocity[k][1], f * x[0], 1e-12);
+      // Prescribed at the plane (the background pressure: the rest density), continued into the
+      // buffer with the fluid's gradient along the axis.
+      EXPECT_NEAR(p.density[k], 1000.0 * (1.0 + a * (x[0] - 12 * kDp)), 1e-9);
+      EXPECT_EQ(p.position_rate[k], p.velocity[k]);  // a buffer particle moves with its velocity
+    }
+  }
+  EXPECT_EQ(inlet, 24u);
+  EXPECT_EQ(outlet, 24u);
+}
+
+TEST(BufferZones, ConversionsKeepIdsUniqueAndTheMassLedger) {
+  ParticleSet<2> p;
+  OpenBoundary<2> ob;
+  ob.inlet = 0.0;
+  ob.outlet = 1.0;
+  ob.buffer = 0.3;
+  ob.margin = 0.02;
+  OpenBoundaryLedger L;
+  auto add = [&](double x, Kind k, std::int32_t body, double m) {
+    const std::size_t i = p.add(k, Vec<2>(x, 0.5), m, 1000.0, 1e-3, body);
+    p.velocity[i] = Vec<2>(1.0, 0.0);
+  };
+  add(-0.25, Kind::boundary, kInletBuffer, 1.0);   // stays
+  add(0.03, Kind::boundary, kInletBuffer, 2.0);    // crossed the inlet by more than the margin: fluid, copy at -0.27
+  add(0.5, Kind::fluid, -1, 4.0);                  // stays
+  add(1.01, Kind::fluid, -1, 8.0);                 // past the outlet: outlet buffer
+  add(1.31, Kind::boundary, kOutletBuffer, 16.0);  // past the outlet buffer's end: removed
+  add(-0.31, Kind::boundary, kInletBuffer, 32.0);  // pushed out of the inlet buffer's far end: removed
+  L.next_id = 6;
+  ASSERT_TRUE(buffer_zones::transfer(p, ob, L));
+  ASSERT_EQ(p.n_real, 5u);  // 6 - 2 removed + 1 created
+  std::set<std::uint32_t> ids;
+  for (std::size_t i = 0; i < p.n_real; ++i) ids.insert(p.id[i]);
+  EXPECT_EQ(ids, (std::set<std::uint32_t>{0, 1, 2, 3, 6}));
+  EXPECT_EQ(L.next_id, 7u);
+  EXPECT_EQ(L.mass_in, 2.0);
+  EXPECT_EQ(L.mass_out, 8.0);
+  EXPECT_EQ(L.entered, 1u);
+  EXPECT_EQ(L.left, 1u);
+  EXPECT_EQ(L.created, 1u);
+  EXPECT_EQ(L.removed, 2u);
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    const double x = p.position[i][0];
+    if (p.id[i] == 1) {
+      EXPECT_TRUE(p.is_fluid(i));
+    }
+    if (p.id[i] == 3) {
+      EXPECT_EQ(p.body[i], kOutletBuffer);
+    }
+    if (p.id[i] == 6) {
+      EXPECT_EQ(p.body[i], kInletBuffer);
+      EXPECT_NEAR(x, 0.03 - 0.3, 1e-15);
+      EXPECT_EQ(p.mass[i], 2.0);
+      EXPECT_EQ(p.velocity[i], Vec<2>(1.0, 0.0));
+    }
+  }
+  // Nothing past a plane by the margin: no change.
+  EXPECT_FALSE(buffer_zones::transfer(p, ob, L));
+}
+
+TEST(BufferZones, UniformStreamKeepsItsSpeedCountAndMass) {
+  // y periodic, no walls: a uniform stream at U enters and leaves; at rest pressure it is an exact
+  // steady state of the SPH equations, so after 40 % of a transit the fluid still moves at U (the
+  // buffers' errors would show as a deviation near the planes), the fluid count stays within one
+  // column of its start, ids stay unique and the fluid mass changed by exactly inflow - outflow.
+  const double U = 0.5;
+  auto box = open_box(20, 6, true, U, [](ParticleSet<2>&, std::size_t) {});
+  auto& s = *box.solver;
+  s.initialize();
+  auto fluid_mass = [&] {
+    double m = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.particles().n_real; ++i)
+      if (s.particles().is_fluid(i)) m += s.particles().mass[i], ++n;
+    return std::pair{m, n};
+  };
+  const auto [m0, n0] = fluid_mass();
+  while (s.time() < 0.4 * 2.0 / U) s.advance(1e9);
+  const auto [m1, n1] = fluid_mass();
+  const auto& L = s.open_boundary_ledger();
+  EXPECT_GT(L.entered, 20u);  // at least 4 columns of 6 entered and left
+  EXPECT_GT(L.left, 20u);
+  EXPECT_NEAR(m1 - m0, L.mass_in - L.mass_out, 1e-9 * m0);
+  EXPECT_LE(std::max(n1, n0) - std::min(n1, n0), 6u);
+  std::set<std::uint32_t> ids;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < s.particles().n_real; ++i) {
+    ids.insert(s.particles().id[i]);
+    if (s.particles().is_fluid(i)) worst = std::max(worst, (s.particles().velocity[i] - Vec<2>(U, 0.0)).norm());
+  }
+  EXPECT_EQ(ids.size(), s.particles().n_real);
+  // Round-off only: the uniform state has no gradient for any term to act on.
+  EXPECT_LT(worst, 1e-9 * U);
+}
