@@ -399,8 +399,6 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
 
 template <int D>
 Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int layers) {
-  if (r.has("open_boundaries"))
-    r.fail("open_boundaries", "takes a `domain` box so far: a vessel is a periodic segment (give domain and walls)");
   for (const char* other : {"domain", "walls", "fluid.region", "obstacles"})
     if (r.has(other))
       r.fail(other, "contradicts `vessel`: the vessel defines the domain, its wall and where the fluid is");
@@ -446,6 +444,14 @@ Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int 
   g.domain.lo[0] = 0.0;
   g.domain.hi[0] = v.length;
   g.domain.periodic[0] = true;
+  if (r.has("open_boundaries")) {
+    // A vessel with open ends instead of a periodic segment: the flow axis is x.
+    if (r.choice("open_boundaries.axis") != "x")
+      r.fail("open_boundaries.axis", "a vessel runs along x: its open axis is x");
+    g.open_axis = 0;
+    g.open_buffer = std::ceil(support / dp - 1e-9) * dp;
+    g.domain.periodic[0] = false;
+  }
   g.region_lo = g.domain.lo;
   g.region_hi = g.domain.hi;
   g.lattice_origin = fluid::Vec<D>::Constant(-v.radius);
@@ -453,7 +459,17 @@ Geometry<D> vessel_geometry(const CaseReader& r, double dp, double support, int 
   g.fluid_points = bodies::vessel_fluid<D>(v, dp);
   bodies::Wall<D> wall;
   wall.name = "vessel_wall";
-  wall.particles = bodies::vessel_wall<D>(v, dp, layers);
+  if (g.open_axis < 0) {
+    wall.particles = bodies::vessel_wall<D>(v, dp, layers);
+  } else {
+    // The wall reaches over the buffers, straight there (R0): the wall of a vessel longer by a
+    // buffer at each end, shifted back by one.
+    bodies::VesselProfile longer = v;
+    longer.length = v.length + 2.0 * g.open_buffer;
+    longer.center = v.center + g.open_buffer;
+    wall.particles = bodies::vessel_wall<D>(longer, dp, layers);
+    for (auto& w : wall.particles) w.position[0] -= g.open_buffer;
+  }
   g.walls.push_back(std::move(wall));
   return g;
 }

@@ -212,7 +212,10 @@ struct Model {
   Vec<D> porous_lo = Vec<D>::Constant(-std::numeric_limits<double>::infinity());
   Vec<D> porous_hi = Vec<D>::Constant(std::numeric_limits<double>::infinity());
   double solute_diffusivity = 0.0;     // its molecular diffusivity D, m^2/s
-  bool clamp_boundary_density = true;  // boundary density >= rho0, stops walls sucking fluid in
+  bool clamp_boundary_density = true;  // boundary density >= rho0 - slack, stops walls sucking fluid in
+  // How far below rho0 the floor lies (kg/m^3): 0, except where the flow itself needs the walls under
+  // tension (open boundaries with backflow: app/scene/sound_speed.cpp).
+  double boundary_density_slack = 0.0;
   WallModel wall_model = WallModel::dynamic;
   double lj_strength = 0.0;  // D of the Lennard-Jones walls, m^2/s^2
   double lj_p1 = 12.0, lj_p2 = 4.0;

@@ -44,7 +44,7 @@ void summation_density(ParticleSet<D>& p, const CellList<D>& cells, const Model<
       if (walls_in_kernel || p.is_fluid(j))
         rho += p.mass[j] * W.value(std::sqrt(r2));  // repulsive walls: no kernel mass
     });
-    if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0);
+    if (!p.is_fluid(i) && model.clamp_boundary_density) rho = std::max(rho, model.rho0 - model.boundary_density_slack);
     p.density[i] = rho;
     p.pressure[i] = eos_pressure(model.eos, rho);
   }

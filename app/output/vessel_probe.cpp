@@ -88,7 +88,11 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
     const double u = x - length_ * std::floor(x / length_);
     return p_sph + gradient * (length_ - u);
   };
+  // With open ends the segment is [0, L): the buffers, the wall over them and the fluid past a
+  // plane (not yet converted) are not the vessel's.
+  const bool open = m.open_boundary.has_value();
   for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (open && (fluid::is_buffer(p.body[i]) || p.position[i][0] < 0.0 || p.position[i][0] >= length_)) continue;
     const std::size_t k = bin_of(p.position[i][0]);
     if (p.is_fluid(i)) {
       b.fluid_p[k] += physical(p.pressure[i], p.position[i][0]);

@@ -37,7 +37,7 @@ struct Draft {
     if (!hydrostatic) return model.rho0;
     const double p_h = model.rho0 * model.gravity.norm() * (surface - x.dot(up)) + background;
     const double rho = fluid::eos_density(model.eos, p_h);
-    return wall && model.clamp_boundary_density ? std::max(rho, model.rho0) : rho;
+    return wall && model.clamp_boundary_density ? std::max(rho, model.rho0 - model.boundary_density_slack) : rho;
   }
   double mu() const { return nu * model.rho0; }
   double particle_volume() const { return std::pow(model.dp, D); }  // dp^D

@@ -78,9 +78,15 @@ void estimate_scales(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   for (const auto& w : geo.walls) consider(w.velocity.norm(), "wall speed of " + w.name);
   consider(to_vec<D>(r.vector("fluid.initial_velocity")).norm(), "initial velocity");
   if (const auto& ob = m.open_boundary) {
-    const double peak = (ob->mean_speed + std::abs(ob->amplitude)) *
-                        (ob->profile == fluid::InletProfile::parabolic ? (ob->tube ? 2.0 : 1.5) : 1.0);
-    consider(peak, "open_boundaries.inlet (peak speed)");
+    double peak = (ob->mean_speed + std::abs(ob->amplitude)) *
+                  (ob->profile == fluid::InletProfile::parabolic ? (ob->tube ? 2.0 : 1.5) : 1.0);
+    std::string how = "open_boundaries.inlet (peak speed)";
+    if (geo.vessel && geo.vessel->s0 > 0.0) {  // the same flow through the throat
+      const double narrowing = geo.vessel->radius / geo.vessel->throat_radius();
+      peak *= D == 3 ? narrowing * narrowing : narrowing;
+      how = "open_boundaries.inlet, peak speed at the throat";
+    }
+    consider(peak, how);
   }
   consider(InitialConditions<D>(r).peak_speed(geo.region_lo, geo.region_hi), "initial_conditions.velocity");
   if (const double f = m.body_force.peak_magnitude(); f > 0.0) {

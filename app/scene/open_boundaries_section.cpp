@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: MIT
-// `open_boundaries`: the inlet and the outlet of an open axis (fluid/boundary/open_boundary.hpp) and
+// `open_boundaries`: the inlet and the outlet of an open axis of a box, or of a vessel along x
+// (fluid/boundary/open_boundary.hpp), and
 // their buffer zones' particles, placed as copies of the fluid's first and last lattice layer
 // repeated outward, one spacing apart, over the buffer thickness (the kernel support). The buffers'
 // values are then the method's (fluid/boundary/buffer_zones_tafuni_2018.hpp).
 #include <fmt/format.h>
 
 #include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "app/case/vectors.hpp"
 #include "app/scene/draft.hpp"
+#include "app/validation/womersley.hpp"
 
 namespace hemosph::app::scene {
 
@@ -26,15 +30,20 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
   ob.amplitude = r.quantity("open_boundaries.inlet.amplitude");
   ob.period = r.quantity("open_boundaries.inlet.period");
   ob.phase = r.quantity("open_boundaries.inlet.phase");
-  if (std::abs(ob.amplitude) > ob.mean_speed)
-    r.fail("open_boundaries.inlet.amplitude",
-           fmt::format("|{:g}| m/s exceeds the mean speed {:g} m/s: the inlet would draw fluid out (backflow through "
-                       "an inlet is not modelled)",
-                       ob.amplitude, ob.mean_speed));
-  if (!(ob.mean_speed > 0.0)) r.fail("open_boundaries.inlet.mean_speed", "must be positive: nothing would enter");
+  if (ob.mean_speed == 0.0 && ob.amplitude == 0.0)
+    r.fail("open_boundaries.inlet.mean_speed", "and open_boundaries.inlet.amplitude are both zero: nothing would flow");
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
-  if (r.choice("open_boundaries.inlet.profile") == "parabolic") {
+  const bool shaped = r.choice("open_boundaries.inlet.profile") != "uniform";  // parabolic or womersley
+  if (shaped && geo.vessel) {
+    // A vessel's inlet: the channel of half-width R0 about y = 0 (2D), the tube of radius R0 about
+    // the x axis (3D).
+    ob.profile = fluid::InletProfile::parabolic;
+    ob.tube = D == 3;
+    ob.across = 1;
+    ob.centre = fluid::Vec<D>::Zero();
+    ob.half_width = geo.vessel->radius;
+  } else if (shaped) {
     ob.profile = fluid::InletProfile::parabolic;
     // A channel: walls on both sides of exactly one cross axis, the others periodic.
     int walled = -1, count = 0;
@@ -56,6 +65,19 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
     ob.across = walled;
     ob.centre = 0.5 * (geo.domain.lo + geo.domain.hi);
     ob.half_width = 0.5 * (geo.domain.hi[walled] - geo.domain.lo[walled]);
+  }
+  if (r.choice("open_boundaries.inlet.profile") == "womersley") {
+    // The cross-section as for the parabola; the oscillating part's profile from Womersley's
+    // solution at alpha = R sqrt(omega / nu), per unit mean speed (its cross-section mean is 1).
+    if (ob.profile != fluid::InletProfile::parabolic)
+      r.fail("open_boundaries.inlet.profile", "womersley needs a channel or a tube (as parabolic does)");
+    ob.profile = fluid::InletProfile::womersley;
+    const double alpha = ob.half_width * std::sqrt(2.0 * std::numbers::pi / ob.period / d.nu);
+    const auto g = ob.tube ? womersley::Geometry::pipe : womersley::Geometry::channel;
+    const std::complex<double> q = womersley::flow_rate(g, alpha);
+    const int n = 257;
+    for (int k = 0; k < n; ++k)
+      ob.oscillation_shape.push_back((ob.tube ? 2.0 : 1.5) * womersley::velocity(g, alpha, k / (n - 1.0)) / q);
   }
   d.model.open_boundary = ob;
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "app/scene/draft.hpp"
 #include "app/validation/lubrication.hpp"
@@ -11,6 +12,28 @@
 
 namespace hemosph::app::scene {
 namespace {
+
+// The pressure difference that drives an open channel or vessel at the peak inlet speed U: the
+// viscous drop 12 mu U L / H^2 (plane Poiseuille flow of mean U through a gap H over the length L),
+// in a vessel the flow rate times the resistance of the stenosed segment (lubrication with its
+// wall-slope terms, lubrication.hpp), plus with an oscillating inflow rho omega |amplitude| L, the
+// pressure that accelerates the column.
+// oscillating_only: the part that swings with the oscillating inflow (the steady part's pressure
+// stays above the outlet's).
+template <int D>
+double open_pressure_scale(const Draft<D>& d, bool oscillating_only = false) {
+  const fluid::Model<D>& m = d.model;
+  const auto& ob = *m.open_boundary;
+  const double U = (oscillating_only ? 0.0 : ob.mean_speed) + std::abs(ob.amplitude), L = ob.outlet - ob.inlet,
+               mu = d.nu * m.rho0;
+  const double gap = std::isfinite(d.geometry.gap) ? d.geometry.gap : L;
+  double drop = 12.0 * mu * U * L / (gap * gap);
+  if (const auto& v = d.geometry.vessel) {
+    const double area = D == 3 ? std::numbers::pi * v->radius * v->radius : 2.0 * v->radius;
+    drop = U * area * lubrication::period_resistance_terms(*v, mu, D == 3).total();
+  }
+  return drop + m.rho0 * 2.0 * std::numbers::pi / ob.period * std::abs(ob.amplitude) * L;
+}
 
 template <int D>
 double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowScales& sc, std::string& how) {
@@ -37,18 +60,30 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
           dp_range);
     }
   }
-  // An open channel is driven by its pressure drop, 12 mu U L / H^2 at the peak inlet speed (plane
-  // Poiseuille flow of mean U through a gap H over the length L): it must not compress the fluid by
-  // more than 1 % either.
+  // An open channel or vessel is driven by its pressure drop (open_pressure_scale): it must not
+  // compress the fluid by more than 1 % either.
   if (const auto& ob = m.open_boundary; ob && nu > 0.0) {
-    const double U = ob->mean_speed + std::abs(ob->amplitude), L = ob->outlet - ob->inlet;
-    const double gap = std::isfinite(d.geometry.gap) ? d.geometry.gap : L;
-    const double dp_drop = 12.0 * nu * m.rho0 * U * L / (gap * gap);
+    const double dp_drop = open_pressure_scale(d);
     const double c_pressure = std::sqrt(dp_drop / (0.01 * m.rho0));
     if (c_pressure > c0) {
       c0 = c_pressure;
-      how = fmt::format("raised so that the open channel's viscous pressure drop {:.3g} Pa changes the density by 1 %",
-                        dp_drop);
+      how = fmt::format(
+          "raised so that the open channel's or vessel's viscous pressure drop {:.3g} Pa changes the density by 1 %",
+          dp_drop);
+    }
+  }
+  // An oscillating inflow moves the whole column between the planes: the column follows it as an
+  // incompressible one only when its quarter-wave period 4 L / c0 is short against the forcing's T
+  // (at most T/10: c0 >= 40 L / T). The open Womersley channel at c0 = 0.03 m/s (4 L / c0 = 0.7 T,
+  // near the quarter-wave resonance) carried a fifth of the flow with a 64 deg phase error; at
+  // 40 L / T it meets Womersley's solution (docs/open_boundaries.md).
+  if (const auto& ob = m.open_boundary; ob && ob->amplitude != 0.0) {
+    const double c_wave = 40.0 * (ob->outlet - ob->inlet) / ob->period;
+    if (c_wave > c0) {
+      c0 = c_wave;
+      how =
+          "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
+          "(quarter-wave period 4 L / c0 = T/10)";
     }
   }
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
@@ -91,6 +126,15 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
                          "not a pressure the weakly compressible fluid is held at",
                          gauge, 100.0 * gauge / (m.rho0 * m.c0 * m.c0), m.c0, limit));
     m.open_boundary->outlet_pressure += d.background;  // as the pressure field reads it
+    // Walls floored at rho0 push back fluid that the flow puts below the rest pressure (near an
+    // inlet in backflow, below a negative outlet pressure): an oscillating inflow between walls
+    // followed in its forward half and reached a third of it in its backward half. The floor lies
+    // lower by twice the pressure that swings with the inflow, plus the outlet's depression; walls
+    // still cannot hold more tension than that (unfloored, a fluid particle went through the wall at
+    // the inlet of the pulsatile example; lowered by the steady drop too, the open Poiseuille
+    // profile's error doubled).
+    if (d.nu > 0.0)
+      m.boundary_density_slack = 2.0 * (open_pressure_scale(d, true) + std::max(0.0, -gauge)) / (m.c0 * m.c0);
   }
   if (r.choice("fluid.eos") == "tait")
     m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, d.background};

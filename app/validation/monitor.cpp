@@ -18,7 +18,7 @@ struct FlowValidation {
 };
 
 template <int D>
-constexpr std::array<FlowValidation<D>, 15> kFlowValidations{{
+constexpr std::array<FlowValidation<D>, 17> kFlowValidations{{
     {"morris1997_poiseuille", "start-up plane Poiseuille flow against its series solution (Morris et al. 1997)",
      [](const Scene<D>& s) { return make_startup_channel_monitor(s, false); }},
     {"morris1997_couette", "start-up plane Couette flow against its series solution (Morris et al. 1997)",
@@ -27,8 +27,15 @@ constexpr std::array<FlowValidation<D>, 15> kFlowValidations{{
      [](const Scene<D>& s) { return make_hydrostatic_monitor(s); }},
     {"womersley", "pulsatile channel or pipe flow against Womersley's solution",
      [](const Scene<D>& s) { return make_womersley_monitor(s); }},
+    {"womersley_open",
+     "oscillating flow through an open channel or tube: pressure gradient and profile against Womersley's solution",
+     [](const Scene<D>& s) { return make_open_womersley_monitor(s); }},
     {"stenosis_lubrication", "flow rate and pressure drop of a stenosis against its Stokes flow (extended lubrication)",
      [](const Scene<D>& s) { return make_stenosis_monitor(s); }},
+    {"stenosis_open",
+     "pressure drop of a stenosed vessel with open ends at the inlet's flow rate against its Stokes flow (extended "
+     "lubrication)",
+     [](const Scene<D>& s) { return make_open_stenosis_monitor(s); }},
     {"cylinder_array", "Stokes drag of a square array of cylinders against Sangani & Acrivos (1982)",
      [](const Scene<D>& s) { return make_cylinder_array_monitor(s, false); }},
     {"darcy_permeability", "Darcy permeability of a periodic cell of the porous matrix, reported against Kozeny-Carman",

@@ -36,6 +36,10 @@ std::unique_ptr<Monitor<D>> make_womersley_monitor(const Scene<D>& scene);  // w
 template <int D>
 std::unique_ptr<Monitor<D>> make_stenosis_monitor(const Scene<D>& scene);  // stenosis_monitor.cpp
 template <int D>
+std::unique_ptr<Monitor<D>> make_open_womersley_monitor(const Scene<D>& scene);  // open_womersley_monitor.cpp
+template <int D>
+std::unique_ptr<Monitor<D>> make_open_stenosis_monitor(const Scene<D>& scene);  // open_stenosis_monitor.cpp
+template <int D>
 std::unique_ptr<Monitor<D>> make_cylinder_array_monitor(const Scene<D>& scene,
                                                         bool darcy);  // cylinder_array_monitor.cpp
 template <int D>

@@ -2,7 +2,7 @@
 # walls 1 mm apart, fed through an inlet buffer with a parabolic profile whose mean speed pulses
 # with the 0.8 s heartbeat (1 +- 0.5 mm/s), and drained through an outlet buffer held at the
 # background pressure (gauge 0; pressures are relative in the weakly compressible fluid). Particles are created at the inlet and removed past the outlet;
-# the probes show the flow and the wall forces over two beats. About 10 s on 2 cores.
+# the probes show the flow and the wall forces over two beats. About 15 s on 2 cores.
 name: open_channel_2d
 dimension: 2
 domain:

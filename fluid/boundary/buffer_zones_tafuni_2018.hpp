@@ -17,12 +17,15 @@
 // Conversions (between steps, transfer()): an inlet buffer particle that crosses the inlet plane
 // becomes fluid and a copy of it goes in one buffer thickness upstream (the inflow), a fluid particle
 // past the outlet plane becomes an outlet buffer particle, and buffer particles past the far end of
-// their zone are removed; fluid that flows back into a buffer becomes a buffer particle and buffer
-// particles pushed into the domain become fluid. Particle ids stay unique (OpenBoundaryLedger::next_id).
+// their zone are removed. Backflow is the mirror image: fluid flowing back into the inlet buffer
+// becomes a buffer particle (the far end's then removed), an outlet buffer particle pushed into the
+// domain becomes fluid and its copy goes in one buffer thickness downstream, so that neither buffer
+// empties under an oscillating flow. Particle ids stay unique (OpenBoundaryLedger::next_id).
 #pragma once
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -73,7 +76,7 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
   const std::size_t n0 = p.n_real;
   std::vector<std::uint32_t> kept;
   kept.reserve(n0 + n0 / 8);
-  std::vector<std::uint32_t> spawn_from;
+  std::vector<std::pair<std::uint32_t, bool>> spawn_from;  // (source, from the inlet buffer)
   for (std::size_t i = 0; i < n0; ++i) {
     const Zone z = zone_of(ob, p.position[i][ob.axis]);
     const double m = p.mass[i];
@@ -102,7 +105,7 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
         L.mass_in += m;
         ++L.entered;
         to_fluid();
-        spawn_from.push_back(static_cast<std::uint32_t>(i));  // the inflow: its copy one buffer upstream
+        spawn_from.emplace_back(static_cast<std::uint32_t>(i), true);  // the inflow: its copy one buffer upstream
       } else if (z == Zone::before_inlet_buffer) {
         keep = false;
       }
@@ -110,6 +113,7 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
       if (z == Zone::domain || z == Zone::inlet_buffer || z == Zone::before_inlet_buffer) {
         L.mass_out -= m;
         to_fluid();
+        spawn_from.emplace_back(static_cast<std::uint32_t>(i), false);  // backflow: its copy one buffer downstream
       } else if (z == Zone::past_outlet_buffer) {
         keep = false;
       }
@@ -121,15 +125,15 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
     // The spawn sources move down with the kept rows: find each one's new index.
     std::vector<std::uint32_t> moved(n0, 0);
     for (std::size_t k = 0; k < kept.size(); ++k) moved[kept[k]] = static_cast<std::uint32_t>(k);
-    for (auto& s : spawn_from) s = moved[s];
+    for (auto& s : spawn_from) s.first = moved[s.first];
     p.keep(kept);
   }
-  for (const std::uint32_t src : spawn_from) {
+  for (const auto& [src, inlet] : spawn_from) {
     const std::size_t j = p.append_copy(src);
     p.kind[j] = static_cast<std::uint8_t>(Kind::boundary);
-    p.body[j] = kInletBuffer;
+    p.body[j] = inlet ? kInletBuffer : kOutletBuffer;
     p.id[j] = L.next_id++;
-    p.position[j][ob.axis] -= ob.buffer;
+    p.position[j][ob.axis] += inlet ? -ob.buffer : ob.buffer;
     if (p.position0.active()) p.position0[j] = p.position[j];
     p.velocity0[j] = p.velocity[j];
     p.density0[j] = p.density[j];

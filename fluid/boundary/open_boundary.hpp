@@ -4,9 +4,12 @@
 // (fluid/boundary/buffer_zones_tafuni_2018.hpp moves them, converts and extrapolates). This is the
 // description the scene sets in Model::open_boundary; plain data, no particles.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "fluid/vec.hpp"
 
@@ -20,6 +23,7 @@ inline bool is_buffer(std::int32_t body) { return body == kInletBuffer || body =
 enum class InletProfile : std::uint8_t {
   uniform,    // the mean speed everywhere across the inlet
   parabolic,  // fully developed laminar flow of that mean: 3/2 U (1 - s^2) in a channel, 2 U (1 - s^2) in a tube
+  womersley,  // the parabola for the steady part, Womersley's (1955) profile for the oscillating part
 };
 
 template <int D>
@@ -38,6 +42,11 @@ struct OpenBoundary {
   double half_width = 1.0;
   // Mean speed through the inlet, U(t) = mean + amplitude sin(2 pi t / period + phase) (m/s).
   double mean_speed = 0.0, amplitude = 0.0, period = 0.8, phase = 0.0;
+  // womersley: the oscillating part's profile per unit mean speed, as a complex amplitude Z(s) at
+  // s = k / (n - 1), k = 0..n-1 (the mean of Z over the cross-section is 1): the velocity of that
+  // part is Re{Z(s) (-i amplitude) e^{i (omega t + phase)}} = amplitude sin(omega t + phase) for a
+  // flat Z = 1. Tabulated by the scene (app/validation/womersley.hpp computes it).
+  std::vector<std::complex<double>> oscillation_shape;
   // The outlet's pressure as the pressure field reads it (fluid.background_pressure included), Pa.
   double outlet_pressure = 0.0;
 
@@ -58,6 +67,16 @@ struct OpenBoundary {
     if (profile == InletProfile::parabolic) {
       const double s = std::min(radial(x), 1.0);
       u *= (tube ? 2.0 : 1.5) * (1.0 - s * s);
+    } else if (profile == InletProfile::womersley) {
+      const double s = std::min(radial(x), 1.0);
+      const auto n = oscillation_shape.size();
+      const double f = s * static_cast<double>(n - 1);
+      const std::size_t k = std::min(static_cast<std::size_t>(f), n - 2);
+      const double w = f - static_cast<double>(k);
+      const std::complex<double> Z = (1.0 - w) * oscillation_shape[k] + w * oscillation_shape[k + 1];
+      const std::complex<double> e = std::polar(1.0, 2.0 * std::numbers::pi * t / period + phase);
+      u = mean_speed * (tube ? 2.0 : 1.5) * (1.0 - s * s) +
+          amplitude * std::real(std::complex<double>(0.0, -1.0) * Z * e);
     }
     Vec<D> v = Vec<D>::Zero();
     v[axis] = u;

@@ -43,7 +43,7 @@ void symplectic_predict(ParticleSet<D>& p, const Model<D>& m, double dt) {
     if (p.is_fluid(i)) p.velocity[i] += 0.5 * dt * p.acceleration[i];
     if (continuity) {
       double rho = p.density[i] + 0.5 * dt * p.density_rate[i];
-      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0 - m.boundary_density_slack);
       p.density[i] = rho;
     }
   }
@@ -80,7 +80,7 @@ void symplectic_correct(ParticleSet<D>& p, const Model<D>& m, double dt, bool im
     if (continuity) {
       const double eps = -p.density_rate[i] / p.density[i] * dt;
       double rho = p.density0[i] * (2.0 - eps) / (2.0 + eps);
-      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0 - m.boundary_density_slack);
       p.density[i] = rho;
     }
   }

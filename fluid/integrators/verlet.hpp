@@ -41,7 +41,7 @@ void verlet_step(ParticleSet<D>& p, const Model<D>& m, double dt, bool euler) {
     }
     if (continuity) {
       double rho = euler ? rho_n + dt * p.density_rate[i] : p.density0[i] + 2.0 * dt * p.density_rate[i];
-      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0);
+      if (!p.is_fluid(i) && m.clamp_boundary_density) rho = std::max(rho, m.rho0 - m.boundary_density_slack);
       p.density[i] = rho;
     }
     // A solute diffuses: forward Euler every step (leapfrog is unstable for diffusion, see above).

@@ -1,4 +1,4 @@
-# expect: the inlet would draw fluid out
+# expect: are both zero: nothing would flow
 dimension: 2
 domain:
   min: [0, 0]
@@ -12,7 +12,6 @@ walls:
   - side: y_max
 open_boundaries:
   inlet:
-    mean_speed: 1 mm/s
-    amplitude: 2 mm/s
+    profile: uniform
 time:
   end: 0.1 s
