@@ -46,7 +46,8 @@ class ParticleSet {
                                                           &boundary_acceleration,
                                                           &compartment,
                                                           &membrane_normal,
-                                                          &listed_position})
+                                                          &listed_position,
+                                                          &twin})
       registry.add(*f);
     sps_stress.set_active(false);
     viscous_acceleration.set_active(false);
@@ -60,6 +61,7 @@ class ParticleSet {
     boundary_acceleration.set_active(false);
     compartment.set_active(false);
     membrane_normal.set_active(false);
+    twin.set_active(false);
   }
   ParticleSet(const ParticleSet&) = delete;
   ParticleSet& operator=(const ParticleSet&) = delete;
@@ -125,6 +127,10 @@ class ParticleSet {
   // that a restart builds the lists the stopped run had.
   Field<Vec<D>> listed_position{"listed_position", "m", kCheckpoint | kOptional};
 
+  // Open boundaries (fluid/boundary/buffer_zones_tafuni_2018.hpp): the id of the copy a particle
+  // left behind when it crossed a plane (kNoTwin: none); it goes if the particle crosses back.
+  Field<std::uint32_t> twin{"twin", "", kSorted | kCheckpoint};
+
   FieldRegistry registry;
   std::size_t n_real = 0;
   std::size_t n_total = 0;
@@ -177,6 +183,7 @@ class ParticleSet {
     kind[i] = static_cast<std::uint8_t>(k);
     id[i] = static_cast<std::uint32_t>(i);
     body[i] = body_id;
+    if (twin.active()) twin[i] = 0xffffffffu;  // none (kNoTwin)
     if (wall_normal.active()) {
       wall_normal[i] = Vec<D>::Zero();
       wall_distance[i] = 0.0;

@@ -89,6 +89,8 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
       throw std::invalid_argument("open boundaries do not take cells or free bodies yet");
     if (d_.periodic[m_.open_boundary->axis]) throw std::invalid_argument("the open axis cannot be periodic");
     p_.hold_position_rate();
+    p_.twin.set_active(true);
+    p_.twin.resize(p_.n_total);
   }
   if (m_.implicit_viscosity && m_.viscosity == ViscosityModel::monaghan_2005)
     throw std::invalid_argument("implicit viscosity takes the Morris operator, not the central form of monaghan_2005");

@@ -78,7 +78,7 @@ void estimate_scales(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   for (const auto& w : geo.walls) consider(w.velocity.norm(), "wall speed of " + w.name);
   consider(to_vec<D>(r.vector("fluid.initial_velocity")).norm(), "initial velocity");
   if (const auto& ob = m.open_boundary) {
-    double peak = (ob->mean_speed + std::abs(ob->amplitude)) *
+    double peak = (ob->mean_speed + ob->oscillation_peak()) *
                   (ob->profile == fluid::InletProfile::parabolic ? (ob->tube ? 2.0 : 1.5) : 1.0);
     std::string how = "open_boundaries.inlet (peak speed)";
     if (geo.vessel && geo.vessel->s0 > 0.0) {  // the same flow through the throat

@@ -8,13 +8,19 @@
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
 #include <numbers>
 
 #include "app/case/vectors.hpp"
+#include "app/case/waveform.hpp"
 #include "app/scene/draft.hpp"
 #include "app/validation/womersley.hpp"
 
 namespace hemosph::app::scene {
+namespace {
+// Harmonics kept of a tabulated inlet waveform (the heartbeat's shape needs about ten).
+constexpr int kWaveformHarmonics = 24;
+}  // namespace
 
 template <int D>
 void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
@@ -26,11 +32,35 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
   ob.inlet = geo.domain.lo[axis];
   ob.outlet = geo.domain.hi[axis];
   ob.buffer = geo.open_buffer;
-  ob.mean_speed = r.quantity("open_boundaries.inlet.mean_speed");
-  ob.amplitude = r.quantity("open_boundaries.inlet.amplitude");
   ob.period = r.quantity("open_boundaries.inlet.period");
-  ob.phase = r.quantity("open_boundaries.inlet.phase");
-  if (ob.mean_speed == 0.0 && ob.amplitude == 0.0)
+  if (auto file = r.optional_text("open_boundaries.inlet.waveform")) {
+    // One period of the mean speed, as its mean and first harmonics (of the piecewise-linear table).
+    for (const char* other : {"open_boundaries.inlet.mean_speed", "open_boundaries.inlet.amplitude"})
+      if (r.has(other)) r.fail(other, "contradicts open_boundaries.inlet.waveform: give either the waveform or it");
+    std::vector<double> times, values;
+    read_table(r, "open_boundaries.inlet.waveform", (std::filesystem::path(r.directory()) / *file).string(), ob.period,
+               "s, m/s", times, values);
+    fluid::Forcing<D> table;  // its linear interpolation, wrapping around the period
+    table.period = ob.period;
+    table.table_time = times;
+    table.table_value = values;
+    const int samples = 4096;
+    std::vector<std::complex<double>> c(kWaveformHarmonics, 0.0);
+    double mean = 0.0;
+    for (int k = 0; k < samples; ++k) {
+      const double t = (k + 0.5) * ob.period / samples, u = table.shape(t)[0];
+      mean += u / samples;
+      for (int n = 1; n <= kWaveformHarmonics; ++n)
+        c[static_cast<std::size_t>(n - 1)] +=
+            2.0 * u / samples * std::polar(1.0, -n * 2.0 * std::numbers::pi * t / ob.period);
+    }
+    ob.mean_speed = mean;
+    ob.harmonics = c;
+  } else {
+    ob.mean_speed = r.quantity("open_boundaries.inlet.mean_speed");
+    ob.set_sine(r.quantity("open_boundaries.inlet.amplitude"), r.quantity("open_boundaries.inlet.phase"));
+  }
+  if (ob.mean_speed == 0.0 && ob.harmonics.empty())
     r.fail("open_boundaries.inlet.mean_speed", "and open_boundaries.inlet.amplitude are both zero: nothing would flow");
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
@@ -72,12 +102,15 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
     if (ob.profile != fluid::InletProfile::parabolic)
       r.fail("open_boundaries.inlet.profile", "womersley needs a channel or a tube (as parabolic does)");
     ob.profile = fluid::InletProfile::womersley;
-    const double alpha = ob.half_width * std::sqrt(2.0 * std::numbers::pi / ob.period / d.nu);
     const auto g = ob.tube ? womersley::Geometry::pipe : womersley::Geometry::channel;
-    const std::complex<double> q = womersley::flow_rate(g, alpha);
-    const int n = 257;
-    for (int k = 0; k < n; ++k)
-      ob.oscillation_shape.push_back((ob.tube ? 2.0 : 1.5) * womersley::velocity(g, alpha, k / (n - 1.0)) / q);
+    for (std::size_t n = 1; n <= ob.harmonics.size(); ++n) {  // harmonic n at alpha sqrt(n)
+      const double alpha = ob.half_width * std::sqrt(static_cast<double>(n) * ob.omega() / d.nu);
+      const std::complex<double> q = womersley::flow_rate(g, alpha);
+      std::vector<std::complex<double>> Z;
+      const int m = 257;
+      for (int k = 0; k < m; ++k) Z.push_back((ob.tube ? 2.0 : 1.5) * womersley::velocity(g, alpha, k / (m - 1.0)) / q);
+      ob.oscillation_shapes.push_back(std::move(Z));
+    }
   }
   d.model.open_boundary = ob;
 }

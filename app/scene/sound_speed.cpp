@@ -16,7 +16,7 @@ namespace {
 // The pressure difference that drives an open channel or vessel at the peak inlet speed U: the
 // viscous drop 12 mu U L / H^2 (plane Poiseuille flow of mean U through a gap H over the length L),
 // in a vessel the flow rate times the resistance of the stenosed segment (lubrication with its
-// wall-slope terms, lubrication.hpp), plus with an oscillating inflow rho omega |amplitude| L, the
+// wall-slope terms, lubrication.hpp), plus with an oscillating inflow rho |dU/dt|max L, the
 // pressure that accelerates the column.
 // oscillating_only: the part that swings with the oscillating inflow (the steady part's pressure
 // stays above the outlet's).
@@ -24,7 +24,7 @@ template <int D>
 double open_pressure_scale(const Draft<D>& d, bool oscillating_only = false) {
   const fluid::Model<D>& m = d.model;
   const auto& ob = *m.open_boundary;
-  const double U = (oscillating_only ? 0.0 : ob.mean_speed) + std::abs(ob.amplitude), L = ob.outlet - ob.inlet,
+  const double U = (oscillating_only ? 0.0 : ob.mean_speed) + ob.oscillation_peak(), L = ob.outlet - ob.inlet,
                mu = d.nu * m.rho0;
   const double gap = std::isfinite(d.geometry.gap) ? d.geometry.gap : L;
   double drop = 12.0 * mu * U * L / (gap * gap);
@@ -32,7 +32,7 @@ double open_pressure_scale(const Draft<D>& d, bool oscillating_only = false) {
     const double area = D == 3 ? std::numbers::pi * v->radius * v->radius : 2.0 * v->radius;
     drop = U * area * lubrication::period_resistance_terms(*v, mu, D == 3).total();
   }
-  return drop + m.rho0 * 2.0 * std::numbers::pi / ob.period * std::abs(ob.amplitude) * L;
+  return drop + m.rho0 * ob.oscillation_rate() * L;
 }
 
 template <int D>
@@ -77,7 +77,7 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
   // (at most T/10: c0 >= 40 L / T). The open Womersley channel at c0 = 0.03 m/s (4 L / c0 = 0.7 T,
   // near the quarter-wave resonance) carried a fifth of the flow with a 64 deg phase error; at
   // 40 L / T it meets Womersley's solution (docs/open_boundaries.md).
-  if (const auto& ob = m.open_boundary; ob && ob->amplitude != 0.0) {
+  if (const auto& ob = m.open_boundary; ob && !ob->harmonics.empty()) {
     const double c_wave = 40.0 * (ob->outlet - ob->inlet) / ob->period;
     if (c_wave > c0) {
       c0 = c_wave;

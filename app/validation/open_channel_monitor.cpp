@@ -32,7 +32,7 @@ class OpenChannel final : public Monitor<D> {
           "walled on y_min and y_max");
     if (m.body_force.peak_magnitude() > 0.0 || m.gravity.squaredNorm() > 0.0)
       throw InputError("validation: open_channel_poiseuille is driven by its inlet alone (no body_force or gravity)");
-    if (m.open_boundary->amplitude != 0.0)
+    if (!m.open_boundary->harmonics.empty())
       throw InputError("validation: open_channel_poiseuille needs a steady inlet (open_boundaries.inlet.amplitude: 0)");
     ob_ = *m.open_boundary;
     mu_ = s.scales.kinematic_viscosity * m.rho0;

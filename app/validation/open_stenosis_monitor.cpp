@@ -27,7 +27,7 @@ class OpenStenosis final : public Monitor<D> {
     const auto& m = s.solver->model();
     if (!s.layout.vessel || !m.open_boundary || m.open_boundary->profile != fluid::InletProfile::parabolic)
       throw InputError("validation: stenosis_open needs a vessel with open_boundaries and the parabolic inlet");
-    if (m.open_boundary->amplitude != 0.0 || m.body_force.peak_magnitude() > 0.0)
+    if (!m.open_boundary->harmonics.empty() || m.body_force.peak_magnitude() > 0.0)
       throw InputError("validation: stenosis_open needs a steady inlet and no body force");
     const double upstream = v_.center - 0.5 * v_.stenosis_length, downstream = v_.center + 0.5 * v_.stenosis_length;
     dp_ = m.dp;

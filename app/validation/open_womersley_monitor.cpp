@@ -31,6 +31,8 @@ class OpenWomersley final : public Monitor<D> {
     const auto& m = s.solver->model();
     if (!m.open_boundary || m.open_boundary->profile != fluid::InletProfile::womersley || m.open_boundary->axis != 0)
       throw InputError("validation: womersley_open needs open_boundaries along x with the womersley profile");
+    if (m.open_boundary->harmonics.size() != 1)
+      throw InputError("validation: womersley_open needs a sine inflow (open_boundaries.inlet.amplitude, no waveform)");
     if (m.body_force.peak_magnitude() > 0.0 || m.gravity.squaredNorm() > 0.0)
       throw InputError("validation: womersley_open is driven by its inlet alone (no body_force or gravity)");
     ob_ = *m.open_boundary;
@@ -53,7 +55,7 @@ class OpenWomersley final : public Monitor<D> {
     if (!seen_.empty() && t <= seen_.back()) return;
     const auto& p = s.solver->particles();
     const double L = ob_.outlet - ob_.inlet;
-    const double peak = (ob_.mean_speed + std::abs(ob_.amplitude)) * (ob_.tube ? 2.0 : 1.5);
+    const double peak = (ob_.mean_speed + ob_.oscillation_peak()) * (ob_.tube ? 2.0 : 1.5);
     double sq = 0.0, sx = 0.0, sp = 0.0, sxx = 0.0, sxp = 0.0;
     std::size_t n = 0, np = 0;
     for (std::size_t i = 0; i < p.n_real; ++i) {

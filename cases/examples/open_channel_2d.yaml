@@ -1,8 +1,9 @@
 # A plane channel with a real inlet and outlet (docs/open_boundaries.md): plasma-like fluid between
-# walls 1 mm apart, fed through an inlet buffer with a parabolic profile whose mean speed pulses
-# with the 0.8 s heartbeat (1 +- 0.5 mm/s), and drained through an outlet buffer held at the
-# background pressure (gauge 0; pressures are relative in the weakly compressible fluid). Particles are created at the inlet and removed past the outlet;
-# the probes show the flow and the wall forces over two beats. About 15 s on 2 cores.
+# walls 1 mm apart, fed through an inlet buffer with Womersley's profile of a tabulated 0.8 s
+# heartbeat of the mean speed (heartbeat_mean_speed.csv: systolic peak 3.2 mm/s, a short reversal),
+# and drained through an outlet buffer held at the background pressure (gauge 0; pressures are
+# relative in the weakly compressible fluid). Particles are created at the inlet and removed past the outlet;
+# the probes show the flow and the wall forces over two beats. About 16 s on 2 cores.
 name: open_channel_2d
 dimension: 2
 domain:
@@ -21,9 +22,8 @@ walls:
 open_boundaries:
   axis: x
   inlet:
-    profile: parabolic
-    mean_speed: 1 mm/s
-    amplitude: 0.5 mm/s
+    profile: womersley      # alpha = 0.5 mm sqrt(omega / nu) = 1.3: each harmonic its own profile
+    waveform: heartbeat_mean_speed.csv
     period: 0.8 s
   outlet:
     pressure: 0 Pa

@@ -25,6 +25,7 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -66,6 +67,11 @@ double overshoot(const ParticleSet<D>& p, const OpenBoundary<D>& ob, std::size_t
 // The conversions and removals, if some particle is past its plane by the margin (then every
 // particle past its plane is converted, so that the lists are rebuilt once for all). Returns whether
 // the particles changed (their lists then need a rebuild). Between steps only.
+// Each copy made at a crossing is the crossing particle's twin (ParticleSet::twin): a particle that
+// crosses back into the buffer it came from removes its twin if that is still a particle of the
+// buffer, so that particles jittering across a plane (a near-wall flow reversing with the
+// heartbeat) do not pile copies into the buffer: without it, 62 inlet buffer particles became 1900
+// in one beat of the heartbeat example.
 template <int D>
 bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& L) {
   const auto n = static_cast<std::int64_t>(p.n_real);
@@ -74,13 +80,24 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
   for (std::int64_t ii = 0; ii < n; ++ii) worst = std::max(worst, overshoot(p, ob, static_cast<std::size_t>(ii)));
   if (!(worst >= ob.margin) || worst < 0.0) return false;
   const std::size_t n0 = p.n_real;
-  std::vector<std::uint32_t> kept;
-  kept.reserve(n0 + n0 / 8);
-  std::vector<std::pair<std::uint32_t, bool>> spawn_from;  // (source, from the inlet buffer)
+  std::vector<char> dead(n0, 0);
+  std::vector<std::pair<std::uint32_t, bool>> spawn_from;     // (source, from the inlet buffer)
+  std::unordered_map<std::uint32_t, std::uint32_t> index_of;  // id -> index, built when first needed
+  // Particle i went back into `buffer`: its twin, if still a particle of that buffer, goes.
+  auto remove_twin = [&](std::size_t i, std::int32_t buffer) {
+    if (!p.twin.active()) return;
+    const std::uint32_t t = p.twin[i];
+    p.twin[i] = kNoTwin;
+    if (t == kNoTwin) return;
+    if (index_of.empty())
+      for (std::size_t k = 0; k < n0; ++k) index_of.emplace(p.id[k], static_cast<std::uint32_t>(k));
+    const auto it = index_of.find(t);
+    if (it != index_of.end() && p.body[it->second] == buffer) dead[it->second] = 1;
+  };
   for (std::size_t i = 0; i < n0; ++i) {
+    if (dead[i]) continue;
     const Zone z = zone_of(ob, p.position[i][ob.axis]);
     const double m = p.mass[i];
-    bool keep = true;
     auto to_fluid = [&] {
       p.kind[i] = static_cast<std::uint8_t>(Kind::fluid);
       p.body[i] = -1;
@@ -92,13 +109,15 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
     if (p.is_fluid(i)) {
       if (z == Zone::inlet_buffer || z == Zone::before_inlet_buffer) {
         L.mass_in -= m;
+        remove_twin(i, kInletBuffer);
         to_buffer(kInletBuffer);
-        keep = z == Zone::inlet_buffer;
+        if (z == Zone::before_inlet_buffer) dead[i] = 1;
       } else if (z == Zone::outlet_buffer || z == Zone::past_outlet_buffer) {
         L.mass_out += m;
         ++L.left;
+        remove_twin(i, kOutletBuffer);
         to_buffer(kOutletBuffer);
-        keep = z == Zone::outlet_buffer;
+        if (z == Zone::past_outlet_buffer) dead[i] = 1;
       }
     } else if (p.body[i] == kInletBuffer) {
       if (z == Zone::domain || z == Zone::outlet_buffer || z == Zone::past_outlet_buffer) {
@@ -107,7 +126,7 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
         to_fluid();
         spawn_from.emplace_back(static_cast<std::uint32_t>(i), true);  // the inflow: its copy one buffer upstream
       } else if (z == Zone::before_inlet_buffer) {
-        keep = false;
+        dead[i] = 1;
       }
     } else if (p.body[i] == kOutletBuffer) {
       if (z == Zone::domain || z == Zone::inlet_buffer || z == Zone::before_inlet_buffer) {
@@ -115,11 +134,16 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
         to_fluid();
         spawn_from.emplace_back(static_cast<std::uint32_t>(i), false);  // backflow: its copy one buffer downstream
       } else if (z == Zone::past_outlet_buffer) {
-        keep = false;
+        dead[i] = 1;
       }
     }
-    if (keep) kept.push_back(static_cast<std::uint32_t>(i));
   }
+  std::vector<std::uint32_t> kept;
+  kept.reserve(n0);
+  for (std::size_t i = 0; i < n0; ++i)
+    if (!dead[i]) kept.push_back(static_cast<std::uint32_t>(i));
+  // A spawn source removed as another's twin in the same pass spawns nothing.
+  std::erase_if(spawn_from, [&](const auto& s) { return dead[s.first] != 0; });
   L.removed += n0 - kept.size();
   if (kept.size() < n0) {
     // The spawn sources move down with the kept rows: find each one's new index.
@@ -133,6 +157,10 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
     p.kind[j] = static_cast<std::uint8_t>(Kind::boundary);
     p.body[j] = inlet ? kInletBuffer : kOutletBuffer;
     p.id[j] = L.next_id++;
+    if (p.twin.active()) {
+      p.twin[j] = kNoTwin;
+      p.twin[src] = p.id[j];
+    }
     p.position[j][ob.axis] += inlet ? -ob.buffer : ob.buffer;
     if (p.position0.active()) p.position0[j] = p.position[j];
     p.velocity0[j] = p.velocity[j];

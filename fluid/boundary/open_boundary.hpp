@@ -19,6 +19,8 @@ namespace hemosph::fluid {
 inline constexpr std::int32_t kInletBuffer = -2;
 inline constexpr std::int32_t kOutletBuffer = -3;
 inline bool is_buffer(std::int32_t body) { return body == kInletBuffer || body == kOutletBuffer; }
+// ParticleSet::twin of a particle without one.
+inline constexpr std::uint32_t kNoTwin = 0xffffffffu;
 
 enum class InletProfile : std::uint8_t {
   uniform,    // the mean speed everywhere across the inlet
@@ -40,18 +42,44 @@ struct OpenBoundary {
   int across = 1;
   Vec<D> centre = Vec<D>::Zero();
   double half_width = 1.0;
-  // Mean speed through the inlet, U(t) = mean + amplitude sin(2 pi t / period + phase) (m/s).
-  double mean_speed = 0.0, amplitude = 0.0, period = 0.8, phase = 0.0;
-  // womersley: the oscillating part's profile per unit mean speed, as a complex amplitude Z(s) at
-  // s = k / (n - 1), k = 0..n-1 (the mean of Z over the cross-section is 1): the velocity of that
-  // part is Re{Z(s) (-i amplitude) e^{i (omega t + phase)}} = amplitude sin(omega t + phase) for a
-  // flat Z = 1. Tabulated by the scene (app/validation/womersley.hpp computes it).
-  std::vector<std::complex<double>> oscillation_shape;
+  // Mean speed through the inlet (m/s) as a Fourier series over the period,
+  //   U(t) = mean_speed + sum_n Re{harmonics[n-1] e^{i n omega t}},  omega = 2 pi / period:
+  // a sine amplitude sin(omega t + phase) is the one harmonic -i amplitude e^{i phase} (set_sine),
+  // a tabulated waveform its first harmonics (the scene).
+  double mean_speed = 0.0, period = 0.8;
+  std::vector<std::complex<double>> harmonics;
+  double amplitude = 0.0, phase = 0.0;  // the sine's, where the inflow is one (else 0)
+  // womersley: per harmonic n, its profile per unit mean speed, a complex amplitude Z_n(s) at
+  // s = k / (m - 1), k = 0..m-1 (its cross-section mean is 1): the velocity of that harmonic is
+  // Re{Z_n(s) harmonics[n-1] e^{i n omega t}}. Tabulated by the scene (app/validation/womersley.hpp).
+  std::vector<std::vector<std::complex<double>>> oscillation_shapes;
   // The outlet's pressure as the pressure field reads it (fluid.background_pressure included), Pa.
   double outlet_pressure = 0.0;
 
+  void set_sine(double a, double ph) {
+    amplitude = a, phase = ph;
+    harmonics.clear();
+    if (a != 0.0) harmonics.push_back(std::complex<double>(0.0, -a) * std::polar(1.0, ph));
+  }
+  double omega() const { return 2.0 * std::numbers::pi / period; }
   double mean_speed_at(double t) const {
-    return mean_speed + amplitude * std::sin(2.0 * std::numbers::pi * t / period + phase);
+    double u = mean_speed;
+    for (std::size_t n = 0; n < harmonics.size(); ++n)
+      u += std::real(harmonics[n] * std::polar(1.0, static_cast<double>(n + 1) * omega() * t));
+    return u;
+  }
+  // The largest |U(t) - mean_speed| over the period (sampled), and sum_n n omega |c_n|, the bound on
+  // |dU/dt| (the column's acceleration).
+  double oscillation_peak() const {
+    double peak = 0.0;
+    for (int k = 0; k < 1000; ++k) peak = std::max(peak, std::abs(mean_speed_at(k * period / 1000.0) - mean_speed));
+    return peak;
+  }
+  double oscillation_rate() const {
+    double r = 0.0;
+    for (std::size_t n = 0; n < harmonics.size(); ++n)
+      r += static_cast<double>(n + 1) * omega() * std::abs(harmonics[n]);
+    return r;
   }
   // The normalised distance from the profile's centre line, 0 on it and 1 at the wall.
   double radial(const Vec<D>& x) const {
@@ -69,14 +97,16 @@ struct OpenBoundary {
       u *= (tube ? 2.0 : 1.5) * (1.0 - s * s);
     } else if (profile == InletProfile::womersley) {
       const double s = std::min(radial(x), 1.0);
-      const auto n = oscillation_shape.size();
-      const double f = s * static_cast<double>(n - 1);
-      const std::size_t k = std::min(static_cast<std::size_t>(f), n - 2);
-      const double w = f - static_cast<double>(k);
-      const std::complex<double> Z = (1.0 - w) * oscillation_shape[k] + w * oscillation_shape[k + 1];
-      const std::complex<double> e = std::polar(1.0, 2.0 * std::numbers::pi * t / period + phase);
-      u = mean_speed * (tube ? 2.0 : 1.5) * (1.0 - s * s) +
-          amplitude * std::real(std::complex<double>(0.0, -1.0) * Z * e);
+      u = mean_speed * (tube ? 2.0 : 1.5) * (1.0 - s * s);
+      for (std::size_t n = 0; n < harmonics.size(); ++n) {
+        const auto& Z = oscillation_shapes[n];
+        const auto m = Z.size();
+        const double f = s * static_cast<double>(m - 1);
+        const std::size_t k = std::min(static_cast<std::size_t>(f), m - 2);
+        const double w = f - static_cast<double>(k);
+        u += std::real(((1.0 - w) * Z[k] + w * Z[k + 1]) * harmonics[n] *
+                       std::polar(1.0, static_cast<double>(n + 1) * omega() * t));
+      }
     }
     Vec<D> v = Vec<D>::Zero();
     v[axis] = u;

@@ -184,3 +184,42 @@ TEST(BufferZones, UniformStreamKeepsItsSpeedCountAndMass) {
   // Round-off only: the uniform state has no gradient for any term to act on.
   EXPECT_LT(worst, 1e-9 * U);
 }
+
+TEST(BufferZones, AParticleJitteringAcrossTheInletLeavesNoCopiesBehind) {
+  // A particle crossing the inlet plane forward leaves a copy one buffer upstream (its twin); when
+  // it crosses back, the twin goes: after ten round trips the buffer holds what it held.
+  ParticleSet<2> p;
+  p.twin.set_active(true);
+  OpenBoundary<2> ob;
+  ob.inlet = 0.0;
+  ob.outlet = 1.0;
+  ob.buffer = 0.3;
+  ob.margin = 0.02;
+  OpenBoundaryLedger L;
+  for (double x : {-0.25, -0.15, -0.05}) p.add(Kind::boundary, Vec<2>(x, 0.5), 1.0, 1000.0, 1e-3, kInletBuffer);
+  p.add(Kind::fluid, Vec<2>(0.5, 0.5), 1.0, 1000.0, 1e-3);
+  L.next_id = 4;
+  auto count = [&](std::int32_t body) {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i) c += p.body[i] == body ? 1 : 0;
+    return c;
+  };
+  auto index_of_id = [&](std::uint32_t id) {
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.id[i] == id) return i;
+    return p.n_real;
+  };
+  for (int trip = 0; trip < 10; ++trip) {
+    p.position[index_of_id(2)][0] = 0.03;  // forward past the margin: fluid, a copy at -0.27
+    ASSERT_TRUE(buffer_zones::transfer(p, ob, L));
+    EXPECT_EQ(count(kInletBuffer), 3u);
+    p.position[index_of_id(2)][0] = -0.03;  // and back: a buffer particle again, its copy removed
+    ASSERT_TRUE(buffer_zones::transfer(p, ob, L));
+    EXPECT_EQ(count(kInletBuffer), 3u);
+  }
+  EXPECT_EQ(p.n_real, 4u);
+  EXPECT_EQ(L.entered, 10u);
+  EXPECT_EQ(L.created, 10u);
+  EXPECT_EQ(L.removed, 10u);
+  EXPECT_NEAR(L.mass_in, 0.0, 1e-15);
+}
