@@ -142,6 +142,10 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
     }
   }
   if (m_.open_boundary && !grid) {  // ids are unique: the next new particle's is past every one
+    if (m_.open_boundary->non_reflecting) {
+      ledger_.outlet_level = m_.open_boundary->outlet_pressure;
+      ledger_.outlet_speed = buffer_zones::outlet_mean_speed(p_, *m_.open_boundary, m_, 0.0);
+    }
     ledger_.next_id = 0;
     for (std::size_t i = 0; i < p_.n_real; ++i) ledger_.next_id = std::max(ledger_.next_id, p_.id[i] + 1);
   }
@@ -273,7 +277,10 @@ void Solver<D>::evaluate(double t) {
   update_neighbours();
   const auto t0 = Clock::now();
   if (m_.open_boundary) {
-    buffer_zones::extrapolate(p_, cells_, *m_.open_boundary, m_, t);
+    const auto& ob = *m_.open_boundary;
+    buffer_zones::extrapolate(
+        p_, cells_, ob, m_, t,
+        ob.non_reflecting && std::isfinite(ledger_.outlet_level) ? ledger_.outlet_level : ob.outlet_pressure);
     if (p_.n_total > p_.n_real) p_.refresh_all_images();
   }
   // Verlet's leapfrog steps take the viscous terms at the previous step's velocity (not at the
@@ -434,6 +441,10 @@ double Solver<D>::advance(double dt_max) {
   particle_steps_ += p_.n_real;
   // Open boundaries: particles past the inlet or the outlet plane change sides between steps; the
   // next evaluation then builds new lists.
+  if (m_.open_boundary && m_.open_boundary->non_reflecting) {
+    ledger_.outlet_level =
+        buffer_zones::outlet_level(p_, *m_.open_boundary, m_, dt, ledger_.outlet_level, ledger_.outlet_speed);
+  }
   if (m_.open_boundary && buffer_zones::transfer(p_, *m_.open_boundary, ledger_)) {
     listed_ = false;
     // The listed positions no longer describe lists of these particles: a checkpoint written now

@@ -106,9 +106,9 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
     if (solver.model().open_boundary) {  // what crossed the planes, and the next particle's id
       const auto& L = solver.open_boundary_ledger();
       const unsigned long long counts[5] = {L.entered, L.left, L.created, L.removed, L.transfers};
-      const double masses[2] = {L.mass_in, L.mass_out};
+      const double masses[4] = {L.mass_in, L.mass_out, L.outlet_level, L.outlet_speed};
       h5::write_dataset(root, "open_boundary_counts", H5T_NATIVE_ULLONG, counts, 5, 1);
-      h5::write_dataset(root, "open_boundary_masses", H5T_NATIVE_DOUBLE, masses, 2, 1);
+      h5::write_dataset(root, "open_boundary_masses", H5T_NATIVE_DOUBLE, masses, 4, 1);
       attr(root, "open_boundary_next_id", H5T_NATIVE_UINT, L.next_id);
     }
     const long long k_out = loop.k_out, k_probe = loop.k_probe;
@@ -298,7 +298,7 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
     solver.particles().set_real_count(n);
     fluid::OpenBoundaryLedger L;
     unsigned long long counts[5] = {0, 0, 0, 0, 0};
-    double masses[2] = {0.0, 0.0};
+    double masses[4] = {0.0, 0.0, 0.0, 0.0};  // the masses in and out, the outlet level and speed
     for (auto [name, type, data] :
          {std::tuple{"open_boundary_counts", H5T_NATIVE_ULLONG, static_cast<void*>(counts)},
           std::tuple{"open_boundary_masses", H5T_NATIVE_DOUBLE, static_cast<void*>(masses)}}) {
@@ -307,7 +307,7 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
         throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
     }
     L.entered = counts[0], L.left = counts[1], L.created = counts[2], L.removed = counts[3], L.transfers = counts[4];
-    L.mass_in = masses[0], L.mass_out = masses[1];
+    L.mass_in = masses[0], L.mass_out = masses[1], L.outlet_level = masses[2], L.outlet_speed = masses[3];
     L.next_id = read_attr<unsigned>(root, "open_boundary_next_id", H5T_NATIVE_UINT, file);
     solver.restore_open_boundary_ledger(L);
   }

@@ -64,6 +64,7 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
     r.fail("open_boundaries.inlet.mean_speed", "and open_boundaries.inlet.amplitude are both zero: nothing would flow");
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
+  ob.non_reflecting = r.boolean("open_boundaries.outlet.non_reflecting");
   const bool shaped = r.choice("open_boundaries.inlet.profile") != "uniform";  // parabolic or womersley
   if (shaped && geo.vessel) {
     // A vessel's inlet: the channel of half-width R0 about y = 0 (2D), the tube of radius R0 about

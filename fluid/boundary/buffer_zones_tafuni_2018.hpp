@@ -172,13 +172,15 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
 }
 
 // The buffer particles' values at time t from the fluid around their ghost nodes (the cell list of
-// the present positions) and the prescriptions; their pressure from the equation of state and their
-// motion (position_rate) their velocity.
+// the present positions) and the prescriptions, the outlet held at outlet_pressure (the prescribed
+// one, or the non-reflecting outlet's level: outlet_level); their pressure from the equation of
+// state and their motion (position_rate) their velocity.
 template <int D>
-void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary<D>& ob, const Model<D>& m, double t) {
+void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary<D>& ob, const Model<D>& m, double t,
+                 double outlet_pressure) {
   using Fit = Eigen::Matrix<double, D + 1, D + 1>;
   using Col = Eigen::Matrix<double, D + 1, 1>;
-  const double rho_out = eos_density(m.eos, ob.outlet_pressure);
+  const double rho_out = eos_density(m.eos, outlet_pressure);
   const auto n = static_cast<std::int64_t>(p.n_real);
   std::visit(
       [&](const auto& shape) {
@@ -246,6 +248,41 @@ void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary
         }
       },
       m.kernel);
+}
+
+// The non-reflecting outlet (OpenBoundary::non_reflecting): the pressure the outlet buffer is held
+// at follows the partially non-reflecting condition of Poinsot & Lele (1992, J. Comput. Phys.
+// 101:104, after Rudy & Strikwerda 1980), one step of
+//   d/dt (P - rho0 c0 U) = -K (P - p_out),   K = sigma c0 / L,
+// with U the mean axial velocity of the fluid in the last spacing before the outlet plane: an
+// acoustic wave reaching the outlet (p' = rho0 c0 u') passes, as P rises with it, while slower
+// changes relax to the prescribed pressure over 1/K. Returns the new level; `speed` holds U between
+// steps.
+// The slab whose mean axial speed stands for the plane's (in spacings): one column. (The kernel
+// support, 2.6 spacings, lagged the plane: a pulse reflected 0.26 against 0.18 with one.)
+inline constexpr double kOutletSlab = 1.0;
+
+template <int D>
+double outlet_mean_speed(const ParticleSet<D>& p, const OpenBoundary<D>& ob, const Model<D>& m, double otherwise) {
+  const double reach = kOutletSlab * m.dp;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    if (!p.is_fluid(i)) continue;
+    const double x = p.position[i][ob.axis];
+    if (x > ob.outlet - reach && x <= ob.outlet) sum += p.velocity[i][ob.axis], ++n;
+  }
+  return n ? sum / static_cast<double>(n) : otherwise;
+}
+
+template <int D>
+double outlet_level(const ParticleSet<D>& p, const OpenBoundary<D>& ob, const Model<D>& m, double dt, double level,
+                    double& speed) {
+  const double U = outlet_mean_speed(p, ob, m, speed);
+  const double K = ob.relaxation_sigma * m.c0 / (ob.outlet - ob.inlet);
+  const double next = level + m.rho0 * m.c0 * (U - speed) - K * dt * (level - ob.outlet_pressure);
+  speed = U;
+  return next;
 }
 
 }  // namespace hemosph::fluid::buffer_zones

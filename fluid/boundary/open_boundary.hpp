@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct OpenBoundary {
   std::vector<std::vector<std::complex<double>>> oscillation_shapes;
   // The outlet's pressure as the pressure field reads it (fluid.background_pressure included), Pa.
   double outlet_pressure = 0.0;
+  // Hold the outlet at a level that lets acoustic waves leave (buffer_zones::outlet_level) instead of
+  // at outlet_pressure itself; sigma of its relaxation rate K = sigma c0 / L.
+  bool non_reflecting = false;
+  double relaxation_sigma = 0.25;
 
   void set_sine(double a, double ph) {
     amplitude = a, phase = ph;
@@ -121,6 +126,9 @@ struct OpenBoundaryLedger {
   std::uint64_t entered = 0, left = 0, created = 0, removed = 0;
   std::uint32_t next_id = 0;    // the id the next created particle gets (ids stay unique)
   std::uint64_t transfers = 0;  // how often particles were converted (each forces a list rebuild)
+  // The non-reflecting outlet's state: the pressure it holds now (NaN: not started) and the mean
+  // axial fluid speed at the plane of the last step.
+  double outlet_level = std::numeric_limits<double>::quiet_NaN(), outlet_speed = 0.0;
 };
 
 }  // namespace hemosph::fluid

@@ -162,6 +162,13 @@ TEST(Restart, OpenChannelContinuesBitForBit) {
                              {"output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
 }
 
+TEST(Restart, NonReflectingOutletContinuesBitForBit) {
+  // The non-reflecting outlet's level and plane speed are state: the checkpoint carries them.
+  expect_restart_is_exact<2>(
+      kCases + "examples/open_channel_2d.yaml",
+      {"open_boundaries.outlet.non_reflecting=true", "output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
+}
+
 TEST(Restart, IncompressibleContinuesBitForBit) {
   // isph: the pressure is state (the incremental projection continues from it) and the checkpoint
   // keeps it. The cavity at Re = 1 (lid 1 mm/s): isph is for creeping flow (docs/isph.md).

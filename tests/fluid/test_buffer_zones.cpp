@@ -223,3 +223,60 @@ TEST(BufferZones, AParticleJitteringAcrossTheInletLeavesNoCopiesBehind) {
   EXPECT_EQ(L.removed, 10u);
   EXPECT_NEAR(L.mass_in, 0.0, 1e-15);
 }
+
+namespace {
+
+// A pressure pulse reaching the outlet: a Gaussian density bump (1e-3 of rho0, width 3 spacings) in
+// the middle of a still open box splits into two pulses travelling at c0; the one going right
+// passes a station halfway to the outlet, meets the outlet and whatever it reflects passes the
+// station again before the left pulse's reflection from the inlet (a velocity condition, which
+// reflects as a wall does) arrives. Returns |reflected| / |incident| at the station.
+double outlet_reflection(bool non_reflecting) {
+  auto box = open_box(60, 4, true, 0.0, [](ParticleSet<2>& p, std::size_t k) {
+    const double s = (p.position[k][0] - 3.0) / 0.3;
+    if (p.is_fluid(k)) p.density[k] = 1000.0 * (1.0 + 1e-3 * std::exp(-s * s));
+  });
+  Model<2> m = box.solver->model();
+  m.open_boundary->non_reflecting = non_reflecting;
+  m.open_boundary->outlet_pressure = 1e4;
+  Domain<2> d = box.solver->domain();
+  Solver<2> s(m, d);  // the same particles under the chosen outlet
+  {
+    auto& from = box.solver->particles();
+    auto& to = s.particles();
+    for (std::size_t i = 0; i < from.n_real; ++i) {
+      const std::size_t k =
+          to.add(static_cast<Kind>(from.kind[i]), from.position[i], from.mass[i], from.density[i], 1e-3, from.body[i]);
+      to.velocity[k] = from.velocity[i];
+    }
+  }
+  s.initialize();
+  double incident = 0.0, reflected = 0.0;
+  while (s.time() < 0.6) {
+    s.advance(1e9);
+    const auto& p = s.particles();
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.is_fluid(i) && std::abs(p.position[i][0] - 4.5) < 0.15) sum += p.pressure[i] - 1e4, ++n;
+    const double q = std::abs(sum / n), t = s.time();
+    if (t > 0.05 && t < 0.25) incident = std::max(incident, q);
+    if (t > 0.35 && t < 0.6) reflected = std::max(reflected, q);
+  }
+  std::printf("  outlet %s: incident %.4g Pa, reflected %.4g Pa, R = %.3f\n",
+              non_reflecting ? "non-reflecting" : "held at its pressure", incident, reflected, reflected / incident);
+  return reflected / incident;
+}
+
+}  // namespace
+
+TEST(BufferZones, APressurePulseLeavesThroughTheNonReflectingOutlet) {
+  // Held at its pressure the outlet is a pressure-release end: the pulse comes back inverted and
+  // almost whole (measured 0.87; the rest is the SPH pulse's own spreading). The non-reflecting
+  // outlet lets it go: measured 0.18 (its plane speed is the last fluid column's, a lag of half a
+  // spacing; a two-spacing slab gave 0.26, a flat buffer instead of the continued gradient 0.22).
+  // The bounds: the held outlet reflects more than 0.7, the non-reflecting one less than 0.25.
+  const double held = outlet_reflection(false), open = outlet_reflection(true);
+  EXPECT_GT(held, 0.7);
+  EXPECT_LT(open, 0.25);
+}
