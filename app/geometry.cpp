@@ -301,6 +301,29 @@ void add_obstacles(const CaseReader& r, Geometry<D>& g, double dp, int layers) {
   for (const auto& o : grains) g.solid_volume += D == 2 ? M_PI * o.R * o.R : 4.0 / 3.0 * M_PI * o.R * o.R * o.R;
 }
 
+// open_boundaries on a box: the open axis (neither periodic nor walled) and the buffers' thickness,
+// a whole number of spacings, at least the kernel support (the fluid at a plane then has its full
+// support).
+template <int D>
+void read_open_axis(const CaseReader& r, Geometry<D>& g, double dp, double support) {
+  if (!r.has("open_boundaries")) return;
+  const std::string axis = r.choice("open_boundaries.axis");
+  g.open_axis = axis[0] - 'x';
+  if (g.open_axis >= D) r.fail("open_boundaries.axis", fmt::format("'{}' does not exist in {}D", axis, D));
+  if (g.domain.periodic[static_cast<std::size_t>(g.open_axis)])
+    r.fail("open_boundaries.axis",
+           fmt::format("'{}' is periodic in domain.periodic: an open axis has an inlet and an outlet instead", axis));
+  g.open_buffer = std::ceil(support / dp - 1e-9) * dp;
+}
+
+// How far the walls across an open axis reach past the domain: over its buffers.
+template <int D>
+fluid::Vec<D> open_reach(const Geometry<D>& g) {
+  fluid::Vec<D> reach = fluid::Vec<D>::Zero();
+  if (g.open_axis >= 0) reach[g.open_axis] = g.open_buffer;
+  return reach;
+}
+
 template <int D>
 Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int layers) {
   Geometry<D> g;
@@ -319,17 +342,7 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
   for (int a = 0; a < D; ++a) estimate *= (domain.hi[a] - domain.lo[a]) / dp + 2.0 * layers;
   require_affordable(r, estimate);
 
-  if (r.has("open_boundaries")) {
-    const std::string axis = r.choice("open_boundaries.axis");
-    g.open_axis = axis[0] - 'x';
-    if (g.open_axis >= D) r.fail("open_boundaries.axis", fmt::format("'{}' does not exist in {}D", axis, D));
-    if (domain.periodic[static_cast<std::size_t>(g.open_axis)])
-      r.fail("open_boundaries.axis",
-             fmt::format("'{}' is periodic in domain.periodic: an open axis has an inlet and an outlet instead", axis));
-    // Each buffer zone a whole number of spacings, at least the kernel support (the fluid at a plane
-    // then has its full support).
-    g.open_buffer = std::ceil(support / dp - 1e-9) * dp;
-  }
+  read_open_axis(r, g, dp, support);
   std::vector<bodies::BoxFace> faces;
   std::set<std::string> sides;
   for (std::size_t w = 0; w < r.list_size("walls"); ++w) {
@@ -377,12 +390,8 @@ Geometry<D> box_geometry(const CaseReader& r, double dp, double support, int lay
                          axis_name(a), domain.hi[a] - domain.lo[a], support));
   }
   if (std::isfinite(g.gap)) g.conduit = Conduit::channel;
-  {
-    // The walls across an open axis reach over its buffer zones.
-    fluid::Vec<D> wall_lo = domain.lo, wall_hi = domain.hi;
-    if (g.open_axis >= 0) wall_lo[g.open_axis] -= g.open_buffer, wall_hi[g.open_axis] += g.open_buffer;
-    bodies::fill_box_walls<D>(g.walls, faces, wall_lo, wall_hi, domain.periodic, dp, layers);
-  }
+  bodies::fill_box_walls<D>(g.walls, faces, domain.lo - open_reach(g), domain.hi + open_reach(g), domain.periodic, dp,
+                            layers);
 
   g.region_lo = r.has("fluid.region.min") ? to_vec<D>(r.vector("fluid.region.min")) : domain.lo;
   g.region_hi = r.has("fluid.region.max") ? to_vec<D>(r.vector("fluid.region.max")) : domain.hi;

@@ -79,6 +79,36 @@ void read_observer_states(hid_t root, const std::string& file, std::map<std::str
 
 }  // namespace
 
+namespace {
+
+// Open boundaries: what crossed the planes, the next particle's id and the non-reflecting outlet's
+// state.
+void write_ledger(hid_t root, const fluid::OpenBoundaryLedger& L) {
+  const unsigned long long counts[5] = {L.entered, L.left, L.created, L.removed, L.transfers};
+  const double masses[4] = {L.mass_in, L.mass_out, L.outlet_level, L.outlet_speed};
+  h5::write_dataset(root, "open_boundary_counts", H5T_NATIVE_ULLONG, counts, 5, 1);
+  h5::write_dataset(root, "open_boundary_masses", H5T_NATIVE_DOUBLE, masses, 4, 1);
+  attr(root, "open_boundary_next_id", H5T_NATIVE_UINT, L.next_id);
+}
+
+fluid::OpenBoundaryLedger read_ledger(hid_t root, const std::string& file) {
+  fluid::OpenBoundaryLedger L;
+  unsigned long long counts[5] = {0, 0, 0, 0, 0};
+  double masses[4] = {0.0, 0.0, 0.0, 0.0};  // the masses in and out, the outlet level and speed
+  for (auto [name, type, data] : {std::tuple{"open_boundary_counts", H5T_NATIVE_ULLONG, static_cast<void*>(counts)},
+                                  std::tuple{"open_boundary_masses", H5T_NATIVE_DOUBLE, static_cast<void*>(masses)}}) {
+    h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
+    if (set.id < 0 || H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+      throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
+  }
+  L.entered = counts[0], L.left = counts[1], L.created = counts[2], L.removed = counts[3], L.transfers = counts[4];
+  L.mass_in = masses[0], L.mass_out = masses[1], L.outlet_level = masses[2], L.outlet_speed = masses[3];
+  L.next_id = read_attr<unsigned>(root, "open_boundary_next_id", H5T_NATIVE_UINT, file);
+  return L;
+}
+
+}  // namespace
+
 template <int D>
 void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState& loop) {
   namespace fs = std::filesystem;
@@ -103,14 +133,7 @@ void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState
     const unsigned long long pressure_its = solver.total_pressure_iterations();
     attr(root, "pressure_iterations", H5T_NATIVE_ULLONG, pressure_its);
     attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
-    if (solver.model().open_boundary) {  // what crossed the planes, and the next particle's id
-      const auto& L = solver.open_boundary_ledger();
-      const unsigned long long counts[5] = {L.entered, L.left, L.created, L.removed, L.transfers};
-      const double masses[4] = {L.mass_in, L.mass_out, L.outlet_level, L.outlet_speed};
-      h5::write_dataset(root, "open_boundary_counts", H5T_NATIVE_ULLONG, counts, 5, 1);
-      h5::write_dataset(root, "open_boundary_masses", H5T_NATIVE_DOUBLE, masses, 4, 1);
-      attr(root, "open_boundary_next_id", H5T_NATIVE_UINT, L.next_id);
-    }
+    if (solver.model().open_boundary) write_ledger(root, solver.open_boundary_ledger());
     const long long k_out = loop.k_out, k_probe = loop.k_probe;
     const unsigned long long next_extra = loop.next_extra;
     attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
@@ -294,22 +317,9 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   read_vector("grid_lo", grid.lo);
   read_vector("grid_hi", grid.hi);
   auto& solver = *s.solver;
-  if (solver.model().open_boundary) {
+  if (solver.model().open_boundary) {  // the count is the run's; the ledger and the next id
     solver.particles().set_real_count(n);
-    fluid::OpenBoundaryLedger L;
-    unsigned long long counts[5] = {0, 0, 0, 0, 0};
-    double masses[4] = {0.0, 0.0, 0.0, 0.0};  // the masses in and out, the outlet level and speed
-    for (auto [name, type, data] :
-         {std::tuple{"open_boundary_counts", H5T_NATIVE_ULLONG, static_cast<void*>(counts)},
-          std::tuple{"open_boundary_masses", H5T_NATIVE_DOUBLE, static_cast<void*>(masses)}}) {
-      h5::Handle set{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose};
-      if (set.id < 0 || H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-        throw CheckpointError(fmt::format("{}: not a complete hemosph checkpoint ({} missing)", file, name));
-    }
-    L.entered = counts[0], L.left = counts[1], L.created = counts[2], L.removed = counts[3], L.transfers = counts[4];
-    L.mass_in = masses[0], L.mass_out = masses[1], L.outlet_level = masses[2], L.outlet_speed = masses[3];
-    L.next_id = read_attr<unsigned>(root, "open_boundary_next_id", H5T_NATIVE_UINT, file);
-    solver.restore_open_boundary_ledger(L);
+    solver.restore_open_boundary_ledger(read_ledger(root, file));
   }
   read_fields(root, file, solver.particles(), n);
   read_body_states(root, file, s);

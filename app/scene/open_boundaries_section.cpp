@@ -18,8 +18,89 @@
 
 namespace hemosph::app::scene {
 namespace {
+
 // Harmonics kept of a tabulated inlet waveform (the heartbeat's shape needs about ten).
 constexpr int kWaveformHarmonics = 24;
+
+// The inflow's mean speed over time: a tabulated waveform (its mean and first harmonics, of the
+// piecewise-linear table) or the mean speed with a sine.
+template <int D>
+void read_inflow(const CaseReader& r, fluid::OpenBoundary<D>& ob) {
+  ob.period = r.quantity("open_boundaries.inlet.period");
+  if (auto file = r.optional_text("open_boundaries.inlet.waveform")) {
+    for (const char* other : {"open_boundaries.inlet.mean_speed", "open_boundaries.inlet.amplitude"})
+      if (r.has(other)) r.fail(other, "contradicts open_boundaries.inlet.waveform: give either the waveform or it");
+    fluid::Forcing<D> table;  // its linear interpolation, wrapping around the period
+    table.period = ob.period;
+    read_table(r, "open_boundaries.inlet.waveform", (std::filesystem::path(r.directory()) / *file).string(), ob.period,
+               "s, m/s", table.table_time, table.table_value);
+    const int samples = 4096;
+    ob.harmonics.assign(kWaveformHarmonics, 0.0);
+    ob.mean_speed = 0.0;
+    for (int k = 0; k < samples; ++k) {
+      const double t = (k + 0.5) * ob.period / samples, u = table.shape(t)[0];
+      ob.mean_speed += u / samples;
+      for (int n = 1; n <= kWaveformHarmonics; ++n)
+        ob.harmonics[static_cast<std::size_t>(n - 1)] += 2.0 * u / samples * std::polar(1.0, -n * ob.omega() * t);
+    }
+  } else {
+    ob.mean_speed = r.quantity("open_boundaries.inlet.mean_speed");
+    ob.set_sine(r.quantity("open_boundaries.inlet.amplitude"), r.quantity("open_boundaries.inlet.phase"));
+  }
+  if (ob.mean_speed == 0.0 && ob.harmonics.empty())
+    r.fail("open_boundaries.inlet.mean_speed", "and open_boundaries.inlet.amplitude are both zero: nothing would flow");
+}
+
+// The parabola's cross-section: a vessel's (the channel of half-width R0 about y = 0 in 2D, the
+// tube of radius R0 about the x axis in 3D), or a box's channel, walled on both sides of exactly one
+// cross axis, the others periodic.
+template <int D>
+void read_cross_section(const CaseReader& r, const Geometry<D>& geo, fluid::OpenBoundary<D>& ob) {
+  ob.profile = fluid::InletProfile::parabolic;
+  if (geo.vessel) {
+    ob.tube = D == 3;
+    ob.across = 1;
+    ob.centre = fluid::Vec<D>::Zero();
+    ob.half_width = geo.vessel->radius;
+    return;
+  }
+  int walled = -1, count = 0;
+  for (int a = 0; a < D; ++a) {
+    if (a == ob.axis) continue;
+    if (geo.walled_both[static_cast<std::size_t>(a)])
+      walled = a, ++count;
+    else if (!geo.domain.periodic[static_cast<std::size_t>(a)])
+      r.fail("open_boundaries.inlet.profile",
+             fmt::format("parabolic needs walls on both sides of the cross axis {} or that axis periodic; give "
+                         "profile: uniform",
+                         axis_name(a)));
+  }
+  if (count != 1)
+    r.fail("open_boundaries.inlet.profile",
+           fmt::format("parabolic is the profile of a channel, walls on both sides of exactly one cross axis (here "
+                       "{}); give profile: uniform",
+                       count));
+  ob.across = walled;
+  ob.centre = 0.5 * (geo.domain.lo + geo.domain.hi);
+  ob.half_width = 0.5 * (geo.domain.hi[walled] - geo.domain.lo[walled]);
+}
+
+// Womersley's profile per harmonic n, at alpha sqrt(n), alpha = R sqrt(omega / nu), per unit mean
+// speed (its cross-section mean is 1), over 257 points across the radius.
+template <int D>
+void tabulate_womersley(fluid::OpenBoundary<D>& ob, double nu) {
+  ob.profile = fluid::InletProfile::womersley;
+  const auto g = ob.tube ? womersley::Geometry::pipe : womersley::Geometry::channel;
+  for (std::size_t n = 1; n <= ob.harmonics.size(); ++n) {
+    const double alpha = ob.half_width * std::sqrt(static_cast<double>(n) * ob.omega() / nu);
+    const std::complex<double> q = womersley::flow_rate(g, alpha);
+    std::vector<std::complex<double>> Z;
+    const int m = 257;
+    for (int k = 0; k < m; ++k) Z.push_back((ob.tube ? 2.0 : 1.5) * womersley::velocity(g, alpha, k / (m - 1.0)) / q);
+    ob.oscillation_shapes.push_back(std::move(Z));
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -27,92 +108,17 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
   const Geometry<D>& geo = d.geometry;
   if (geo.open_axis < 0) return;
   fluid::OpenBoundary<D> ob;
-  const int axis = geo.open_axis;
-  ob.axis = axis;
-  ob.inlet = geo.domain.lo[axis];
-  ob.outlet = geo.domain.hi[axis];
+  ob.axis = geo.open_axis;
+  ob.inlet = geo.domain.lo[ob.axis];
+  ob.outlet = geo.domain.hi[ob.axis];
   ob.buffer = geo.open_buffer;
-  ob.period = r.quantity("open_boundaries.inlet.period");
-  if (auto file = r.optional_text("open_boundaries.inlet.waveform")) {
-    // One period of the mean speed, as its mean and first harmonics (of the piecewise-linear table).
-    for (const char* other : {"open_boundaries.inlet.mean_speed", "open_boundaries.inlet.amplitude"})
-      if (r.has(other)) r.fail(other, "contradicts open_boundaries.inlet.waveform: give either the waveform or it");
-    std::vector<double> times, values;
-    read_table(r, "open_boundaries.inlet.waveform", (std::filesystem::path(r.directory()) / *file).string(), ob.period,
-               "s, m/s", times, values);
-    fluid::Forcing<D> table;  // its linear interpolation, wrapping around the period
-    table.period = ob.period;
-    table.table_time = times;
-    table.table_value = values;
-    const int samples = 4096;
-    std::vector<std::complex<double>> c(kWaveformHarmonics, 0.0);
-    double mean = 0.0;
-    for (int k = 0; k < samples; ++k) {
-      const double t = (k + 0.5) * ob.period / samples, u = table.shape(t)[0];
-      mean += u / samples;
-      for (int n = 1; n <= kWaveformHarmonics; ++n)
-        c[static_cast<std::size_t>(n - 1)] +=
-            2.0 * u / samples * std::polar(1.0, -n * 2.0 * std::numbers::pi * t / ob.period);
-    }
-    ob.mean_speed = mean;
-    ob.harmonics = c;
-  } else {
-    ob.mean_speed = r.quantity("open_boundaries.inlet.mean_speed");
-    ob.set_sine(r.quantity("open_boundaries.inlet.amplitude"), r.quantity("open_boundaries.inlet.phase"));
-  }
-  if (ob.mean_speed == 0.0 && ob.harmonics.empty())
-    r.fail("open_boundaries.inlet.mean_speed", "and open_boundaries.inlet.amplitude are both zero: nothing would flow");
+  read_inflow(r, ob);
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
   ob.non_reflecting = r.boolean("open_boundaries.outlet.non_reflecting");
-  const bool shaped = r.choice("open_boundaries.inlet.profile") != "uniform";  // parabolic or womersley
-  if (shaped && geo.vessel) {
-    // A vessel's inlet: the channel of half-width R0 about y = 0 (2D), the tube of radius R0 about
-    // the x axis (3D).
-    ob.profile = fluid::InletProfile::parabolic;
-    ob.tube = D == 3;
-    ob.across = 1;
-    ob.centre = fluid::Vec<D>::Zero();
-    ob.half_width = geo.vessel->radius;
-  } else if (shaped) {
-    ob.profile = fluid::InletProfile::parabolic;
-    // A channel: walls on both sides of exactly one cross axis, the others periodic.
-    int walled = -1, count = 0;
-    for (int a = 0; a < D; ++a) {
-      if (a == axis) continue;
-      if (geo.walled_both[static_cast<std::size_t>(a)])
-        walled = a, ++count;
-      else if (!geo.domain.periodic[static_cast<std::size_t>(a)])
-        r.fail("open_boundaries.inlet.profile",
-               fmt::format("parabolic needs walls on both sides of the cross axis {} or that axis periodic; give "
-                           "profile: uniform",
-                           axis_name(a)));
-    }
-    if (count != 1)
-      r.fail("open_boundaries.inlet.profile",
-             fmt::format("parabolic is the profile of a channel, walls on both sides of exactly one cross axis (here "
-                         "{}); give profile: uniform",
-                         count));
-    ob.across = walled;
-    ob.centre = 0.5 * (geo.domain.lo + geo.domain.hi);
-    ob.half_width = 0.5 * (geo.domain.hi[walled] - geo.domain.lo[walled]);
-  }
-  if (r.choice("open_boundaries.inlet.profile") == "womersley") {
-    // The cross-section as for the parabola; the oscillating part's profile from Womersley's
-    // solution at alpha = R sqrt(omega / nu), per unit mean speed (its cross-section mean is 1).
-    if (ob.profile != fluid::InletProfile::parabolic)
-      r.fail("open_boundaries.inlet.profile", "womersley needs a channel or a tube (as parabolic does)");
-    ob.profile = fluid::InletProfile::womersley;
-    const auto g = ob.tube ? womersley::Geometry::pipe : womersley::Geometry::channel;
-    for (std::size_t n = 1; n <= ob.harmonics.size(); ++n) {  // harmonic n at alpha sqrt(n)
-      const double alpha = ob.half_width * std::sqrt(static_cast<double>(n) * ob.omega() / d.nu);
-      const std::complex<double> q = womersley::flow_rate(g, alpha);
-      std::vector<std::complex<double>> Z;
-      const int m = 257;
-      for (int k = 0; k < m; ++k) Z.push_back((ob.tube ? 2.0 : 1.5) * womersley::velocity(g, alpha, k / (m - 1.0)) / q);
-      ob.oscillation_shapes.push_back(std::move(Z));
-    }
-  }
+  const std::string profile = r.choice("open_boundaries.inlet.profile");
+  if (profile != "uniform") read_cross_section(r, geo, ob);
+  if (profile == "womersley") tabulate_womersley(ob, d.nu);
   d.model.open_boundary = ob;
 }
 

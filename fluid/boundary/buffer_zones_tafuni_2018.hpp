@@ -64,6 +64,43 @@ double overshoot(const ParticleSet<D>& p, const OpenBoundary<D>& ob, std::size_t
   return -1.0;  // walls, obstacles
 }
 
+// transfer()'s second half: the rows marked dead go, and each (source, from the inlet) gets its
+// copy one buffer thickness outward, with a new id, as the source's twin.
+template <int D>
+void remove_and_copy(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& L, const std::vector<char>& dead,
+                     std::vector<std::pair<std::uint32_t, bool>>& spawn_from) {
+  const std::size_t n0 = p.n_real;
+  std::vector<std::uint32_t> kept;
+  kept.reserve(n0);
+  for (std::size_t i = 0; i < n0; ++i)
+    if (!dead[i]) kept.push_back(static_cast<std::uint32_t>(i));
+  // A spawn source removed as another's twin in the same pass spawns nothing.
+  std::erase_if(spawn_from, [&](const auto& s) { return dead[s.first] != 0; });
+  L.removed += n0 - kept.size();
+  if (kept.size() < n0) {
+    // The spawn sources move down with the kept rows: find each one's new index.
+    std::vector<std::uint32_t> moved(n0, 0);
+    for (std::size_t k = 0; k < kept.size(); ++k) moved[kept[k]] = static_cast<std::uint32_t>(k);
+    for (auto& s : spawn_from) s.first = moved[s.first];
+    p.keep(kept);
+  }
+  for (const auto& [src, inlet] : spawn_from) {
+    const std::size_t j = p.append_copy(src);
+    p.kind[j] = static_cast<std::uint8_t>(Kind::boundary);
+    p.body[j] = inlet ? kInletBuffer : kOutletBuffer;
+    p.id[j] = L.next_id++;
+    if (p.twin.active()) {
+      p.twin[j] = kNoTwin;
+      p.twin[src] = p.id[j];
+    }
+    p.position[j][ob.axis] += inlet ? -ob.buffer : ob.buffer;
+    if (p.position0.active()) p.position0[j] = p.position[j];
+    p.velocity0[j] = p.velocity[j];
+    p.density0[j] = p.density[j];
+    ++L.created;
+  }
+}
+
 // The conversions and removals, if some particle is past its plane by the margin (then every
 // particle past its plane is converted, so that the lists are rebuilt once for all). Returns whether
 // the particles changed (their lists then need a rebuild). Between steps only.
@@ -138,35 +175,7 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
       }
     }
   }
-  std::vector<std::uint32_t> kept;
-  kept.reserve(n0);
-  for (std::size_t i = 0; i < n0; ++i)
-    if (!dead[i]) kept.push_back(static_cast<std::uint32_t>(i));
-  // A spawn source removed as another's twin in the same pass spawns nothing.
-  std::erase_if(spawn_from, [&](const auto& s) { return dead[s.first] != 0; });
-  L.removed += n0 - kept.size();
-  if (kept.size() < n0) {
-    // The spawn sources move down with the kept rows: find each one's new index.
-    std::vector<std::uint32_t> moved(n0, 0);
-    for (std::size_t k = 0; k < kept.size(); ++k) moved[kept[k]] = static_cast<std::uint32_t>(k);
-    for (auto& s : spawn_from) s.first = moved[s.first];
-    p.keep(kept);
-  }
-  for (const auto& [src, inlet] : spawn_from) {
-    const std::size_t j = p.append_copy(src);
-    p.kind[j] = static_cast<std::uint8_t>(Kind::boundary);
-    p.body[j] = inlet ? kInletBuffer : kOutletBuffer;
-    p.id[j] = L.next_id++;
-    if (p.twin.active()) {
-      p.twin[j] = kNoTwin;
-      p.twin[src] = p.id[j];
-    }
-    p.position[j][ob.axis] += inlet ? -ob.buffer : ob.buffer;
-    if (p.position0.active()) p.position0[j] = p.position[j];
-    p.velocity0[j] = p.velocity[j];
-    p.density0[j] = p.density[j];
-    ++L.created;
-  }
+  remove_and_copy(p, ob, L, dead, spawn_from);
   ++L.transfers;
   return true;
 }
