@@ -64,6 +64,16 @@ OpenBox open_box(int nx, int ny, bool periodic_y, double U, std::function<void(P
   return {std::move(s), ob};
 }
 
+// Planes at x = 0 and 1, buffers 0.3 thick, conversions past 0.02: for the transfer tests.
+OpenBoundary<2> unit_planes() {
+  OpenBoundary<2> ob;
+  ob.inlet = 0.0;
+  ob.outlet = 1.0;
+  ob.buffer = 0.3;
+  ob.margin = 0.02;
+  return ob;
+}
+
 }  // namespace
 
 TEST(BufferZones, GhostFitReproducesALinearFieldInBothBuffers) {
@@ -102,11 +112,7 @@ TEST(BufferZones, GhostFitReproducesALinearFieldInBothBuffers) {
 
 TEST(BufferZones, ConversionsKeepIdsUniqueAndTheMassLedger) {
   ParticleSet<2> p;
-  OpenBoundary<2> ob;
-  ob.inlet = 0.0;
-  ob.outlet = 1.0;
-  ob.buffer = 0.3;
-  ob.margin = 0.02;
+  const OpenBoundary<2> ob = unit_planes();
   OpenBoundaryLedger L;
   auto add = [&](double x, Kind k, std::int32_t body, double m) {
     const std::size_t i = p.add(k, Vec<2>(x, 0.5), m, 1000.0, 1e-3, body);
@@ -190,11 +196,7 @@ TEST(BufferZones, AParticleJitteringAcrossTheInletLeavesNoCopiesBehind) {
   // it crosses back, the twin goes: after ten round trips the buffer holds what it held.
   ParticleSet<2> p;
   p.twin.set_active(true);
-  OpenBoundary<2> ob;
-  ob.inlet = 0.0;
-  ob.outlet = 1.0;
-  ob.buffer = 0.3;
-  ob.margin = 0.02;
+  const OpenBoundary<2> ob = unit_planes();
   OpenBoundaryLedger L;
   for (double x : {-0.25, -0.15, -0.05}) p.add(Kind::boundary, Vec<2>(x, 0.5), 1.0, 1000.0, 1e-3, kInletBuffer);
   p.add(Kind::fluid, Vec<2>(0.5, 0.5), 1.0, 1000.0, 1e-3);
