@@ -10,4 +10,4 @@ target_include_directories(hemosph_bodies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hemosph_bodies PUBLIC Eigen3::Eigen PkgConfig::BULLET OpenMP::OpenMP_CXX)
 # Bullet's own templates (btAlignedObjectArray, instantiated in our files) trip GCC 12's
 # -Wmaybe-uninitialized; the warning is in Bullet's code, not ours.
-target_compile_options(hemosph_bodies PRIVATE -Wno-maybe-uninitialized)
+target_compile_options(hemosph_bodies PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -25,6 +25,9 @@ foreach(isa avx2 avx512)
 endforeach()
 target_compile_definitions(hemosph_fluid_avx2 PRIVATE HEMOSPH_VECTOR_ISA_AVX2)
 target_compile_definitions(hemosph_fluid_avx512 PRIVATE HEMOSPH_VECTOR_ISA_AVX512)
-target_compile_options(hemosph_fluid_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off -Wno-maybe-uninitialized)
+# GCC 12 reports false (maybe-)uninitialized warnings inside Eigen's vector reductions; clang
+# (the sanitizer build) has no -Wmaybe-uninitialized and rejects it under -Werror.
+set(gcc_only_quiet $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+target_compile_options(hemosph_fluid_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off ${gcc_only_quiet})
 target_compile_options(hemosph_fluid_avx512 PRIVATE -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx512cd -mfma
-                                                    -ffp-contract=off -Wno-maybe-uninitialized -Wno-uninitialized)
+                                                    -ffp-contract=off ${gcc_only_quiet} -Wno-uninitialized)
