@@ -87,4 +87,4 @@ hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp couplin
 # Drug particles in porous media (fluid/brownian_drug.hpp, bodies/porous/): the walk, the matrix,
 # the cases.
 hemosph_test(test_porous porous porous/test_brownian_drug.cpp porous/test_drug_walk_cases.cpp
-  porous/test_drug_in_matrix_flow.cpp)
+  porous/test_drug_in_matrix_flow.cpp porous/test_advection_diffusion_1d.cpp)

@@ -18,6 +18,7 @@
 #include "app/geometry.hpp"
 #include "app/output/provenance.hpp"
 #include "app/output/summary_file.hpp"
+#include "app/porous/advection_diffusion_1d.hpp"
 #include "app/porous/drug_walk_case.hpp"
 #include "app/porous/drug_walk_reference.hpp"
 #include "app/scene.hpp"
@@ -62,19 +63,23 @@ class DrugWalkRun {
     const std::size_t per_probe = static_cast<std::size_t>(std::llround(w_.probe / w_.dt));
     const std::size_t per_output = static_cast<std::size_t>(std::llround(w_.interval / w_.probe));
     log_ << fmt::format(
-        "drug particles: {} x {} trials, D = {:.3g} m^2/s, drift {:.3g} m/s{}, step {:.3g} s ({:.3g} m rms)\n",
-        w_.count, w_.trials, w_.diffusivity, w_.drift.norm(),
+        "drug particles: {} x {} trials, D = {:.3g} m^2/s{}, drift {:.3g} m/s{}, step {:.3g} s ({:.3g} m rms)\n",
+        w_.count, w_.trials, w_.diffusivity,
+        w_.tortuosity != 1.0
+            ? fmt::format(" (in the medium's pores D / {:g} = {:.3g} m^2/s)", w_.tortuosity, w_.pore_diffusivity())
+            : "",
+        w_.drift.norm(),
         w_.force_drift > 0
             ? fmt::format(" (force: {:.3g} m/s for {:.3g} molecules per particle)", w_.force_drift, w_.molecules)
             : "",
-        w_.dt, std::sqrt(2.0 * w_.diffusivity * w_.dt));
+        w_.dt, std::sqrt(2.0 * w_.pore_diffusivity() * w_.dt));
     std::ofstream snap((std::filesystem::path(out_) / "drug_particles.csv").string());
     snap << "# trial 1: drug particle positions at every output time\ntime_s,particle";
     for (int a = 0; a < D; ++a)
       snap << ","
            << "xyz"[a] << "_m";
     snap << "\n";
-    const auto scaled = [this](const fluid::Vec<D>& x) -> fluid::Vec<D> { return w_.flow_scale * (*flow_)(x); };
+    const auto scaled = [this](const fluid::Vec<D>& x) -> fluid::Vec<D> { return w_.velocity_factor() * (*flow_)(x); };
     for (int trial = 0; trial < w_.trials; ++trial) {
       TrialResult tr;
       if (flow_ && flow_grains_) {  // the flow case's own matrix: the grains its fluid went around
@@ -149,16 +154,24 @@ class DrugWalkRun {
     double volume = 0.0;
     for (std::size_t i = 0; i < p.n_real; ++i)
       if (p.is_fluid(i)) flux += p.mass[i] / p.density[i] * p.velocity[i], volume += p.mass[i] / p.density[i];
-    mean_velocity_ = w_.flow_scale * flux / volume;
+    mean_velocity_ = w_.velocity_factor() * flux / volume;  // in a continuum medium: the pore liquid's
+    for (std::size_t i = 0; i < p.n_real; ++i)              // how far the frozen flow is from a uniform one
+      if (p.is_fluid(i))
+        flow_nonuniformity_ =
+            std::max(flow_nonuniformity_, (w_.velocity_factor() * p.velocity[i] - mean_velocity_).norm() /
+                                              std::max(mean_velocity_.norm(), 1e-300));
     mean_flow_ = mean_velocity_[0];
     // The step: no longer than what moves a particle by its step length at the flow's peak speed.
     double peak = 0.0;
     for (std::size_t i = 0; i < p.n_real; ++i)
-      if (p.is_fluid(i)) peak = std::max(peak, w_.flow_scale * p.velocity[i].norm());
+      if (p.is_fluid(i)) peak = std::max(peak, w_.velocity_factor() * p.velocity[i].norm());
     if (peak * w_.dt > w_.step_length) w_.dt = w_.probe / std::ceil(w_.probe * peak / w_.step_length);
     log_ << fmt::format(
-        "flow: frozen at t = {:g} s{}, mean fluid velocity ({:.4g}) m/s{} ({} steps, {:.1f} s wall)\n",
-        scene->solver->time(), w_.flow_scale != 1.0 ? fmt::format(" and scaled by {:g}", w_.flow_scale) : "",
+        "flow: frozen at t = {:g} s{}, mean {} ({:.4g}) m/s{} ({} steps, {:.1f} s wall)\n", scene->solver->time(),
+        w_.flow_scale != 1.0 ? fmt::format(" and scaled by {:g}", w_.flow_scale) : "",
+        w_.flow_porosity < 1.0
+            ? fmt::format("pore velocity of the drug (the Darcy velocity over the porosity {:g})", w_.flow_porosity)
+            : "fluid velocity",
         fmt::join(mean_velocity_.data(), mean_velocity_.data() + D, ", "),
         flow_grains_ ? fmt::format(", {} grains of its porous matrix", flow_grains_->centres().size()) : "", o.steps,
         o.wall_seconds);
@@ -169,7 +182,7 @@ class DrugWalkRun {
             std::size_t per_output, std::ofstream& snap, const Flow& flow) {
     auto x0 = starts<D>(w_, grains, trial);
     for (const auto& x : x0) tr.start_height.push_back(x[D - 1]);
-    fluid::BrownianDrug<D> drug(x0, w_.diffusivity, w_.drift, w_.box,
+    fluid::BrownianDrug<D> drug(x0, w_.pore_diffusivity(), w_.drift, w_.box,
                                 w_.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(trial));
     auto record = [&](std::size_t p) {
       const auto& x = drug.positions();
@@ -272,6 +285,7 @@ class DrugWalkRun {
   void validate_taylor(RunOutcome& o, std::size_t probes);
   void validate_microneedle(RunOutcome& o, std::size_t probes);
   void diffusion_rows(RunOutcome& o, std::size_t probes);
+  void continuum_rows(RunOutcome& o);
 
   void summarise(RunOutcome& o, std::size_t probes) {
     nlohmann::json j;
@@ -307,6 +321,15 @@ class DrugWalkRun {
       j["matrix_porosity_sampled"] = por;
       j["matrix_grains"] = gr;
     }
+    if (flow_) {
+      j["flow_case"] = w_.flow_case;
+      j["flow_scale"] = w_.flow_scale;
+      j["drug_mean_velocity_m_per_s"] = std::vector<double>(mean_velocity_.data(), mean_velocity_.data() + D);
+      if (w_.flow_porosity < 1.0)
+        j["continuum_medium"] = {{"porosity", w_.flow_porosity},
+                                 {"tortuosity_factor", w_.tortuosity},
+                                 {"pore_diffusivity_m2_per_s", w_.pore_diffusivity()}};
+    }
     std::uint64_t blocked = 0, moves = 0;
     for (const auto& t : results_) blocked += t.blocked, moves += t.moves;
     j["blocked_move_fraction"] = moves ? static_cast<double>(blocked) / static_cast<double>(moves) : 0.0;
@@ -325,6 +348,7 @@ class DrugWalkRun {
   std::optional<bodies::OverlappingGrains<D>> flow_grains_;  // the flow case's porous matrix, if it has one
   fluid::Vec<D> mean_velocity_ = fluid::Vec<D>::Zero();      // of the flow case's fluid (interstitial)
   double mean_flow_ = 0.0;                                   // its x component
+  double flow_nonuniformity_ = 0.0;  // largest |v - mean| / |mean| over the flow's fluid particles
 };
 
 template <int D>
@@ -490,6 +514,7 @@ void DrugWalkRun<D>::validate_microneedle(RunOutcome& o, std::size_t probes) {
                  true};
     pe.informational = true;
     o.metrics.push_back(pe);
+    if (w_.flow_porosity < 1.0) continuum_rows(o);
     if (flow_grains_) {
       MetricRow e{"porosity of the flow case's matrix over the walk's domain (sampled)", eps,
                   fmt::format("{} grains", flow_grains_->centres().size()), 0.0, true};
@@ -527,6 +552,30 @@ void DrugWalkRun<D>::validate_microneedle(RunOutcome& o, std::size_t probes) {
                 fmt::format("minimum effective {:.4g}", *w_.effective), 0.0, true};
     m.informational = true;
     o.metrics.push_back(m);
+  }
+}
+
+// Riding a uniform flow through a continuum medium, the walk is the volume-averaged transport
+// equation's particle form: its fraction below the plane against that equation in one dimension
+// (advection_diffusion_1d.hpp) at three times, within 4 binomial standard deviations of the
+// count x trials independent particles (+ 0.005 for the walk's finite step at the reflecting ends).
+// Only where the frozen flow is uniform (within 1 %) and along the depth axis.
+template <int D>
+void DrugWalkRun<D>::continuum_rows(RunOutcome& o) {
+  const double v = mean_velocity_[D - 1];
+  if (flow_nonuniformity_ > 0.01 || std::abs(v) < 0.999 * mean_velocity_.norm() || w_.needle) return;
+  drug_walk::AdvectionDiffusion1D ref(w_.box.lo[D - 1], w_.box.hi[D - 1], w_.region_lo[D - 1], w_.region_hi[D - 1], v,
+                                      w_.pore_diffusivity());
+  const double n = static_cast<double>(w_.count) * static_cast<double>(w_.trials);
+  for (int k = 1; k <= 3; ++k) {
+    const double t = w_.end * k / 3.0;
+    ref.advance_to(t, w_.end / 3000.0);
+    const double expected = ref.fraction_below(w_.plane), got = mean_at(probe_at(t)) / w_.count;
+    const double tol = 4.0 * std::sqrt(std::max(expected * (1.0 - expected), 1.0 / n) / n) + 0.005;
+    o.metrics.push_back(
+        {fmt::format("fraction below the plane at {:.3g} s - the 1D volume-averaged equation", t), got - expected,
+         fmt::format("{:.4f} (v = {:.3g} m/s, D_p = {:.3g} m^2/s; finite volumes)", expected, v, w_.pore_diffusivity()),
+         tol, std::abs(got - expected) <= tol});
   }
 }
 

@@ -46,6 +46,14 @@ struct Walk {
   std::string flow_case;           // drug_particles.flow: a fluid case whose steady velocity carries the drug
   double flow_scale = 1.0;         // drug_particles.flow_scale: the frozen velocity times this
   double flow_grain_radius = 0.0;  // of the flow case's porous_matrix (0: none)
+  // A flow through a continuum porous_medium (Darcy-Brinkman): the SPH velocity is the superficial
+  // (Darcy) one; the drug moves in the pore liquid at that velocity over the medium's porosity and
+  // diffuses at D over its tortuosity factor (the volume-averaged transport equation,
+  // eps dc/dt + u_s . grad c = div(eps (D / tau) grad c), Bear 1972, ch. 10).
+  double flow_porosity = 1.0;  // porous_medium.porosity of the flow case (1: no medium)
+  double tortuosity = 1.0;     // drug_particles.tortuosity_factor, D / D_pore
+  double pore_diffusivity() const { return diffusivity / tortuosity; }
+  double velocity_factor() const { return flow_scale / flow_porosity; }  // frozen SPH velocity -> drug's
 };
 
 namespace walk_sections {
@@ -138,12 +146,49 @@ void read_matrix(const CaseReader& r, Walk<D>& w) {
   }
 }
 
+// The flow case's continuum porous_medium, if any: its porosity and the tortuosity factor turn
+// the SPH (superficial) velocity and the molecular diffusivity into the pore liquid's. The medium
+// must fill the walk's domain (an interface between the medium and clear fluid would need the
+// walk's concentration jump conditions, which it does not have).
+template <int D>
+void read_continuum(const CaseReader& r, const CaseReader& fr, Walk<D>& w) {
+  if (!fr.has("porous_medium")) {
+    if (r.has("drug_particles.tortuosity_factor"))
+      r.fail("drug_particles.tortuosity_factor",
+             "applies to a flow through a continuum porous_medium; the flow case " + fr.file() + " has none");
+    return;
+  }
+  if (!fr.has("porous_medium.porosity"))
+    r.fail("drug_particles.flow", "rides a porous_medium without porosity (" + fr.file() +
+                                      "): give porous_medium.porosity there; the drug moves in the pores at the "
+                                      "Darcy velocity over it");
+  if (!r.has("drug_particles.tortuosity_factor"))
+    r.fail("drug_particles.tortuosity_factor",
+           "is needed with a flow through a continuum porous_medium: the factor D / D_pore by which the medium "
+           "slows diffusion in its pores (a drug_walk_matrix case measures it: 1.47 for overlapping spheres at "
+           "porosity 0.5, docs/porous.md)");
+  if (fr.has("porous_medium.region")) {
+    const auto lo = fr.vector("porous_medium.region.min"), hi = fr.vector("porous_medium.region.max");
+    for (int a = 0; a < D; ++a)
+      if (lo[static_cast<std::size_t>(a)] > w.box.lo[a] || hi[static_cast<std::size_t>(a)] < w.box.hi[a])
+        r.fail("drug_particles.flow",
+               "the flow case's porous_medium.region must cover the whole domain for drug particles to ride it "
+               "(the walk has no medium-to-clear-fluid interface); remove the region or widen it");
+  }
+  w.flow_porosity = fr.quantity("porous_medium.porosity");
+  w.tortuosity = r.quantity("drug_particles.tortuosity_factor");
+}
+
 // A flow case whose fluid carries the drug (drug_particles.flow), and that it fits this case.
 template <int D>
 void read_flow(const CaseReader& r, Walk<D>& w) {
   if (r.has("drug_particles.flow_scale") && !r.has("drug_particles.flow"))
     r.fail("drug_particles.flow_scale", "scales the flow of drug_particles.flow: give the flow case too");
   w.flow_scale = r.quantity("drug_particles.flow_scale");
+  if (r.has("drug_particles.tortuosity_factor") && !r.has("drug_particles.flow"))
+    r.fail("drug_particles.tortuosity_factor",
+           "is the pore-space slowing of diffusion in the continuum porous_medium of drug_particles.flow: give that "
+           "flow case (with drug_particles.matrix the grains themselves slow the walk)");
   if (auto f = r.optional_text("drug_particles.flow")) {
     w.flow_case = (std::filesystem::path(r.directory()) / *f).lexically_normal().string();
     if (!file_exists(w.flow_case)) r.fail("drug_particles.flow", "file not found: " + w.flow_case);
@@ -166,6 +211,7 @@ void read_flow(const CaseReader& r, Walk<D>& w) {
           periodic[static_cast<std::size_t>(a)] != w.box.periodic[static_cast<std::size_t>(a)])
         r.fail("domain", "must be the flow case's domain (min, max, periodic): the drug moves in its fluid");
     if (fr.has("porous_matrix")) w.flow_grain_radius = matrix_grain_radius(fr);
+    read_continuum(r, fr, w);
     if (fr.list_size("obstacles") > 0)
       r.fail("drug_particles.flow",
              "a flow with listed obstacles is not supported: the drug particles see a flow case's porous_matrix "
@@ -235,7 +281,7 @@ void read_times(const CaseReader& r, Walk<D>& w) {
     r.fail("drug_particles.step_length",
            fmt::format("is over half the grain radius ({:g} m): steps would jump through grains", 0.5 * grain));
   double dt = w.probe;
-  if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.diffusivity));
+  if (w.diffusivity > 0.0) dt = std::min(dt, w.step_length * w.step_length / (2.0 * w.pore_diffusivity()));
   if (w.drift.norm() > 0.0) dt = std::min(dt, w.step_length / w.drift.norm());
   w.dt = w.probe / std::ceil(w.probe / dt * (1.0 - 1e-12));
 }

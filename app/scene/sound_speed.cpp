@@ -15,13 +15,22 @@ namespace {
 
 // Darcy's drop mu U L_m / K across a porous matrix of length L_m along the open axis at the
 // superficial speed U, with the geometry's first estimate of K (Kozeny-Carman, or the target the
-// matrix was calibrated to); 0 without a matrix.
+// matrix was calibrated to), or across a continuum porous_medium (its K, over its region's length
+// between the planes); 0 without either.
 template <int D>
-double matrix_drop(const Draft<D>& d, double U) {
+double matrix_drop(const CaseReader& r, const Draft<D>& d, double U) {
   const Geometry<D>& g = d.geometry;
-  if (g.matrix_grains == 0 || !(g.matrix_permeability_estimate > 0.0)) return 0.0;
   const int a = d.model.open_boundary->axis;
-  return d.nu * d.model.rho0 * U * (g.matrix_hi[a] - g.matrix_lo[a]) / g.matrix_permeability_estimate;
+  const double mu = d.nu * d.model.rho0;
+  if (r.has("porous_medium")) {
+    double length = d.model.open_boundary->outlet - d.model.open_boundary->inlet;
+    if (r.has("porous_medium.region"))
+      length = std::min(length, r.vector("porous_medium.region.max")[static_cast<std::size_t>(a)] -
+                                    r.vector("porous_medium.region.min")[static_cast<std::size_t>(a)]);
+    return mu * U * std::max(length, 0.0) / r.quantity("porous_medium.permeability");
+  }
+  if (g.matrix_grains == 0 || !(g.matrix_permeability_estimate > 0.0)) return 0.0;
+  return mu * U * (g.matrix_hi[a] - g.matrix_lo[a]) / g.matrix_permeability_estimate;
 }
 
 // The pressure difference that drives an open channel or vessel at the peak inlet speed U: the
@@ -32,7 +41,7 @@ double matrix_drop(const Draft<D>& d, double U) {
 // oscillating_only: the part that swings with the oscillating inflow (the steady part's pressure
 // stays above the outlet's).
 template <int D>
-double open_pressure_scale(const Draft<D>& d, bool oscillating_only = false) {
+double open_pressure_scale(const CaseReader& r, const Draft<D>& d, bool oscillating_only = false) {
   const fluid::Model<D>& m = d.model;
   const auto& ob = *m.open_boundary;
   const double U = (oscillating_only ? 0.0 : ob.mean_speed) + ob.oscillation_peak(), L = ob.outlet - ob.inlet,
@@ -43,7 +52,7 @@ double open_pressure_scale(const Draft<D>& d, bool oscillating_only = false) {
     const double area = D == 3 ? std::numbers::pi * v->radius * v->radius : 2.0 * v->radius;
     drop = U * area * lubrication::period_resistance_terms(*v, mu, D == 3).total();
   }
-  return drop + matrix_drop(d, U) + m.rho0 * ob.oscillation_rate() * L;
+  return drop + matrix_drop(r, d, U) + m.rho0 * ob.oscillation_rate() * L;
 }
 
 template <int D>
@@ -74,7 +83,7 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
   // An open channel or vessel is driven by its pressure drop (open_pressure_scale): it must not
   // compress the fluid by more than 1 % either.
   if (const auto& ob = m.open_boundary; ob && nu > 0.0) {
-    const double dp_drop = open_pressure_scale(d);
+    const double dp_drop = open_pressure_scale(r, d);
     const double c_pressure = std::sqrt(dp_drop / (0.01 * m.rho0));
     if (c_pressure > c0) {
       c0 = c_pressure;
@@ -157,11 +166,33 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
           "porous matrix between open ends: Darcy drop {:.3g} Pa at the peak inflow (K ~ {:.3g} m^2 over {:.3g} m); "
           "its pressure settles over ~ 4 mu eps L^2 / (pi^2 K rho0 c0^2) = {:.3g} s (run several of these; a "
           "faster sound settles it sooner)",
-          matrix_drop(d, m.open_boundary->mean_speed + m.open_boundary->oscillation_peak()), K,
+          matrix_drop(r, d, m.open_boundary->mean_speed + m.open_boundary->oscillation_peak()), K,
           g.matrix_hi[a] - g.matrix_lo[a], settle));
     }
+    if (r.has("porous_medium") && d.nu > 0.0) {
+      // The continuum's column: every particle is fluid (no grains take volume), so its pressure
+      // diffuses with D_p = rho0 c0^2 K / mu and settles over 4 L^2 / (pi^2 D_p), as the matrix's.
+      const double L = m.open_boundary->outlet - m.open_boundary->inlet, K = r.quantity("porous_medium.permeability");
+      const double settle = 4.0 * L * L * d.nu / (std::numbers::pi * std::numbers::pi * m.c0 * m.c0 * K);
+      S.notes.push_back(fmt::format(
+          "porous medium between open ends: Darcy drop {:.3g} Pa at the peak inflow (K = {:.3g} m^2); its pressure "
+          "settles over ~ 4 mu L^2 / (pi^2 K rho0 c0^2) = {:.3g} s (run several of these)",
+          matrix_drop(r, d, m.open_boundary->mean_speed + m.open_boundary->oscillation_peak()), K, settle));
+      // Density diffusion carries a mass flux delta h c0 |grad rho| down the Darcy gradient
+      // (|grad rho| = mu U / (K c0^2)): the flow through the medium comes out short by about
+      // delta h nu / (K c0) of U. Measured on a 2D continuum column (K = 7.98e-11 m^2, c0 = 4 m/s):
+      // 2.2 % at h = 40 um, 1.1 % at 20 um (estimate 1.25 %, 0.63 %); 0.002 % without it.
+      if (r.choice("methods.density_diffusion") != "none") {
+        const double short_by = r.quantity("methods.delta") * m.h * d.nu / (K * m.c0);
+        S.notes.push_back(fmt::format(
+            "porous medium between open ends with density diffusion: its mass flux down the Darcy gradient leaves "
+            "the flow through the medium short by ~ delta h nu / (K c0) = {:.2g} (measured ~1.8x this estimate); "
+            "methods.density_diffusion: none removes it (the Darcy drag damps the acoustic noise it is for)",
+            short_by));
+      }
+    }
     if (d.nu > 0.0)
-      m.boundary_density_slack = 2.0 * (open_pressure_scale(d, true) + std::max(0.0, -gauge)) / (m.c0 * m.c0);
+      m.boundary_density_slack = 2.0 * (open_pressure_scale(r, d, true) + std::max(0.0, -gauge)) / (m.c0 * m.c0);
   }
   if (r.choice("fluid.eos") == "tait")
     m.eos = fluid::eos::Tait{m.rho0, m.c0, gamma, d.background};

@@ -7,8 +7,13 @@
 // flow.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "app/porous/advection_diffusion_1d.hpp"
 #include "app/validate.hpp"
 
 namespace {
@@ -109,4 +114,43 @@ TEST(DrugWalkCases, TaylorDispersionInTheSphChannelFlow) {
   const auto r = quick("cases/validation/taylor_dispersion_2d.yaml");
   expect_passes(r, 2);
   EXPECT_GT(r.rows[0].value, 2.0);
+}
+
+TEST(DrugWalkCases, InjectionThroughAContinuumMediumMatchesTheVolumeAveragedEquation) {
+  // The 2D injection with the dermis as a Darcy-Brinkman continuum (quick: 2 x 1200 particles): the
+  // SPH flow carries the Darcy speed 23 um/s, the drug rides it at that over the porosity 0.5 and
+  // diffuses at D / 1.73. Rows: the Peclet number (information), the walk's fraction below the plane
+  // at 10, 20 and 30 s against the 1D volume-averaged equation (4 binomial sigma), the study's
+  // figure (information). Measured -0.002, -0.004, -0.012 against 0.016, 0.268, 0.587; a drug that
+  // rode the Darcy speed itself (no 1 / porosity) would sit near 0.05 at 30 s, one that diffused at
+  // D instead of D / 1.73 would double the 10 s fraction.
+  const auto r = quick("cases/porous/microneedle_injection_continuum_2d.yaml");
+  expect_passes(r, 5);
+  std::size_t continuum = 0;
+  for (const auto& row : r.rows)
+    continuum += row.metric.find("1D volume-averaged equation") != std::string::npos && !row.informational;
+  EXPECT_EQ(continuum, 3u);
+  // The pore speed: 23 um/s over 0.5, to the flow's 0.1 % settling (Pe = v L / D, L = 1.35 mm).
+  EXPECT_NEAR(r.rows[0].value * 1.38e-8 / 1.35e-3, 46e-6, 0.005 * 46e-6);
+  // The rows' reference is built from the walk's own v and D_p; against one built here from the
+  // case's numbers (46 um/s, 1.38e-8 / 1.73 m^2/s) the walk's crossing curve must agree as well, so
+  // that a walk reading the porosity or the tortuosity wrongly fails here (4 sigma + 0.005 again).
+  hemosph::app::drug_walk::AdvectionDiffusion1D ref(0.0, 3.4e-3, 3.3e-3, 3.4e-3, -46e-6, 1.38e-8 / 1.73);
+  std::ifstream csv(std::filesystem::temp_directory_path() / "hemosph_test_porous" /
+                    "InjectionThroughAContinuumMediumMatchesTheVolumeAveragedEquation" /
+                    "microneedle_injection_continuum_2d" / "drug_crossing.csv");
+  ASSERT_TRUE(csv.good());
+  std::string line;
+  std::size_t checked = 0;
+  while (std::getline(csv, line)) {
+    double t = 0.0, b1 = 0.0, b2 = 0.0, mean = 0.0, sd = 0.0, fraction = 0.0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &t, &b1, &b2, &mean, &sd, &fraction) != 6) continue;
+    if (std::abs(t - 10.0) > 1e-9 && std::abs(t - 20.0) > 1e-9 && std::abs(t - 30.0) > 1e-9) continue;
+    ref.advance_to(t, 0.01);
+    const double expected = ref.fraction_below(2e-3);
+    EXPECT_NEAR(fraction, expected, 4.0 * std::sqrt(std::max(expected * (1.0 - expected), 1e-3) / 2400.0) + 0.005)
+        << "t = " << t;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3u);
 }
