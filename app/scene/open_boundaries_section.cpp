@@ -10,6 +10,7 @@
 #include <complex>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "app/case/vectors.hpp"
 #include "app/case/waveform.hpp"
@@ -22,13 +23,38 @@ namespace {
 // Harmonics kept of a tabulated inlet waveform (the heartbeat's shape needs about ten).
 constexpr int kWaveformHarmonics = 24;
 
+// The inlet's cross-section: a vessel's (pi R0^2 in 3D; 2 R0 per unit depth in 2D) or the box's
+// extent across the open axis (per unit depth in 2D).
+template <int D>
+double inlet_area(const Geometry<D>& geo, int axis) {
+  if (geo.vessel) return D == 3 ? std::numbers::pi * geo.vessel->radius * geo.vessel->radius : 2.0 * geo.vessel->radius;
+  double area = 1.0;
+  for (int a = 0; a < D; ++a)
+    if (a != axis) area *= geo.domain.hi[a] - geo.domain.lo[a];
+  return area;
+}
+
+// A mean flow rate given instead of the mean speed: open_boundaries.inlet.flow_rate (m^3/s) in 3D,
+// flow_rate_per_depth (m^2/s) in 2D, the mean speed then being the rate over the inlet's area.
+template <int D>
+std::optional<double> inlet_flow_rate(const CaseReader& r) {
+  const char* key = D == 3 ? "open_boundaries.inlet.flow_rate" : "open_boundaries.inlet.flow_rate_per_depth";
+  const char* other = D == 3 ? "open_boundaries.inlet.flow_rate_per_depth" : "open_boundaries.inlet.flow_rate";
+  if (r.has(other)) r.fail(other, fmt::format("is the {}D key; in this {}D case give {}", D == 3 ? 2 : 3, D, key));
+  if (!r.has(key)) return std::nullopt;
+  if (r.has("open_boundaries.inlet.mean_speed"))
+    r.fail(key, "contradicts open_boundaries.inlet.mean_speed: give the flow rate or the mean speed (rate / area)");
+  return r.quantity(key);
+}
+
 // The inflow's mean speed over time: a tabulated waveform (its mean and first harmonics, of the
 // piecewise-linear table) or the mean speed with a sine.
 template <int D>
-void read_inflow(const CaseReader& r, fluid::OpenBoundary<D>& ob) {
+void read_inflow(const CaseReader& r, fluid::OpenBoundary<D>& ob, double area) {
   ob.period = r.quantity("open_boundaries.inlet.period");
   if (auto file = r.optional_text("open_boundaries.inlet.waveform")) {
-    for (const char* other : {"open_boundaries.inlet.mean_speed", "open_boundaries.inlet.amplitude"})
+    for (const char* other : {"open_boundaries.inlet.mean_speed", "open_boundaries.inlet.amplitude",
+                              "open_boundaries.inlet.flow_rate", "open_boundaries.inlet.flow_rate_per_depth"})
       if (r.has(other)) r.fail(other, "contradicts open_boundaries.inlet.waveform: give either the waveform or it");
     fluid::Forcing<D> table;  // its linear interpolation, wrapping around the period
     table.period = ob.period;
@@ -45,6 +71,7 @@ void read_inflow(const CaseReader& r, fluid::OpenBoundary<D>& ob) {
     }
   } else {
     ob.mean_speed = r.quantity("open_boundaries.inlet.mean_speed");
+    if (auto q = inlet_flow_rate<D>(r)) ob.mean_speed = *q / area;
     ob.set_sine(r.quantity("open_boundaries.inlet.amplitude"), r.quantity("open_boundaries.inlet.phase"));
   }
   if (ob.mean_speed == 0.0 && ob.harmonics.empty())
@@ -119,7 +146,7 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
   ob.inlet = ob.direction > 0.0 ? geo.domain.lo[ob.axis] : -geo.domain.hi[ob.axis];
   ob.outlet = ob.direction > 0.0 ? geo.domain.hi[ob.axis] : -geo.domain.lo[ob.axis];
   ob.buffer = geo.open_buffer;
-  read_inflow(r, ob);
+  read_inflow(r, ob, inlet_area(geo, ob.axis));
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
   ob.non_reflecting = r.boolean("open_boundaries.outlet.non_reflecting");

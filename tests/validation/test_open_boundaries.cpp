@@ -7,8 +7,12 @@
 // And Darcy's law at the injection scale (cases/porous/darcy_injection_2d.yaml): the pressure a
 // flow rate needs through the periodic cell's matrix, at the K measured in that cell.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "app/errors.hpp"
 #include "app/scene.hpp"
 #include "tests/validation/quick_case.hpp"
 
@@ -80,4 +84,50 @@ TEST(OpenBoundaries, DarcyInjectionQuickCasePasses) {
     std::printf("  %-70s %.4g (tolerance %g)\n", row.metric.c_str(), row.value, row.tolerance);
   const double speed = rows_pass_and_value(r, 4, "superficial speed");
   EXPECT_NEAR(speed, 1.0, 0.01);
+}
+
+namespace {
+
+// `case_file` with the line `from` replaced by `to`, written to a temporary file.
+std::string rewritten(const std::string& case_file, const std::string& from, const std::string& to,
+                      const std::string& name) {
+  std::ifstream in(case_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / ("hemosph_test_flow_rate_" + name + ".yaml");
+  std::ofstream(path) << s;
+  return path.string();
+}
+
+}  // namespace
+
+TEST(OpenBoundaries, AFlowRateGivesTheMeanSpeedOverTheInletArea) {
+  // 3D: the open tube's 2 mm/s as Q = 2 mm/s x pi (20 um)^2; 2D: the open channel's 1 mm/s as
+  // 1 mm/s x 1 mm per unit depth. The mean speed the buffers prescribe is Q / area to round-off.
+  const std::string tube = rewritten(HEMOSPH_SOURCE_DIR "/cases/vessels/tube_open_quick.yaml", "mean_speed: 2 mm/s",
+                                     "flow_rate: 2.5132741228718345e-12 m^3/s", "tube");
+  const auto a = hemosph::app::build_scene<3>(hemosph::app::CaseReader(tube));
+  EXPECT_NEAR(a->solver->model().open_boundary->mean_speed, 2e-3, 1e-15);
+  const std::string channel = rewritten(HEMOSPH_SOURCE_DIR "/cases/validation/poiseuille_open_2d.yaml",
+                                        "mean_speed: 1 mm/s", "flow_rate_per_depth: 1e-6 m^2/s", "channel");
+  const auto b = hemosph::app::build_scene<2>(hemosph::app::CaseReader(channel));
+  EXPECT_NEAR(b->solver->model().open_boundary->mean_speed, 1e-3, 1e-15);
+  // The other dimension's key, or a rate beside a mean speed, is refused with the key named.
+  const std::string wrong = rewritten(HEMOSPH_SOURCE_DIR "/cases/validation/poiseuille_open_2d.yaml",
+                                      "mean_speed: 1 mm/s", "flow_rate: 1e-9 m^3/s", "wrong");
+  EXPECT_THROW(hemosph::app::build_scene<2>(hemosph::app::CaseReader(wrong)), hemosph::app::InputError);
+  const std::string both =
+      rewritten(HEMOSPH_SOURCE_DIR "/cases/validation/poiseuille_open_2d.yaml", "mean_speed: 1 mm/s",
+                "mean_speed: 1 mm/s\n    flow_rate_per_depth: 1e-6 m^2/s", "both");
+  try {
+    hemosph::app::build_scene<2>(hemosph::app::CaseReader(both));
+    ADD_FAILURE() << "a flow rate beside a mean speed was accepted";
+  } catch (const hemosph::app::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contradicts open_boundaries.inlet.mean_speed"), std::string::npos)
+        << e.what();
+  }
 }
