@@ -46,6 +46,9 @@ class ImmersedBoundary {
     std::visit(
         [&](auto shape) {
           const fluid::Kernel<decltype(shape), D> W(m.h);
+          // A local name for the particles: clang cannot reach the enclosing function's parameter
+          // from the neighbour lambda inside an OpenMP region inside this generic lambda.
+          const fluid::ParticleSet<D>& P = p;
 #pragma omp parallel for schedule(static) reduction(max : empty) if (n > 256)
           for (std::int64_t kk = 0; kk < n; ++kk) {
             auto& list = lists_[static_cast<std::size_t>(kk)];
@@ -54,9 +57,9 @@ class ImmersedBoundary {
             dom.wrap(x);
             double sum = 0.0;
             cells.for_each_neighbour(x, W.radius(), [&](std::uint32_t j, const fluid::Vec<D>&, double r2) {
-              if (!p.is_fluid(j)) return;
-              const std::uint32_t src = j < p.n_real ? j : p.image_source[j - p.n_real];
-              const double w = p.mass[src] / p.density[src] * W.value(std::sqrt(r2));
+              if (!P.is_fluid(j)) return;
+              const std::uint32_t src = j < P.n_real ? j : P.image_source[j - P.n_real];
+              const double w = P.mass[src] / P.density[src] * W.value(std::sqrt(r2));
               if (!(w > 0.0)) return;
               list.push_back({src, w});
               sum += w;
