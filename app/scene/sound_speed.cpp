@@ -3,6 +3,7 @@
 // raised where a stenosis's pressure or the viscous step call for more) and the equation of state.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -96,14 +97,27 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
   // incompressible one only when its quarter-wave period 4 L / c0 is short against the forcing's T
   // (at most T/10: c0 >= 40 L / T). The open Womersley channel at c0 = 0.03 m/s (4 L / c0 = 0.7 T,
   // near the quarter-wave resonance) carried a fifth of the flow with a 64 deg phase error; at
-  // 40 L / T it meets Womersley's solution (docs/open_boundaries.md).
+  // 40 L / T it meets Womersley's solution (docs/open_boundaries.md). A tabulated waveform holds
+  // every harmonic n of at least 5 % of the largest one's amplitude to the same rule, T/n for T: at
+  // 40 L / T a four-harmonic heartbeat in the alpha = 3 channel came out with its fundamental's
+  // gradient 9.9 % and 13.5 deg off Womersley's (the fourth harmonic's column velocity 18 % high),
+  // at 40 L 4 / T 3.8 % and 2.0 deg.
   if (const auto& ob = m.open_boundary; ob && !ob->harmonics.empty()) {
-    const double c_wave = 40.0 * (ob->outlet - ob->inlet) / ob->period;
+    double largest = 0.0;
+    for (const auto& c : ob->harmonics) largest = std::max(largest, std::abs(c));
+    std::size_t n_top = 1;
+    for (std::size_t n = 1; n <= ob->harmonics.size(); ++n)
+      if (std::abs(ob->harmonics[n - 1]) >= 0.05 * largest) n_top = n;
+    const double c_wave = 40.0 * (ob->outlet - ob->inlet) * static_cast<double>(n_top) / ob->period;
     if (c_wave > c0) {
       c0 = c_wave;
-      how =
-          "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
-          "(quarter-wave period 4 L / c0 = T/10)";
+      how = n_top == 1 ? "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
+                         "(quarter-wave period 4 L / c0 = T/10)"
+                       : fmt::format(
+                             "raised to 40 L n / T with n = {}, the highest harmonic of the inflow with at least "
+                             "5 % of the largest one's amplitude, so that the column between the planes "
+                             "follows it (quarter-wave period 4 L / c0 = T / (10 n))",
+                             n_top);
     }
   }
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets

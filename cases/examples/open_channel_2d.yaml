@@ -3,7 +3,8 @@
 # heartbeat of the mean speed (heartbeat_mean_speed.csv: systolic peak 3.2 mm/s, a short reversal),
 # and drained through an outlet buffer held at the background pressure (gauge 0; pressures are
 # relative in the weakly compressible fluid). Particles are created at the inlet and removed past the outlet;
-# the probes show the flow and the wall forces over two beats. About 16 s on 2 cores.
+# the probes show the flow and the wall forces over two beats. About 1.5 minutes on 2 cores (the
+# sound speed follows the waveform's sixth harmonic: `hemosph check`).
 name: open_channel_2d
 dimension: 2
 domain:

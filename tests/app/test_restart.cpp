@@ -158,15 +158,19 @@ TEST(Restart, OpenChannelContinuesBitForBit) {
   // Inlet and outlet buffers: particles are created and removed on the way (about 10 cross each
   // plane by T), so the checkpoint carries a particle count of its own, the buffers' ledger and the
   // next id; the ids compared above are the same set.
+  // (The sound speed of the example's accuracy rule, 0.9 m/s, is not what this tests: the slower
+  // 0.18 m/s of its drop keeps the test at a fifth of the steps.)
   expect_restart_is_exact<2>(kCases + "examples/open_channel_2d.yaml",
-                             {"output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
+                             {"output.interval=0.05 s", "output.probe_interval=0.01 s", "fluid.sound_speed=0.18 m/s"},
+                             0.1);
 }
 
 TEST(Restart, NonReflectingOutletContinuesBitForBit) {
   // The non-reflecting outlet's level and plane speed are state: the checkpoint carries them.
-  expect_restart_is_exact<2>(
-      kCases + "examples/open_channel_2d.yaml",
-      {"open_boundaries.outlet.non_reflecting=true", "output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
+  expect_restart_is_exact<2>(kCases + "examples/open_channel_2d.yaml",
+                             {"open_boundaries.outlet.non_reflecting=true", "output.interval=0.05 s",
+                              "output.probe_interval=0.01 s", "fluid.sound_speed=0.18 m/s"},
+                             0.1);
 }
 
 TEST(Restart, IncompressibleContinuesBitForBit) {

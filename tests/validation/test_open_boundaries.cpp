@@ -57,6 +57,14 @@ TEST(OpenBoundaries, WomersleyOpenChannelQuickCasePasses) {
   EXPECT_LT(std::abs(mean), 0.02 * 1.95);
 }
 
+TEST(OpenBoundaries, WomersleyOpenChannelFromATabulatedWaveformPasses) {
+  // The same sine given as a 128-row table: its 24 harmonics by quadrature, each with its own
+  // profile, the monitor fitting all 24 over the last period. The sine row's tolerances (measured
+  // 0.32 %, 0.69 deg, profile 1.25 %: the sine row's 0.27 %, 0.66 deg, 1.24 %), and the fitted
+  // gradient against the sum of the harmonics' Womersley gradients (1.0 % of the swing).
+  rows_pass_and_value(run_quick_case("womersley_open_waveform_2d"), 5, "mean pressure gradient");
+}
+
 TEST(OpenBoundaries, DarcyInjectionQuickCaseMatchesTheMatrixOfItsPeriodicCell) {
   // The K it is compared with was measured in darcy_matrix_2d's quick cell: the injection case's
   // grains are that cell's, moved 0.2 mm along x (same lattice, seed and jitter draws).
