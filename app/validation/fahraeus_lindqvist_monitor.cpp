@@ -49,6 +49,13 @@ double bulk_mean_velocity(const Scene<3>& s, double lumen_volume) {
   return flux / lumen_volume;
 }
 
+// The plasma-only reference run's result (at namespace scope: clang cannot construct a nested
+// class with default member initialisers inside std::optional before the outer class is complete).
+struct Plasma {
+  double u = 0.0, g = 0.0;
+  std::string error;
+};
+
 class FahraeusLindqvist final : public Monitor<3> {
  public:
   explicit FahraeusLindqvist(const Scene<3>& s) {
@@ -129,11 +136,6 @@ class FahraeusLindqvist final : public Monitor<3> {
   }
 
  private:
-  struct Plasma {
-    double u = 0.0, g = 0.0;
-    std::string error;
-  };
-
   // The same case without its cells, to its steady flow, in a temporary folder that is removed.
   void run_plasma() {
     plasma_.emplace();
