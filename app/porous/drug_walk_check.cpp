@@ -34,7 +34,7 @@ int check_drug_walk(const CaseReader& reader, std::ostream& out) {
       if (w.has_matrix)
         g.emplace(make_matrix<D>(w, 0)), grains = g->centres().size();  // (a flow's grains: timed without)
       std::vector<fluid::Vec<D>> x = g ? starts<D>(w, *g, 0) : starts<D>(w, fluid::NoGrains<D>{}, 0);
-      fluid::BrownianDrug<D> drug(x, w.diffusivity, w.drift, w.box, 1);
+      fluid::BrownianDrug<D> drug(x, w.pore_diffusivity(), w.drift, w.box, 1);
       const auto t1 = std::chrono::steady_clock::now();
       int steps = 0;
       while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() < 0.5 && steps < 100000) {
@@ -64,11 +64,17 @@ int check_drug_walk(const CaseReader& reader, std::ostream& out) {
       out << "the walk (its step may shorten to the flow's peak speed, which the run reports):\n";
     }
     const double steps = w.end / w.dt;
-    out << fmt::format("drug particles: {} per trial, {} trials; {} grains of radius {:.3g} m per trial\n", w.count,
-                       w.trials, grains, radius);
+    if (w.flow_porosity < 1.0)
+      out << fmt::format(
+          "drug particles: {} per trial, {} trials; in the flow's continuum medium (porosity {:g}: "
+          "drift = Darcy velocity / {:g}; D / tortuosity {:g} = {:.3g} m^2/s)\n",
+          w.count, w.trials, w.flow_porosity, w.flow_porosity, w.tortuosity, w.pore_diffusivity());
+    else
+      out << fmt::format("drug particles: {} per trial, {} trials; {} grains of radius {:.3g} m per trial\n", w.count,
+                         w.trials, grains, radius);
     out << fmt::format("step {:.4g} s ({:.3g} m rms per axis; diffusion limit {:.3g} s{}): {:.0f} steps per trial\n",
-                       w.dt, std::sqrt(2.0 * w.diffusivity * w.dt),
-                       w.diffusivity > 0 ? w.step_length * w.step_length / (2.0 * w.diffusivity) : 0.0,
+                       w.dt, std::sqrt(2.0 * w.pore_diffusivity() * w.dt),
+                       w.diffusivity > 0 ? w.step_length * w.step_length / (2.0 * w.pore_diffusivity()) : 0.0,
                        w.drift.norm() > 0 ? fmt::format(", drift {:.3g} m/s limit {:.3g} s", w.drift.norm(),
                                                         w.step_length / w.drift.norm())
                                           : "",
