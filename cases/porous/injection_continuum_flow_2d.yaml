@@ -4,7 +4,7 @@
 # same outlet 4 mm under the surface at 0 Pa gauge, through a medium of porosity 0.5 and the
 # permeability that injection_flow_2d's matrix measured in its periodic cell (darcy_matrix_2d at
 # 10 um: K = 7.98e-11 m^2). The pores are not resolved, so the spacing is set by the column, not
-# the grains: 40 um, 1700 particles, 4 s on 2 cores. What it is for: microneedle_injection_continuum_2d
+# the grains: 40 um, 1700 particles, 6 s on 2 cores. What it is for: microneedle_injection_continuum_2d
 # rides it and is compared with the resolved injection, to test the continuum model that the 3D
 # injection (injection_continuum_flow_3d.yaml) uses.
 # Density diffusion is off: its mass flux down the Darcy pressure gradient left the flow 2.2 % short

@@ -1,6 +1,6 @@
 # microneedle_injection_2d.yaml with the dermis as a continuum (issue 23): the same 1200 drug
 # particles in the first 0.1 mm below the needles' tips, the same injection (23 um/s superficial),
-# but carried by the Darcy-Brinkman flow of injection_continuum_flow_2d.yaml (run first, 4 s): in the
+# but carried by the Darcy-Brinkman flow of injection_continuum_flow_2d.yaml (run first, 6 s): in the
 # pores at the Darcy velocity over the porosity 0.5, diffusing at D over a tortuosity factor, no
 # grains to reflect off. The factor is the resolved matrix's: 1.73 makes this walk's diffusion-only
 # fraction (flow_scale 0) the resolved one's, 0.047 +- 0.004 at 30 s (1.46, the Rayleigh-Perrins
