@@ -225,7 +225,7 @@ std::vector<KeySpec> build_schema() {
   s.push_back(quantity("open_boundaries.inlet.phase", dim::none, "rad", "0", "Phase of the oscillating part (rad, or deg with unit)."));
   s.push_back(optional(section("open_boundaries.outlet", "The outlet: the pressure it is held at.")));
   s.push_back(quantity("open_boundaries.outlet.pressure", dim::pressure, "Pa", "0", "Pressure held in the outlet buffer, relative to fluid.background_pressure (the pressure field there reads background + this)."));
-  s.push_back(simple("open_boundaries.outlet.non_reflecting", ValueKind::boolean, "false", "Let acoustic waves leave through the outlet: the pressure held there follows the partially non-reflecting condition of Poinsot & Lele (1992), relaxing to `pressure` at the rate K = 0.25 c0 / L, instead of being held at it (which reflects a pressure pulse almost fully: docs/open_boundaries.md)."));
+  s.push_back(simple("open_boundaries.outlet.non_reflecting", ValueKind::boolean, "false", "Let acoustic waves leave through the outlet: the pressure held there follows the partially non-reflecting condition of Poinsot & Lele (1992), relaxing to `pressure` at the rate K = 0.25 c0 / L, instead of being held at it (which reflects a pressure pulse almost fully: docs/open_boundaries.md). Refused with a reversing inflow (backflow through it made its level run away)."));
 
   s.push_back(section("methods", "Numerical methods, by name."));
   s.push_back(computed(choice("methods.viscosity", names_of(kViscosityModels), "", "Viscosity model. " + meanings_of(kViscosityModels) + "."), "morris_1997; monaghan_2005 with free obstacles"));

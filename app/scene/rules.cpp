@@ -158,6 +158,16 @@ void open_boundaries_scope(const CaseReader& r, const Draft<D>& d) {
   if (r.has("cells")) r.fail("cells", "open_boundaries do not take cells yet");
   if (m.track_boundary_force)
     r.fail("obstacles", "open_boundaries do not take free obstacles yet (motion: fixed or prescribed)");
+  // The non-reflecting outlet's level follows the last column's speed; with the flow reversing
+  // through it, both reversing Womersley channels measured blew up (the sine at t = 3.3 s, a
+  // four-harmonic heartbeat at 1.4 s: densities of 1.9 and 1.2 rho0 by the buffers).
+  const auto& ob = *m.open_boundary;
+  if (ob.non_reflecting && ob.mean_speed - ob.oscillation_peak() < 0.0)
+    r.fail("open_boundaries.outlet.non_reflecting",
+           fmt::format("cannot take a reversing inflow (the mean speed {:.4g} m/s swings by {:.4g} m/s, below zero): "
+                       "with backflow through it the outlet's level runs away (measured on the open Womersley "
+                       "channels); hold the outlet at its pressure (non_reflecting: false)",
+                       ob.mean_speed, ob.oscillation_peak()));
 }
 
 // methods.pairs: once needs every pair term to have its j-side (fluid/pair_terms/term_set.hpp).

@@ -166,11 +166,20 @@ TEST(Restart, OpenChannelContinuesBitForBit) {
 }
 
 TEST(Restart, NonReflectingOutletContinuesBitForBit) {
-  // The non-reflecting outlet's level and plane speed are state: the checkpoint carries them.
-  expect_restart_is_exact<2>(kCases + "examples/open_channel_2d.yaml",
-                             {"open_boundaries.outlet.non_reflecting=true", "output.interval=0.05 s",
-                              "output.probe_interval=0.01 s", "fluid.sound_speed=0.18 m/s"},
-                             0.1);
+  // The non-reflecting outlet's level and plane speed are state: the checkpoint carries them. (The
+  // open Poiseuille channel: the outlet refuses a reversing inflow such as the heartbeat example's;
+  // at 1 mm/s some 160 particles cross each plane by T, 324 by 2 T.)
+  // A validation case does not restart (its monitor accumulates): a copy without the section.
+  std::ifstream in(kCases + "validation/poiseuille_open_2d.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string yaml = text.str();
+  const fs::path plain = scratch("plain_case") / "poiseuille_open_2d.yaml";
+  fs::create_directories(plain.parent_path());
+  std::ofstream(plain) << yaml.substr(0, yaml.find("\nvalidation:"));
+  expect_restart_is_exact<2>(
+      plain.string(),
+      {"open_boundaries.outlet.non_reflecting=true", "output.interval=0.05 s", "output.probe_interval=0.01 s"}, 0.1);
 }
 
 TEST(Restart, IncompressibleContinuesBitForBit) {
