@@ -30,5 +30,7 @@ for f in cases/*/*.yaml tests/cases_broken/*.yaml; do
   { printf '\x00'; cat "$f"; } >"$corpus/case$k"; k=$((k + 1))
 done
 for f in tests/cases_broken/*.csv; do { printf '\x01'; cat "$f"; } >"$corpus/csv$k"; k=$((k + 1)); done
-build-fuzz/tests/fuzz_case_loader "$corpus" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=4096 \
+# -timeout: a hang, not a slow seed: broken case 86 (a packing refused after 14 growth steps) loads in
+# 9 s in the release build and several times that under the sanitizers.
+build-fuzz/tests/fuzz_case_loader "$corpus" -max_total_time="$seconds" -max_len=8192 -timeout=300 -rss_limit_mb=4096 \
   -print_final_stats=1 2>&1 | grep -E "^#|stat::|ERROR|SUMMARY|Done" | tail -8
