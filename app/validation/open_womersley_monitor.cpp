@@ -97,12 +97,11 @@ class OpenWomersley final : public Monitor<D> {
     const double omega = 2.0 * std::numbers::pi / ob_.period;
     const std::complex<double> measured(x[1], -x[2]);  // G = Re{measured e^{i omega t}}
     const double h = ob_.half_width;
-    const double area = ob_.tube ? std::numbers::pi * h * h : 2.0 * h;
     const double alpha = h * std::sqrt(omega / nu_);
     const std::complex<double> expected = harmonic_gradient(1);  // dp/dx of the fundamental
     const double e_amp = std::abs(std::abs(measured) / std::abs(expected) - 1.0);
     double dphi = std::arg(measured / expected) * 180.0 / std::numbers::pi;
-    const double steady = -ob_.mean_speed * area / k_s();
+    const double steady = -ob_.mean_speed * area() / k_s();
     MetricRow mean{"mean pressure gradient over the period (Pa/m)", x[0],
                    fmt::format("steady part {:.4g} Pa/m", steady), 0.0, true};
     mean.informational = true;
@@ -122,6 +121,11 @@ class OpenWomersley final : public Monitor<D> {
 
  private:
   // The resistance of the steady flow: flow rate over -dp/dx (per depth in a channel).
+  // The cross-section (per depth in a channel).
+  double area() const {
+    const double h = ob_.half_width;
+    return ob_.tube ? std::numbers::pi * h * h : 2.0 * h;
+  }
   double k_s() const {
     const double h = ob_.half_width;
     return ob_.tube ? std::numbers::pi * h * h * h * h / (8.0 * mu_) : 2.0 * h * h * h / (3.0 * mu_);
@@ -131,9 +135,8 @@ class OpenWomersley final : public Monitor<D> {
   std::complex<double> harmonic_gradient(std::size_t n) const {
     const double h = ob_.half_width, omega = 2.0 * std::numbers::pi / ob_.period;
     const auto g = ob_.tube ? womersley::Geometry::pipe : womersley::Geometry::channel;
-    const double area = ob_.tube ? std::numbers::pi * h * h : 2.0 * h;
     const double alpha = h * std::sqrt(static_cast<double>(n) * omega / nu_);
-    return -area * ob_.harmonics[n - 1] / (k_s() * womersley::flow_rate(g, alpha));
+    return -area() * ob_.harmonics[n - 1] / (k_s() * womersley::flow_rate(g, alpha));
   }
   // The least-squares coefficients (c_0, c_1, s_1, c_2, s_2, ...) of the harmonics of the inflow.
   Eigen::VectorXd fit(const std::vector<double>& y) const {
