@@ -8,7 +8,7 @@ add_library(hemosph_app
   scene/sound_speed.cpp scene/methods_section.cpp scene/rules.cpp scene/bodies_section.cpp scene/fluid_placement.cpp
   scene/solute_start.cpp scene/open_boundaries_section.cpp scene/initial_conditions.cpp observers/blow_up_checks.cpp observers/registry.cpp
   output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp output/summary_file.cpp output/output_folder.cpp output/hdf5_errors.cpp
-  cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp porous/drug_walk.cpp porous/drug_walk_check.cpp
+  cells/cell_inflow.cpp cells/cell_model.cpp cells/cells_in_flow.cpp cells/stretch_experiment.cpp porous/drug_walk.cpp porous/drug_walk_check.cpp
   validation/morris_1997.cpp validation/womersley.cpp validation/monitor.cpp validation/validation_types.cpp validation/time_compression.cpp
   validation/morris_1997_monitor.cpp validation/hydrostatic_monitor.cpp validation/womersley_monitor.cpp validation/stenosis_monitor.cpp
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp

@@ -96,6 +96,8 @@ struct Obstacles {
   std::optional<double> target_permeability;  // porous_matrix.target_permeability (calibration)
 };
 
+struct CellInflowPlan;  // app/cells/cell_inflow.hpp
+
 // The red blood cells of a 3D case (`cells`).
 struct CellsPart {
   int body = -1;                                   // coupling body index
@@ -103,6 +105,7 @@ struct CellsPart {
   std::vector<double> start_x;                     // each cell's centroid x at placement (m)
   double shear_modulus = 0.0;                      // of the membranes as run (N/m, with cell.modulus_scale)
   double modulus_scale = 1.0;
+  std::shared_ptr<const CellInflowPlan> inflow;  // cells.inflow (app/cells/cell_inflow.hpp)
 };
 
 // The solute's start (`solute`): where it was put, and the needle's drug particles.

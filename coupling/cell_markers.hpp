@@ -262,22 +262,25 @@ class CellMarkers final : public Body<3> {
   }
 
   // Checkpoint: every node's position (um), velocity and the markers' velocity over the last step
-  // (um/us), cell after cell: a restart continues bit for bit.
+  // (um/us), cell after cell, then each cell's mode: a restart continues bit for bit.
   std::vector<double> state() const override {
     std::vector<double> s;
-    s.reserve(9 * positions_.size());
+    s.reserve(9 * positions_.size() + cells_->size());
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       const auto x = cells_->cell(c).positions(), v = cells_->cell(c).velocities();
       for (std::size_t k = 0; k < x.size(); ++k)
         for (const auto* q : {&x[k], &v[k], &average_velocity_[offsets_[c] + k]})
           s.insert(s.end(), q->data(), q->data() + 3);
     }
+    for (std::size_t c = 0; c < cells_->size(); ++c) s.push_back(static_cast<double>(cells_->mode(c)));
     return s;
   }
   void restore(const std::vector<double>& s) override {
-    if (s.size() != 9 * positions_.size())
+    if (s.size() != 9 * positions_.size() + cells_->size())
       throw std::runtime_error("checkpoint holds " + std::to_string(s.size() / 9) + " cell nodes, the case " +
                                std::to_string(positions_.size()));
+    for (std::size_t c = 0; c < cells_->size(); ++c)
+      cells_->set_mode(c, static_cast<bodies::CellMode>(static_cast<int>(s[9 * positions_.size() + c])));
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       bodies::Positions x(cells_->cell(c).nodes()), v(x.size());
       for (std::size_t k = 0; k < x.size(); ++k) {
@@ -294,6 +297,21 @@ class CellMarkers final : public Body<3> {
     stable_us_ = cells_->stable_time_step();
     refresh_stiffness();
   }
+
+  // Cell c moved to x with node velocities v (um, um/us) and mode m, between steps (an inflow puts
+  // it at the inlet or parks it): the markers follow at the next publish.
+  void place(std::size_t c, const bodies::Positions& x, const bodies::Positions& v, bodies::CellMode m) {
+    auto& cell = cells_->cell(c);
+    cell.set_positions(x);
+    cell.set_velocities(v);
+    cells_->set_mode(c, m);  // a parked cell's velocities are zeroed
+    const auto u = cell.velocities();
+    std::copy(x.begin(), x.end(), positions_.begin() + static_cast<long>(offsets_[c]));
+    std::copy(u.begin(), u.end(), average_velocity_.begin() + static_cast<long>(offsets_[c]));
+    update_normals();
+    stable_us_ = cells_->stable_time_step();
+  }
+  std::size_t first_marker(std::size_t c) const { return offsets_[c]; }  // c = count(): the number of markers
 
   int last_substeps() const { return substeps_; }
   std::size_t count() const { return cells_->size(); }

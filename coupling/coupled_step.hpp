@@ -15,8 +15,11 @@ namespace hemosph::coupling {
 
 template <int D>
 double coupled_step(fluid::Solver<D>& solver, CouplingLayer<D>& layer, double dt_max = 1e300) {
+  // Open boundaries convert particles between fluid and buffer after the step (Solver::advance):
+  // then the kinds no longer match the evaluation's pairs, and the ledger skips its balance.
+  const auto transfers = solver.open_boundary_ledger().transfers;
   const double dt = solver.advance(std::min(dt_max, layer.max_step()));
-  layer.collect(solver.particles());
+  layer.collect(solver.particles(), solver.open_boundary_ledger().transfers == transfers);
   if (layer.has_dynamic_bodies()) {
     try {
       layer.advance(solver.rates_time(), dt, solver.particles());

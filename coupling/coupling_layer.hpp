@@ -76,8 +76,9 @@ class CouplingLayer {
     }
   }
 
-  // Marker forces -> bodies (marker order), and the ledger of this evaluation.
-  void collect(const fluid::ParticleSet<D>& p) {
+  // Marker forces -> bodies (marker order), and the ledger of this evaluation (its balance only where
+  // the particles are still those the evaluation saw: `balance`).
+  void collect(const fluid::ParticleSet<D>& p, bool balance = true) {
     std::vector<std::vector<fluid::Vec<D>>> f(bodies_.size());
     for (std::size_t b = 0; b < bodies_.size(); ++b) f[b].assign(counts_[b], fluid::Vec<D>::Zero());
     const auto n = static_cast<std::int64_t>(p.n_real);
@@ -88,7 +89,7 @@ class CouplingLayer {
         f[static_cast<std::size_t>(p.body[i])][marker_of_id_[p.id[i]]] = p.mass[i] * p.acceleration[i];
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_[b]->receive(std::move(f[b]));
-    ledger_.record(p, bodies_);
+    ledger_.record(p, bodies_, balance);
   }
 
   // Dynamic bodies step over dt from time t (the time of the forces collected last); immersed ones
@@ -121,6 +122,8 @@ class CouplingLayer {
   const std::vector<std::unique_ptr<Body<D>>>& bodies() const { return bodies_; }
   Body<D>& body(std::size_t b) { return *bodies_[b]; }
   const Ledger<D>& ledger() const { return ledger_; }
+  // The marker index within its body of the particle with this id.
+  std::uint32_t marker_of(std::uint32_t id) const { return marker_of_id_[id]; }
   // Total momentum of the fluid and the dynamic bodies (kg m/s; 2D per metre of depth).
   fluid::Vec<D> momentum(const fluid::ParticleSet<D>& p) const { return total_momentum(p, bodies_); }
 

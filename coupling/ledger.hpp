@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "coupling/body.hpp"
+#include "fluid/boundary/open_boundary.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::coupling {
@@ -33,18 +34,30 @@ struct Ledger {
     return (on_bodies + on_fluid).norm() / magnitude;
   }
 
-  void record(const fluid::ParticleSet<D>& p, const std::vector<std::unique_ptr<Body<D>>>& bodies) {
+  // balance = false: the particles changed kinds since the evaluation (open boundaries' transfers),
+  // so only the bodies' side is recorded.
+  void record(const fluid::ParticleSet<D>& p, const std::vector<std::unique_ptr<Body<D>>>& bodies,
+              bool balance = true) {
     on_bodies.setZero();
     magnitude = 0.0;
     // Without the boundary pairs' side only the immersed bodies can be balanced.
-    const bool pairs_side = p.boundary_acceleration.active();
+    const bool pairs_side = p.boundary_acceleration.active() && balance;
     for (const auto& b : bodies)
       if (pairs_side || b->immersed())
         for (const auto& f : b->marker_forces()) {
           on_bodies += f;
           magnitude += f.norm();
         }
-    has_fluid_side = p.boundary_acceleration.active();
+    // Open boundaries' buffer particles (fluid/boundary/open_boundary.hpp) act on the fluid as
+    // boundary particles of no body: their side is the force the fluid put on them.
+    if (pairs_side)
+      for (std::size_t i = 0; i < p.n_real; ++i)
+        if (!p.is_fluid(i) && (p.body[i] == fluid::kInletBuffer || p.body[i] == fluid::kOutletBuffer)) {
+          const fluid::Vec<D> f = p.mass[i] * p.acceleration[i];
+          on_bodies += f;
+          magnitude += f.norm();
+        }
+    has_fluid_side = pairs_side;
     on_fluid.setZero();
     if (has_fluid_side)
       for (std::size_t i = 0; i < p.n_real; ++i)

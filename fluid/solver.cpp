@@ -85,8 +85,7 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
       throw std::invalid_argument("open boundaries take dynamic boundary particles (methods.wall_model: dynamic)");
     if (m_.integrator != IntegratorKind::symplectic)
       throw std::invalid_argument("open boundaries take the symplectic integrator so far");
-    if (m_.compartments || m_.track_boundary_force)
-      throw std::invalid_argument("open boundaries do not take cells or free bodies yet");
+    if (m_.compartments) throw std::invalid_argument("open boundaries do not take compartments (cytoplasm) yet");
     if (d_.periodic[m_.open_boundary->axis]) throw std::invalid_argument("the open axis cannot be periodic");
     p_.hold_position_rate();
     p_.twin.set_active(true);

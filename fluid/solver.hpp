@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -124,6 +125,13 @@ class Solver {
     m_.pairs = pairs;
     listed_ = false;
     fresh_ = false;
+  }
+  // Particles were added, removed or moved far between steps (cells entering through an inlet): the
+  // next evaluation builds new lists, and a checkpoint written before it does not restore the old.
+  void particles_changed() {
+    listed_ = false;
+    fresh_ = false;
+    if (p_.n_real > 0) p_.listed_position[0] = Vec<D>::Constant(std::numeric_limits<double>::quiet_NaN());
   }
   // Whether the lists are half lists (each pair evaluated once).
   bool pairs_once() const { return list_.once(); }

@@ -39,6 +39,8 @@ hemosph_cli_test(file_references_cli app/file_references_cli.sh 300)
 hemosph_cli_test(disk_full_cli app/disk_full_cli.sh 300)
 hemosph_cli_test(python_reader python/python_reader.sh 300)
 hemosph_cli_test(stop_and_restart_cli app/stop_and_restart_cli.sh 300)
+hemosph_cli_test(cell_inflow_cli app/cell_inflow_cli.sh 1800)
+set_tests_properties(cell_inflow_cli PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=2)
 hemosph_cli_test(output_folder_cli app/output_folder_cli.sh 300)
 add_test(NAME kill_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_loop.sh $<TARGET_FILE:hemosph> ${PROJECT_SOURCE_DIR} 30)
 set_tests_properties(kill_loop PROPERTIES LABELS full ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 1800)
@@ -82,7 +84,7 @@ hemosph_cli_test(paraview_opens_xdmf app/paraview_open.sh 900 SKIP_RETURN_CODE 7
 # invariance, determinism, the added-mass limit.
 hemosph_test(test_coupling coupling coupling/test_coupling.cpp coupling/test_coupling_cases.cpp)
 hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp coupling/test_cytoplasm.cpp
-             coupling/test_immersed_boundary.cpp coupling/test_membrane_barrier.cpp)
+             coupling/test_immersed_boundary.cpp coupling/test_membrane_barrier.cpp coupling/test_cell_inflow.cpp)
 
 # Drug particles in porous media (fluid/brownian_drug.hpp, bodies/porous/): the walk, the matrix,
 # the cases.

@@ -196,6 +196,83 @@ double checked_membrane_edge(const CaseReader& r, const bodies::MembraneMesh& me
   return edge;
 }
 
+// cells.inflow: the reservoir packed at the discharge haematocrit in a periodic tube of the
+// vessel's narrowest radius over its first cell diameter, and the pool parked past the outlet
+// buffer (app/cells/cell_inflow.hpp).
+std::shared_ptr<CellInflowPlan> inflow_plan(const CaseReader& r, const Geometry<3>& geo,
+                                            const bodies::MembraneMesh& mesh, const bodies::MembraneModel& model,
+                                            double gap, double dp, std::vector<std::string>& notes) {
+  if (!geo.vessel || geo.open_axis != 0)
+    r.fail("cells.inflow", "brings cells in through an inlet: it needs a vessel with open_boundaries");
+  if (r.list_size("cells.at") > 0 || r.has("cells.haematocrit"))
+    r.fail("cells.inflow",
+           "fills the vessel from its inlet: leave out cells.at and cells.haematocrit (the vessel starts without "
+           "cells)");
+  auto plan = std::make_shared<CellInflowPlan>();
+  plan->discharge_haematocrit = r.quantity("cells.inflow.discharge_haematocrit");
+  plan->seed = static_cast<unsigned>(r.integer("cells.inflow.seed"));
+  plan->gap = gap;
+  plan->cell_volume = mesh.volume();
+  double diameter = 0.0;
+  for (const auto& a : mesh.vertices)
+    for (const auto& b : mesh.vertices) diameter = std::max(diameter, (a - b).norm());
+  const auto& v = *geo.vessel;
+  double radius = v.R(0.0);
+  for (int k = 0; k <= 100; ++k) radius = std::min(radius, v.R((diameter + dp / kUm) * kUm * k / 100.0));
+  plan->reservoir_radius = radius / kUm;
+  const long wanted = r.integer("cells.inflow.reservoir_cells");
+  const double area = M_PI * plan->reservoir_radius * plan->reservoir_radius;
+  plan->reservoir_length = static_cast<double>(wanted) * plan->cell_volume / (plan->discharge_haematocrit * area);
+  bodies::Lumen lumen;
+  lumen.length = plan->reservoir_length;
+  lumen.radius = plan->reservoir_radius;
+  bodies::GrowthPacking o;
+  o.gap = gap;
+  o.periodic_x = true;
+  o.membranes = &model;
+  const auto grown = bodies::pack_cells_by_growth(mesh, lumen, plan->discharge_haematocrit, plan->seed, o);
+  if (!grown.placement.error.empty())
+    r.fail("cells.inflow.discharge_haematocrit",
+           fmt::format("cannot be packed into the inlet's reservoir (radius {:.3g} um): {}", plan->reservoir_radius,
+                       grown.placement.error));
+  plan->reservoir_haematocrit = grown.placement.haematocrit;
+  for (const auto& pl : grown.placement.cells) {
+    bodies::Positions x;
+    if (!pl.nodes.empty())
+      x = pl.nodes;
+    else
+      for (const auto& q : mesh.vertices) x.push_back(pl.rotation * q + pl.centre);
+    double lo = x.front().x();
+    for (const auto& q : x) lo = std::min(lo, q.x());
+    plan->trailing.push_back(lo);
+    plan->reservoir.push_back(std::move(x));
+  }
+  // The entries are taken in the order they reach the inlet: by trailing node, last first.
+  std::vector<std::size_t> order(plan->reservoir.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return plan->trailing[a] > plan->trailing[b]; });
+  std::vector<bodies::Positions> cells;
+  std::vector<double> trailing;
+  for (const std::size_t k : order) cells.push_back(plan->reservoir[k]), trailing.push_back(plan->trailing[k]);
+  plan->reservoir = std::move(cells);
+  plan->trailing = std::move(trailing);
+  const double expected = plan->discharge_haematocrit *
+                          bodies::Lumen{0.0, v.length / kUm, v.radius / kUm, radius_profile_um(v)}.volume() /
+                          plan->cell_volume;
+  plan->pool = r.has("cells.inflow.pool") ? static_cast<std::size_t>(r.integer("cells.inflow.pool"))
+                                          : static_cast<std::size_t>(std::ceil(1.5 * expected)) + 2;
+  plan->park_centre = Eigen::Vector3d((v.length + 3.0 * geo.open_buffer) / kUm + 0.5 * diameter, 0.0, 0.0);
+  notes.push_back(fmt::format(
+      "cells: through the inlet at a discharge haematocrit of {:g}: a reservoir of {} cells ({:.4g} um long, radius "
+      "{:.3g} um, haematocrit {:.4f}) conveyed at the inlet's mean speed; a pool of {} cells ({:.1f} expected in "
+      "the vessel), the spares parked past the outlet; one cell every {:.3g} um of inflow on average",
+      plan->discharge_haematocrit, plan->reservoir.size(), plan->reservoir_length, plan->reservoir_radius,
+      plan->reservoir_haematocrit, plan->pool, expected,
+      plan->reservoir_length / static_cast<double>(plan->reservoir.size())));
+  return plan;
+}
+
 }  // namespace
 
 CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, double inertia_scale) {
@@ -219,19 +296,29 @@ CellsInFlow read_cells(const CaseReader& r, const Geometry<3>& geo, double dp, d
   }
 
   const bool listed = r.list_size("cells.at") > 0, by_haematocrit = r.has("cells.haematocrit");
-  if (listed && by_haematocrit)
-    r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
-  if (!listed && !by_haematocrit)
-    r.fail("cells", "places no cell: give cells.at (a list of centres) or cells.haematocrit");
-  const std::vector<bodies::CellPlacement> placements = by_haematocrit
-                                                            ? packed_placements(r, geo, mesh, model, gap, out.notes)
-                                                            : listed_placements(r, mesh, wall, dom, gap);
+  std::vector<bodies::CellPlacement> placements;
+  if (r.has("cells.inflow")) {
+    out.inflow = inflow_plan(r, geo, mesh, model, gap, dp, out.notes);
+    bodies::CellPlacement parked;  // every cell of the pool parked, disc facing the flow
+    parked.rotation = orientation(Eigen::Vector3d::UnitX());
+    parked.centre = out.inflow->park_centre;
+    placements.assign(out.inflow->pool, parked);
+  } else {
+    if (listed && by_haematocrit)
+      r.fail("cells.haematocrit", "contradicts cells.at: place the cells by hand or at a haematocrit, not both");
+    if (!listed && !by_haematocrit)
+      r.fail("cells", "places no cell: give cells.at (a list of centres), cells.haematocrit or cells.inflow");
+    placements = by_haematocrit ? packed_placements(r, geo, mesh, model, gap, out.notes)
+                                : listed_placements(r, mesh, wall, dom, gap);
+  }
 
   bodies::CellContact contact(r.quantity("cells.contact_range") / kUm,
                               r.quantity("cells.contact_stiffness") * 1e3);  // N/m -> nN/um
   if (wall) contact.set_wall(*wall);
   if (out.period_x > 0.0) contact.set_periodic_x(out.period_x);
   out.population = std::make_unique<bodies::CellPopulation>(mesh, model, placements, contact);
+  if (out.inflow)
+    for (std::size_t c = 0; c < out.population->size(); ++c) out.population->set_mode(c, bodies::CellMode::parked);
   out.time_step_safety = r.quantity("cells.time_step_safety");
   out.cytoplasm = r.choice("cell.interior") == "cytoplasm";
   out.immersed = r.choice("cells.coupling") == "immersed_boundary";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/case/reader.hpp"
+#include "app/cells/cell_inflow.hpp"
 #include "app/geometry.hpp"
 #include "bodies/cells/cell_population.hpp"
 #include "fluid/particles.hpp"
@@ -41,8 +42,9 @@ struct CellsInFlow {
   // also cleared within barrier_range - dp/2 of the membranes' triangles (surface_clearance).
   double barrier_range = 0.0;
   double barrier_strength = 1.0;
-  double surface_clearance = 0.0;  // um; 0 without a barrier
-  double period_x = 0.0;           // um; 0: not periodic
+  double surface_clearance = 0.0;          // um; 0 without a barrier
+  double period_x = 0.0;                   // um; 0: not periodic
+  std::shared_ptr<CellInflowPlan> inflow;  // cells.inflow: cells through the inlet (the pool starts parked)
 };
 
 // Reads `cell` (membrane) and `cells` (placement, contact); masses scaled by `inertia_scale`.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "app/cells/cell_inflow.hpp"
 #include "app/observers/blow_up_checks.hpp"
 #include "app/observers/flow_rate_controller.hpp"
 #include "app/observers/observer.hpp"
@@ -164,6 +165,8 @@ class Snapshots final : public Observer<D> {
 template <int D>
 Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r) {
   Observers<D> all;
+  if constexpr (D == 3)
+    if (s.cells && s.cells->inflow) all.push_back(make_cell_inflow(s, dir, r.last_probe));  // cells in and out first
   if (s.coupling.has_dynamic_bodies()) all.push_back(make_ledger_check<D>());
   if (s.run.target_flow_rate) all.push_back(std::make_unique<FlowRateController<D>>());
   all.push_back(make_density_band_check<D>());

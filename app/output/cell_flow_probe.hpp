@@ -76,7 +76,10 @@ class CellFlowProbe {
     int up = 0, down = 0;
     long passed = 0;  // net throat crossings of the unwrapped centroids since placement
     double di_sum = 0.0;
+    std::size_t listed = 0;
     for (std::size_t c = 0; c < cells_.count(); ++c) {
+      if (cells_.cells().mode(c) == bodies::CellMode::parked) continue;  // a spare of cells.inflow
+      ++listed;
       const auto& cell = cells_.cell(c);
       const bodies::CellMeasures m = cell.measure(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
       const Eigen::Vector3d u = cells_.cell_velocity(c);
@@ -112,7 +115,7 @@ class CellFlowProbe {
     }
     out_.flush();
     passed_ = passed;
-    mean_di_ = di_sum / cells_.count();
+    mean_di_ = listed > 0 ? di_sum / static_cast<double>(listed) : 0.0;
     if (throat_) {
       const double congestion = static_cast<double>(up - down) / static_cast<double>(up + down);
       // Welford's running mean and sum of squared deviations (no cancellation for a steady index).
@@ -120,8 +123,7 @@ class CellFlowProbe {
       const double delta = congestion - congestion_[1];
       congestion_[1] += delta / congestion_[0];
       congestion_[2] += delta * (congestion - congestion_[1]);
-      traffic_ << fmt::format("{:.9g},{},{},{},{:.6f},{:.6f}\n", t, up, down, passed, di_sum / cells_.count(),
-                              congestion);
+      traffic_ << fmt::format("{:.9g},{},{},{},{:.6f},{:.6f}\n", t, up, down, passed, mean_di_, congestion);
       traffic_.flush();
     }
     if (!out_ || (throat_ && !traffic_)) throw OutputError("cannot write cells.csv / cell_traffic.csv (disk full?)");

@@ -74,7 +74,9 @@ class SuspensionProbe {
     std::vector<double> volume(nb, 0.0), velocity(nb, 0.0), di(nb, 0.0);
     std::vector<double> gap(nb, std::numeric_limits<double>::infinity());  // smallest R(x) - r of a node, m
     double total_volume = 0.0;
+    auto outside = [&](double x) { return !periodic_ && (x < x0_ || x > x0_ + length_); };
     for (std::size_t c = 0; c < cells_.count(); ++c) {
+      if (cells_.cells().mode(c) == bodies::CellMode::parked) continue;  // a spare of cells.inflow
       const auto& cell = cells_.cell(c);
       const auto p = cell.positions();  // um
       const bodies::CellMeasures m = cell.measure(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
@@ -82,10 +84,12 @@ class SuspensionProbe {
       total_volume += v_cell;
       const double share = v_cell / static_cast<double>(p.size());
       for (const auto& q : p) {
+        if (outside(q.x() * 1e-6)) continue;  // open ends: the part of a cell past the inlet or outlet
         const std::size_t b = bin_of(q.x() * 1e-6);
         volume[b] += share;
         gap[b] = std::min(gap[b], vessel_.R(q.x() * 1e-6) - std::hypot(q.y(), q.z()) * 1e-6);
       }
+      if (outside(m.centroid.x() * 1e-6)) continue;
       const std::size_t b = bin_of(m.centroid.x() * 1e-6);
       ++count[b];
       velocity[b] += cells_.cell_velocity(c)[0];

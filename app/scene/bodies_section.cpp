@@ -80,6 +80,7 @@ void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
     CellsPart part;
     part.modulus_scale = r.quantity("cell.modulus_scale");
     part.shear_modulus = r.quantity("cell.shear_modulus") * part.modulus_scale;
+    part.inflow = d.cells->inflow;
     S.cells = part;
     Geometry<3>& geo = d.geometry;
     auto inner = geo.holds_fluid;
@@ -87,7 +88,7 @@ void read_bodies(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
     geo.holds_fluid = [inner, c](const fluid::Vec<D>& x) { return inner(x) && !c->displaces(x); };
     const std::size_t before = geo.fluid_points.size();
     std::erase_if(geo.fluid_points, [c](const auto& fp) { return c->displaces(fp.position); });
-    if (!c->immersed && c->population->size() > 0) {
+    if (!c->immersed && c->population->size() > 0 && !c->inflow) {
       // The volume the fluid lacks: the lattice points the cells take beyond their own volume (an
       // empty interior) or around their membranes (cytoplasm kept). The fluid keeps clear of the
       // markers, so this is a shell the fluid at rest density cannot fill: where it is a large part

@@ -155,9 +155,30 @@ void open_boundaries_scope(const CaseReader& r, const Draft<D>& d) {
            "must be dynamic with open_boundaries (the buffers act on the fluid as dynamic boundary particles)");
   if (m.integrator != fluid::IntegratorKind::symplectic)
     r.fail("methods.integrator", "must be symplectic with open_boundaries (so far)");
-  if (r.has("cells")) r.fail("cells", "open_boundaries do not take cells yet");
-  if (m.track_boundary_force)
-    r.fail("obstacles", "open_boundaries do not take free obstacles yet (motion: fixed or prescribed)");
+  if (r.has("cells") && !r.has("cells.inflow"))
+    r.fail("cells",
+           "with open_boundaries cells come through the inlet: give cells.inflow (not cells.at or haematocrit)");
+  if (r.has("cells.inflow")) {
+    if (r.choice("cells.coupling") != "markers")
+      r.fail("cells.coupling",
+             "must be markers with cells.inflow (the immersed boundary needs isph, which has no open ends yet)");
+    if (r.choice("cell.interior") != "empty")
+      r.fail("cell.interior", "must be empty with cells.inflow (a new cell takes the fluid out of its interior)");
+    if (r.quantity("cells.barrier_range") > 0.0)
+      r.fail("cells.barrier_range", "must be 0 with cells.inflow (not measured with cells entering yet)");
+    if (m.open_boundary->direction < 0.0)
+      r.fail("open_boundaries.inlet.side", "must be min with cells.inflow (cells enter at x_min)");
+    const auto& o = *m.open_boundary;
+    if (o.mean_speed - o.oscillation_peak() < 0.0)
+      r.fail("cells.inflow",
+             fmt::format("cannot take a reversing inflow (the mean speed {:.4g} m/s swings by {:.4g} m/s, below "
+                         "zero): cells carried back through the inlet are not handled yet",
+                         o.mean_speed, o.oscillation_peak()));
+  }
+  for (std::size_t k = 0; k < r.list_size("obstacles"); ++k)
+    if (r.choice(fmt::format("obstacles[{}].motion", k)) == "free")
+      r.fail(fmt::format("obstacles[{}].motion", k),
+             "open_boundaries do not take free obstacles yet (motion: fixed or prescribed)");
   // The non-reflecting outlet's level follows the last column's speed; with the flow reversing
   // through it, both reversing Womersley channels measured blew up (the sine at t = 3.3 s, a
   // four-harmonic heartbeat at 1.4 s: densities of 1.9 and 1.2 rho0 by the buffers).

@@ -93,6 +93,12 @@ CellPopulation::CellPopulation(const MembraneMesh& rest, const MembraneModel& mo
     external_.emplace_back(rest.vertices.size(), Eigen::Vector3d::Zero());
     cell_of_.insert(cell_of_.end(), rest.vertices.size(), static_cast<int>(c));
   }
+  mode_.assign(cells_.size(), CellMode::active);
+}
+
+void CellPopulation::set_mode(std::size_t i, CellMode m) {
+  mode_[i] = m;
+  if (m == CellMode::parked) cells_[i]->set_velocities(Positions(cells_[i]->nodes(), Eigen::Vector3d::Zero()));
 }
 
 Positions CellPopulation::positions() const {
@@ -143,8 +149,10 @@ const Positions& CellPopulation::contact_forces() {
   const double t1 = omp_get_wtime();
   candidates_.clear();
   near_.assign(x_.size(), 0);
+  auto parked = [&](long c) { return mode_[static_cast<std::size_t>(c)] == CellMode::parked; };
   for (long a = 0; a < n; ++a)
     for (long b = a + 1; b < n; ++b) {
+      if (parked(a) || parked(b)) continue;
       if ((lo_[a].array() > hi_[b].array()).any() || (lo_[b].array() > hi_[a].array()).any()) continue;
       for (const long c : {a, b}) {
         const long o = c == a ? b : a;
@@ -154,6 +162,8 @@ const Positions& CellPopulation::contact_forces() {
     }
   // Every node may touch the wall, or an image of another cell across a periodic boundary.
   if (contact_.has_wall() || contact_.period_x() > 0.0) std::fill(near_.begin(), near_.end(), 1);
+  for (std::size_t i = 0; i < x_.size(); ++i)
+    if (parked(cell_of_[i])) near_[i] = 0;
   std::vector<int> owner;
   for (std::size_t i = 0; i < x_.size(); ++i)
     if (near_[i]) {
@@ -177,6 +187,7 @@ void CellPopulation::step(double dt, int substeps) {
   const double t2 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 1)
   for (long c = 0; c < n; ++c) {
+    if (mode_[c] == CellMode::parked) continue;
     Positions& load = cells_[c]->load();
     for (std::size_t i = 0; i < load.size(); ++i) load[i] = external_[c][i] + f_[offsets_[c] + i];
     cells_[c]->step(dt, substeps);
@@ -186,8 +197,10 @@ void CellPopulation::step(double dt, int substeps) {
 
 double CellPopulation::stable_time_step() const {
   double dt = 1e300;
-  for (const auto& c : cells_) {
-    dt = std::min(dt, c->stable_time_step());
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const auto& c = cells_[k];
+    // Only active cells step by their dynamics (a parked one rests).
+    if (mode_[k] == CellMode::active) dt = std::min(dt, c->stable_time_step());
     double mmin = 1e300;
     for (std::size_t i = 0; i < c->nodes(); ++i) mmin = std::min(mmin, c->node_mass(i));
     // A node pressed by a few neighbours' contact springs: omega^2 <= 6 k / m.

@@ -4,6 +4,9 @@
 // step: contact forces (cell_contact.hpp) from all cells' nodes, then every cell's Bullet world
 // advanced on its own, in parallel over OpenMP threads. Deterministic: each cell's step depends on
 // its own state and the contact forces, which are summed in a fixed order.
+// Modes (a vessel with an inlet and an outlet, app/cells/cell_inflow.hpp): an active cell steps by
+// its dynamics; a parked one (a spare of the inflow's pool, outside the fluid) rests and takes no
+// part in contact.
 #pragma once
 #include <functional>
 #include <memory>
@@ -45,6 +48,8 @@ struct PlacementResult {
 PlacementResult place_cells(const MembraneMesh& rest, const Lumen& lumen, double haematocrit, unsigned seed, double gap,
                             int attempts = 2000);
 
+enum class CellMode { active, parked };
+
 class CellPopulation {
  public:
   CellPopulation(const MembraneMesh& rest, const MembraneModel& model, const std::vector<CellPlacement>& placements,
@@ -56,13 +61,16 @@ class CellPopulation {
   std::size_t size() const { return cells_.size(); }
   RedBloodCell& cell(std::size_t i) { return *cells_[i]; }
   const RedBloodCell& cell(std::size_t i) const { return *cells_[i]; }
+  CellMode mode(std::size_t i) const { return mode_[i]; }
+  // Sets cell i's mode (a parked cell's velocities are zeroed).
+  void set_mode(std::size_t i, CellMode m);
   // External forces per node of cell i (nN; the fluid writes them), added to the contact forces.
   Positions& external_load(std::size_t i) { return external_[i]; }
   Positions positions() const;  // all nodes, cell after cell
   const std::vector<int>& cell_of_node() const { return cell_of_; }
   std::vector<std::array<int, 3>> triangles() const;  // of all cells, indexing positions()
   std::size_t contact_pairs() const { return contact_pairs_; }
-  double stable_time_step() const;  // the smallest cell limit, and the contact spring's
+  double stable_time_step() const;  // the smallest active cell's limit, and the contact spring's
   const CellContact& contact() const { return contact_; }
   // Wall-clock seconds spent so far in the stages of step(): gathering nodes and bounding boxes,
   // the contact search and forces, and the cells' Bullet steps.
@@ -73,6 +81,7 @@ class CellPopulation {
 
  private:
   std::vector<std::unique_ptr<RedBloodCell>> cells_;
+  std::vector<CellMode> mode_;
   std::vector<Positions> external_;
   std::vector<int> cell_of_;
   CellContact contact_;

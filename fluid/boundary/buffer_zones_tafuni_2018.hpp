@@ -24,7 +24,9 @@
 #pragma once
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <utility>
 #include <variant>
@@ -182,13 +184,23 @@ bool transfer(ParticleSet<D>& p, const OpenBoundary<D>& ob, OpenBoundaryLedger& 
 
 // The kernel-weighted moments of the fluid around a ghost node x_g: M = sum_j w_j q_j q_j^T and
 // B = sum_j w_j q_j f_j^T with q_j = (1, (x_j - x_g)/h), f_j = (rho_j, v_j), w_j = V_j W(x_g - x_j).
-// M(0, 0) is the Shepard sum; M^-1 B holds the linear fit's value and gradient at x_g.
+// M(0, 0) is the Shepard sum; M^-1 B holds the linear fit's value and gradient at x_g. lo and hi:
+// the smallest and largest f_j of the fit (the limiter's range).
+template <int D>
+struct GhostMoments {
+  Eigen::Matrix<double, D + 1, D + 1> M, B;
+  Eigen::Matrix<double, D + 1, 1> lo, hi;
+};
+
 template <int D, class K>
-std::pair<Eigen::Matrix<double, D + 1, D + 1>, Eigen::Matrix<double, D + 1, D + 1>> ghost_moments(
-    const ParticleSet<D>& p, const CellList<D>& cells, const K& W, const Vec<D>& xg, double inv_h) {
-  using Fit = Eigen::Matrix<double, D + 1, D + 1>;
+GhostMoments<D> ghost_moments(const ParticleSet<D>& p, const CellList<D>& cells, const K& W, const Vec<D>& xg,
+                              double inv_h) {
   using Col = Eigen::Matrix<double, D + 1, 1>;
-  Fit M = Fit::Zero(), B = Fit::Zero();
+  GhostMoments<D> g;
+  g.M.setZero();
+  g.B.setZero();
+  g.lo.setConstant(std::numeric_limits<double>::infinity());
+  g.hi.setConstant(-std::numeric_limits<double>::infinity());
   cells.for_each_neighbour(xg, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
     if (!p.is_fluid(j)) return;
     const double w = p.mass[j] / p.density[j] * W.value(std::sqrt(r2));
@@ -198,10 +210,24 @@ std::pair<Eigen::Matrix<double, D + 1, D + 1>, Eigen::Matrix<double, D + 1, D + 
     Col f;
     f[0] = p.density[j];
     f.template tail<D>() = p.velocity[j];
-    M.noalias() += w * q * q.transpose();
-    B.noalias() += w * q * f.transpose();
+    g.M.noalias() += w * q * q.transpose();
+    g.B.noalias() += w * q * f.transpose();
+    g.lo = g.lo.cwiseMin(f);
+    g.hi = g.hi.cwiseMax(f);
   });
-  return {M, B};
+  return g;
+}
+
+// A limiter on the extrapolation (in the spirit of Barth & Jespersen 1989): a value may leave the
+// range [lo, hi] of the fluid values it was fitted to by at most that range's width on either side.
+// A linear field never reaches that (the buffer's farthest layer lies at most 2 buffer thicknesses,
+// 1.15 support diameters, from its ghost node); a fit over a support that a body half fills does:
+// a red cell's empty interior next to the ghost nodes of the outlet's far layer gave its density
+// 2.1 rho0 in one step (a 10 um open capillary with cells entering, 0.8 um spacing).
+template <int D>
+double limited(double value, const GhostMoments<D>& g, int c) {
+  const double width = g.hi[c] - g.lo[c];
+  return std::clamp(value, g.lo[c] - width, g.hi[c] + width);
 }
 
 // The buffer particles' values at time t from the fluid around their ghost nodes (the cell list of
@@ -237,7 +263,9 @@ void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary
           Vec<D> xg = xb;
           const double plane = inlet ? ob.inlet : ob.outlet;
           xg[ob.axis] = 2.0 * ob.direction * plane - xb[ob.axis];
-          const auto [M, B] = ghost_moments(p, cells, W, xg, inv_h);
+          const GhostMoments<D> g = ghost_moments(p, cells, W, xg, inv_h);
+          const auto& M = g.M;
+          const auto& B = g.B;
           if (wall) {
             // The Shepard mean at the ghost node: the outer wall layers' ghost nodes lie up to a
             // support away from the fluid, where a linear fit extrapolates from a few particles at
@@ -265,6 +293,7 @@ void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary
           if (lu.rcond() > 1e-8) {
             const Fit c = lu.solve(B);
             value = c.transpose() * at_b;  // f_g + grad f_g . (x_b - x_g)
+            for (int k = 0; k <= D; ++k) value[k] = limited(value[k], g, k);
             drho_dn = c(1 + ob.axis, 0) * inv_h;
           } else {
             value = B.row(0).transpose() / M(0, 0);  // Shepard: f_g, no gradient
@@ -276,7 +305,8 @@ void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary
             // The prescribed pressure holds at the plane; the buffer continues the fluid's gradient
             // past it. (Held flat over the buffer, it raised the pressure at the plane by half the
             // gradient over the buffer's thickness: 4 % of the drop of the open Poiseuille case.)
-            p.density[b] = rho_out + drho_dn * (xb[ob.axis] - ob.direction * ob.outlet);
+            const double width = g.hi[0] - g.lo[0];  // the limiter's bound on the continued gradient
+            p.density[b] = rho_out + std::clamp(drho_dn * (xb[ob.axis] - ob.direction * ob.outlet), -width, width);
             p.pressure[b] = eos_pressure(m.eos, p.density[b]);
             // Linear, as Tafuni et al.: the ghost node's value alone (zero gradient along the axis)
             // raised the outlet's pressure error in the open Poiseuille case from 4.6 % to 10 % of the drop.

@@ -88,7 +88,7 @@ Final run(const std::string& case_file, std::vector<std::string> sets, double en
   f.probes = f.csv["probes.csv"];
   std::ifstream summary(dir / "summary.json");
   const auto j = nlohmann::json::parse(summary);
-  for (const char* part : {"cells", "vessel", "suspension"})
+  for (const char* part : {"cells", "vessel", "suspension", "cell_inflow"})
     if (j.contains(part)) f.observers += std::string(part) + ": " + j[part].dump() + "\n";
   f.frame_times = "snapshots:\n" + time_lines(dir / "snapshots.xdmf") + "cells:\n" + time_lines(dir / "cells.xdmf");
   return f;
@@ -202,6 +202,14 @@ TEST(Restart, CellsInAStenosisContinueBitForBit) {
   // cells.csv continues; the markers (in the state compared) are the membrane vertices.
   expect_restart_is_exact<3>(kCases + "vessels/stenosis_75_cells_quick.yaml",
                              {"output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
+}
+
+TEST(Restart, CellsThroughAnInletContinueBitForBit) {
+  // cells.inflow: the first cell entered at the first step (fluid removed, the pool parked past the
+  // outlet); the checkpoint carries the cells' modes, the conveyor and the counters, and
+  // cell_inflow.csv continues row for row.
+  expect_restart_is_exact<3>(kCases + "cells/rbc_capillary_inflow.yaml",
+                             {"vessel.length=12 um", "output.interval=0.02 ms", "output.probe_interval=0.01 ms"}, 4e-5);
 }
 
 TEST(Restart, ImmersedCellContinuesBitForBit) {

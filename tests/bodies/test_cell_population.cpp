@@ -6,6 +6,8 @@
 #include <omp.h>
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "bodies/cells/cell_population.hpp"
@@ -178,4 +180,37 @@ TEST(CellPopulation, TwoCellsPushedTogetherStayApartAndParallelIsSerial) {
       for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ((x[i] - final1[i]).norm(), 0.0);
   }
   omp_set_num_threads(1);
+}
+
+TEST(CellPopulation, ParkedCellsTouchNothingAndRest) {
+  // Three cells in the same place (an inflow's pool parked outside the fluid): parked, they feel no
+  // contact and do not move however they overlap. Cell 0 then becomes active, 0.2 um apart from
+  // cell 1 (within the 0.3 um contact range) and pressed toward it: it feels the contact of the
+  // active cell 1 (which is pushed away) but not of the parked cell 2 it overlaps.
+  std::vector<hb::CellPlacement> pl(3);
+  hb::CellPopulation pop(mesh252(), hb::MembraneModel{}, pl, hb::CellContact(0.3, 0.1));
+  for (std::size_t c = 0; c < 3; ++c) pop.set_mode(c, hb::CellMode::parked);
+  const auto x0 = pop.positions();
+  double dt = pop.stable_time_step();  // the contact spring's alone: no cell steps
+  for (int k = 0; k < 20; ++k) pop.step(dt);
+  EXPECT_EQ(pop.contact_pairs(), 0u);
+  const auto x1 = pop.positions();
+  for (std::size_t i = 0; i < x0.size(); ++i) ASSERT_EQ((x1[i] - x0[i]).norm(), 0.0);
+
+  auto y = pop.cell(1).positions();  // discs face z, 2.57 um thick: 2.77 um along z is 0.2 um clear
+  for (auto& q : y) q.z() += 2.77;
+  pop.cell(1).set_positions(y);
+  pop.set_mode(0, hb::CellMode::active);
+  pop.set_mode(1, hb::CellMode::active);
+  dt = pop.stable_time_step();  // now the active cells' limit
+  pop.step(dt);
+  EXPECT_GT(pop.contact_pairs(), 0u);  // 0 with 1 (0 with 2 would be thousands of pairs: they coincide)
+  const auto f = pop.contact_forces();
+  double fz0 = 0.0, fz2 = 0.0;
+  for (std::size_t i = 0; i < mesh252().vertices.size(); ++i)
+    fz0 += f[i].z(), fz2 += f[2 * mesh252().vertices.size() + i].z();
+  EXPECT_LT(fz0, 0.0);  // pushed away from cell 1, along -z
+  EXPECT_EQ(fz2, 0.0);
+  const auto z = pop.cell(2).positions();
+  for (std::size_t i = 0; i < z.size(); ++i) ASSERT_EQ((z[i] - x0[2 * z.size() + i]).norm(), 0.0);
 }
