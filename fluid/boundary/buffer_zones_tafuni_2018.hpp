@@ -230,6 +230,26 @@ double limited(double value, const GhostMoments<D>& g, int c) {
   return std::clamp(value, g.lo[c] - width, g.hi[c] + width);
 }
 
+// The fit's values (density, velocity) at the buffer particle, dx = (x_b - x_g) / h from its
+// ghost node: f_g + grad f_g . (x_b - x_g), limited, and the density's gradient along `axis`; the
+// Shepard mean f_g with no gradient where the fit is singular (too few fluid particles around x_g).
+template <int D>
+Eigen::Matrix<double, D + 1, 1> fitted_at(const GhostMoments<D>& g, const Vec<D>& dx, int axis, double inv_h,
+                                          double& drho_dn) {
+  using Fit = Eigen::Matrix<double, D + 1, D + 1>;
+  Eigen::Matrix<double, D + 1, 1> at_b, value;
+  at_b[0] = 1.0;
+  at_b.template tail<D>() = dx;
+  drho_dn = 0.0;
+  const Eigen::FullPivLU<Fit> lu(g.M);
+  if (!(lu.rcond() > 1e-8)) return g.B.row(0).transpose() / g.M(0, 0);
+  const Fit c = lu.solve(g.B);
+  value = c.transpose() * at_b;
+  for (int k = 0; k <= D; ++k) value[k] = limited(value[k], g, k);
+  drho_dn = c(1 + axis, 0) * inv_h;
+  return value;
+}
+
 // The buffer particles' values at time t from the fluid around their ghost nodes (the cell list of
 // the present positions) and the prescriptions, the outlet held at outlet_pressure (the prescribed
 // one, or the non-reflecting outlet's level: outlet_level); their pressure from the equation of
@@ -237,7 +257,6 @@ double limited(double value, const GhostMoments<D>& g, int c) {
 template <int D>
 void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary<D>& ob, const Model<D>& m, double t,
                  double outlet_pressure) {
-  using Fit = Eigen::Matrix<double, D + 1, D + 1>;
   using Col = Eigen::Matrix<double, D + 1, 1>;
   const double rho_out = eos_density(m.eos, outlet_pressure);
   const auto n = static_cast<std::int64_t>(p.n_real);
@@ -284,20 +303,8 @@ void extrapolate(ParticleSet<D>& p, const CellList<D>& cells, const OpenBoundary
             p.pressure[b] = eos_pressure(m.eos, rho_out);
           }
           if (!(M(0, 0) > 0.0)) continue;  // no fluid near the ghost node: the other values stay
-          Col at_b;
-          at_b[0] = 1.0;
-          at_b.template tail<D>() = (xb - xg) * inv_h;
-          Col value;
-          double drho_dn = 0.0;  // the fluid's density gradient along the axis at the ghost node
-          const Eigen::FullPivLU<Fit> lu(M);
-          if (lu.rcond() > 1e-8) {
-            const Fit c = lu.solve(B);
-            value = c.transpose() * at_b;  // f_g + grad f_g . (x_b - x_g)
-            for (int k = 0; k <= D; ++k) value[k] = limited(value[k], g, k);
-            drho_dn = c(1 + ob.axis, 0) * inv_h;
-          } else {
-            value = B.row(0).transpose() / M(0, 0);  // Shepard: f_g, no gradient
-          }
+          double drho_dn = 0.0;            // the fluid's density gradient along the axis at the ghost node
+          const Col value = fitted_at(g, Vec<D>((xb - xg) * inv_h), ob.axis, inv_h, drho_dn);
           if (inlet) {
             p.density[b] = value[0];
             p.pressure[b] = eos_pressure(m.eos, value[0]);
