@@ -45,7 +45,7 @@ constexpr std::array<FlowValidation<D>, 18> kFlowValidations{{
     {"sphere_array", "drag of a dilute periodic array of spheres (Hasimoto 1959)",
      [](const Scene<D>& s) { return make_sphere_array_monitor(s); }},
     {"open_channel_poiseuille",
-     "plane Poiseuille flow through an open channel (inlet and outlet buffers): profile, pressure gradient, outlet "
+     "Poiseuille flow through an open channel or pipe (inlet and outlet buffers): profile, pressure gradient, outlet "
      "pressure, mass balance",
      [](const Scene<D>& s) { return make_open_channel_monitor(s); }},
     {"darcy_injection",

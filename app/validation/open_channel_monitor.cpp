@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: MIT
-// Plane Poiseuille flow through an open channel (walls at y = y_c +- H/2, inlet and outlet buffers
-// along x, no body force): the inlet's parabolic profile of mean U must cross the channel unchanged,
-//   u(y) = 3/2 U (1 - (2 (y - y_c) / H)^2),
-// driven by the pressure gradient dp/dx = -12 mu U / H^2 down to the outlet's prescribed pressure.
-// At the end of the run: the velocity profile of the fluid in the middle third of the channel (RMS
-// and largest deviation over the peak speed 3/2 U) and the mass balance: the fluid mass now minus
+// Poiseuille flow through an open channel or pipe (inlet and outlet buffers along x, no body force):
+// the inlet's parabolic profile of mean U must cross the vessel unchanged, driven by the pressure
+// gradient down to the outlet's prescribed pressure. With s the distance from the centre line over
+// the half-width H/2 (channel, walls at y = y_c +- H/2) or the radius R (tube):
+//   channel (plane Poiseuille):  u(s) = 3/2 U (1 - s^2),  dp/dx = -12 mu U / H^2,
+//   pipe (Hagen-Poiseuille):     u(s) =   2 U (1 - s^2),  dp/dx =  -8 mu U / R^2.
+// At the end of the run: the velocity profile of the fluid in the middle third of the vessel (RMS
+// and largest deviation over the peak speed) and the mass balance: the fluid mass now minus
 // at the start equals what entered minus what left (the buffers' ledger). Averaged over the probes
 // of the last quarter of the run (one frame's pressure and flux carry the noise of single columns
 // of particles entering and leaving): the pressure gradient of a least-squares line p(x) through
 // the fluid of the middle half, that line's pressure at the outlet plane against the prescribed one
-// (relative to the pressure drop over the channel), and the flow rate sum_i V_i u_i / L.
+// (relative to the pressure drop over the vessel), and the flow rate sum_i V_i u_i / L over U A
+// (A = H in 2D, pi R^2 for the pipe).
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "app/errors.hpp"
 #include "app/validation/monitor.hpp"
@@ -25,11 +29,12 @@ class OpenChannel final : public Monitor<D> {
  public:
   explicit OpenChannel(const Scene<D>& s) {
     const auto& m = s.solver->model();
-    if (!m.open_boundary || m.open_boundary->axis != 0 || m.open_boundary->profile != fluid::InletProfile::parabolic ||
-        m.open_boundary->tube || m.open_boundary->across != 1)
+    const auto* ob = m.open_boundary ? &*m.open_boundary : nullptr;
+    const bool channel = ob && !ob->tube && ob->across == 1 && D == 2;
+    if (!ob || ob->axis != 0 || ob->profile != fluid::InletProfile::parabolic || !(channel || ob->tube))
       throw InputError(
-          "validation: open_channel_poiseuille needs open_boundaries along x with the parabolic profile of a channel "
-          "walled on y_min and y_max");
+          "validation: open_channel_poiseuille needs open_boundaries along x with the parabolic profile of a 2D "
+          "channel walled on y_min and y_max, or of a tube (vessel.shape: tube)");
     if (m.body_force.peak_magnitude() > 0.0 || m.gravity.squaredNorm() > 0.0)
       throw InputError("validation: open_channel_poiseuille is driven by its inlet alone (no body_force or gravity)");
     if (!m.open_boundary->harmonics.empty())
@@ -48,8 +53,7 @@ class OpenChannel final : public Monitor<D> {
   void sample(double t, Scene<D>& s) override {
     if (t < 0.75 * end_) return;
     const auto& p = s.solver->particles();
-    const double U = ob_.mean_speed, H = 2.0 * ob_.half_width, L = ob_.outlet - ob_.inlet, peak = 1.5 * U;
-    const double yc = ob_.centre[1];
+    const double U = ob_.mean_speed, L = ob_.outlet - ob_.inlet, peak = (ob_.tube ? 2.0 : 1.5) * U;
     double sq = 0.0, worst = 0.0, mass = 0.0, flux = 0.0;
     const bool last = t >= end_ * (1.0 - 1e-9);
     std::size_t n = 0;
@@ -61,8 +65,8 @@ class OpenChannel final : public Monitor<D> {
       mass += p.mass[i];
       const double x = ob_.along(p.position[i]) - ob_.inlet;
       if (x > L / 3.0 && x < 2.0 * L / 3.0) {
-        const double eta = 2.0 * (p.position[i][1] - yc) / H;
-        const double e = (ob_.along(p.velocity[i]) - peak * (1.0 - eta * eta)) / peak;
+        const double s_r = ob_.radial(p.position[i]);
+        const double e = (ob_.along(p.velocity[i]) - peak * (1.0 - s_r * s_r)) / peak;
         sq += e * e;
         worst = std::max(worst, std::abs(e));
         ++n;
@@ -78,7 +82,7 @@ class OpenChannel final : public Monitor<D> {
     const double b = (N * sxp - sx * sp) / (N * sxx - sx * sx), a = (sp - b * sx) / N;
     gradient_ += b;
     outlet_ += a + b * L;
-    flow_ += flux / L / (U * H);  // the mean flow rate along the channel over U H
+    flow_ += flux / L / (U * area());  // the mean flow rate along the vessel over U A
     ++samples_;
     if (!last) return;
     rms_ = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(n, 1)));
@@ -93,15 +97,18 @@ class OpenChannel final : public Monitor<D> {
 
   std::vector<MetricRow> results() const override {
     if (!sampled_) return {{"open channel profile", std::nan(""), "not sampled at the end", tol_, false}};
-    const double H = 2.0 * ob_.half_width, L = ob_.outlet - ob_.inlet;
-    const double exact = -12.0 * mu_ * ob_.mean_speed / (H * H);
+    const double L = ob_.outlet - ob_.inlet, a = ob_.half_width;
+    // -12 mu U / H^2 = -3 mu U / (H/2)^2 (channel); -8 mu U / R^2 (pipe)
+    const double exact = -(ob_.tube ? 8.0 : 3.0) * mu_ * ob_.mean_speed / (a * a);
     const double e_grad = std::abs(gradient_ / exact - 1.0);
     const double p_out = ob_.outlet_pressure - background_;
     const double e_out = std::abs(outlet_ - p_out) / std::abs(exact * L);
     std::vector<MetricRow> rows{
-        {"RMS velocity error / peak speed, middle third", rms_, "parabola 3/2 U (1 - s^2)", tol_, rms_ <= tol_},
-        {"pressure gradient / (-12 mu U / H^2) - 1, middle half, last quarter", e_grad,
-         fmt::format("{:.4g} Pa/m", exact), p_tol_, e_grad <= p_tol_},
+        {"RMS velocity error / peak speed, middle third", rms_,
+         ob_.tube ? "paraboloid 2 U (1 - (r/R)^2)" : "parabola 3/2 U (1 - s^2)", tol_, rms_ <= tol_},
+        {ob_.tube ? "pressure gradient / (-8 mu U / R^2) - 1, middle half, last quarter"
+                  : "pressure gradient / (-12 mu U / H^2) - 1, middle half, last quarter",
+         e_grad, fmt::format("{:.4g} Pa/m", exact), p_tol_, e_grad <= p_tol_},
         {"outlet pressure (line through the middle half) - prescribed, over the pressure drop", e_out,
          fmt::format("{:g} Pa gauge, drop {:.3g} Pa", p_out, std::abs(exact * L)), p_tol_, e_out <= p_tol_},
         // The ledger and the particles are summed in different orders: round-off of ~1e4 masses.
@@ -111,7 +118,7 @@ class OpenChannel final : public Monitor<D> {
     MetricRow w{"largest velocity error / peak speed, middle third", max_, "reported", 0.0, true};
     w.informational = true;
     rows.push_back(w);
-    MetricRow q{fmt::format("flow rate sum V u / L over U H, mean of {} probes", samples_), flow_,
+    MetricRow q{fmt::format("flow rate sum V u / L over U A, mean of {} probes", samples_), flow_,
                 fmt::format("1; {} particles entered, {} left", entered_, left_), 0.0, true};
     q.informational = true;
     rows.push_back(q);
@@ -119,6 +126,9 @@ class OpenChannel final : public Monitor<D> {
   }
 
  private:
+  // The cross-section: H in 2D, pi R^2 for the tube.
+  double area() const { return ob_.tube ? std::numbers::pi * ob_.half_width * ob_.half_width : 2.0 * ob_.half_width; }
+
   fluid::OpenBoundary<D> ob_;
   double mu_ = 0, background_ = 0, tol_ = 0, p_tol_ = 0, end_ = 0, mass0_ = 0;
   double rms_ = 0, max_ = 0, flow_ = 0, gradient_ = 0, outlet_ = 0, balance_ = 0;
