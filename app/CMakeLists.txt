@@ -4,7 +4,7 @@
 add_library(hemosph_app
   case/units.cpp case/schema.cpp case/reader.cpp case/reader_expressions.cpp case/case_record.cpp case/text_file.cpp case/expression.cpp output/provenance.cpp
   errors.cpp experiment.cpp geometry.cpp scene.cpp run_loop.cpp check.cpp validate.cpp
-  scene/run_settings.cpp scene/resolution.cpp scene/fluid_section.cpp scene/forcing.cpp scene/flow_scales.cpp
+  scene/run_settings.cpp scene/resolution.cpp scene/fluid_section.cpp scene/forcing.cpp scene/time_compression_section.cpp scene/flow_scales.cpp
   scene/sound_speed.cpp scene/methods_section.cpp scene/rules.cpp scene/bodies_section.cpp scene/fluid_placement.cpp
   scene/solute_start.cpp scene/open_boundaries_section.cpp scene/initial_conditions.cpp observers/blow_up_checks.cpp observers/registry.cpp
   output/snapshot_writer.cpp output/probe_writer.cpp output/vessel_probe.cpp output/checkpoint.cpp output/cell_surface_writer.cpp output/summary_file.cpp output/output_folder.cpp output/hdf5_errors.cpp

@@ -201,8 +201,8 @@ class CheckReport {
                       m_.integrator == fluid::IntegratorKind::isph ? " and one pressure Poisson solve" : "");
     o_ << fmt::format("estimated wall time: {} at {:.3g} s per step ({} threads, measured over {} calibration steps)\n",
                       human_time(steps * per_step), per_step, omp_get_max_threads(), calib_steps_);
-    if (m_.body_force.periodic()) {
-      const double T = m_.body_force.period, per_period = std::ceil(T / dt), K = S_.run.time_compression;
+    if (const auto pl = pulse()) {
+      const double T = pl->period, per_period = std::ceil(T / dt), K = S_.run.time_compression;
       o_ << fmt::format(
           "one forcing period ({:g} s{}): {:.4g} steps, {}{}\n", S_.run.physical_period,
           K != 1.0 ? fmt::format(" physical, run as {:.4g} s with time compression {:g}", T, K) : "", per_period,
@@ -271,29 +271,24 @@ class CheckReport {
   void compression() {
     const FlowScales& sc = S_.scales;
     const double R_conduit = S_.layout.vessel ? S_.layout.vessel->radius : 0.5 * S_.layout.gap;
-    if (m_.body_force.periodic() && S_.layout.conduit != Conduit::none && R_conduit > 0.0 &&
-        sc.kinematic_viscosity > 0.0) {
+    const auto pl = pulse();
+    if (pl && S_.layout.conduit != Conduit::none && R_conduit > 0.0 && sc.kinematic_viscosity > 0.0) {
       const auto g = S_.layout.conduit == Conduit::pipe ? womersley::Geometry::pipe : womersley::Geometry::channel;
-      const double alpha =
-          R_conduit * std::sqrt(2.0 * std::numbers::pi / S_.run.physical_period / sc.kinematic_viscosity);
-      std::vector<double> samples(256);
-      const fluid::Vec<D> dir = m_.body_force.tabulated() ? m_.body_force.direction : fluid::Vec<D>::Unit(0);
-      for (std::size_t k = 0; k < samples.size(); ++k)
-        samples[k] =
-            m_.body_force.shape(m_.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size()))
-                .dot(dir);
-      const auto w = compression::waveform_from_samples(samples);
+      const double T_phys = pl->period * S_.run.time_compression;
+      const double alpha = R_conduit * std::sqrt(2.0 * std::numbers::pi / T_phys / sc.kinematic_viscosity);
+      const auto w = compression::waveform_from_samples(pl->samples);
       const double k1 = compression::largest_factor(g, alpha, w, 0.01),
                    k5 = compression::largest_factor(g, alpha, w, 0.05);
       o_ << fmt::format(
-          "time compression of the pulse (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n",
-          alpha);
+          "time compression of the {} (Womersley alpha = R sqrt(omega/nu) = {:.3g} at the physical period):\n",
+          pl->what, alpha);
       o_ << fmt::format(
           "  largest factor K for 1 % error: {:.4g} (alpha' = {:.3g}); for 5 %: {:.4g} (alpha' = {:.3g})\n", k1,
           alpha * std::sqrt(k1), k5, alpha * std::sqrt(k5));
-      const double bound = r_.quantity("body_force.max_compressed_womersley");
-      o_ << fmt::format("  body_force.max_compressed_womersley = {:g} allows K <= {:.4g}\n", bound,
-                        std::pow(bound / alpha, 2));
+      const std::string key = std::string(pl->key) + ".max_compressed_womersley";
+      const double bound = r_.quantity(key);
+      o_ << fmt::format("  {} = {:g} allows K <= {:.4g} ({}.time_compression)\n", key, bound,
+                        std::pow(bound / alpha, 2), pl->key);
       o_ << "  (error: flow rate, wall shear stress and profile of the Womersley response at equal phase, "
             "time_compression.hpp)\n";
       const double K = S_.run.time_compression;
@@ -316,11 +311,11 @@ class CheckReport {
                       sc.velocity_source.empty() ? "nothing drives a flow" : sc.velocity_source, sc.length);
     if (nu > 0) o_ << fmt::format("  Reynolds U L / nu = {:.4g}\n", sc.velocity * sc.length / nu);
     o_ << fmt::format("  Mach U / c0 = {:.3g}\n", sc.velocity / m_.c0);
-    if (m_.body_force.periodic()) {
-      const double omega = 2.0 * std::numbers::pi / m_.body_force.period;
+    if (const auto pl = pulse()) {
+      const double omega = 2.0 * std::numbers::pi / pl->period;
       if (nu > 0)
         o_ << fmt::format("  Womersley (L/2) sqrt(omega / nu) = {:.4g} (period {:g} s)\n",
-                          0.5 * sc.length * std::sqrt(omega / nu), m_.body_force.period);
+                          0.5 * sc.length * std::sqrt(omega / nu), pl->period);
     }
     const double g = m_.gravity.norm();
     const double bound = 10.0 * std::max(sc.velocity, std::sqrt(2.0 * g * sc.depth));
@@ -331,6 +326,33 @@ class CheckReport {
                       m_.c0, bound));
     else
       o_ << fmt::format("  sound speed rule Eq. 3-19: c0 = {:.4g} m/s >= {:.4g} m/s, ok\n", m_.c0, bound);
+  }
+
+  // The case's pulse as run: the body force's, else the open inlet's oscillating inflow; its shape
+  // sampled over one (simulated) period.
+  struct Pulse {
+    double period;
+    std::vector<double> samples;
+    const char* what;
+    const char* key;  // the section of its time_compression key
+  };
+  std::optional<Pulse> pulse() const {
+    std::vector<double> samples(256);
+    if (m_.body_force.periodic()) {
+      const fluid::Vec<D> dir = m_.body_force.tabulated() ? m_.body_force.direction : fluid::Vec<D>::Unit(0);
+      for (std::size_t k = 0; k < samples.size(); ++k)
+        samples[k] =
+            m_.body_force.shape(m_.body_force.period * static_cast<double>(k) / static_cast<double>(samples.size()))
+                .dot(dir);
+      return Pulse{m_.body_force.period, samples, "pulse", "body_force"};
+    }
+    if (m_.open_boundary && !m_.open_boundary->harmonics.empty()) {
+      const auto& ob = *m_.open_boundary;
+      for (std::size_t k = 0; k < samples.size(); ++k)
+        samples[k] = ob.mean_speed_at(ob.period * static_cast<double>(k) / static_cast<double>(samples.size()));
+      return Pulse{ob.period, samples, "inflow's pulse", "open_boundaries.inlet"};
+    }
+    return std::nullopt;
   }
 
   const CaseReader& r_;

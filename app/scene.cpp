@@ -17,13 +17,13 @@ std::unique_ptr<Scene<D>> build_scene(const CaseReader& r) {
   scene::Draft<D> d;
   S.run = scene::read_run_settings(r);
   S.record = record_of(r);
-  scene::read_resolution(r, d, S);     // particles, then the geometry at that spacing
-  scene::read_fluid(r, d, S);          // density, viscosity and its model
-  scene::read_open_boundaries(r, d);   // the inlet's profile, the outlet's pressure
-  scene::read_forcing(r, d, S);        // gravity, body force, time compression, flow-rate target
-  scene::estimate_scales(r, d, S);     // U, L, H; the inertia-scaling bound
-  scene::choose_sound_speed(r, d, S);  // c0 (Eq. 3-19 and its raises), the equation of state
-  scene::read_methods(r, d);           // methods, porous medium, step factors
+  scene::read_resolution(r, d, S);       // particles, then the geometry at that spacing
+  scene::read_fluid(r, d, S);            // density, viscosity and its model
+  scene::read_open_boundaries(r, d, S);  // the inlet's profile and pulse, the outlet's pressure
+  scene::read_forcing(r, d, S);          // gravity, body force, time compression, flow-rate target
+  scene::estimate_scales(r, d, S);       // U, L, H; the inertia-scaling bound
+  scene::choose_sound_speed(r, d, S);    // c0 (Eq. 3-19 and its raises), the equation of state
+  scene::read_methods(r, d);             // methods, porous medium, step factors
   scene::check_cross_section_rules(r, d);
   scene::read_bodies(r, d, S);    // cells first: they displace fluid lattice points
   scene::place_fluid(r, d, S);    // the solver, the fluid particles

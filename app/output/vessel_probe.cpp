@@ -49,7 +49,8 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
           << "; pressure drop between the bins at x = " << (up_bin_ + 0.5) * dx_ << " and " << (down_bin_ + 0.5) * dx_
           << " m\n";
   series_ << "time_s,flow_rate,mean_velocity_m_s,pressure_drop_Pa,peak_wall_pressure_Pa,peak_wall_pressure_x_m,"
-             "max_wall_shear_stress_Pa,driving_force_m_s2,pressure_noise_Pa,void_fraction\n";
+             "max_wall_shear_stress_Pa,driving_force_m_s2,pressure_noise_Pa,void_fraction,inlet_mean_speed_m_s,"
+             "peak_bin_wall_pressure_Pa\n";
   profile_ << "# hemosph wall profile of " << s.run.name << ": " << bins_ << " axial bins of " << dx_ << " m\n";
   profile_ << "time_s,x_m,wall_pressure_mean_Pa,wall_pressure_peak_Pa,wall_normal_stress_Pa,wall_shear_stress_Pa,"
               "fluid_pressure_mean_Pa,flow_rate\n";
@@ -174,11 +175,18 @@ std::pair<double, double> disorder(const Scene<D>& s, double length) {
 template <int D>
 void VesselProbe<D>::write_series(const Scene<D>& s) {
   const Bins b = measure(s);
-  double q = 0.0, shear_max = -1e300, peak = -1e300, peak_x = 0.0;
+  double q = 0.0, shear_max = -1e300, peak = -1e300, peak_x = 0.0, bin_peak = std::nan("");
+  // The largest bin mean of the first wall layer: the wall pressure without the single particles'
+  // noise (which grows as c0^2 and sets the per-particle peak); with open ends the bins whose centre
+  // lies within a kernel support of a plane are left out, as the corners are of the peak.
+  const bool open = s.solver->model().open_boundary.has_value();
+  const double support = s.solver->model().support_radius();
   for (std::size_t k = 0; k < b.x.size(); ++k) {
     q += b.flux[k] / static_cast<double>(bins_);
     shear_max = std::max(shear_max, b.shear[k]);
     if (b.n_first[k] > 0 && b.p_peak[k] > peak) peak = b.p_peak[k], peak_x = b.x[k];
+    const bool corner = open && (b.x[k] < support || b.x[k] > length_ - support);
+    if (b.n_first[k] > 0 && !corner && !(b.p_sum[k] <= bin_peak)) bin_peak = b.p_sum[k];
   }
   last_flow_rate_ = q;
   const double R0 = s.layout.vessel->radius;
@@ -186,9 +194,11 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
   const double t = s.solver->time();
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
   const auto [noise, voids] = disorder(s, length_);
-  series_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g}\n", t, q, q / area0,
-                         b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)],
-                         peak, peak_x, shear_max, s.solver->model().body_force.at(t)[0], noise, voids);
+  const auto& ob = s.solver->model().open_boundary;  // the mean speed the inlet prescribes (0: closed)
+  series_ << fmt::format(
+      "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{:.9g}\n", t, q, q / area0,
+      b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak, peak_x,
+      shear_max, s.solver->model().body_force.at(t)[0], noise, voids, ob ? ob->mean_speed_at(t) : 0.0, bin_peak);
   series_.flush();
 }
 

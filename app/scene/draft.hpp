@@ -48,11 +48,17 @@ RunSettings read_run_settings(const CaseReader& r);  // run_settings.cpp
 template <int D>
 void read_resolution(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // resolution.cpp
 template <int D>
-void read_open_boundaries(const CaseReader& r, Draft<D>& d);  // open_boundaries_section.cpp
+void read_open_boundaries(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // open_boundaries_section.cpp
 template <int D>
 void read_fluid(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // fluid_section.cpp
 template <int D>
 void read_forcing(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // forcing.cpp
+// The pulse run K times faster (time_compression_section.cpp): the open inlet's (called by
+// read_open_boundaries before its profiles are tabulated) or the body force's (by read_forcing).
+template <int D>
+void compress_inlet(const CaseReader& r, const Draft<D>& d, fluid::OpenBoundary<D>& ob, Scene<D>& S);
+template <int D>
+void compress_body_force(const CaseReader& r, Draft<D>& d, Scene<D>& S);
 template <int D>
 void estimate_scales(const CaseReader& r, Draft<D>& d, Scene<D>& S);  // flow_scales.cpp
 template <int D>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `gravity` and `body_force`: the steady, pulsatile or tabulated driving force, the time
-// compression of its pulse (docs/time_compression.md), the inlet slab it may act in, and the
+// compression of its pulse (time_compression_section.cpp), the inlet slab it may act in, and the
 // flow-rate target that scales it (a lubrication feed-forward, then the run loop's feedback).
 #include <fmt/format.h>
 
@@ -33,62 +33,6 @@ void read_body_force(const CaseReader& r, fluid::Model<D>& m, double s_inertia) 
     if (!(dir.norm() > 0.0)) r.fail("body_force.direction", "must not be the zero vector");
     m.body_force.direction = dir.normalized();
   }
-}
-
-// Cells must follow the compressed pulse: their slowest response, the membrane's viscous relaxation
-// eta_m / mu_s or the elastic response of the cell in the fluid mu D / mu_s (D = 7.8 um), at most a
-// tenth of the compressed period.
-template <int D>
-void check_cells_follow(const CaseReader& r, const Draft<D>& d, double K) {
-  const double mu_s = r.quantity("cell.shear_modulus") * r.quantity("cell.modulus_scale");
-  const double t_viscous = r.quantity("cell.membrane_viscosity") / mu_s;
-  const double t_elastic = d.nu * d.model.rho0 * 7.8e-6 / mu_s;
-  const double t_cell = std::max(t_viscous, t_elastic);
-  const double period = d.model.body_force.period;
-  if (K > period / (10.0 * t_cell))
-    r.fail("body_force.time_compression",
-           fmt::format(
-               "= {:g} runs the pulse with period {:.3g} s, under 10 times the cells' response time {:.3g} s ({}): "
-               "the cells could not follow it; the largest factor is {:.4g}",
-               K, period / K, t_cell,
-               t_viscous >= t_elastic ? "membrane viscosity / shear modulus"
-                                      : "plasma viscosity x cell diameter / shear modulus",
-               period / (10.0 * t_cell)));
-}
-
-// body_force.time_compression = K: the pulse runs with period T / K, refused where the flow (its
-// Womersley number) or the cells could no longer follow it quasi-steadily.
-template <int D>
-void compress_time(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
-  fluid::Model<D>& m = d.model;
-  const Geometry<D>& geo = d.geometry;
-  const double K = r.quantity("body_force.time_compression");
-  if (K == 1.0) return;
-  if (!m.body_force.periodic())
-    r.fail("body_force.time_compression", "needs a pulsatile forcing (body_force.amplitude or a waveform) to compress");
-  const double R = geo.vessel ? geo.vessel->radius : 0.5 * geo.gap;
-  if (!std::isfinite(R) || !(d.nu > 0.0))
-    r.fail("body_force.time_compression",
-           "needs a channel or pipe (a vessel, or walls on both sides of one axis) and "
-           "a viscosity: its error is that of the Womersley response");
-  const double alpha = R * std::sqrt(2.0 * std::numbers::pi / m.body_force.period / d.nu);
-  const double bound = r.quantity("body_force.max_compressed_womersley");
-  if (alpha * std::sqrt(K) > bound)
-    r.fail(
-        "body_force.time_compression",
-        fmt::format(
-            "= {:g} raises the Womersley number from {:.3g} to {:.3g}, above body_force.max_compressed_womersley "
-            "= {:g}: the flow would no longer be quasi-steady; {}",
-            K, alpha, alpha * std::sqrt(K), bound,
-            alpha < bound ? fmt::format("the largest factor allowed is {:.4g}", (bound / alpha) * (bound / alpha))
-                          : std::string("this flow is not quasi-steady even uncompressed: no compression is allowed")));
-  if (r.has("cells")) check_cells_follow(r, d, K);
-  m.body_force.period /= K;
-  for (double& t : m.body_force.table_time) t /= K;
-  S.run.time_compression = K;
-  S.notes.push_back(
-      fmt::format("time compression {:g}: the {:g} s pulse runs with period {:.4g} s (Womersley {:.3g} -> {:.3g})", K,
-                  S.run.physical_period, m.body_force.period, alpha, alpha * std::sqrt(K)));
 }
 
 template <int D>
@@ -140,8 +84,7 @@ void read_flow_rate_target(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
 template <int D>
 void read_forcing(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   read_body_force(r, d.model, S.inertia_scale);
-  S.run.physical_period = d.model.body_force.period;
-  compress_time(r, d, S);
+  compress_body_force(r, d, S);  // time_compression_section.cpp
   read_inlet_slab(r, d, S);
   read_flow_rate_target(r, d, S);
 }

@@ -131,7 +131,7 @@ void tabulate_womersley(fluid::OpenBoundary<D>& ob, double nu) {
 }  // namespace
 
 template <int D>
-void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
+void read_open_boundaries(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   const Geometry<D>& geo = d.geometry;
   if (geo.open_axis < 0) return;
   fluid::OpenBoundary<D> ob;
@@ -147,6 +147,7 @@ void read_open_boundaries(const CaseReader& r, Draft<D>& d) {
   ob.outlet = ob.direction > 0.0 ? geo.domain.hi[ob.axis] : -geo.domain.lo[ob.axis];
   ob.buffer = geo.open_buffer;
   read_inflow(r, ob, inlet_area(geo, ob.axis));
+  compress_inlet(r, d, ob, S);
   // Gauge here; choose_sound_speed adds the background pressure once it is read.
   ob.outlet_pressure = r.quantity("open_boundaries.outlet.pressure");
   ob.non_reflecting = r.boolean("open_boundaries.outlet.non_reflecting");
@@ -193,8 +194,8 @@ void place_buffers(const CaseReader&, Draft<D>& d, Scene<D>& S) {
       p.n_real - n_fluid));
 }
 
-template void read_open_boundaries<2>(const CaseReader&, Draft<2>&);
-template void read_open_boundaries<3>(const CaseReader&, Draft<3>&);
+template void read_open_boundaries<2>(const CaseReader&, Draft<2>&, Scene<2>&);
+template void read_open_boundaries<3>(const CaseReader&, Draft<3>&, Scene<3>&);
 template void place_buffers<2>(const CaseReader&, Draft<2>&, Scene<2>&);
 template void place_buffers<3>(const CaseReader&, Draft<3>&, Scene<3>&);
 

@@ -108,7 +108,8 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
     std::size_t n_top = 1;
     for (std::size_t n = 1; n <= ob->harmonics.size(); ++n)
       if (std::abs(ob->harmonics[n - 1]) >= 0.05 * largest) n_top = n;
-    const double c_wave = 40.0 * (ob->outlet - ob->inlet) * static_cast<double>(n_top) / ob->period;
+    const double L = ob->outlet - ob->inlet;
+    const double c_wave = 40.0 * L * static_cast<double>(n_top) / ob->period;
     if (c_wave > c0) {
       c0 = c_wave;
       how = n_top == 1 ? "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
@@ -118,6 +119,29 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
                              "5 % of the largest one's amplitude, so that the column between the planes "
                              "follows it (quarter-wave period 4 L / c0 = T / (10 n))",
                              n_top);
+    }
+    // The column between open ends is a compliant one: its pressure, rising with the inflow, stores
+    // mass at the compliance C = V / (rho0 c0^2), so that the flow leaves through the resistance
+    // R = drop / Q with the lag tau = R C = (drop / U) L / (rho0 c0^2) behind the inflow (a periodic
+    // segment stores none). The outflow of the highest harmonic n then lags by n omega tau (the
+    // mean flow along the vessel, with the compliance spread along it, by a third of that): at most
+    // 0.01 rad, so c0^2 >= n omega (drop / U) L / (0.01 rho0). Measured: the open 75 % stenosis's
+    // heartbeat compressed 90 times at the 1 % density rule's c0 = 2 m/s (tau = 0.47 ms,
+    // omega tau = 0.33) carried its mean flow 6.7 deg behind the inflow (omega tau / 3 = 6.3 deg)
+    // and 3.4 % short of its swing (docs/open_boundaries.md). Uncompressed 0.8 s pulses in the
+    // study's vessels lie under this bound.
+    const double U = ob->mean_speed + ob->oscillation_peak();
+    if (nu > 0.0 && U > 0.0) {
+      const double n_omega = static_cast<double>(n_top) * ob->omega();
+      const double resistance = (open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L) / U;
+      const double c_store = std::sqrt(n_omega * resistance * L / (0.01 * m.rho0));
+      if (c_store > c0) {
+        c0 = c_store;
+        how = fmt::format(
+            "raised so that the open column's compliance lags its outflow behind the inflow's {} by 1 % "
+            "(n omega tau = 0.01 with tau = (drop / U) L / (rho0 c0^2), drop {:.3g} Pa at U = {:.3g} m/s)",
+            n_top == 1 ? std::string("pulse") : fmt::format("harmonic {}", n_top), resistance * U, U);
+      }
     }
   }
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets

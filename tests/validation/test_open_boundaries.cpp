@@ -6,13 +6,19 @@
 // reports: the flow the inlet feeds arrives, and an oscillating inflow drives no mean gradient.
 // And Darcy's law at the injection scale (cases/porous/darcy_injection_2d.yaml): the pressure a
 // flow rate needs through the periodic cell's matrix, at the K measured in that cell.
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "app/case/reader.hpp"
 #include "app/errors.hpp"
+#include "app/run_loop.hpp"
 #include "app/scene.hpp"
 #include "tests/validation/quick_case.hpp"
 
@@ -138,4 +144,121 @@ TEST(OpenBoundaries, AFlowRateGivesTheMeanSpeedOverTheInletArea) {
     EXPECT_NE(std::string(e.what()).find("contradicts open_boundaries.inlet.mean_speed"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(OpenBoundaries, ACompressedInflowIsTheInflowAtTheShorterPeriod) {
+  // open_boundaries.inlet.time_compression K = 50 on the open tube's 0.8 s pulse is the same inflow
+  // as the pulse given with period 16 ms: the period, the harmonics and the Womersley profile of
+  // each harmonic (tabulated at the compressed alpha sqrt(K)) equal bit for bit, and the scene
+  // records K and the physical period for the probes' physical time K t.
+  const std::string compressed = rewritten(HEMOSPH_SOURCE_DIR "/cases/vessels/tube_open_quick.yaml", "period: 0.8 s",
+                                           "period: 0.8 s\n    time_compression: 50", "compressed");
+  const std::string shorter =
+      rewritten(HEMOSPH_SOURCE_DIR "/cases/vessels/tube_open_quick.yaml", "period: 0.8 s", "period: 16 ms", "shorter");
+  const auto a = hemosph::app::build_scene<3>(hemosph::app::CaseReader(compressed));
+  const auto b = hemosph::app::build_scene<3>(hemosph::app::CaseReader(shorter));
+  const auto& oa = *a->solver->model().open_boundary;
+  const auto& ob = *b->solver->model().open_boundary;
+  EXPECT_EQ(oa.period, ob.period);
+  EXPECT_NEAR(oa.period, 0.016, 1e-17);
+  ASSERT_EQ(oa.harmonics.size(), 1u);
+  EXPECT_EQ(oa.harmonics, ob.harmonics);
+  EXPECT_EQ(oa.oscillation_shapes, ob.oscillation_shapes);
+  EXPECT_EQ(a->run.time_compression, 50.0);
+  EXPECT_EQ(a->run.physical_period, 0.8);
+  EXPECT_EQ(b->run.time_compression, 1.0);
+  for (double t : {0.0, 0.003, 0.0111})
+    EXPECT_EQ(oa.inlet_velocity(Eigen::Vector3d(0, 1e-5, 0), t), ob.inlet_velocity(Eigen::Vector3d(0, 1e-5, 0), t));
+}
+
+namespace {
+
+// The 40 um open channel with a viscous fluid (12 mPa s: the resistance is large against the
+// column's inertia, so its acoustic time L / c0 is short against the compliance's lag), fed with
+// 2 mm/s +-50 % compressed to a 2 ms period, at the sound speed `c0` ("" for the automatic one).
+// Returns the lag (rad) of the mean speed along the channel behind the inflow, the fundamentals'
+// phase difference over the last period, and the sound speed run.
+std::pair<double, double> compliance_lag(const std::string& c0) {
+  const std::string name = c0.empty() ? "auto" : c0.substr(0, c0.find(' '));
+  const auto dir = std::filesystem::temp_directory_path() / ("hemosph_test_compliance_" + name);
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "case.yaml";
+  std::ofstream(file) << "name: compliance_lag_2d\ndimension: 2\n"
+                         "vessel: {shape: channel, radius: 20 um, length: 160 um}\n"
+                         "particles: {spacing: 4 um, smoothing_ratio: 1.0, kernel: quintic}\n"
+                         "fluid:\n  density: 1025 kg/m^3\n  dynamic_viscosity: 12 mPa*s\n"
+                      << (c0.empty() ? "" : "  sound_speed: " + c0 + "\n")
+                      << "open_boundaries:\n  axis: x\n  inlet:\n    profile: parabolic\n    mean_speed: 2 mm/s\n"
+                         "    amplitude: 1 mm/s\n    period: 0.8 s\n    time_compression: 400\n"
+                         "  outlet: {pressure: 0 Pa}\n"
+                         "methods: {viscosity: morris_1997}\ntime: {end: 2.4 ms}\n"
+                         "output: {interval: 1.2 ms, probe_interval: 0.01 ms}\n";
+  const hemosph::app::CaseReader reader(file.string());
+  auto scene = hemosph::app::build_scene<2>(reader);
+  hemosph::app::RunOptions opt;
+  opt.out_dir = (dir / "out").string();
+  opt.progress = false;
+  std::ostringstream log;
+  opt.log = &log;
+  const auto outcome = hemosph::app::run_scene<2>(*scene, opt);
+  EXPECT_TRUE(outcome.completed) << outcome.error;
+  std::ifstream in(opt.out_dir + "/vessel.csv");
+  std::string line;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  bool header = true;  // the first line that is not a comment names the columns
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(ss, cell, ',');) {
+      if (header)
+        names.push_back(cell);
+      else
+        row.push_back(std::stod(cell));
+    }
+    if (!header) rows.push_back(row);
+    header = false;
+  }
+  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const auto t = col("time_s"), u = col("mean_velocity_m_s"), u_in = col("inlet_mean_speed_m_s");
+  const double T = 2e-3, omega = 2.0 * std::numbers::pi / T, from = rows.back()[t] - T - 1e-9;
+  std::complex<double> f_u = 0, f_in = 0;
+  for (const auto& r : rows)
+    if (r[t] >= from) {
+      const auto e = std::polar(1.0, -omega * r[t]);
+      f_u += r[u] * e, f_in += r[u_in] * e;
+    }
+  return {std::arg(f_in / f_u), scene->solver->model().c0};
+}
+
+}  // namespace
+
+TEST(OpenBoundaries, TheOpenColumnsComplianceLagsItsFlowAsResistanceTimesCompliance) {
+  // The column between open ends stores mass at the compliance V / (rho0 c0^2) and lets it out
+  // through the resistance 12 mu L / H^2 per unit mean speed: the mean flow along a channel with
+  // the compliance spread over it lags the inflow by omega tau / 3, tau = (12 mu L / H^2) L /
+  // (rho0 c0^2) (the uniform RC line). Measured: 14.59 and 7.36 deg at c0 = 3.3 and 4.7 m/s against
+  // the model's 12.39 and 6.11 deg. The lag falls as 1 / c0^2 (ratio 1.98 of 2.03: within 10 %) and
+  // is the model's 1.18-1.20 times (it leaves out the buffers and the profile's development):
+  // within [1, 1.4]. The automatic sound speed holds the outflow's lag omega tau to 0.01 rad (the
+  // mean flow's to a third of it); measured there 0.48 deg, at the floor of this measurement (the
+  // flux of particles entering and leaving; a window twice as long gave -0.15 deg): under 0.01 rad.
+  const double mu = 12e-3, L = 160e-6, H = 40e-6, rho0 = 1025.0, omega = 2.0 * std::numbers::pi / 2e-3;
+  const auto [lag_a, c_a] = compliance_lag("3.3 m/s");
+  const auto [lag_b, c_b] = compliance_lag("4.7 m/s");
+  const auto [lag_auto, c_auto] = compliance_lag("");
+  const auto model = [&](double c0) { return omega * (12.0 * mu * L / (H * H)) * L / (rho0 * c0 * c0) / 3.0; };
+  const double deg = 180.0 / std::numbers::pi;
+  std::printf(
+      "  lag %.3f deg at %.3g m/s (model %.3f), %.3f deg at %.3g m/s (model %.3f), %.3f deg at the "
+      "automatic %.4g m/s\n",
+      lag_a * deg, c_a, model(c_a) * deg, lag_b * deg, c_b, model(c_b) * deg, lag_auto * deg, c_auto);
+  EXPECT_NEAR((lag_a / lag_b) / ((c_b * c_b) / (c_a * c_a)), 1.0, 0.10);
+  for (const auto& [lag, c0] : {std::pair{lag_a, c_a}, std::pair{lag_b, c_b}}) {
+    EXPECT_GT(lag / model(c0), 1.0);
+    EXPECT_LT(lag / model(c0), 1.4);
+  }
+  EXPECT_LE(3.0 * model(c_auto), 0.01 * (1.0 + 1e-9));
+  EXPECT_LT(std::abs(lag_auto), 0.01);
 }
