@@ -5,17 +5,19 @@
     explicit viscosity; and with implicit viscosity over the step as a multiple of the explicit
     viscous limit (time.max_step);
   - the hydrostatic column (cases/validation/hydrostatic_2d.yaml at H/40) over time.cfl_acoustic;
-  - the 75 % stenosis (cases/validation/stenosis_lubrication_75_2d.yaml at R0/10) over
+  - the 75 % stenosis (cases/validation/stenosis_lubrication_75_2d.yaml at R0/16, its quick variant) over
     time.cfl_acoustic, with Fourtakas density diffusion, without it, and with shifting;
   - the start-up Poiseuille over the kernel's h/dp, cubic spline against Wendland C2, and the
     lid-driven cavity (cases/examples, Re 100) likewise with the nearest-neighbour distance (pairing);
+  - incompressible SPH (isph): the pressure solve's tolerance on the 75 % stenosis and a cylinder
+    array, and the lid-driven cavity over the lid's Reynolds number and over time.cfl_advection;
 and classifies each run: stable (completed, rows pass), inaccurate (completed, a row failed by
 less than 10x its tolerance), stopped (the run's own checks stopped it, with the reason) or wrong
 (completed with a row 10x or more off: an instability nobody caught).
 Writes docs/stability.csv and the chart docs/stability.png.
 
 Needs Debian's python3-matplotlib (/usr/bin/python3) and a built hemosph:
-  /usr/bin/python3 tools/stability_map.py -o docs/stability.png      (about 4 min on 2 cores)
+  /usr/bin/python3 tools/stability_map.py -o docs/stability.png      (about 5 min on 2 cores)
 """
 import argparse
 import csv
@@ -73,7 +75,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("-o", "--output", default="docs/stability.png")
     ap.add_argument("--runs", default="runs/stability_map")
+    ap.add_argument("--replot", action="store_true", help="redraw the chart from the CSV beside it, no runs")
     args = ap.parse_args()
+    if args.replot:
+        with open(os.path.splitext(args.output)[0] + ".csv") as f:
+            rows = [r for r in csv.reader(l for l in f if not l.startswith("#"))][1:]
+        plot([(r[0], r[1], float(r[2]), r[3], r[4]) for r in rows], args.output)
+        print(f"redrew {args.output}")
+        return
     pois = ["particles.spacing=50um", "fluid.sound_speed=2.5e-4m/s", "time.end=0.3s"]
     hydro = ["particles.spacing=10mm", "time.end=1s"]
     table = []
@@ -96,14 +105,15 @@ def main():
                        pois + ["methods.implicit_viscosity=true", f"time.max_step={k * dt_visc} s", "time.cfl_acoustic=1.0"], out)
         table.append(("implicit viscosity, dt / explicit viscous limit", "symplectic", k, res, why))
         print(table[-1], flush=True)
-    # The 75 % stenosis (2D channel, R0/10) over the acoustic factor: as shipped (Fourtakas density
-    # diffusion), without density diffusion, and with Lind's shifting added.
+    # The 75 % stenosis (2D channel at R0/16 for 1 ms, its quick variant; R0/10 is 9 % off the
+    # reference) over the acoustic factor: as shipped (Fourtakas density diffusion), without
+    # density diffusion, and with Lind's shifting added.
     for label, sets in (("Fourtakas delta", []), ("no density diffusion", ["methods.density_diffusion=none"]),
                         ("Fourtakas + shifting", ["methods.shifting=lind_2012"])):
         for c in (0.2, 0.4, 0.6, 0.8, 1.0):
             out = os.path.join(args.runs, f"stenosis_{label.replace(' ', '_')}_{c}")
             res, why = run("cases/validation/stenosis_lubrication_75_2d.yaml",
-                           ["particles.spacing=2um", f"time.cfl_acoustic={c}"] + sets, out)
+                           ["particles.spacing=1.25um", "time.end=1ms", f"time.cfl_acoustic={c}"] + sets, out)
             table.append((f"75 % stenosis, cfl_acoustic, {label}", "symplectic", c, res, why))
             print(table[-1], flush=True)
     # Pairing: the kernel's support in spacings (h/dp) on the start-up Poiseuille, cubic spline
@@ -130,16 +140,49 @@ def main():
             table.append((f"lid cavity h/dp, {kernel}", "symplectic", r, res, why))
             print(table[-1], flush=True)
 
+    # Incompressible SPH (methods.integrator: isph): the pressure solve's tolerance on the 75 %
+    # stenosis and the cylinder array (phi = 0.3), quick variants; the lid-driven cavity (40 um,
+    # nu = 1e-6) over the lid's Reynolds number at the shipped cfl_advection, and at Re = 10 over
+    # cfl_advection.
+    for case, quick in (("stenosis_lubrication_75_2d_isph", ["particles.spacing=1.25um", "time.end=1ms"]),
+                        ("cylinder_array_phi030_2d_isph", ["particles.spacing=50um", "time.end=0.3s"])):
+        for tol in (1e-2, 1e-3, 1e-4, 1e-6):
+            out = os.path.join(args.runs, f"isph_tol_{case}_{tol}")
+            res, why = run(f"cases/validation/{case}.yaml", quick + [f"methods.pressure_tolerance={tol}"], out)
+            table.append((f"isph pressure tolerance, {case.split('_2d')[0]}", "isph", tol, res, why))
+            print(table[-1], flush=True)
+    cavity = ["particles.spacing=40um", "methods.integrator=isph", "methods.wall_model=dynamic",
+              "methods.implicit_viscosity=true", "methods.shifting=lind_2012"]
+    for re in (1, 5, 10, 20, 50, 100):
+        out = os.path.join(args.runs, f"isph_cavity_re_{re}")
+        res, why = run("cases/examples/lid_driven_cavity_2d.yaml", cavity + [f"walls[3].velocity=[{re} mm/s, 0]"], out)
+        table.append(("isph lid cavity, Reynolds number", "isph", re, res, why))
+        print(table[-1], flush=True)
+    for c in (0.05, 0.1, 0.25, 0.5, 1.0):
+        out = os.path.join(args.runs, f"isph_cavity_cfl_{c}")
+        res, why = run("cases/examples/lid_driven_cavity_2d.yaml",
+                       cavity + ["walls[3].velocity=[10 mm/s, 0]", f"time.cfl_advection={c}"], out)
+        table.append(("isph lid cavity Re 10, cfl_advection", "isph", c, res, why))
+        print(table[-1], flush=True)
+
     csv_path = os.path.splitext(args.output)[0] + ".csv"
+    write_csv(table, csv_path)
+    plot(table, args.output)
+    print(f"wrote {args.output} and {csv_path}")
+
+
+def write_csv(table, csv_path):
     with open(csv_path, "w", newline="") as f:
         f.write("# Stability map (tools/stability_map.py): outcome of each run; stopped = the run's checks stopped it\n")
         w = csv.writer(f)
         w.writerow(["sweep", "integrator", "factor", "outcome", "stopped_by"])
         w.writerows(table)
 
+
+def plot(table, output):
     colours = {"stable": "tab:green", "inaccurate": "tab:olive", "stopped": "tab:orange", "wrong": "tab:red", "error": "k"}
     sweeps = sorted({(t[0], t[1]) for t in table})
-    fig, ax = plt.subplots(figsize=(10, 6.0))
+    fig, ax = plt.subplots(figsize=(10, 7.5))
     for y, (sweep, integ) in enumerate(sweeps):
         for t in table:
             if (t[0], t[1]) != (sweep, integ):
@@ -148,15 +191,15 @@ def main():
     ax.set_yticks(range(len(sweeps)))
     ax.set_yticklabels([f"{s} ({i})" for s, i in sweeps], fontsize=8)
     ax.set_xscale("log")
-    ax.set_xlabel("time-step factor (implicit: multiple of the explicit viscous limit; kernel rows: h/dp)")
+    ax.set_xlabel("time-step factor (implicit: x the explicit viscous limit; kernel: h/dp; "
+                  "isph: solve tolerance, Re)")
     for k, c in colours.items():
         ax.scatter([], [], color=c, label=k, marker="o" if k == "stable" else "X")
     ax.legend(fontsize=8, loc="lower right")
     ax.set_title("stable (o) / stopped by the run's checks or wrong (x)")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=120)
-    print(f"wrote {args.output} and {csv_path}")
+    fig.savefig(output, dpi=120)
 
 
 if __name__ == "__main__":

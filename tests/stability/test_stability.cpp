@@ -136,3 +136,64 @@ TEST(Stability, StiffMembraneCouplingFailsAboveItsStepAndRunsAtIt) {
   EXPECT_TRUE(o.completed) << o.error;
   EXPECT_GT(o.steps, 1000u);  // 36 us at the coupling limit (~3e-8 s), not the acoustic 8.7e-8 s
 }
+
+// Incompressible SPH (methods.integrator: isph, docs/isph.md): where it holds and where it fails.
+namespace {
+
+const std::vector<std::string> kIsphCavity = {"particles.spacing=40um", "methods.integrator=isph",
+                                              "methods.wall_model=dynamic", "methods.implicit_viscosity=true",
+                                              "methods.shifting=lind_2012"};
+
+// The lid-driven cavity (1 mm, nu = 1e-6 m^2/s) under isph with the lid at `lid` mm/s (Re = lid).
+RunOutcome isph_cavity(double lid, const std::vector<std::string>& more = {}) {
+  auto sets = kIsphCavity;
+  sets.push_back("walls[3].velocity=[" + std::to_string(lid) + " mm/s, 0]");
+  for (const auto& s : more) sets.push_back(s);
+  return run_case("../examples/lid_driven_cavity_2d.yaml", sets);
+}
+
+}  // namespace
+
+TEST(Stability, IsphPressureToleranceIsLooseAtTheIncrementalProjection) {
+  // The projection is incremental (the pressure is the last step's plus the increment), so a loose
+  // solve is corrected over the next steps: the 75 % stenosis passes every row at 1e-3 (1e-2 too,
+  // measured: excess drop 3.9 % at 1.2 iterations per step, 3.9 % at 1e-6 with 177), and the
+  // cylinder array at solid fraction 0.3 at 1e-3 (drag 2.70 %, 1e-6: 2.67 %). At 1e-2 the array's
+  // drag misses its 5 % by little (5.24 %): inaccurate, within 10x its tolerance, not a blow-up.
+  const auto st = run_case("stenosis_lubrication_75_2d_isph.yaml",
+                           {"particles.spacing=1.25um", "time.end=1ms", "methods.pressure_tolerance=1e-3"});
+  ASSERT_TRUE(st.completed) << st.error;
+  for (const auto& m : st.metrics) EXPECT_TRUE(m.pass) << m.metric << " = " << m.value;
+  const std::vector<std::string> array = {"particles.spacing=50um", "time.end=0.3s"};
+  const auto inside = run_case("cylinder_array_phi030_2d_isph.yaml", with(array, "methods.pressure_tolerance=1e-3"));
+  ASSERT_TRUE(inside.completed) << inside.error;
+  for (const auto& m : inside.metrics) EXPECT_TRUE(m.pass) << m.metric << " = " << m.value;
+  const auto loose = run_case("cylinder_array_phi030_2d_isph.yaml", with(array, "methods.pressure_tolerance=1e-2"));
+  ASSERT_TRUE(loose.completed) << loose.error;
+  ASSERT_FALSE(loose.metrics.empty());
+  const auto& drag = loose.metrics.front();
+  EXPECT_FALSE(drag.pass) << drag.metric;
+  EXPECT_LT(drag.value, 10.0 * drag.tolerance) << drag.metric;
+}
+
+TEST(Stability, IsphLidCavityFailsAtItsCornerAndIsStopped) {
+  // The incompressible scheme is for creeping flow: the lid's downstream corner, where the pressure
+  // is singular, lets a fluid particle through the wall. Measured over 0.1 s at cfl_advection 0.25:
+  // Re = 1 and 5 complete (Re 1 fails later, at 0.58 s), Re = 10 is stopped at 87 ms (the step
+  // collapses), Re = 20, 50, 100 at 33, 20 and 11 ms with a particle through the lid. The failure
+  // comes after about 220-250 steps whatever the step (Re 10 at cfl_advection 0.1 and 0.05: 218 and
+  // 219 steps), so a larger step outlives it: Re 10 at cfl_advection 0.5 completes 0.1 s (and 0.3 s).
+  // Each stop names the step and, for a crossing, the particle and the side.
+  const auto re5 = isph_cavity(5.0);
+  EXPECT_TRUE(re5.completed) << re5.error;
+  const auto re20 = isph_cavity(20.0);
+  ASSERT_FALSE(re20.completed);
+  EXPECT_NE(re20.error.find("left the domain through the y_max side"), std::string::npos) << re20.error;
+  EXPECT_NE(re20.error.find("particle id"), std::string::npos) << re20.error;
+  EXPECT_LT(re20.simulated_time, 0.05);
+  const auto re10 = isph_cavity(10.0);
+  ASSERT_FALSE(re10.completed);
+  EXPECT_NE(re10.error.find("step"), std::string::npos) << re10.error;
+  const auto re10_long_steps = isph_cavity(10.0, {"time.cfl_advection=0.5"});
+  EXPECT_TRUE(re10_long_steps.completed) << re10_long_steps.error;
+}
