@@ -12,12 +12,19 @@ target_link_libraries(bench_cells PRIVATE hemosph_bodies fmt::fmt)
 add_executable(bench_coupling coupling.cpp)
 target_link_libraries(bench_coupling PRIVATE hemosph_coupling OpenMP::OpenMP_CXX)
 target_include_directories(bench_coupling PRIVATE ${PROJECT_SOURCE_DIR})
+# One case under variants of its keys, run alternately: build/bench/bench_case_variants --help
+add_executable(bench_case_variants case_variants.cpp)
+target_link_libraries(bench_case_variants PRIVATE hemosph_app)
 add_test(NAME bench_throughput_runs COMMAND bench_throughput 3000 --steps 1 --repeats 1 --threads 1 2)
 add_test(NAME bench_throughput_dam_break_busy_runs
          COMMAND bench_throughput 3000 --scene dam_break --steps 1 --repeats 1 --threads 2 --busy 1)
 add_test(NAME bench_cells_runs COMMAND bench_cells --repeats 1 --steps 2)
 add_test(NAME bench_roofline_runs COMMAND bench_roofline --repeats 1 --threads 1)
 add_test(NAME bench_coupling_runs COMMAND bench_coupling 2 1)
+add_test(NAME bench_case_variants_runs
+         COMMAND bench_case_variants ${PROJECT_SOURCE_DIR}/cases/validation/poiseuille_2d_isph.yaml --repeats 1
+                 --variant "a: time.end=0.05s; output.interval=0.025s"
+                 --variant "b: time.end=0.05s; output.interval=0.025s; methods.pressure_tolerance=1e-3")
 set_tests_properties(bench_throughput_runs bench_throughput_dam_break_busy_runs bench_cells_runs bench_coupling_runs
-                     bench_roofline_runs
+                     bench_roofline_runs bench_case_variants_runs
                      PROPERTIES LABELS bench TIMEOUT 300)
