@@ -56,6 +56,64 @@ double open_pressure_scale(const CaseReader& r, const Draft<D>& d, bool oscillat
   return drop + matrix_drop(r, d, U) + m.rho0 * ob.oscillation_rate() * L;
 }
 
+// The open column under an oscillating inflow: its acoustic rule (40 L n / T) and its compliance
+// rule (n omega tau <= 0.01), raising c0 (and saying why in `how`) where either asks for more.
+template <int D>
+void raise_for_oscillating_inflow(const CaseReader& r, const Draft<D>& d, double nu, double& c0, std::string& how) {
+  const fluid::Model<D>& m = d.model;
+  // An oscillating inflow moves the whole column between the planes: the column follows it as an
+  // incompressible one only when its quarter-wave period 4 L / c0 is short against the forcing's T
+  // (at most T/10: c0 >= 40 L / T). The open Womersley channel at c0 = 0.03 m/s (4 L / c0 = 0.7 T,
+  // near the quarter-wave resonance) carried a fifth of the flow with a 64 deg phase error; at
+  // 40 L / T it meets Womersley's solution (docs/open_boundaries.md). A tabulated waveform holds
+  // every harmonic n of at least 5 % of the largest one's amplitude to the same rule, T/n for T: at
+  // 40 L / T a four-harmonic heartbeat in the alpha = 3 channel came out with its fundamental's
+  // gradient 9.9 % and 13.5 deg off Womersley's (the fourth harmonic's column velocity 18 % high),
+  // at 40 L 4 / T 3.8 % and 2.0 deg.
+  const auto& ob = m.open_boundary;
+  if (!ob || ob->harmonics.empty()) return;
+  double largest = 0.0;
+  for (const auto& c : ob->harmonics) largest = std::max(largest, std::abs(c));
+  std::size_t n_top = 1;
+  for (std::size_t n = 1; n <= ob->harmonics.size(); ++n)
+    if (std::abs(ob->harmonics[n - 1]) >= 0.05 * largest) n_top = n;
+  const double L = ob->outlet - ob->inlet;
+  const double c_wave = 40.0 * L * static_cast<double>(n_top) / ob->period;
+  if (c_wave > c0) {
+    c0 = c_wave;
+    how = n_top == 1 ? "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
+                       "(quarter-wave period 4 L / c0 = T/10)"
+                     : fmt::format(
+                           "raised to 40 L n / T with n = {}, the highest harmonic of the inflow with at least "
+                           "5 % of the largest one's amplitude, so that the column between the planes "
+                           "follows it (quarter-wave period 4 L / c0 = T / (10 n))",
+                           n_top);
+  }
+  // The column between open ends is a compliant one: its pressure, rising with the inflow, stores
+  // mass at the compliance C = V / (rho0 c0^2), so that the flow leaves through the resistance
+  // R = drop / Q with the lag tau = R C = (drop / U) L / (rho0 c0^2) behind the inflow (a periodic
+  // segment stores none). The outflow of the highest harmonic n then lags by n omega tau (the
+  // mean flow along the vessel, with the compliance spread along it, by a third of that): at most
+  // 0.01 rad, so c0^2 >= n omega (drop / U) L / (0.01 rho0). Measured: the open 75 % stenosis's
+  // heartbeat compressed 90 times at the 1 % density rule's c0 = 2 m/s (tau = 0.47 ms,
+  // omega tau = 0.33) carried its mean flow 6.7 deg behind the inflow (omega tau / 3 = 6.3 deg)
+  // and 3.4 % short of its swing (docs/open_boundaries.md). Uncompressed 0.8 s pulses in the
+  // study's vessels lie under this bound.
+  const double U = ob->mean_speed + ob->oscillation_peak();
+  if (nu > 0.0 && U > 0.0) {
+    const double n_omega = static_cast<double>(n_top) * ob->omega();
+    const double resistance = (open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L) / U;
+    const double c_store = std::sqrt(n_omega * resistance * L / (0.01 * m.rho0));
+    if (c_store > c0) {
+      c0 = c_store;
+      how = fmt::format(
+          "raised so that the open column's compliance lags its outflow behind the inflow's {} by 1 % "
+          "(n omega tau = 0.01 with tau = (drop / U) L / (rho0 c0^2), drop {:.3g} Pa at U = {:.3g} m/s)",
+          n_top == 1 ? std::string("pulse") : fmt::format("harmonic {}", n_top), resistance * U, U);
+    }
+  }
+}
+
 template <int D>
 double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowScales& sc, std::string& how) {
   const fluid::Model<D>& m = d.model;
@@ -93,57 +151,7 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
           dp_drop);
     }
   }
-  // An oscillating inflow moves the whole column between the planes: the column follows it as an
-  // incompressible one only when its quarter-wave period 4 L / c0 is short against the forcing's T
-  // (at most T/10: c0 >= 40 L / T). The open Womersley channel at c0 = 0.03 m/s (4 L / c0 = 0.7 T,
-  // near the quarter-wave resonance) carried a fifth of the flow with a 64 deg phase error; at
-  // 40 L / T it meets Womersley's solution (docs/open_boundaries.md). A tabulated waveform holds
-  // every harmonic n of at least 5 % of the largest one's amplitude to the same rule, T/n for T: at
-  // 40 L / T a four-harmonic heartbeat in the alpha = 3 channel came out with its fundamental's
-  // gradient 9.9 % and 13.5 deg off Womersley's (the fourth harmonic's column velocity 18 % high),
-  // at 40 L 4 / T 3.8 % and 2.0 deg.
-  if (const auto& ob = m.open_boundary; ob && !ob->harmonics.empty()) {
-    double largest = 0.0;
-    for (const auto& c : ob->harmonics) largest = std::max(largest, std::abs(c));
-    std::size_t n_top = 1;
-    for (std::size_t n = 1; n <= ob->harmonics.size(); ++n)
-      if (std::abs(ob->harmonics[n - 1]) >= 0.05 * largest) n_top = n;
-    const double L = ob->outlet - ob->inlet;
-    const double c_wave = 40.0 * L * static_cast<double>(n_top) / ob->period;
-    if (c_wave > c0) {
-      c0 = c_wave;
-      how = n_top == 1 ? "raised to 40 L / T, so that the column between the planes follows the oscillating inflow "
-                         "(quarter-wave period 4 L / c0 = T/10)"
-                       : fmt::format(
-                             "raised to 40 L n / T with n = {}, the highest harmonic of the inflow with at least "
-                             "5 % of the largest one's amplitude, so that the column between the planes "
-                             "follows it (quarter-wave period 4 L / c0 = T / (10 n))",
-                             n_top);
-    }
-    // The column between open ends is a compliant one: its pressure, rising with the inflow, stores
-    // mass at the compliance C = V / (rho0 c0^2), so that the flow leaves through the resistance
-    // R = drop / Q with the lag tau = R C = (drop / U) L / (rho0 c0^2) behind the inflow (a periodic
-    // segment stores none). The outflow of the highest harmonic n then lags by n omega tau (the
-    // mean flow along the vessel, with the compliance spread along it, by a third of that): at most
-    // 0.01 rad, so c0^2 >= n omega (drop / U) L / (0.01 rho0). Measured: the open 75 % stenosis's
-    // heartbeat compressed 90 times at the 1 % density rule's c0 = 2 m/s (tau = 0.47 ms,
-    // omega tau = 0.33) carried its mean flow 6.7 deg behind the inflow (omega tau / 3 = 6.3 deg)
-    // and 3.4 % short of its swing (docs/open_boundaries.md). Uncompressed 0.8 s pulses in the
-    // study's vessels lie under this bound.
-    const double U = ob->mean_speed + ob->oscillation_peak();
-    if (nu > 0.0 && U > 0.0) {
-      const double n_omega = static_cast<double>(n_top) * ob->omega();
-      const double resistance = (open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L) / U;
-      const double c_store = std::sqrt(n_omega * resistance * L / (0.01 * m.rho0));
-      if (c_store > c0) {
-        c0 = c_store;
-        how = fmt::format(
-            "raised so that the open column's compliance lags its outflow behind the inflow's {} by 1 % "
-            "(n omega tau = 0.01 with tau = (drop / U) L / (rho0 c0^2), drop {:.3g} Pa at U = {:.3g} m/s)",
-            n_top == 1 ? std::string("pulse") : fmt::format("harmonic {}", n_top), resistance * U, U);
-      }
-    }
-  }
+  raise_for_oscillating_inflow(r, d, nu, c0, how);
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
   // the pressure settle sooner (one crossing of the domain takes L/c0) with smaller density
   // errors: raise c0 to where the acoustic limit meets the viscous one.
