@@ -10,6 +10,10 @@
 # shapes over 0.2 s, far longer than this run; its effect on the steady shape is nil).
 # Cost: creeping flow (Re 0.017) lets the inertia be scaled (fluid.inertia_scale: Reynolds 0.085,
 # still creeping), which lengthens the explicit viscous step 5-fold; `hemosph check` prints the rest.
+# Scheme: weakly compressible SPH (symplectic) with the marker coupling, the validated one. The
+# creeping flow would suit incompressible SPH with inertia-free membranes (rbc_capillary_isph.yaml),
+# but those are not validated yet (docs/isph.md: V/U 22 % below this scheme at 0.8 um, a leak, and
+# a cell-mode step bound that leaves no gain in cost); `hemosph check` prints what isph would step.
 name: rbc_capillary
 dimension: 3
 vessel:

@@ -18,6 +18,8 @@
 # 8.2 min for 20 ms on 2 cores (38 039 steps). Measured: 4 cells in (at 0.2, 5.0, 11.2, 15.4 ms),
 # 3 out (5.6, 12.8, 17.6 ms), discharge haematocrit 0.224 delivered, 0.198 at the outlet
 # (docs/open_boundaries.md).
+# Scheme: weakly compressible SPH (symplectic) with the marker coupling: open boundaries and cells
+# through an inlet need it (isph takes no open ends; docs/open_boundaries.md).
 name: rbc_capillary_inflow
 dimension: 3
 vessel:

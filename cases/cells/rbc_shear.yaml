@@ -14,6 +14,8 @@
 # viscosity off. Cost: `hemosph check` (the Reynolds number of the wall speed over the gap bounds the
 # inertia scaling; the central form's 3D viscous step): 7.2 h here, about 1 h at 0.8 um with
 # 252 vertices (the command under validation); neither is in the default test suite.
+# Scheme: weakly compressible SPH (symplectic) with the marker coupling, the validated one; the
+# immersed-boundary cells of the incompressible scheme are not validated yet (docs/isph.md).
 name: rbc_shear
 dimension: 3
 domain:

@@ -21,6 +21,9 @@
 #   speed at the throat stays at 0.1 (the limit fluid.max_scaled_reynolds allows).
 # Cost: `hemosph check` prints it (about 2.5 h on 2 cores for the whole cycle). The quick variant
 # (stenosis_75_cells_quick.yaml: 0.8 um spacing, 252-vertex cells, a 4 ms window) takes minutes.
+# Scheme: weakly compressible SPH (symplectic) with the marker coupling, the validated one, and
+# the pulse compressed; the immersed-boundary cells of the incompressible scheme, which would lift
+# the acoustic step, are not validated yet (docs/isph.md).
 name: stenosis_75_cells
 dimension: 3
 vessel:
