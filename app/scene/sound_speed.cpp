@@ -56,10 +56,38 @@ double open_pressure_scale(const CaseReader& r, const Draft<D>& d, bool oscillat
   return drop + matrix_drop(r, d, U) + m.rho0 * ob.oscillation_rate() * L;
 }
 
+// The highest harmonic n of an oscillating inflow with at least 5 % of the largest one's amplitude.
+template <int D>
+std::size_t highest_harmonic(const fluid::OpenBoundary<D>& ob) {
+  double largest = 0.0;
+  for (const auto& c : ob.harmonics) largest = std::max(largest, std::abs(c));
+  std::size_t n_top = 1;
+  for (std::size_t n = 1; n <= ob.harmonics.size(); ++n)
+    if (std::abs(ob.harmonics[n - 1]) >= 0.05 * largest) n_top = n;
+  return n_top;
+}
+
+// The column between open ends is a compliant one: its pressure, rising with the inflow, stores
+// mass at the compliance C = V / (rho0 c0^2), so that the flow leaves through the resistance
+// R = drop / Q with the lag tau = R C = (drop / U) L / (rho0 c0^2) behind the inflow (a periodic
+// segment stores none). The outflow of the highest harmonic n then lags by n omega tau (the mean
+// flow along the vessel, with the compliance spread along it, by a third of that). Returns
+// n omega tau at c0 = 1 m/s (it falls as 1 / c0^2); 0 without an oscillating inflow or viscosity.
+template <int D>
+double compliance_lag_at_unit_sound_speed(const CaseReader& r, const Draft<D>& d) {
+  const fluid::Model<D>& m = d.model;
+  const auto& ob = m.open_boundary;
+  if (!ob || ob->harmonics.empty() || !(d.nu > 0.0)) return 0.0;
+  const double U = ob->mean_speed + ob->oscillation_peak(), L = ob->outlet - ob->inlet;
+  if (!(U > 0.0)) return 0.0;
+  const double resistance = (open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L) / U;
+  return static_cast<double>(highest_harmonic(*ob)) * ob->omega() * resistance * L / m.rho0;
+}
+
 // The open column under an oscillating inflow: its acoustic rule (40 L n / T) and its compliance
 // rule (n omega tau <= 0.01), raising c0 (and saying why in `how`) where either asks for more.
 template <int D>
-void raise_for_oscillating_inflow(const CaseReader& r, const Draft<D>& d, double nu, double& c0, std::string& how) {
+void raise_for_oscillating_inflow(const CaseReader& r, const Draft<D>& d, double& c0, std::string& how) {
   const fluid::Model<D>& m = d.model;
   // An oscillating inflow moves the whole column between the planes: the column follows it as an
   // incompressible one only when its quarter-wave period 4 L / c0 is short against the forcing's T
@@ -72,11 +100,7 @@ void raise_for_oscillating_inflow(const CaseReader& r, const Draft<D>& d, double
   // at 40 L 4 / T 3.8 % and 2.0 deg.
   const auto& ob = m.open_boundary;
   if (!ob || ob->harmonics.empty()) return;
-  double largest = 0.0;
-  for (const auto& c : ob->harmonics) largest = std::max(largest, std::abs(c));
-  std::size_t n_top = 1;
-  for (std::size_t n = 1; n <= ob->harmonics.size(); ++n)
-    if (std::abs(ob->harmonics[n - 1]) >= 0.05 * largest) n_top = n;
+  const std::size_t n_top = highest_harmonic(*ob);
   const double L = ob->outlet - ob->inlet;
   const double c_wave = 40.0 * L * static_cast<double>(n_top) / ob->period;
   if (c_wave > c0) {
@@ -89,28 +113,20 @@ void raise_for_oscillating_inflow(const CaseReader& r, const Draft<D>& d, double
                            "follows it (quarter-wave period 4 L / c0 = T / (10 n))",
                            n_top);
   }
-  // The column between open ends is a compliant one: its pressure, rising with the inflow, stores
-  // mass at the compliance C = V / (rho0 c0^2), so that the flow leaves through the resistance
-  // R = drop / Q with the lag tau = R C = (drop / U) L / (rho0 c0^2) behind the inflow (a periodic
-  // segment stores none). The outflow of the highest harmonic n then lags by n omega tau (the
-  // mean flow along the vessel, with the compliance spread along it, by a third of that): at most
-  // 0.01 rad, so c0^2 >= n omega (drop / U) L / (0.01 rho0). Measured: the open 75 % stenosis's
-  // heartbeat compressed 90 times at the 1 % density rule's c0 = 2 m/s (tau = 0.47 ms,
-  // omega tau = 0.33) carried its mean flow 6.7 deg behind the inflow (omega tau / 3 = 6.3 deg)
-  // and 3.4 % short of its swing (docs/open_boundaries.md). Uncompressed 0.8 s pulses in the
-  // study's vessels lie under this bound.
-  const double U = ob->mean_speed + ob->oscillation_peak();
-  if (nu > 0.0 && U > 0.0) {
-    const double n_omega = static_cast<double>(n_top) * ob->omega();
-    const double resistance = (open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L) / U;
-    const double c_store = std::sqrt(n_omega * resistance * L / (0.01 * m.rho0));
-    if (c_store > c0) {
-      c0 = c_store;
-      how = fmt::format(
-          "raised so that the open column's compliance lags its outflow behind the inflow's {} by 1 % "
-          "(n omega tau = 0.01 with tau = (drop / U) L / (rho0 c0^2), drop {:.3g} Pa at U = {:.3g} m/s)",
-          n_top == 1 ? std::string("pulse") : fmt::format("harmonic {}", n_top), resistance * U, U);
-    }
+  // The compliance's lag (compliance_lag_at_unit_sound_speed) at most 0.01 rad:
+  // c0^2 >= n omega (drop / U) L / (0.01 rho0). Measured: the open 75 % stenosis's heartbeat
+  // compressed 90 times at the 1 % density rule's c0 = 2 m/s (tau = 0.47 ms, omega tau = 0.33)
+  // carried its mean flow 6.7 deg behind the inflow (omega tau / 3 = 6.3 deg) and 3.4 % short of its
+  // swing (docs/open_boundaries.md). Uncompressed 0.8 s pulses in the study's vessels lie under it.
+  const double c_store = std::sqrt(compliance_lag_at_unit_sound_speed(r, d) / 0.01);
+  if (c_store > c0) {
+    c0 = c_store;
+    const double U = ob->mean_speed + ob->oscillation_peak();
+    how = fmt::format(
+        "raised so that the open column's compliance lags its outflow behind the inflow's {} by 1 % "
+        "(n omega tau = 0.01 with tau = (drop / U) L / (rho0 c0^2), drop {:.3g} Pa at U = {:.3g} m/s)",
+        n_top == 1 ? std::string("pulse") : fmt::format("harmonic {}", n_top),
+        open_pressure_scale(r, d) - m.rho0 * ob->oscillation_rate() * L, U);
   }
 }
 
@@ -151,7 +167,7 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
           dp_drop);
     }
   }
-  raise_for_oscillating_inflow(r, d, nu, c0, how);
+  raise_for_oscillating_inflow(r, d, c0, how);
   // Where the explicit viscous limit sets the step anyway, a faster sound costs nothing and lets
   // the pressure settle sooner (one crossing of the domain takes L/c0) with smaller density
   // errors: raise c0 to where the acoustic limit meets the viscous one.
@@ -173,6 +189,14 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   fluid::Model<D>& m = d.model;
   if (auto c = r.optional_quantity("fluid.sound_speed")) {
     m.c0 = *c;
+    // A given sound speed picks nothing silently: say what it costs the open column's outflow.
+    if (const double lag = compliance_lag_at_unit_sound_speed(r, d) / (m.c0 * m.c0); lag > 0.01)
+      S.notes.push_back(fmt::format(
+          "fluid.sound_speed = {:.4g} m/s: the open column's compliance lags the outflow {:.3g} rad ({:.2g} deg) "
+          "behind "
+          "the oscillating inflow, the mean flow along the vessel a third of that (the automatic sound speed holds "
+          "it to 0.01 rad: {:.4g} m/s; docs/open_boundaries.md)",
+          m.c0, lag, lag * 180.0 / std::numbers::pi, m.c0 * std::sqrt(lag / 0.01)));
   } else {
     std::string how;
     m.c0 = automatic_sound_speed(r, d, S.scales, how);

@@ -262,3 +262,21 @@ TEST(OpenBoundaries, TheOpenColumnsComplianceLagsItsFlowAsResistanceTimesComplia
   EXPECT_LE(3.0 * model(c_auto), 0.01 * (1.0 + 1e-9));
   EXPECT_LT(std::abs(lag_auto), 0.01);
 }
+
+TEST(OpenBoundaries, AGivenSoundSpeedSaysWhatTheCompliancesLagCosts) {
+  // The compressed open stenosis at a given c0 = 2 m/s (the 1 % density rule's): the scene's notes
+  // say the outflow lags n omega tau = 0.37 rad (omega = 2 pi 90 / 0.8 s, tau = (drop / U) L /
+  // (rho0 c0^2) = 0.52 ms at the lubrication drop of 40 Pa at 3 mm/s) and what the automatic
+  // sound speed would be (the rule's 12.16 m/s); the automatic c0 itself adds no such note.
+  const std::string slow = rewritten(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_open_heartbeat.yaml",
+                                     "density: 1025 kg/m^3", "density: 1025 kg/m^3\n  sound_speed: 2 m/s", "given_c0");
+  const auto a = hemosph::app::build_scene<3>(hemosph::app::CaseReader(slow));
+  std::string said;
+  for (const auto& n : a->notes)
+    if (n.find("compliance lags the outflow") != std::string::npos) said = n;
+  EXPECT_NE(said.find("0.37 rad"), std::string::npos) << said;
+  EXPECT_NE(said.find("12.16 m/s"), std::string::npos) << said;
+  const auto b = hemosph::app::build_scene<3>(
+      hemosph::app::CaseReader(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_open_heartbeat.yaml"));
+  for (const auto& n : b->notes) EXPECT_EQ(n.find("compliance lags the outflow"), std::string::npos) << n;
+}
