@@ -182,6 +182,19 @@ double automatic_sound_speed(const CaseReader& r, const Draft<D>& d, const FlowS
   return c0;
 }
 
+// A given sound speed picks nothing silently: what it costs the open column's outflow, where the
+// compliance's lag exceeds the automatic rule's 0.01 rad.
+template <int D>
+void note_compliance_lag(const CaseReader& r, const Draft<D>& d, Scene<D>& S) {
+  const double c0 = d.model.c0, lag = compliance_lag_at_unit_sound_speed(r, d) / (c0 * c0);
+  if (lag <= 0.01) return;
+  S.notes.push_back(fmt::format(
+      "fluid.sound_speed = {:.4g} m/s: the open column's compliance lags the outflow {:.3g} rad ({:.2g} deg) behind "
+      "the oscillating inflow, the mean flow along the vessel a third of that (the automatic sound speed holds "
+      "it to 0.01 rad: {:.4g} m/s; docs/open_boundaries.md)",
+      c0, lag, lag * 180.0 / std::numbers::pi, c0 * std::sqrt(lag / 0.01)));
+}
+
 }  // namespace
 
 template <int D>
@@ -189,14 +202,7 @@ void choose_sound_speed(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
   fluid::Model<D>& m = d.model;
   if (auto c = r.optional_quantity("fluid.sound_speed")) {
     m.c0 = *c;
-    // A given sound speed picks nothing silently: say what it costs the open column's outflow.
-    if (const double lag = compliance_lag_at_unit_sound_speed(r, d) / (m.c0 * m.c0); lag > 0.01)
-      S.notes.push_back(fmt::format(
-          "fluid.sound_speed = {:.4g} m/s: the open column's compliance lags the outflow {:.3g} rad ({:.2g} deg) "
-          "behind "
-          "the oscillating inflow, the mean flow along the vessel a third of that (the automatic sound speed holds "
-          "it to 0.01 rad: {:.4g} m/s; docs/open_boundaries.md)",
-          m.c0, lag, lag * 180.0 / std::numbers::pi, m.c0 * std::sqrt(lag / 0.01)));
+    note_compliance_lag(r, d, S);
   } else {
     std::string how;
     m.c0 = automatic_sound_speed(r, d, S.scales, how);
