@@ -35,10 +35,11 @@ void check_cells_follow(const CaseReader& r, const Draft<D>& d, const std::strin
 }
 
 // The factor K of `key` for a pulse (`pulse` names what it needs) of `period`, checked against the Womersley bound
-// `bound_key` and the cells; 1 where the case gives none.
+// `bound_key` and the cells; 1 where the case gives none. A factor other than 1 is recorded in the
+// scene (K, the physical period, a note) for the probes' physical time.
 template <int D>
-double compression_factor(const CaseReader& r, const Draft<D>& d, const std::string& key, const std::string& bound_key,
-                          const char* pulse, bool pulsatile, double period) {
+double compression_factor(const CaseReader& r, const Draft<D>& d, Scene<D>& S, const std::string& key,
+                          const std::string& bound_key, const char* pulse, bool pulsatile, double period) {
   const double K = r.quantity(key);
   if (K == 1.0) return 1.0;
   if (!pulsatile) r.fail(key, fmt::format("needs {} to compress", pulse));
@@ -59,20 +60,13 @@ double compression_factor(const CaseReader& r, const Draft<D>& d, const std::str
                                      : std::string("this flow is not quasi-steady even uncompressed: no "
                                                    "compression is allowed")));
   if (r.has("cells")) check_cells_follow(r, d, key, period, K);
-  return K;
-}
-
-template <int D>
-void note_compression(Scene<D>& S, const Draft<D>& d, double K, double period) {
-  const Geometry<D>& geo = d.geometry;
-  const double R = geo.vessel ? geo.vessel->radius : 0.5 * geo.gap;
-  const double alpha = R * std::sqrt(2.0 * std::numbers::pi / period / d.nu);
   S.run.time_compression = K;
   S.run.physical_period = period;
   S.notes.push_back(
       fmt::format("time compression {:g}: the {:g} s pulse runs with period {:.4g} s (Womersley {:.3g} "
                   "-> {:.3g})",
                   K, period, period / K, alpha, alpha * std::sqrt(K)));
+  return K;
 }
 
 }  // namespace
@@ -87,11 +81,10 @@ void compress_body_force(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
     return;  // the inlet's pulse is compressed, the physical period is its
   }
   S.run.physical_period = m.body_force.period;
-  const double K = compression_factor(r, d, "body_force.time_compression", "body_force.max_compressed_womersley",
+  const double K = compression_factor(r, d, S, "body_force.time_compression", "body_force.max_compressed_womersley",
                                       "a pulsatile forcing (body_force.amplitude or a waveform)",
                                       m.body_force.periodic(), m.body_force.period);
   if (K == 1.0) return;
-  note_compression(S, d, K, m.body_force.period);
   m.body_force.period /= K;
   for (double& t : m.body_force.table_time) t /= K;
 }
@@ -99,10 +92,9 @@ void compress_body_force(const CaseReader& r, Draft<D>& d, Scene<D>& S) {
 template <int D>
 void compress_inlet(const CaseReader& r, const Draft<D>& d, fluid::OpenBoundary<D>& ob, Scene<D>& S) {
   const double K = compression_factor(
-      r, d, "open_boundaries.inlet.time_compression", "open_boundaries.inlet.max_compressed_womersley",
+      r, d, S, "open_boundaries.inlet.time_compression", "open_boundaries.inlet.max_compressed_womersley",
       "an oscillating inflow (open_boundaries.inlet.amplitude or a waveform)", !ob.harmonics.empty(), ob.period);
   if (K == 1.0) return;
-  note_compression(S, d, K, ob.period);
   ob.period /= K;  // the harmonics are the waveform's Fourier coefficients over the period: unchanged
 }
 
