@@ -43,6 +43,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
+# Several ranks (issue 22): OpenMPI from Debian (scripts/setup.sh installs it).
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Module direction (DESIGN.md section 2): app -> coupling -> {fluid, bodies}.
 # fluid links Eigen and OpenMP only; bodies adds Bullet; yaml-cpp and HDF5 only in app.

@@ -31,3 +31,8 @@ set(gcc_only_quiet $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_compile_options(hemosph_fluid_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off ${gcc_only_quiet})
 target_compile_options(hemosph_fluid_avx512 PRIVATE -mavx512f -mavx512dq -mavx512bw -mavx512vl -mavx512cd -mfma
                                                     -ffp-contract=off ${gcc_only_quiet} -Wno-uninitialized)
+
+# The rank exchange over MPI (fluid/decomposition/mpi_slabs.hpp): its own library, so that the fluid
+# core links no MPI and a run without mpirun never starts it.
+add_library(hemosph_mpi decomposition/mpi_slabs.cpp)
+target_link_libraries(hemosph_mpi PUBLIC hemosph_fluid MPI::MPI_CXX)

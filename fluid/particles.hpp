@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Particle storage: one array per field (structure of arrays), registered in a FieldRegistry.
-// Indices [0, n_real) are the particles of the run; [n_real, n_total) are periodic images
-// (ghosts) rebuilt at every neighbour update, each a shifted copy of image_source[k - n_real].
+// Indices [0, n_real) are the particles of the run; [n_real, n_total) are ghosts rebuilt at every
+// neighbour update: first the halo of other ranks' particles (n_halo of them, each its own source,
+// filled by the rank exchange: fluid/decomposition/rank_exchange.hpp), then the periodic images,
+// each a shifted copy of image_source[k - n_real] (a particle of the run or a halo particle).
 #pragma once
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "fluid/field_registry.hpp"
@@ -136,6 +140,10 @@ class ParticleSet {
   std::size_t n_total = 0;
   std::vector<std::uint32_t> image_source;  // source index of each periodic image
   std::vector<Vec<D>> image_shift;          // and its position minus the source's
+  // Several ranks: the first n_halo images are the halo (image_source[k] = n_real + k, shift 0),
+  // and halo_refresh brings one field of theirs from the owners (refresh_images calls it first).
+  std::size_t n_halo = 0;
+  std::function<void(FieldBase&)> halo_refresh;
 
   bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
 
@@ -208,6 +216,7 @@ class ParticleSet {
   }
   // Keeps only the particles `kept` (ascending indices of the run), dropping the others and the images.
   void keep(const std::vector<std::uint32_t>& kept) {
+    n_halo = 0;
     image_source.clear();
     image_shift.clear();
     registry.keep_rows(kept);
@@ -217,6 +226,7 @@ class ParticleSet {
   void set_real_count(std::size_t n) {
     n_real = n;
     n_total = n;
+    n_halo = 0;
     image_source.clear();
     image_shift.clear();
     registry.resize(n);
@@ -224,21 +234,25 @@ class ParticleSet {
 
   // Bytes of the images' bookkeeping (their sources, shifts and the copy's index scratch).
   std::size_t image_bytes() const {
-    return (image_source.capacity() + image_scratch_.capacity()) * sizeof(std::uint32_t) +
+    return (image_source.capacity() + image_scratch_.capacity() + image_scratch_source_.capacity()) *
+               sizeof(std::uint32_t) +
            image_shift.capacity() * sizeof(Vec<D>);
   }
 
   // Drops the images and appends a new set; the caller fills their fields through copy_images().
   void resize_images(std::size_t n_images) {
     n_total = n_real + n_images;
+    n_halo = std::min(n_halo, n_images);
     image_source.resize(n_images);
     image_shift.resize(n_images);
     registry.resize(n_total);
   }
-  // Copies one field from the sources to their images (after a pass that changed it).
+  // Copies one field from the sources to their images (after a pass that changed it): the halo's
+  // from the other ranks first.
   template <class T>
   void refresh_images(Field<T>& f) {
-    for (std::size_t k = 0; k < image_source.size(); ++k) f[n_real + k] = f[image_source[k]];
+    if (n_halo > 0 && halo_refresh) halo_refresh(f);
+    for (std::size_t k = n_halo; k < image_source.size(); ++k) f[n_real + k] = f[image_source[k]];
   }
   // Fills images [first, first + sources.size()) from their sources: every imaged field copied,
   // the position shifted.
@@ -254,23 +268,29 @@ class ParticleSet {
     for (std::size_t k = 0; k < sources.size(); ++k) position[dst[k]] = position[sources[k]] + shifts[k];
   }
   // Every image again from its source (the sources moved and changed; the images stay as they are
-  // listed): every imaged field copied, the position shifted.
+  // listed): every imaged field copied, the position shifted. The halo is the exchange's (it comes
+  // first: the images of halo particles copy it).
   void refresh_all_images() {
     std::vector<std::uint32_t>& dst = image_scratch_;
-    dst.resize(image_source.size());
-    for (std::size_t k = 0; k < dst.size(); ++k) dst[k] = static_cast<std::uint32_t>(n_real + k);
-    registry.copy_imaged(dst, image_source);
-    const auto n = static_cast<std::int64_t>(dst.size());
+    const std::size_t m = image_source.size() - n_halo;
+    if (n_halo > 0)
+      image_scratch_source_.assign(image_source.begin() + static_cast<std::ptrdiff_t>(n_halo), image_source.end());
+    const std::vector<std::uint32_t>& src = n_halo > 0 ? image_scratch_source_ : image_source;
+    dst.resize(m);
+    for (std::size_t k = 0; k < m; ++k) dst[k] = static_cast<std::uint32_t>(n_real + n_halo + k);
+    registry.copy_imaged(dst, src);
+    const auto n = static_cast<std::int64_t>(m);
 // An image's position (read, shift, write) costs about what eight scalar field copies do.
 #pragma omp parallel for schedule(static) if (parallel_light_loop(n * 8))
     for (std::int64_t k = 0; k < n; ++k) {
       const auto i = static_cast<std::size_t>(k);
-      position[dst[i]] = position[image_source[i]] + image_shift[i];
+      position[dst[i]] = position[src[i]] + image_shift[n_halo + i];
     }
   }
 
  private:
   std::vector<std::uint32_t> image_scratch_;
+  std::vector<std::uint32_t> image_scratch_source_;  // refresh_all_images: the sources past the halo
 };
 
 }  // namespace hemosph::fluid

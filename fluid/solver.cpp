@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "fluid/boundary/buffer_zones_tafuni_2018.hpp"
 #include "fluid/integrators/projection.hpp"
@@ -123,6 +124,10 @@ void Solver<D>::initialize(const std::optional<Grid>& grid) {
         hi[a] = d_.hi[a];
       }
     }
+    if (x_) {  // one grid over every rank's particles: a halo or a migrant lies inside it
+      x_->min(lo.data(), D);
+      x_->max(hi.data(), D);
+    }
     grid_ = {lo - Vec<D>::Constant(reach), hi + Vec<D>::Constant(reach)};
   }
   cells_.configure(grid_.lo, grid_.hi, reach);
@@ -203,8 +208,17 @@ void Solver<D>::update_neighbours() {
     if (eos) p_.pressure[i] = eos_pressure(m_.eos, p_.density[i]);
     if (listed) moved2 = std::max(moved2, (p_.position[i] - at[i]).squaredNorm());
   }
-  if (first < n) report_trouble(static_cast<std::size_t>(first));
-  if (listed && 4.0 * moved2 <= skin_ * skin_) {
+  bool reuse = listed && 4.0 * moved2 <= skin_ * skin_;
+  if (x_) {  // every rank stops, and rebuilds, when one must
+    double m[2] = {first < n ? 1.0 : 0.0, reuse ? 0.0 : 1.0};
+    x_->max(m, 2);
+    if (m[0] > 0.0) check_state(first < n ? first : -1);
+    reuse = m[1] == 0.0;
+  } else if (first < n) {
+    report_trouble(static_cast<std::size_t>(first));
+  }
+  if (reuse) {
+    if (x_) x_->refresh_halo(p_);
     p_.refresh_all_images();
     cells_.refresh_positions(p_.position.data().data());
     ++reuses_;
@@ -224,10 +238,16 @@ void Solver<D>::rebuild_neighbours() {
   p_.resize_images(0);
 #pragma omp parallel for schedule(static) if (parallel_light_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) d_.wrap(p_.position[static_cast<std::size_t>(ii)]);
+  if (x_) x_->migrate(p_);  // the particles past this rank's slab to their owners
   if (auto bad = cells_.build(p_.position.data().data(), p_.n_real))
     throw SimulationError(describe(p_, *bad) + " is outside the neighbour grid", t_, step_, p_.id[*bad]);
   p_.registry.permute_sorted(cells_.order());
-  build_periodic_images(p_, d_, reach);
+  int slab_axis = -1;  // several ranks: the halo brings the images along the slabs' axis
+  if (x_) {
+    x_->build_halo(p_, reach);
+    if (x_->ranks() > 1) slab_axis = x_->axis();
+  }
+  build_periodic_images(p_, d_, reach, slab_axis);
   if (p_.n_total == p_.n_real) {
     cells_.adopt_permuted(p_.position.data().data());  // no images: the sorted particles are the list's
   } else if (auto bad = cells_.build(p_.position.data().data(), p_.n_total)) {
@@ -244,6 +264,7 @@ void Solver<D>::rebuild_neighbours() {
 // particles' present positions. False, with nothing built, for a checkpoint without them.
 template <int D>
 bool Solver<D>::restore_neighbours() {
+  if (x_) return false;  // the slabs are cut afresh: the first evaluation builds the lists
   const Field<Vec<D>>& at = p_.listed_position;
   for (std::size_t i = 0; i < p_.n_real; ++i)
     if (!at[i].allFinite()) return false;
@@ -373,6 +394,39 @@ void Solver<D>::isph_step(double dt) {
   seconds_.integrate += seconds_since(t0);
 }
 
+// Several ranks: the lowest rank with a particle in trouble says what is wrong, and every rank
+// throws it (each would otherwise wait for the others in the next exchange).
+template <int D>
+void Solver<D>::check_state(std::int64_t first_bad) {
+  const int r = x_->first_rank_with(first_bad >= 0);
+  if (r < 0) return;
+  std::string what, id = "-1";
+  if (x_->rank() == r) {
+    try {
+      report_trouble(static_cast<std::size_t>(first_bad));
+    } catch (const SimulationError& e) {
+      what = e.what();
+      id = std::to_string(e.particle_id);
+    }
+  }
+  what = x_->broadcast(what, r);
+  id = x_->broadcast(id, r);
+  throw SimulationError(what + " (on rank " + std::to_string(r) + ")", t_, step_, std::stoll(id));
+}
+
+template <int D>
+void Solver<D>::set_exchange(std::shared_ptr<RankExchange<D>> x) {
+  if (m_.implicit_viscosity || m_.integrator == IntegratorKind::isph)
+    throw std::invalid_argument(
+        "the implicit solves (methods.implicit_viscosity, methods.integrator: isph) do not run across ranks yet");
+  if (m_.open_boundary) throw std::invalid_argument("open boundaries do not run across ranks yet");
+  if (immersed_) throw std::invalid_argument("immersed membranes do not run across ranks yet");
+  x_ = std::move(x);
+  x_->distribute(p_, d_, m_.support_radius() + skin_);
+  p_.halo_refresh = [this](FieldBase& f) { x_->refresh_halo(p_, f); };
+  particles_changed();
+}
+
 template <int D>
 bool Solver<D>::verlet_euler_step() const {
   return m_.verlet_reset_steps <= 1 || step_ % static_cast<std::uint64_t>(m_.verlet_reset_steps) == 0;
@@ -391,10 +445,12 @@ TimeStepLimits Solver<D>::limits() {
   // within the step act as constraints in creeping flow (a particle is not accelerated freely by
   // them over the step, which the force limit assumes); the driving force alone bounds the step,
   // with the advection limit and the membranes' own (Body::max_step).
-  const double force =
-      m_.integrator == IntegratorKind::isph && immersed_ ? m_.body_acceleration(t_).norm() : s.max_fluid_acceleration;
-  return time_step_limits(m_, std::max(s.max_sound_speed, m_.c0), s.max_mu, force, s.max_kinematic_viscosity,
-                          s.max_fluid_speed);
+  double v[5] = {
+      s.max_sound_speed, s.max_mu,
+      m_.integrator == IntegratorKind::isph && immersed_ ? m_.body_acceleration(t_).norm() : s.max_fluid_acceleration,
+      s.max_kinematic_viscosity, s.max_fluid_speed};
+  if (x_) x_->max(v, 5);  // one step for every rank
+  return time_step_limits(m_, std::max(v[0], m_.c0), v[1], v[2], v[3], v[4]);
 }
 
 template <int D>

@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
+#include "fluid/decomposition/rank_exchange.hpp"
 #include "fluid/domain.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/cell_list.hpp"
@@ -68,6 +71,13 @@ class Solver {
     pairs_total_ = pairs;
     total_iterations_ = krylov_iterations;
   }
+  // Several ranks (issue 22): call before initialize, with every rank holding the whole scene. Keeps
+  // this rank's slab and from then on migrates, exchanges the halo and takes every decision (the
+  // step, the rebuilds, a stop) over all ranks. Refuses what does not run across ranks yet: the
+  // implicit solves (viscosity, isph), open boundaries and immersed membranes.
+  void set_exchange(std::shared_ptr<RankExchange<D>> x);
+  const RankExchange<D>* exchange() const { return x_.get(); }
+
   // Limits of the next step, from the rates of the current state.
   TimeStepLimits limits();
   // Advances one step of min(limits().min(), dt_max) and returns it. Throws SimulationError on blow-up.
@@ -80,6 +90,7 @@ class Solver {
   // (the force limit leaves it out: see limits()).
   using ImmersedForcing = std::function<void(ParticleSet<D>&, const CellList<D>&)>;
   void set_immersed_forcing(ImmersedForcing f) {
+    if (x_) throw std::invalid_argument("immersed membranes do not run across ranks yet");
     immersed_ = std::move(f);
     p_.membrane_normal.set_active(true);
     p_.membrane_normal.data().assign(p_.position.size(), Vec<D>::Zero());
@@ -162,6 +173,7 @@ class Solver {
   bool verlet_euler_step() const;            // is the next Verlet step one of the periodic Euler steps
   int implicit_solve(double dt);             // with the operator assembled on the last evaluation
   void isph_step(double dt);
+  void check_state(std::int64_t first_bad);  // every rank: throws where some particle is in trouble
 
   Model<D> m_;
   Domain<D> d_;
@@ -184,6 +196,7 @@ class Solver {
   std::uint64_t total_pressure_iterations_ = 0;
   Grid grid_;
   ImmersedForcing immersed_;
+  std::shared_ptr<RankExchange<D>> x_;  // other ranks (none: the whole scene is this process's)
   OpenBoundaryLedger ledger_;
   int last_iterations_ = 0;
   std::uint64_t total_iterations_ = 0;

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, stability, coupling, porous (default suite);
+# GoogleTest suites through ctest. Labels: fluid, app, validation, cells, stability, coupling, porous, mpi (default suite);
 # full (long validations, excluded by scripts/test.sh).
 include(GoogleTest)
 
@@ -90,3 +90,15 @@ hemosph_test(test_cell_coupling coupling coupling/test_cell_coupling.cpp couplin
 # the cases.
 hemosph_test(test_porous porous porous/test_brownian_drug.cpp porous/test_drug_walk_cases.cpp
   porous/test_drug_in_matrix_flow.cpp porous/test_advection_diffusion_1d.cpp)
+
+# The fluid across ranks (issue 22): one binary under mpiexec at 2 and 3 ranks, oversubscribed on
+# two cores (label mpi; in the default suite). Open MPI refuses root without the two variables.
+add_executable(test_mpi mpi/mpi_main.cpp mpi/test_rank_exchange.cpp)
+target_link_libraries(test_mpi PRIVATE hemosph_app hemosph_mpi GTest::gtest HDF5::HDF5)
+target_compile_definitions(test_mpi PRIVATE HEMOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(ranks 2 3)
+  add_test(NAME mpi_rank_exchange_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+           --oversubscribe $<TARGET_FILE:test_mpi>)
+  set_tests_properties(mpi_rank_exchange_${ranks} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS ${ranks}
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Periodic boundaries (dissertation section 4.5.3) as ghost particles: every particle within one
 // support radius of a periodic face gets a shifted copy beyond the opposite face. Axes are treated in
-// turn and earlier images are imaged again, which fills edges and corners. Ghosts are the same
-// mechanism MPI halos will use (DESIGN.md section 8). Requires each periodic length >= the radius.
+// turn and earlier images are imaged again, which fills edges and corners. The images are appended
+// to the ghosts already there: the halo of other ranks' particles (fluid/decomposition/
+// rank_exchange.hpp), whose images a periodic axis across the slabs needs as well; skip_axis is the
+// axis the slabs cut (the halo brings its images). Requires each periodic length >= the radius.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -14,10 +16,9 @@
 namespace hemosph::fluid {
 
 template <int D>
-void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double radius) {
-  p.resize_images(0);
+void build_periodic_images(ParticleSet<D>& p, const Domain<D>& domain, double radius, int skip_axis = -1) {
   for (int a = 0; a < D; ++a) {
-    if (!domain.periodic[a]) continue;
+    if (!domain.periodic[a] || a == skip_axis) continue;
     const double L = domain.hi[a] - domain.lo[a];
     if (L < radius)
       throw std::invalid_argument("periodic length along axis " + std::to_string(a) +

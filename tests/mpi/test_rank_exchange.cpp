@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// The fluid across ranks (fluid/decomposition/mpi_slabs.hpp; issue 22): a shipped case run on this
+// process's communicator (2 and 3 ranks in ctest, label mpi) against the same case run whole on
+// every rank. The slabs change the order of each particle's neighbour sums only (the halo's
+// particles come after the rank's own in the cell lists), so the states agree to round-off; the
+// bound below is what round-off grows to over the steps run (measured and justified per case).
+// Also: no particle is lost or doubled by migration, the counts balance, the re-cut moves the slabs
+// when they drift, and a rank in trouble stops every rank with its message.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "app/case/reader.hpp"
+#include "app/scene.hpp"
+#include "fluid/decomposition/mpi_slabs.hpp"
+#include "fluid/simulation_error.hpp"
+
+using namespace hemosph;
+
+namespace {
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+template <int D>
+struct Difference {
+  std::size_t particles = 0;  // of the distributed run, gathered
+  std::size_t matched = 0;    // found by id in the whole run
+  double position = 0.0;      // largest |x - x_whole| (m)
+  double velocity = 0.0;      // largest |v - v_whole| over the whole run's largest |v|
+  double density = 0.0;       // largest |rho - rho_whole| / rho0
+  double speed = 0.0;         // the whole run's largest |v|
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;
+  fluid::ExchangeCounters counters;
+};
+
+// Runs `steps` steps of the case whole (every rank) and split over MPI_COMM_WORLD; compares on rank 0.
+template <int D>
+Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance = 0.1) {
+  auto whole = app::build_scene<D>(reader);
+  auto split = app::build_scene<D>(reader);
+  auto exchange = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, 0, rebalance);
+  split->solver->set_exchange(exchange);
+  whole->solver->initialize();
+  split->solver->initialize();
+  for (int s = 0; s < steps; ++s) {
+    const double dt = whole->solver->advance(std::numeric_limits<double>::infinity());
+    const double dt_split = split->solver->advance(std::numeric_limits<double>::infinity());
+    EXPECT_NEAR(dt_split, dt, 1e-9 * dt) << "step " << s;  // the limits are reduced over the ranks
+  }
+  fluid::ParticleSet<D> gathered;
+  fluid::gather_particles(MPI_COMM_WORLD, split->solver->particles(), gathered);
+  Difference<D> d;
+  d.steps = split->solver->step_count();
+  d.rebuilds = split->solver->neighbour_rebuilds();
+  d.counters = exchange->counters();
+  if (world_rank() != 0) return d;
+  const auto& w = whole->solver->particles();
+  std::map<std::uint32_t, std::size_t> by_id;
+  for (std::size_t i = 0; i < w.n_real; ++i) {
+    by_id[w.id[i]] = i;
+    d.speed = std::max(d.speed, w.velocity[i].norm());
+  }
+  d.particles = gathered.n_real;
+  const double rho0 = whole->solver->model().rho0;
+  for (std::size_t k = 0; k < gathered.n_real; ++k) {
+    const auto it = by_id.find(gathered.id[k]);
+    if (it == by_id.end()) continue;
+    ++d.matched;
+    const std::size_t i = it->second;
+    d.position = std::max(d.position, (gathered.position[k] - w.position[i]).norm());
+    d.velocity = std::max(d.velocity, (gathered.velocity[k] - w.velocity[i]).norm());
+    d.density = std::max(d.density, std::abs(gathered.density[k] - w.density[i]) / rho0);
+  }
+  d.velocity /= d.speed;
+  EXPECT_EQ(d.particles, w.n_real) << "migration lost or doubled particles";
+  EXPECT_EQ(d.matched, w.n_real) << "some particles of the whole run are missing";
+  return d;
+}
+
+app::CaseReader shipped(const std::string& file, const std::vector<std::string>& sets = {}) {
+  return app::CaseReader(std::string(HEMOSPH_SOURCE_DIR) + "/" + file, sets);
+}
+
+// Round-off: each rate differs in its last bits (1e-16 relative) at each evaluation; in a viscous,
+// stable flow the differences add and do not grow, so over the tests' 120-600 evaluations they stay
+// below 1e-13, and 1e-12 (of the largest speed, of rho0, of the spacing) holds with room to spare.
+template <int D>
+void expect_round_off(const Difference<D>& d, double spacing) {
+  EXPECT_LT(d.velocity, 1e-12);
+  EXPECT_LT(d.density, 1e-12);
+  EXPECT_LT(d.position, 1e-12 * spacing);
+  EXPECT_GT(d.speed, 0.0);
+}
+
+template <int D>
+void print(const char* name, const Difference<D>& d) {
+  std::printf(
+      "%s on %d ranks: %zu particles, %llu steps, %llu rebuilds; |dx| %.3g m, |dv|/vmax %.3g, "
+      "|drho|/rho0 %.3g; rank 0: halo %llu bytes in %llu messages over %llu refreshes, %llu migrated, "
+      "%llu re-cuts\n",
+      name, world_size(), d.particles, static_cast<unsigned long long>(d.steps),
+      static_cast<unsigned long long>(d.rebuilds), d.position, d.velocity, d.density,
+      static_cast<unsigned long long>(d.counters.halo_bytes), static_cast<unsigned long long>(d.counters.halo_messages),
+      static_cast<unsigned long long>(d.counters.halo_refreshes), static_cast<unsigned long long>(d.counters.migrated),
+      static_cast<unsigned long long>(d.counters.rebalances));
+}
+
+}  // namespace
+
+// The Morris et al. (1997) start-up Poiseuille channel (periodic along the slabs' axis, dynamic
+// walls) at L/40, 300 steps: the flow develops from rest. On two ranks the
+// periodic axis gives each rank both of its halos from the other one.
+TEST(RankExchange, PoiseuilleChannelMatchesTheWholeRunToRoundOff) {
+  const auto d = compare<2>(shipped("cases/validation/poiseuille_2d.yaml"), 300);
+  if (world_rank() != 0) return;
+  print("poiseuille_2d", d);
+  expect_round_off(d, 25e-6);
+}
+
+// The Taylor-Green vortex of cases/examples/taylor_green_2d.yaml carried across the slabs by a
+// uniform drift of twice its amplitude (0.6 mm in 300 steps, more than half the box): particles
+// migrate at every rebuild and wrap through the periodic ends; a rebalance fraction of 0 re-cuts the
+// slabs whenever their counts differ at all. Fully periodic (images along y, of the halo too).
+TEST(RankExchange, DriftingVortexMigratesAndRecutsAndMatchesTheWholeRun) {
+  const auto reader = shipped("cases/examples/taylor_green_2d.yaml",
+                              {"initial_conditions.velocity=[2*U - U*cos(2*pi*x/L)*sin(2*pi*y/L), "
+                               "U*sin(2*pi*x/L)*cos(2*pi*y/L)]",
+                               "particles.spacing=40 um"});
+  const auto d = compare<2>(reader, 300, 0.0);
+  if (world_rank() != 0) return;
+  print("drifting taylor_green_2d", d);
+  EXPECT_GT(d.counters.migrated, 100u);
+  EXPECT_GT(d.counters.rebalances, 0u);
+  EXPECT_GT(d.rebuilds, 10u);
+  expect_round_off(d, 40e-6);  // a vortex at Re 1 is as stable as the channel
+}
+
+// The quick 75 % stenosis (3D tube, Adami walls, whose wall state is a pass between the rates
+// that refreshes the halo's pressure, density and no-slip velocity), 60 steps.
+TEST(RankExchange, StenosisWithAdamiWallsMatchesTheWholeRun) {
+  const auto d = compare<3>(shipped("cases/vessels/stenosis_75_quick.yaml"), 60);
+  if (world_rank() != 0) return;
+  print("stenosis_75_quick", d);
+  expect_round_off(d, 4e-6);
+}
+
+// A particle in trouble on one rank (a non-finite velocity) stops every rank with that rank's
+// message: none waits for the others in the next exchange.
+TEST(RankExchange, ARankInTroubleStopsEveryRankWithItsMessage) {
+  auto scene = app::build_scene<2>(shipped("cases/validation/poiseuille_2d.yaml"));
+  auto exchange = std::make_shared<fluid::MpiSlabs<2>>(MPI_COMM_WORLD, 0);
+  scene->solver->set_exchange(exchange);
+  scene->solver->initialize();
+  auto& p = scene->solver->particles();
+  const int last = world_size() - 1;
+  if (world_rank() == last) {
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (p.is_fluid(i)) {
+        p.velocity[i][0] = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
+  }
+  std::string message;
+  try {
+    for (int s = 0; s < 5; ++s) scene->solver->advance(std::numeric_limits<double>::infinity());
+  } catch (const fluid::SimulationError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("non-finite position, velocity or density"), std::string::npos) << message;
+  EXPECT_NE(message.find("(on rank " + std::to_string(last) + ")"), std::string::npos) << message;
+}
