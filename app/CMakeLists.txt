@@ -14,7 +14,7 @@ add_library(hemosph_app
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp
   validation/brinkman_channel_monitor.cpp validation/open_channel_monitor.cpp validation/darcy_injection_monitor.cpp validation/open_stenosis_monitor.cpp validation/open_womersley_monitor.cpp validation/jeffery_monitor.cpp
   validation/rbc_capillary_monitor.cpp validation/rbc_shear_monitor.cpp
-  validation/fahraeus_lindqvist_monitor.cpp)
+  validation/fahraeus_lindqvist_monitor.cpp ranks/rank_group.cpp)
 target_include_directories(hemosph_app PUBLIC ${PROJECT_SOURCE_DIR})
 # The version and commit (app/build_info.hpp): written at configure time and refreshed at every build.
 set(build_info_args -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
@@ -24,7 +24,7 @@ add_custom_target(hemosph_build_info COMMAND ${CMAKE_COMMAND} ${build_info_args}
                   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp VERBATIM)
 target_sources(hemosph_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(hemosph_app hemosph_build_info)
-target_link_libraries(hemosph_app PUBLIC hemosph_coupling yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+target_link_libraries(hemosph_app PUBLIC hemosph_coupling hemosph_mpi yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
                       PRIVATE HDF5::HDF5 PkgConfig::MUPARSER)
 
 add_executable(hemosph main.cpp)

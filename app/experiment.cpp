@@ -28,7 +28,13 @@ class FlowExperiment final : public Experiment {
     return std::visit([&](auto& s) { return check_scene(reader_, *s, out, options.ranks); }, scene_);
   }
   RunOutcome run(const RunOptions& options) override {
-    return std::visit([&](auto& s) { return run_scene(*s, options); }, scene_);
+    return std::visit(
+        [&]<int D>(std::unique_ptr<Scene<D>>& s) {
+          // Across ranks rank 0 holds a second build of the case: the whole state its writers read.
+          auto view = options.ranks > 1 && options.rank == 0 ? build_scene<D>(reader_) : nullptr;
+          return run_scene(*s, options, std::move(view));
+        },
+        scene_);
   }
 
  private:
@@ -47,6 +53,7 @@ class DriverExperiment final : public Experiment {
     return Check(reader_, out);
   }
   RunOutcome run(const RunOptions& options) override {
+    if (options.ranks > 1) throw InputError(name() + " has no fluid particles to split across ranks: run it on one");
     if (!options.restart.empty())
       throw InputError("--restart: only flow cases write checkpoints; run " + name() + " again instead");
     std::ostream& log = options.log ? *options.log : std::cerr;

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,6 +22,7 @@
 #include "app/experiment.hpp"
 #include "app/output/hdf5_errors.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/ranks/rank_group.hpp"
 #include "app/validate.hpp"
 
 #ifndef HEMOSPH_SOURCE_DIR
@@ -92,10 +95,17 @@ std::vector<std::string> default_validation_folders() {
   return {root + "/cases/validation", root + "/cases/cells", root + "/cases/porous"};
 }
 
-ExitStatus run_case(const Command& c) {
+ExitStatus run_case(const Command& c, const MpiSession& mpi) {
   const CaseReader reader(c.case_file, c.sets);
   auto experiment = make_experiment(reader);
   RunOptions opt;
+  opt.rank = mpi.rank();
+  opt.ranks = mpi.size();
+  std::ostringstream quiet;  // the other ranks' log: rank 0 speaks for the run
+  if (opt.rank != 0) {
+    opt.log = &quiet;
+    opt.progress = false;
+  }
   opt.case_file = c.case_file;
   opt.out_dir = !c.out_dir.empty()   ? c.out_dir
                 : !c.restart.empty() ? std::filesystem::path(c.restart).parent_path().string()
@@ -104,12 +114,23 @@ ExitStatus run_case(const Command& c) {
   opt.restart = c.restart;
   opt.handle_signals = true;
   const FolderUse use = !c.restart.empty() ? FolderUse::resume : c.overwrite ? FolderUse::overwrite : FolderUse::fresh;
-  const OutputFolder folder(opt.out_dir, use, "case " + c.case_file);
+  std::optional<OutputFolder> folder;  // rank 0 prepares it, the others wait for it
+  if (mpi.size() > 1) {
+    on_every_rank([&] {
+      if (opt.rank == 0) folder.emplace(opt.out_dir, use, "case " + c.case_file);
+    });
+  } else {
+    folder.emplace(opt.out_dir, use, "case " + c.case_file);
+  }
   const RunOutcome o = experiment->run(opt);
   return o.exit_status();
 }
 
-ExitStatus dispatch(const Command& c) {
+ExitStatus dispatch(const Command& c, const MpiSession& mpi) {
+  if (mpi.size() > 1 && !*c.run)
+    throw InputError(
+        "only `hemosph run` runs across ranks (mpirun -np N); start check, validate and schema "
+        "without mpirun");
   if (*c.schema) {
     if (c.schema_key.empty()) {
       std::cout << schema_markdown();
@@ -137,7 +158,7 @@ ExitStatus dispatch(const Command& c) {
         validate_folder(c.folders.empty() ? default_validation_folders() : c.folders, c.full, out, std::cout);
     return ok ? ExitStatus::success : ExitStatus::validation_failed;
   }
-  return run_case(c);
+  return run_case(c, mpi);
 }
 
 }  // namespace
@@ -153,13 +174,15 @@ int main(int argc, char** argv) {
   }
   if (command.threads > 0) omp_set_num_threads(command.threads);
   set_hdf5_error_printing(command.verbose);
+  const MpiSession mpi;  // started only under mpirun
   try {
-    return code(dispatch(command));
+    return code(dispatch(command, mpi));
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory (hemosph check CASE.yaml estimates the memory a case needs)\n";
     return code(ExitStatus::internal);
   } catch (const std::exception& e) {
     const ExitStatus status = exit_status_of(e);
+    if (mpi.rank() != 0) return code(status);  // every rank has the error; rank 0 says it
     std::cerr << "error: "
               << (status == ExitStatus::internal ? "internal error (please report it with the case file): " : "")
               << e.what() << "\n";

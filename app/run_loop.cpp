@@ -14,6 +14,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -22,8 +23,10 @@
 #include "app/output/checkpoint.hpp"
 #include "app/output/provenance.hpp"
 #include "app/output/summary_file.hpp"
+#include "app/ranks/rank_group.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/coupled_step.hpp"
+#include "fluid/decomposition/mpi_slabs.hpp"
 #include "fluid/simulation_error.hpp"
 
 namespace hemosph::app {
@@ -93,13 +96,33 @@ nlohmann::json parameters_json(const Scene<D>& s) {
 template <int D>
 class RunLoop {
  public:
-  RunLoop(Scene<D>& s, const RunOptions& opt)
-      : s_(s), opt_(opt), log_(opt.log ? *opt.log : std::cerr), solver_(*s.solver), wall0_(Clock::now()) {}
+  RunLoop(Scene<D>& s, const RunOptions& opt, std::unique_ptr<Scene<D>> view)
+      : s_(s),
+        opt_(opt),
+        log_(opt.log ? *opt.log : std::cerr),
+        solver_(*s.solver),
+        own_view_(std::move(view)),
+        view_(opt.ranks > 1 ? own_view_.get() : &s),
+        ranked_(opt.ranks > 1),
+        wall0_(Clock::now()) {}
 
   RunOutcome run();
 
  private:
   void open_output_folder() const;
+  void split_across_ranks();
+  void refresh_view();
+  void together(const std::function<void()>& f) {
+    if (ranked_)
+      on_every_rank(f);
+    else
+      f();
+  }
+  template <class F>
+  void for_each_observer(F&& f) const {
+    for (const auto& o : checks_) f(*o);
+    for (const auto& o : observers_) f(*o);
+  }
   void restore(typename fluid::Solver<D>::Grid& grid);
   void start_observers();
   void sample(bool force);
@@ -117,7 +140,13 @@ class RunLoop {
   const RunOptions& opt_;
   std::ostream& log_;
   fluid::Solver<D>& solver_;
-  Observers<D> observers_;
+  std::unique_ptr<Scene<D>> own_view_;
+  Scene<D>* view_;  // the whole state the writers read: the scene itself, or rank 0's gathered view
+  bool ranked_;
+  std::shared_ptr<fluid::MpiSlabs<D>> x_;
+  fluid::ParticleSet<D> gathered_;  // the other ranks' (empty) share of the view
+  Observers<D> checks_;             // act on this rank's particles (every rank)
+  Observers<D> observers_;          // the writers and the monitor (on the view; none on the other ranks)
   std::optional<LoopState> resumed_;
   std::vector<double> extra_;  // the observers' own sample times, sorted
   std::size_t next_extra_ = 0;
@@ -136,6 +165,56 @@ void RunLoop<D>::open_output_folder() const {
   if (ec || access(opt_.out_dir.c_str(), W_OK) != 0)
     throw OutputError("output folder " + opt_.out_dir + " cannot be created or is not writable" +
                       (ec ? ": " + ec.message() : ""));
+}
+
+// Several ranks: what does not run across them yet is refused before anything is computed; the
+// slabs are cut along the vessel's axis (else the domain's longest), and rank 0 says what is split.
+template <int D>
+void RunLoop<D>::split_across_ranks() {
+  const auto refuse = [&](const std::string& what) {
+    throw InputError(
+        fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt_.ranks));
+  };
+  if (!opt_.restart.empty()) refuse("--restart (runs across ranks write no checkpoints yet)");
+  if (s_.cells) refuse("a case with red cells (`cells`)");
+  if (s_.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
+  if (opt_.rank == 0 && !own_view_) throw std::logic_error("run across ranks: rank 0 needs the view scene");
+  const auto& d = solver_.domain();
+  int axis = 0;
+  if (!s_.layout.vessel)
+    for (int a = 1; a < D; ++a)
+      if (d.hi[a] - d.lo[a] > d.hi[axis] - d.lo[axis]) axis = a;
+  x_ = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
+  try {
+    solver_.set_exchange(x_);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{} (mpirun -np {}); run the case on one rank", e.what(), opt_.ranks));
+  }
+  const auto& b = x_->bounds();
+  std::string cuts;
+  for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
+  log_ << fmt::format(
+      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output from the gathered state "
+      "(no checkpoints across ranks yet)\n",
+      opt_.ranks, "xyz"[axis], cuts);
+}
+
+// The whole state on rank 0 for the writers: every rank's particles gathered (ordered by id), the
+// clock and the driving force's scale, and the walls' forces.
+template <int D>
+void RunLoop<D>::refresh_view() {
+  auto& into = view_ ? view_->solver->particles() : gathered_;
+  fluid::gather_particles(x_->communicator(), solver_.particles(), into, 0);
+  if (!view_) return;
+  std::vector<std::uint32_t> order(into.n_real);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return into.id[a] < into.id[b]; });
+  into.registry.permute_sorted(order);
+  auto& v = *view_->solver;
+  v.restore_clock(solver_.time(), solver_.step_count(), solver_.particle_updates(), solver_.pair_interactions(),
+                  solver_.total_iterations());
+  v.set_forcing_scale(solver_.model().body_force.scale);
+  view_->coupling.collect(into);
 }
 
 // A restart restores the particles, the clock, the schedule and the observers' states, then
@@ -165,11 +244,18 @@ template <int D>
 void RunLoop<D>::start_observers() {
   Resume r;
   if (resumed_) r.last_probe = resumed_->last_probe, r.last_frame = resumed_->last_frame;
-  observers_ = make_observers(s_, opt_.out_dir, r);
-  for (auto& o : observers_) {
+  checks_ = make_observers(s_, opt_.out_dir, r, ObserverRole::checks);
+  if (view_) observers_ = make_observers(*view_, opt_.out_dir, r, ObserverRole::writers);
+  for_each_observer([&](Observer<D>& o) {
     if (resumed_)
-      if (auto it = resumed_->observers.find(o->name()); it != resumed_->observers.end()) o->restore(it->second);
-    for (double t : o->sample_times()) extra_.push_back(t);
+      if (auto it = resumed_->observers.find(o.name()); it != resumed_->observers.end()) o.restore(it->second);
+    for (double t : o.sample_times()) extra_.push_back(t);
+  });
+  if (ranked_) {  // every rank lands on the monitor's times (only rank 0 has the monitor)
+    auto n = static_cast<int>(extra_.size());
+    MPI_Bcast(&n, 1, MPI_INT, 0, x_->communicator());
+    extra_.resize(static_cast<std::size_t>(n));
+    MPI_Bcast(extra_.data(), n, MPI_DOUBLE, 0, x_->communicator());
   }
   std::sort(extra_.begin(), extra_.end());
 }
@@ -182,15 +268,20 @@ void RunLoop<D>::sample(bool force) {
   const double probe_interval = s_.run.probe_interval, output_interval = s_.run.output_interval;
   const bool probe_due = (force && t != last_probe_) || t >= static_cast<double>(k_probe_) * probe_interval - eps_;
   const bool extra_due = next_extra_ < extra_.size() && t >= extra_[next_extra_] - eps_;
+  const bool frame_due = (force && t != last_frame_) || t >= static_cast<double>(k_out_) * output_interval - eps_;
   while (next_extra_ < extra_.size() && extra_[next_extra_] <= t + eps_) ++next_extra_;
-  for (auto& o : observers_)
-    if (probe_due || (extra_due && !o->sample_times().empty())) o->on_sample(s_, step_);
+  if (ranked_ && (probe_due || extra_due || frame_due)) refresh_view();
+  together([&] {
+    for (auto& o : observers_)
+      if (probe_due || (extra_due && !o->sample_times().empty())) o->on_sample(*view_, step_);
+    if (frame_due)
+      for (auto& o : observers_) o->on_frame(*view_);
+  });
   if (probe_due) {
     last_probe_ = t;
     while (static_cast<double>(k_probe_) * probe_interval <= t + eps_) ++k_probe_;
   }
-  if ((force && t != last_frame_) || t >= static_cast<double>(k_out_) * output_interval - eps_) {
-    for (auto& o : observers_) o->on_frame(s_);
+  if (frame_due) {
     last_frame_ = t;
     while (static_cast<double>(k_out_) * output_interval <= t + eps_) ++k_out_;
   }
@@ -241,7 +332,10 @@ void RunLoop<D>::step_once() {
   const double dt_max = remaining / std::max(1.0, std::ceil(remaining / limit - 1e-9));
   step_.dt = coupling::coupled_step(solver_, s_.coupling, dt_max);
   step_.limit = step_.dt < 0.5 * limit ? "output time" : dominant;
-  for (auto& o : observers_) o->on_step(s_, step_);
+  together([&] {
+    for (auto& o : checks_) o->on_step(s_, step_);
+    for (auto& o : observers_) o->on_step(*view_, step_);
+  });
   sample(false);
 }
 
@@ -253,7 +347,9 @@ bool RunLoop<D>::stop_requested(RunOutcome& out) {
         fmt::format("stopped after time.max_steps = {} steps at t = {:.6g} s", s_.run.max_steps, solver_.time());
     return true;
   }
-  if (const int sig = g_signal.load(); sig != 0) {
+  double signal = g_signal.load();
+  if (ranked_) x_->max(&signal, 1);  // mpirun passes a signal on to every rank, not at the same step
+  if (const int sig = static_cast<int>(signal); sig != 0) {
     out.interrupted = true;
     out.error = fmt::format("interrupted by signal {} at t = {:.6g} s, step {}; continue with --restart {}", sig,
                             solver_.time(), solver_.step_count(), (fs::path(opt_.out_dir) / "checkpoint.h5").string());
@@ -264,11 +360,13 @@ bool RunLoop<D>::stop_requested(RunOutcome& out) {
 
 template <int D>
 void RunLoop<D>::checkpoint() {
+  if (ranked_) return;  // not across ranks yet (split_across_ranks says so)
   LoopState L{
       k_out_, k_probe_, next_extra_, step_.dt, last_probe_, last_frame_, s_.run.output_interval, s_.run.probe_interval,
       {}};
-  for (const auto& o : observers_)
-    if (auto state = o->state(); !state.empty()) L.observers[o->name()] = std::move(state);
+  for_each_observer([&](const Observer<D>& o) {
+    if (auto state = o.state(); !state.empty()) L.observers[o.name()] = std::move(state);
+  });
   write_checkpoint(opt_.out_dir, s_, L);
 }
 
@@ -285,12 +383,16 @@ void RunLoop<D>::maybe_checkpoint() {
 
 template <int D>
 void RunLoop<D>::progress(bool final_line) {
+  if (opt_.rank != 0) return;
   const bool tty = isatty(STDERR_FILENO) && opt_.log == nullptr;
   if (!final_line && std::chrono::duration<double>(Clock::now() - last_print_).count() <= (tty ? 0.5 : 10.0)) return;
   last_print_ = Clock::now();
   const double wall = std::chrono::duration<double>(Clock::now() - wall0_).count();
   const double t = solver_.time(), T = s_.run.end_time;
-  const double rate = wall > 0 ? static_cast<double>(solver_.particle_updates() - particle_steps0_) / wall : 0.0;
+  // Across ranks rank 0's own rate times the ranks (it holds about its share: the slabs balance).
+  const double rate = wall > 0 ? static_cast<double>(solver_.particle_updates() - particle_steps0_) / wall *
+                                     static_cast<double>(opt_.ranks)
+                               : 0.0;
   const double eta = t > 0 ? wall * (T - t) / t : std::nan("");
   const std::string krylov =
       solver_.model().implicit_viscosity
@@ -308,7 +410,8 @@ void RunLoop<D>::progress(bool final_line) {
 
 template <int D>
 RunOutcome RunLoop<D>::run() {
-  open_output_folder();
+  if (ranked_) split_across_ranks();
+  if (opt_.rank == 0) open_output_folder();
   RunOutcome out;
   typename fluid::Solver<D>::Grid grid;
   restore(grid);
@@ -365,8 +468,20 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   j["steps"] = out.steps;
   j["simulated_time_s"] = out.simulated_time;
   j["wall_seconds"] = out.wall_seconds;
-  j["threads"] = omp_get_max_threads();
-  j["particles"] = solver_.particles().n_real;
+  j["threads"] = omp_get_max_threads();                // per rank
+  j["particles"] = view_->solver->particles().n_real;  // of every rank
+  if (ranked_) {
+    const auto& c = x_->counters();
+    j["ranks"] = {{"ranks", opt_.ranks},
+                  {"decomposition", fmt::format("slabs along {}", "xyz"[x_->axis()])},
+                  {"rank0_particles", solver_.particles().n_real},
+                  {"rank0_halo_particles", solver_.particles().n_halo},
+                  {"rank0_halo_bytes_sent", c.halo_bytes},
+                  {"rank0_halo_messages", c.halo_messages},
+                  {"rank0_migrated", c.migrated},
+                  {"rebalances", c.rebalances},
+                  {"rank0_exchange_seconds", c.seconds}};
+  }
   if (solver_.model().open_boundary) {  // what crossed the inlet and the outlet
     const auto& L = solver_.open_boundary_ledger();
     std::size_t fluid = 0;
@@ -408,10 +523,11 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
         {"density_error_mean_at_end", ps.density_error_mean},
         {"divergence_dt_max_at_end", ps.divergence_dt}};
   }
-  for (const auto& o : observers_)
-    if (auto part = o->summary()) j[o->name()] = *part;
-  if (s_.monitor)
-    j["validation"] = {{"type", s_.validation->type},
+  for_each_observer([&](const Observer<D>& o) {
+    if (auto part = o.summary()) j[o.name()] = *part;
+  });
+  if (view_->monitor)
+    j["validation"] = {{"type", view_->validation->type},
                        {"reference_file", s_.validation->reference},
                        {"rows", metric_rows_json(out.metrics)},
                        {"pass", out.validation_passed()}};
@@ -422,18 +538,20 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
 template <int D>
 void RunLoop<D>::close_paragraph(const RunOutcome& out) const {
   std::string files;
-  for (const auto& o : observers_) files += o->files();
+  for_each_observer([&](const Observer<D>& o) { files += o.files(); });
   log_ << fmt::format(
       "\n{} {} {} steps to t = {:.6g} s in {} wall ({:.3g} particle-steps/s, {} particles: {} fluid, {} boundary, "
-      "{} threads). Output in {}: {}probes.csv, summary.json.{}\n",
+      "{}). Output in {}: {}probes.csv, summary.json.{}\n",
       s_.run.name,
       out.completed     ? "completed"
       : out.interrupted ? "INTERRUPTED after"
                         : "STOPPED after",
-      out.steps, out.simulated_time, hms(out.wall_seconds), out.particle_steps_per_second, solver_.particles().n_real,
-      s_.layout.fluid_count, s_.layout.boundary_count, omp_get_max_threads(), opt_.out_dir, files,
-      out.error.empty() ? "" : "\n" + out.error);
-  for (const auto& o : observers_) o->report(log_);
+      out.steps, out.simulated_time, hms(out.wall_seconds), out.particle_steps_per_second,
+      view_->solver->particles().n_real, s_.layout.fluid_count, s_.layout.boundary_count,
+      ranked_ ? fmt::format("{} ranks x {} threads", opt_.ranks, omp_get_max_threads())
+              : fmt::format("{} threads", omp_get_max_threads()),
+      opt_.out_dir, files, out.error.empty() ? "" : "\n" + out.error);
+  for_each_observer([&](const Observer<D>& o) { o.report(log_); });
   for (const auto& m : out.metrics)
     log_ << fmt::format("  {}: {:.4g} (tolerance {:g}) vs {} -> {}\n", m.metric, m.value, m.tolerance, m.reference,
                         m.informational ? "info"
@@ -446,9 +564,11 @@ void RunLoop<D>::finish(RunOutcome& out) {
   out.steps = solver_.step_count();
   out.simulated_time = solver_.time();
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0_).count();
-  out.particle_steps_per_second =
-      static_cast<double>(solver_.particle_updates() - particle_steps0_) / std::max(out.wall_seconds, 1e-9);
-  if (s_.monitor && out.completed) out.metrics = s_.monitor->results();
+  double updates = static_cast<double>(solver_.particle_updates() - particle_steps0_);
+  if (ranked_) updates = x_->sum(updates);  // every rank's particles
+  out.particle_steps_per_second = updates / std::max(out.wall_seconds, 1e-9);
+  if (opt_.rank != 0) return;  // rank 0 reports for all
+  if (view_->monitor && out.completed) out.metrics = view_->monitor->results();
   write_summary(opt_.out_dir, summary(out), out);
   close_paragraph(out);
 }
@@ -490,12 +610,12 @@ bool RunOutcome::validation_passed() const {
 }
 
 template <int D>
-RunOutcome run_scene(Scene<D>& s, const RunOptions& opt) {
-  return RunLoop<D>(s, opt).run();
+RunOutcome run_scene(Scene<D>& s, const RunOptions& opt, std::unique_ptr<Scene<D>> view) {
+  return RunLoop<D>(s, opt, std::move(view)).run();
 }
 
-template RunOutcome run_scene<2>(Scene<2>&, const RunOptions&);
-template RunOutcome run_scene<3>(Scene<3>&, const RunOptions&);
+template RunOutcome run_scene<2>(Scene<2>&, const RunOptions&, std::unique_ptr<Scene<2>>);
+template RunOutcome run_scene<3>(Scene<3>&, const RunOptions&, std::unique_ptr<Scene<3>>);
 template std::vector<std::string> factors_above_stable<2>(const fluid::Model<2>&);
 template std::vector<std::string> factors_above_stable<3>(const fluid::Model<3>&);
 

@@ -6,6 +6,7 @@
 // checkpoints (output/checkpoint.hpp) on a step or wall-time schedule, at the end and when
 // interrupted, and continues from one (RunOptions::restart) appending to the same files.
 #pragma once
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct RunOptions {
   std::ostream* log = nullptr;  // default std::cerr
   std::string restart;          // a checkpoint to continue from (its run's own output folder)
   bool handle_signals = false;  // SIGINT/SIGTERM: finish the step, checkpoint, stop (the CLI sets it)
+  // Several ranks (mpirun, app/ranks/rank_group.hpp): this process's rank of how many. Rank 0 writes
+  // every output, from a view of the whole state gathered at probe and frame times.
+  int rank = 0, ranks = 1;
 };
 
 struct RunOutcome {
@@ -42,8 +46,10 @@ struct RunOutcome {
   ExitStatus exit_status() const;
 };
 
+// Across ranks, every rank passes its scene (built whole: the run keeps its slab) and rank 0 also
+// `view`, a second build of the case that the writers and the monitor read.
 template <int D>
-RunOutcome run_scene(Scene<D>& scene, const RunOptions& options);
+RunOutcome run_scene(Scene<D>& scene, const RunOptions& options, std::unique_ptr<Scene<D>> view = nullptr);
 
 // The time-step factors of the model above their measured stable values (docs/stability.md), one
 // sentence each naming the key, viscous first; empty when none is. `hemosph check` warns with

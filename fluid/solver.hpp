@@ -76,7 +76,7 @@ class Solver {
   // step, the rebuilds, a stop) over all ranks. Refuses what does not run across ranks yet: the
   // implicit solves (viscosity, isph), open boundaries and immersed membranes.
   void set_exchange(std::shared_ptr<RankExchange<D>> x);
-  const RankExchange<D>* exchange() const { return x_.get(); }
+  RankExchange<D>* exchange() const { return x_.get(); }  // none: one rank
 
   // Limits of the next step, from the rates of the current state.
   TimeStepLimits limits();

@@ -102,3 +102,6 @@ foreach(ranks 2 3)
   set_tests_properties(mpi_rank_exchange_${ranks} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS ${ranks}
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+add_test(NAME mpi_hemosph_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/hemosph_across_ranks.sh $<TARGET_FILE:hemosph>
+         ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+set_tests_properties(mpi_hemosph_run PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)

@@ -101,6 +101,8 @@ class GrowthWatch final : public Observer<D> {
     for (std::size_t i = 0; i < p.n_real; ++i)
       if (p.is_fluid(i) && p.velocity[i].squaredNorm() > vmax) vmax = p.velocity[i].squaredNorm(), imax = i;
     vmax = std::sqrt(vmax);
+    const double own = vmax;  // across ranks: the streak follows the top speed of all of them
+    if (auto* x = s.solver->exchange()) x->max(&vmax, 1);
     // From rest a flow grows like t or t^2 (a steady or a ramping force), a ratio ((n+1)/n)^2 per
     // step at step n: growth counts only beyond both that (cubed, for margin) and growth_factor.
     const double n = static_cast<double>(s.solver->step_count());
@@ -111,6 +113,7 @@ class GrowthWatch final : public Observer<D> {
     last_ = vmax;
     const bool jump = jumped(counting, vmax);
     if (streak_ < s.run.growth_steps && !jump) return;
+    if (own < vmax) return;  // another rank holds the fastest particle and reports it
     const auto above = factors_above_stable(s.solver->model());
     const std::string why =
         above.empty() ? "likely cause: a time step beyond the stability limit of the scheme" : above.front();

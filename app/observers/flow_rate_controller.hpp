@@ -23,6 +23,7 @@ class FlowRateController final : public Observer<D> {
     double flux = 0.0;
     for (std::size_t i = 0; i < p.n_real; ++i)
       if (p.is_fluid(i)) flux += p.mass[i] / p.density[i] * p.velocity[i][0];
+    if (auto* x = s.solver->exchange()) flux = x->sum(flux);  // across ranks: the whole vessel's
     const double q = flux / s.layout.vessel->length;
     const double target = *s.run.target_flow_rate * f.shape(s.solver->time())[0] / f.shape_mean_x();
     const double error = std::clamp((target - q) / *s.run.target_flow_rate, -1.0, 1.0);

@@ -163,15 +163,18 @@ class Snapshots final : public Observer<D> {
 }  // namespace
 
 template <int D>
-Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r) {
+Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r, ObserverRole role) {
   Observers<D> all;
-  if constexpr (D == 3)
-    if (s.cells && s.cells->inflow) all.push_back(make_cell_inflow(s, dir, r.last_probe));  // cells in and out first
-  if (s.coupling.has_dynamic_bodies()) all.push_back(make_ledger_check<D>());
-  if (s.run.target_flow_rate) all.push_back(std::make_unique<FlowRateController<D>>());
-  all.push_back(make_density_band_check<D>());
-  if (s.layout.vessel) all.push_back(make_vessel_wall_check<D>());
-  all.push_back(make_growth_check<D>());
+  if (role != ObserverRole::writers) {
+    if constexpr (D == 3)
+      if (s.cells && s.cells->inflow) all.push_back(make_cell_inflow(s, dir, r.last_probe));  // cells in and out first
+    if (s.coupling.has_dynamic_bodies()) all.push_back(make_ledger_check<D>());
+    if (s.run.target_flow_rate) all.push_back(std::make_unique<FlowRateController<D>>());
+    all.push_back(make_density_band_check<D>());
+    if (s.layout.vessel) all.push_back(make_vessel_wall_check<D>());
+    all.push_back(make_growth_check<D>());
+  }
+  if (role == ObserverRole::checks) return all;
   if (s.run.snapshots) all.push_back(std::make_unique<Snapshots<D>>(dir, r, provenance_text(s.record)));
   all.push_back(std::make_unique<Probes<D>>(dir, s, r));
   if (s.layout.vessel) all.push_back(std::make_unique<Vessel<D>>(dir, s, r));
@@ -184,7 +187,7 @@ Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r
   return all;
 }
 
-template Observers<2> make_observers<2>(Scene<2>&, const std::string&, const Resume&);
-template Observers<3> make_observers<3>(Scene<3>&, const std::string&, const Resume&);
+template Observers<2> make_observers<2>(Scene<2>&, const std::string&, const Resume&, ObserverRole);
+template Observers<3> make_observers<3>(Scene<3>&, const std::string&, const Resume&, ObserverRole);
 
 }  // namespace hemosph::app

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# `mpirun -np N hemosph run` (issue 22): the quick 75 % stenosis (its flow-rate controller sums
+# the flux over the ranks) for 0.2 ms on 1, 2 and 3 ranks writes the same probes.csv, vessel.csv
+# and wall_profile.csv to round-off, and the same snapshot frames; a case that does not run across
+# ranks yet is refused with exit status 2 and a message that says so.
+# Usage: hemosph_across_ranks.sh HEMOSPH SOURCE_DIR MPIEXEC
+set -euo pipefail
+hemosph="$1" src="$2" mpiexec="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+case_file="$src/cases/vessels/stenosis_75_quick.yaml"
+"$hemosph" run "$case_file" --out "$work/one" --set "time.end=0.2 ms" >"$work/one.log" 2>&1
+for n in 2 3; do
+  "$mpiexec" -n "$n" --oversubscribe "$hemosph" run "$case_file" --out "$work/r$n" --set "time.end=0.2 ms" \
+    >"$work/r$n.log" 2>&1 || { cat "$work/r$n.log"; exit 1; }
+  grep -q "running on $n ranks" "$work/r$n.log" || { echo "no note of the $n ranks"; cat "$work/r$n.log"; exit 1; }
+done
+# Every numeric column agrees to 1e-9 of its largest magnitude, a vector's component of its
+# vector's (the transverse momentum is round-off about zero; the neighbour sums' order moves it:
+# tests/mpi/test_rank_exchange.cpp measures 1e-14 on the states); text columns exactly.
+/usr/bin/python3 - "$work" <<'PY'
+import csv, re, sys, h5py
+work = sys.argv[1]
+def family(name):  # momentum_y_kg_m_s -> momentum_?_kg_m_s
+    return re.sub(r"_[xyz](_|$)", r"_?\1", name)
+def rows(path):
+    return [r for r in csv.reader(open(path)) if r and not r[0].startswith("#")]
+bad = 0
+for f in ["probes.csv", "vessel.csv", "wall_profile.csv"]:
+    a = rows(f"{work}/one/{f}")
+    for n in (2, 3):
+        b = rows(f"{work}/r{n}/{f}")
+        if len(a) != len(b) or a[0] != b[0]:
+            print(f"{f}: {len(a)} rows on one rank, {len(b)} on {n}"); bad += 1; continue
+        scales = {}
+        for k, name in enumerate(a[0]):
+            try:
+                m = max(abs(float(r[k])) for r in a[1:])
+            except ValueError:
+                continue
+            scales[family(name)] = max(scales.get(family(name), 0.0), m)
+        for k, name in enumerate(a[0]):
+            try:
+                x = [float(r[k]) for r in a[1:]]; y = [float(r[k]) for r in b[1:]]
+            except ValueError:
+                if [r[k] for r in a[1:]] != [r[k] for r in b[1:]]:
+                    print(f"{f} {name}: text differs on {n} ranks"); bad += 1
+                continue
+            scale = max(scales[family(name)], 1e-300)
+            worst = max(abs(u - v) for u, v in zip(x, y)) / scale
+            if worst > 1e-9:
+                print(f"{f} {name}: {worst:.3g} of its largest value apart on {n} ranks"); bad += 1
+for n in (2, 3):
+    a = h5py.File(f"{work}/one/snapshots.h5"); b = h5py.File(f"{work}/r{n}/snapshots.h5")
+    fa, fb = sorted(a["frames"].keys()), sorted(b["frames"].keys())
+    if fa != fb:
+        print(f"snapshots: frames {fa} vs {fb} on {n} ranks"); bad += 1; continue
+    last = fa[-1]
+    for field in ("id", "position", "velocity", "density"):
+        if field not in a["frames"][last]: continue
+        u, v = a["frames"][last][field][()], b["frames"][last][field][()]
+        ia, ib = a["frames"][last]["id"][()].argsort(), b["frames"][last]["id"][()].argsort()
+        d = abs(u[ia] - v[ib]).max() / max(abs(u).max(), 1e-300)
+        if d > 1e-9:
+            print(f"snapshots {last} {field}: {d:.3g} apart on {n} ranks"); bad += 1
+sys.exit(1 if bad else 0)
+PY
+# A case with red cells is refused across ranks, before anything runs.
+set +e
+"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/cases/cells/rbc_capillary.yaml" --out "$work/cells" \
+  >"$work/cells.log" 2>&1
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "a cell case across ranks exited $status, not 2"; cat "$work/cells.log"; exit 1; }
+grep -q "does not run across ranks yet" "$work/cells.log" || { cat "$work/cells.log"; exit 1; }
+echo "hemosph across ranks: 1, 2 and 3 ranks agree; the cell case is refused"
