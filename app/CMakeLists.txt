@@ -14,7 +14,7 @@ add_library(hemosph_app
   validation/cylinder_array_monitor.cpp validation/diffusion_erfc_monitor.cpp
   validation/brinkman_channel_monitor.cpp validation/open_channel_monitor.cpp validation/darcy_injection_monitor.cpp validation/open_stenosis_monitor.cpp validation/open_womersley_monitor.cpp validation/jeffery_monitor.cpp
   validation/rbc_capillary_monitor.cpp validation/rbc_shear_monitor.cpp
-  validation/fahraeus_lindqvist_monitor.cpp ranks/rank_group.cpp)
+  validation/fahraeus_lindqvist_monitor.cpp ranks/rank_group.cpp ranks/split_scene.cpp)
 target_include_directories(hemosph_app PUBLIC ${PROJECT_SOURCE_DIR})
 # The version and commit (app/build_info.hpp): written at configure time and refreshed at every build.
 set(build_info_args -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp

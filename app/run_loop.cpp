@@ -24,6 +24,7 @@
 #include "app/output/provenance.hpp"
 #include "app/output/summary_file.hpp"
 #include "app/ranks/rank_group.hpp"
+#include "app/ranks/split_scene.hpp"
 #include "app/validation/monitor.hpp"
 #include "coupling/coupled_step.hpp"
 #include "fluid/decomposition/mpi_slabs.hpp"
@@ -110,8 +111,6 @@ class RunLoop {
 
  private:
   void open_output_folder() const;
-  void split_across_ranks();
-  void refresh_view();
   void together(const std::function<void()>& f) {
     if (ranked_)
       on_every_rank(f);
@@ -167,56 +166,6 @@ void RunLoop<D>::open_output_folder() const {
                       (ec ? ": " + ec.message() : ""));
 }
 
-// Several ranks: what does not run across them yet is refused before anything is computed; the
-// slabs are cut along the vessel's axis (else the domain's longest), and rank 0 says what is split.
-template <int D>
-void RunLoop<D>::split_across_ranks() {
-  const auto refuse = [&](const std::string& what) {
-    throw InputError(
-        fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt_.ranks));
-  };
-  if (!opt_.restart.empty()) refuse("--restart (runs across ranks write no checkpoints yet)");
-  if (s_.cells) refuse("a case with red cells (`cells`)");
-  if (s_.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
-  if (opt_.rank == 0 && !own_view_) throw std::logic_error("run across ranks: rank 0 needs the view scene");
-  const auto& d = solver_.domain();
-  int axis = 0;
-  if (!s_.layout.vessel)
-    for (int a = 1; a < D; ++a)
-      if (d.hi[a] - d.lo[a] > d.hi[axis] - d.lo[axis]) axis = a;
-  x_ = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
-  try {
-    solver_.set_exchange(x_);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{} (mpirun -np {}); run the case on one rank", e.what(), opt_.ranks));
-  }
-  const auto& b = x_->bounds();
-  std::string cuts;
-  for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
-  log_ << fmt::format(
-      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output from the gathered state "
-      "(no checkpoints across ranks yet)\n",
-      opt_.ranks, "xyz"[axis], cuts);
-}
-
-// The whole state on rank 0 for the writers: every rank's particles gathered (ordered by id), the
-// clock and the driving force's scale, and the walls' forces.
-template <int D>
-void RunLoop<D>::refresh_view() {
-  auto& into = view_ ? view_->solver->particles() : gathered_;
-  fluid::gather_particles(x_->communicator(), solver_.particles(), into, 0);
-  if (!view_) return;
-  std::vector<std::uint32_t> order(into.n_real);
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return into.id[a] < into.id[b]; });
-  into.registry.permute_sorted(order);
-  auto& v = *view_->solver;
-  v.restore_clock(solver_.time(), solver_.step_count(), solver_.particle_updates(), solver_.pair_interactions(),
-                  solver_.total_iterations());
-  v.set_forcing_scale(solver_.model().body_force.scale);
-  view_->coupling.collect(into);
-}
-
 // A restart restores the particles, the clock, the schedule and the observers' states, then
 // continues the files: they keep what the stopped run had written on its schedule up to the
 // checkpoint (a forced last sample of a run that stopped, written after its checkpoint, is dropped).
@@ -270,7 +219,7 @@ void RunLoop<D>::sample(bool force) {
   const bool extra_due = next_extra_ < extra_.size() && t >= extra_[next_extra_] - eps_;
   const bool frame_due = (force && t != last_frame_) || t >= static_cast<double>(k_out_) * output_interval - eps_;
   while (next_extra_ < extra_.size() && extra_[next_extra_] <= t + eps_) ++next_extra_;
-  if (ranked_ && (probe_due || extra_due || frame_due)) refresh_view();
+  if (ranked_ && (probe_due || extra_due || frame_due)) gather_view(*x_, solver_, view_, gathered_);
   together([&] {
     for (auto& o : observers_)
       if (probe_due || (extra_due && !o->sample_times().empty())) o->on_sample(*view_, step_);
@@ -360,7 +309,7 @@ bool RunLoop<D>::stop_requested(RunOutcome& out) {
 
 template <int D>
 void RunLoop<D>::checkpoint() {
-  if (ranked_) return;  // not across ranks yet (split_across_ranks says so)
+  if (ranked_) return;  // not across ranks yet (app/ranks/split_scene.cpp says so)
   LoopState L{
       k_out_, k_probe_, next_extra_, step_.dt, last_probe_, last_frame_, s_.run.output_interval, s_.run.probe_interval,
       {}};
@@ -410,7 +359,7 @@ void RunLoop<D>::progress(bool final_line) {
 
 template <int D>
 RunOutcome RunLoop<D>::run() {
-  if (ranked_) split_across_ranks();
+  if (ranked_) x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_);
   if (opt_.rank == 0) open_output_folder();
   RunOutcome out;
   typename fluid::Solver<D>::Grid grid;

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "app/ranks/split_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/errors.hpp"
+
+namespace hemosph::app {
+
+template <int D>
+std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOptions& opt, bool has_view,
+                                                       std::ostream& log) {
+  const auto refuse = [&](const std::string& what) {
+    throw InputError(
+        fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt.ranks));
+  };
+  if (!opt.restart.empty()) refuse("--restart (runs across ranks write no checkpoints yet)");
+  if (s.cells) refuse("a case with red cells (`cells`)");
+  if (s.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
+  if (opt.rank == 0 && !has_view) throw std::logic_error("run across ranks: rank 0 needs the view scene");
+  const auto& d = s.solver->domain();
+  int axis = 0;
+  if (!s.layout.vessel)
+    for (int a = 1; a < D; ++a)
+      if (d.hi[a] - d.lo[a] > d.hi[axis] - d.lo[axis]) axis = a;
+  auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
+  try {
+    s.solver->set_exchange(x);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{} (mpirun -np {}); run the case on one rank", e.what(), opt.ranks));
+  }
+  const auto& b = x->bounds();
+  std::string cuts;
+  for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
+  log << fmt::format(
+      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output from the gathered state "
+      "(no checkpoints across ranks yet)\n",
+      opt.ranks, "xyz"[axis], cuts);
+  return x;
+}
+
+template <int D>
+void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>* view,
+                 fluid::ParticleSet<D>& scratch) {
+  auto& into = view ? view->solver->particles() : scratch;
+  fluid::gather_particles(x.communicator(), solver.particles(), into, 0);
+  if (!view) return;
+  std::vector<std::uint32_t> order(into.n_real);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return into.id[a] < into.id[b]; });
+  into.registry.permute_sorted(order);
+  auto& v = *view->solver;
+  v.restore_clock(solver.time(), solver.step_count(), solver.particle_updates(), solver.pair_interactions(),
+                  solver.total_iterations());
+  v.set_forcing_scale(solver.model().body_force.scale);
+  view->coupling.collect(into);
+}
+
+#define HEMOSPH_SPLIT(D)                                                                                 \
+  template std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks<D>(Scene<D>&, const RunOptions&, bool, \
+                                                                     std::ostream&);                     \
+  template void gather_view<D>(fluid::MpiSlabs<D>&, const fluid::Solver<D>&, Scene<D>*, fluid::ParticleSet<D>&);
+HEMOSPH_SPLIT(2)
+HEMOSPH_SPLIT(3)
+#undef HEMOSPH_SPLIT
+
+}  // namespace hemosph::app

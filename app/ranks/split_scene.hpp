@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// A scene's run across ranks (issue 22, docs/scaling.md): the split of its particles into slabs
+// and rank 0's view of the whole state, which the writers and the monitor read.
+#pragma once
+#include <memory>
+#include <ostream>
+
+#include "app/run_loop.hpp"
+#include "app/scene.hpp"
+#include "fluid/decomposition/mpi_slabs.hpp"
+
+namespace hemosph::app {
+
+// Refuses (InputError) what does not run across ranks yet before anything is computed, cuts the
+// slabs along the vessel's axis (else the domain's longest), keeps this rank's and says where on
+// `log` (rank 0's). has_view: this rank holds the view (rank 0 must).
+template <int D>
+std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& scene, const RunOptions& options, bool has_view,
+                                                       std::ostream& log);
+
+// Every rank's particles gathered into the view's solver on rank 0 (ordered by id; `scratch` on
+// the others), with the clock, the driving force's scale and the walls' forces (every rank calls it).
+template <int D>
+void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>* view, fluid::ParticleSet<D>& scratch);
+
+}  // namespace hemosph::app
