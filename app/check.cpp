@@ -245,7 +245,7 @@ class CheckReport {
       if (f->active() && f->has(fluid::kImaged)) imaged_bytes += f->element_bytes();
     const double reach = m_.support_radius() + solver.skin();  // what the lists and the images reach
     o_ << fmt::format(
-        "domain decomposition (the plan of a multi-rank run; this build runs on one): slabs along {}{}, halo "
+        "domain decomposition (the plan of `mpirun -np N hemosph run`, compute only): slabs along {}{}, halo "
         "reach {:.4g} m (support + skin), {} bytes per halo particle\n",
         "xyz"[axis], period ? " (periodic)" : "", reach, imaged_bytes);
     o_ << "    ranks  particles of the largest rank (over the mean)  largest halo  all halos / particles  "

@@ -11,11 +11,13 @@
 #include <string>
 
 #include "fluid/decomposition/slab_decomposition.hpp"
+#include "fluid/parallel.hpp"
 
 namespace hemosph::fluid {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kHaloTag = 7;  // the halo refreshes' messages
 
 struct Timer {
   double& total;
@@ -37,6 +39,30 @@ std::size_t row_bytes(const std::vector<FieldBase*>& fields) {
   return b;
 }
 
+// out[k] = base[rows[k]] for elements of eb bytes: a copy of a size known at compile time for the
+// fields' sizes (one instruction or two, where a memcpy of a run-time size is a call per element:
+// the packing took 0.8 ns a byte so), threaded over large halos.
+template <std::size_t EB>
+void gather_fixed(char* out, const char* base, const std::vector<std::uint32_t>& rows) {
+  const auto n = static_cast<std::int64_t>(rows.size());
+#pragma omp parallel for schedule(static) if (parallel_light_loop(n))
+  for (std::int64_t k = 0; k < n; ++k)
+    std::memcpy(out + static_cast<std::size_t>(k) * EB, base + std::size_t{rows[static_cast<std::size_t>(k)]} * EB, EB);
+}
+
+void gather(char* out, const char* base, const std::vector<std::uint32_t>& rows, std::size_t eb) {
+  switch (eb) {
+    case 1: return gather_fixed<1>(out, base, rows);
+    case 4: return gather_fixed<4>(out, base, rows);
+    case 8: return gather_fixed<8>(out, base, rows);
+    case 16: return gather_fixed<16>(out, base, rows);
+    case 24: return gather_fixed<24>(out, base, rows);
+    case 72: return gather_fixed<72>(out, base, rows);
+    default:
+      for (std::size_t k = 0; k < rows.size(); ++k) std::memcpy(out + k * eb, base + std::size_t{rows[k]} * eb, eb);
+  }
+}
+
 // rows of every field, field after field, onto out; the position shifted along axis by shift[k]
 // (where shift is given and the field is the position).
 template <int D>
@@ -46,8 +72,7 @@ void pack(const ParticleSet<D>& p, const std::vector<FieldBase*>& fields, const 
   char* at = out.data();
   for (const FieldBase* f : fields) {
     const std::size_t eb = f->element_bytes();
-    const char* base = static_cast<const char*>(f->raw());
-    for (std::size_t k = 0; k < rows.size(); ++k) std::memcpy(at + k * eb, base + rows[k] * eb, eb);
+    gather(at, static_cast<const char*>(f->raw()), rows, eb);
     if (shift && f == &p.position) {
       for (std::size_t k = 0; k < rows.size(); ++k) {
         double x;
@@ -273,20 +298,46 @@ void MpiSlabs<D>::build_halo(ParticleSet<D>& p, double reach) {
   ++counters_.halo_builds;
 }
 
+// Point to point with the ranks that share a halo with this one (two at most: an all-to-all would
+// touch every rank at every refresh), the packing timed apart from the messages.
 template <int D>
 void MpiSlabs<D>::refresh(ParticleSet<D>& p, const std::vector<FieldBase*>& fields) {
   if (size_ == 1 || fields.empty()) return;
   Timer timer{counters_.seconds};
   const std::size_t rb = row_bytes(fields);
-  std::vector<std::vector<char>> blocks(static_cast<std::size_t>(size_));
-  for (std::size_t t = 0; t < blocks.size(); ++t) {
-    pack(p, fields, send_rows_[t], &send_shift_[t], axis_, blocks[t]);
-    counters_.halo_bytes += blocks[t].size();
-    counters_.halo_messages += blocks[t].empty() ? 0 : 1;
+  const auto n = static_cast<std::size_t>(size_);
+  // The buffers stay between refreshes (their sizes only change at a rebuild): no allocation and
+  // no zero fill of a megabyte per refresh.
+  std::vector<std::vector<char>>& out = send_buffers_;
+  std::vector<std::vector<char>>& in = recv_buffers_;
+  out.resize(n);
+  in.resize(n);
+  std::vector<MPI_Request> requests;
+  requests.reserve(4);
+  for (std::size_t t = 0; t < n; ++t) {
+    in[t].resize(static_cast<std::size_t>(recv_rows_[t]) * rb);
+    if (recv_rows_[t] == 0) continue;
+    MPI_Irecv(in[t].data(), static_cast<int>(in[t].size()), MPI_BYTE, static_cast<int>(t), kHaloTag, comm_,
+              &requests.emplace_back());
   }
-  std::vector<int> recv_bytes(static_cast<std::size_t>(size_));
-  for (std::size_t t = 0; t < recv_bytes.size(); ++t) recv_bytes[t] = static_cast<int>(recv_rows_[t] * rb);
-  unpack_blocks(fields, exchange(blocks, recv_bytes), recv_bytes, p.n_real);
+  {
+    Timer packing{counters_.pack_seconds};
+    for (std::size_t t = 0; t < n; ++t) pack(p, fields, send_rows_[t], &send_shift_[t], axis_, out[t]);
+  }
+  for (std::size_t t = 0; t < n; ++t) {
+    if (out[t].empty()) continue;
+    MPI_Isend(out[t].data(), static_cast<int>(out[t].size()), MPI_BYTE, static_cast<int>(t), kHaloTag, comm_,
+              &requests.emplace_back());
+    counters_.halo_bytes += out[t].size();
+    ++counters_.halo_messages;
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  Timer unpacking{counters_.pack_seconds};
+  std::size_t first = p.n_real;
+  for (std::size_t t = 0; t < n; ++t) {
+    unpack(fields, in[t].data(), first, static_cast<std::size_t>(recv_rows_[t]));
+    first += static_cast<std::size_t>(recv_rows_[t]);
+  }
   ++counters_.halo_refreshes;
 }
 

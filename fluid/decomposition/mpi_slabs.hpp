@@ -59,9 +59,10 @@ class MpiSlabs final : public RankExchange<D> {
   bool periodic_ = false;
   double lo_ = 0.0, hi_ = 0.0, reach_ = 0.0;
   std::vector<double> bounds_;
-  std::vector<std::vector<std::uint32_t>> send_rows_;  // halo: per rank, the particles sent to it
-  std::vector<std::vector<double>> send_shift_;        // and their shift along the axis
-  std::vector<int> recv_rows_;                         // halo particles from each rank, in rank order
+  std::vector<std::vector<std::uint32_t>> send_rows_;           // halo: per rank, the particles sent to it
+  std::vector<std::vector<double>> send_shift_;                 // and their shift along the axis
+  std::vector<int> recv_rows_;                                  // halo particles from each rank, in rank order
+  std::vector<std::vector<char>> send_buffers_, recv_buffers_;  // of the refreshes, per rank
   ExchangeCounters counters_;
 };
 

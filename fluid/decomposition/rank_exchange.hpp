@@ -25,6 +25,7 @@ struct ExchangeCounters {
   std::uint64_t migrated = 0;        // particles this rank sent to another owner
   std::uint64_t rebalances = 0;      // times the slab bounds were moved
   double seconds = 0.0;              // wall time in the exchanges and reductions
+  double pack_seconds = 0.0;         // of which packing and unpacking the halo refreshes
 };
 
 template <int D>
