@@ -309,22 +309,33 @@ bool RunLoop<D>::stop_requested(RunOutcome& out) {
 
 template <int D>
 void RunLoop<D>::checkpoint() {
-  if (ranked_) return;  // not across ranks yet (app/ranks/split_scene.cpp says so)
   LoopState L{
       k_out_, k_probe_, next_extra_, step_.dt, last_probe_, last_frame_, s_.run.output_interval, s_.run.probe_interval,
       {}};
   for_each_observer([&](const Observer<D>& o) {
     if (auto state = o.state(); !state.empty()) L.observers[o.name()] = std::move(state);
   });
-  write_checkpoint(opt_.out_dir, s_, L);
+  if (!ranked_) {
+    write_checkpoint(opt_.out_dir, s_, L);
+    return;
+  }
+  // Across ranks rank 0 writes the whole state, gathered: the checkpoint of one process, which
+  // continues on any number of ranks (the lists are then built afresh: round-off, not bit for bit).
+  gather_view(*x_, solver_, view_, gathered_);
+  together([&] {
+    if (view_) write_checkpoint(opt_.out_dir, *view_, L);
+  });
 }
 
 template <int D>
 void RunLoop<D>::maybe_checkpoint() {
   const auto steps_done = solver_.step_count() - step_at_start_;
-  if ((s_.run.checkpoint_steps > 0 && steps_done % static_cast<std::uint64_t>(s_.run.checkpoint_steps) == 0) ||
+  double due =
+      (s_.run.checkpoint_steps > 0 && steps_done % static_cast<std::uint64_t>(s_.run.checkpoint_steps) == 0) ||
       (s_.run.checkpoint_wall_seconds > 0.0 &&
-       std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() > s_.run.checkpoint_wall_seconds)) {
+       std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() > s_.run.checkpoint_wall_seconds);
+  if (ranked_) x_->max(&due, 1);  // the ranks' clocks differ: when one is due, all are
+  if (due > 0.0) {
     checkpoint();
     last_checkpoint_ = Clock::now();
   }
@@ -359,11 +370,11 @@ void RunLoop<D>::progress(bool final_line) {
 
 template <int D>
 RunOutcome RunLoop<D>::run() {
-  if (ranked_) x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_);
   if (opt_.rank == 0) open_output_folder();
   RunOutcome out;
   typename fluid::Solver<D>::Grid grid;
-  restore(grid);
+  restore(grid);  // every rank reads the whole checkpoint, then keeps its slab
+  if (ranked_) x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_);
   start_observers();
   for (const auto& note : s_.notes) log_ << "note: " << note << "\n";
   s_.coupling.publish(solver_.particles());

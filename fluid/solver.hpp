@@ -58,6 +58,9 @@ class Solver {
   };
   void initialize(const std::optional<Grid>& grid = std::nullopt);
   const Grid& grid() const { return grid_; }
+  // The grid of another solver of the same scene (rank 0's view of a run across ranks, whose
+  // checkpoint records the grid of the run).
+  void adopt_grid(const Grid& g) { grid_ = g; }
   // The neighbour grid of the last evaluation (its positions are the particles' then; without
   // periodic images the grid reads the particles' own positions, the present ones).
   const CellList<D>& cell_list() const { return cells_; }

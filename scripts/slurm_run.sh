@@ -4,8 +4,9 @@
 # `sbatch scripts/slurm_run.sh CASE.yaml OUT_DIR`). One rank per socket or node with OpenMP threads
 # for its cores is the layout the slabs suit (a rank's halo is two thin planes of particles; its
 # pair loop scales over threads within it). `build/hemosph check CASE.yaml --ranks N` prints the
-# particles and halo per rank before you ask for nodes. Runs across ranks write no checkpoints yet:
-# size the run (time.end) to the job's time limit.
+# particles and halo per rank before you ask for nodes. Rank 0 writes checkpoint.h5 (the whole
+# state) every output.checkpoint_wall_time: a job that hits its time limit continues with
+# `--restart OUT_DIR/checkpoint.h5` in the next job, on any number of ranks.
 #SBATCH --job-name=hemosph
 #SBATCH --nodes=4
 #SBATCH --ntasks-per-node=2
@@ -19,4 +20,8 @@ export OMP_NUM_THREADS="${SLURM_CPUS_PER_TASK:-1}"
 export OMP_PROC_BIND=close OMP_PLACES=cores
 # srun starts the ranks through Slurm's PMI; with Open MPI's own launcher use
 # `mpirun --map-by socket:PE=$OMP_NUM_THREADS build/hemosph run ...` instead.
-srun --cpu-bind=cores build/hemosph run "$case_file" --out "$out_dir" --overwrite
+if [ -f "$out_dir/checkpoint.h5" ]; then
+  srun --cpu-bind=cores build/hemosph run "$case_file" --restart "$out_dir/checkpoint.h5"
+else
+  srun --cpu-bind=cores build/hemosph run "$case_file" --out "$out_dir"
+fi

@@ -105,3 +105,6 @@ endforeach()
 add_test(NAME mpi_hemosph_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/hemosph_across_ranks.sh $<TARGET_FILE:hemosph>
          ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
 set_tests_properties(mpi_hemosph_run PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)
+add_test(NAME mpi_rank_dies COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_dies.sh $<TARGET_FILE:hemosph>
+         ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+set_tests_properties(mpi_rank_dies PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2)

@@ -19,7 +19,6 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
     throw InputError(
         fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt.ranks));
   };
-  if (!opt.restart.empty()) refuse("--restart (runs across ranks write no checkpoints yet)");
   if (s.cells) refuse("a case with red cells (`cells`)");
   if (s.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
   if (opt.rank == 0 && !has_view) throw std::logic_error("run across ranks: rank 0 needs the view scene");
@@ -38,8 +37,8 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   std::string cuts;
   for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
   log << fmt::format(
-      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output from the gathered state "
-      "(no checkpoints across ranks yet)\n",
+      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output and checkpoint from the "
+      "gathered state\n",
       opt.ranks, "xyz"[axis], cuts);
   return x;
 }
@@ -58,6 +57,7 @@ void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>
   v.restore_clock(solver.time(), solver.step_count(), solver.particle_updates(), solver.pair_interactions(),
                   solver.total_iterations());
   v.set_forcing_scale(solver.model().body_force.scale);
+  v.adopt_grid(solver.grid());  // every rank's grid is the same (over all particles): the checkpoint's
   view->coupling.collect(into);
 }
 
