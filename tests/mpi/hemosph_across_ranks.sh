@@ -3,7 +3,8 @@
 # `mpirun -np N hemosph run` (issue 22): the quick 75 % stenosis (its flow-rate controller sums
 # the flux over the ranks) for 0.2 ms on 1, 2 and 3 ranks writes the same probes.csv, vessel.csv
 # and wall_profile.csv to round-off, and the same snapshot frames; a case that does not run across
-# ranks yet is refused with exit status 2 and a message that says so.
+# ranks yet is refused with exit status 2 and a message that says so; a 2-rank checkpoint continues
+# on 3 ranks and on one process as the uninterrupted run does.
 # Usage: hemosph_across_ranks.sh HEMOSPH SOURCE_DIR MPIEXEC
 set -euo pipefail
 hemosph="$1" src="$2" mpiexec="$3"
@@ -67,6 +68,41 @@ for n in (2, 3):
             print(f"snapshots {last} {field}: {d:.3g} apart on {n} ranks"); bad += 1
 sys.exit(1 if bad else 0)
 PY
+# A checkpoint of 2 ranks continues on 3 ranks and on one process: 0.1 ms, then to 0.2 ms, against
+# the uninterrupted run above (the same tolerance: the lists are built afresh, round-off).
+for n in 1 3; do
+  "$mpiexec" -n 2 --oversubscribe "$hemosph" run "$case_file" --out "$work/c$n" --set "time.end=0.1 ms" \
+    >"$work/c$n.log" 2>&1 || { cat "$work/c$n.log"; exit 1; }
+  "$mpiexec" -n "$n" --oversubscribe "$hemosph" run "$case_file" --restart "$work/c$n/checkpoint.h5" \
+    --set "time.end=0.2 ms" >>"$work/c$n.log" 2>&1 || { cat "$work/c$n.log"; exit 1; }
+done
+/usr/bin/python3 - "$work" <<'PY'
+import csv, re, sys
+work = sys.argv[1]
+def rows(path):
+    return [r for r in csv.reader(open(path)) if r and not r[0].startswith("#")]
+def family(name):
+    return re.sub(r"_[xyz](_|$)", r"_?\1", name)
+bad = 0
+for f in ["probes.csv", "vessel.csv"]:
+    a = rows(f"{work}/one/{f}")
+    scales = {}
+    for k, name in enumerate(a[0]):
+        try:
+            scales[family(name)] = max(scales.get(family(name), 0.0), max(abs(float(r[k])) for r in a[1:]))
+        except ValueError:
+            pass
+    for n in (1, 3):
+        b = rows(f"{work}/c{n}/{f}")
+        if len(a) != len(b):
+            print(f"restart on {n}: {f} has {len(b)} rows, the uninterrupted run {len(a)}"); bad += 1; continue
+        for k, name in enumerate(a[0]):
+            if family(name) not in scales: continue
+            worst = max(abs(float(x[k]) - float(y[k])) for x, y in zip(a[1:], b[1:])) / max(scales[family(name)], 1e-300)
+            if worst > 1e-9:
+                print(f"restart on {n}: {f} {name} {worst:.3g} apart"); bad += 1
+sys.exit(1 if bad else 0)
+PY
 # A case with red cells is refused across ranks, before anything runs.
 set +e
 "$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/cases/cells/rbc_capillary.yaml" --out "$work/cells" \
@@ -75,4 +111,4 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || { echo "a cell case across ranks exited $status, not 2"; cat "$work/cells.log"; exit 1; }
 grep -q "does not run across ranks yet" "$work/cells.log" || { cat "$work/cells.log"; exit 1; }
-echo "hemosph across ranks: 1, 2 and 3 ranks agree; the cell case is refused"
+echo "hemosph across ranks: 1, 2 and 3 ranks agree, restarts 2 -> 3 and 2 -> 1 too; the cell case is refused"
