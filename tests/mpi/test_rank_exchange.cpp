@@ -184,3 +184,16 @@ TEST(RankExchange, ARankInTroubleStopsEveryRankWithItsMessage) {
   EXPECT_NE(message.find("non-finite position, velocity or density"), std::string::npos) << message;
   EXPECT_NE(message.find("(on rank " + std::to_string(last) + ")"), std::string::npos) << message;
 }
+
+// Fixed bodies split with the domain: the cylinder array (one cylinder of boundary particles per
+// periodic cell, Sangani & Acrivos) at L/40 and the jittered porous matrix of darcy_matrix_2d on its
+// quick 4 x 4 cell: the slabs cut through the obstacles, whose particles go with their slab.
+TEST(RankExchange, ObstaclesAndAPorousMatrixSplitWithTheDomain) {
+  const auto cylinders = compare<2>(shipped("cases/validation/cylinder_array_phi030_2d.yaml"), 100);
+  const auto matrix = compare<2>(shipped("cases/porous/darcy_matrix_2d.yaml", {"domain.max=[0.8 mm, 0.8 mm]"}), 60);
+  if (world_rank() != 0) return;
+  print("cylinder_array_phi030_2d", cylinders);
+  print("darcy_matrix_2d (4 x 4 grains)", matrix);
+  expect_round_off(cylinders, 25e-6);
+  expect_round_off(matrix, 10e-6);
+}
