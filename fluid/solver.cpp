@@ -328,7 +328,8 @@ void Solver<D>::evaluate(double t) {
 template <int D>
 int Solver<D>::implicit_solve(double dt) {
   const auto t0 = Clock::now();
-  const auto s = implicit_.solve(p_, m_.implicit_tolerance, m_.implicit_max_iterations);
+  const auto s = implicit_.solve(p_, m_.implicit_tolerance, m_.implicit_max_iterations, x_.get());
+  if (x_) p_.refresh_images(p_.velocity);  // the halo's solved velocities, which the walls' reaction reads
   seconds_.implicit += seconds_since(t0);
   if (!s.converged) {
     std::ostringstream msg;
@@ -416,9 +417,12 @@ void Solver<D>::check_state(std::int64_t first_bad) {
 
 template <int D>
 void Solver<D>::set_exchange(std::shared_ptr<RankExchange<D>> x) {
-  if (m_.implicit_viscosity || m_.integrator == IntegratorKind::isph)
+  if (m_.integrator == IntegratorKind::isph)
+    throw std::invalid_argument("the pressure solve (methods.integrator: isph) does not run across ranks yet");
+  if (m_.implicit_viscosity && m_.wall_model == WallModel::adami_2012)
     throw std::invalid_argument(
-        "the implicit solves (methods.implicit_viscosity, methods.integrator: isph) do not run across ranks yet");
+        "the implicit viscosity with Adami walls (methods.wall_model: adami_2012) does not run across ranks yet: a "
+        "wall's no-slip velocity sums fluid beyond the halo (dynamic walls do run)");
   if (m_.open_boundary) throw std::invalid_argument("open boundaries do not run across ranks yet");
   if (immersed_) throw std::invalid_argument("immersed membranes do not run across ranks yet");
   x_ = std::move(x);

@@ -77,7 +77,8 @@ class Solver {
   // Several ranks (issue 22): call before initialize, with every rank holding the whole scene. Keeps
   // this rank's slab and from then on migrates, exchanges the halo and takes every decision (the
   // step, the rebuilds, a stop) over all ranks. Refuses what does not run across ranks yet: the
-  // implicit solves (viscosity, isph), open boundaries and immersed membranes.
+  // pressure solve (isph), the implicit viscosity with Adami walls, open boundaries and immersed
+  // membranes (the implicit viscosity with dynamic walls solves across the ranks).
   void set_exchange(std::shared_ptr<RankExchange<D>> x);
   RankExchange<D>* exchange() const { return x_.get(); }  // none: one rank
 

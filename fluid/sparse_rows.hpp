@@ -83,13 +83,15 @@ void concatenate(const std::vector<std::vector<Entry>>& buf, const std::vector<s
 // particle, numbered in particle order; row_of / wall_of map a particle to them (-1: the other kind).
 struct FluidAndWalls {
   std::vector<std::uint32_t> row_particle, wall_particle;
+  std::vector<std::uint32_t> ghost_particle;  // several ranks: the halo's fluid, columns past the rows
   std::vector<int> row_of, wall_of;
   template <class Particles>
   void number(const Particles& p) {
-    row_of.assign(p.n_real, -1);
+    row_of.assign(p.n_real + p.n_halo, -1);
     wall_of.assign(p.n_real, -1);
     row_particle.clear();
     wall_particle.clear();
+    ghost_particle.clear();
     for (std::size_t i = 0; i < p.n_real; ++i) {
       if (p.is_fluid(i)) {
         row_of[i] = static_cast<int>(row_particle.size());
@@ -99,16 +101,23 @@ struct FluidAndWalls {
         wall_particle.push_back(static_cast<std::uint32_t>(i));
       }
     }
+    for (std::size_t i = p.n_real; i < p.n_real + p.n_halo; ++i) {
+      if (!p.is_fluid(i)) continue;
+      row_of[i] = static_cast<int>(row_particle.size() + ghost_particle.size());
+      ghost_particle.push_back(static_cast<std::uint32_t>(i));
+    }
   }
 };
 
 using RowBuffers = std::vector<std::vector<std::pair<int, double>>>;  // per thread: (column, value) of its rows
 
-// The CSR matrix (n_rows square) from the threads' row buffers; row_count[q] entries of row q.
+// The CSR matrix (n_rows square, or n_rows x n_columns with ghost columns) from the threads' row
+// buffers; row_count[q] entries of row q.
 template <class Matrix>
-void set_matrix(Matrix& A, const RowBuffers& row_buf, const std::vector<int>& row_count, int T) {
+void set_matrix(Matrix& A, const RowBuffers& row_buf, const std::vector<int>& row_count, int T,
+                std::size_t n_columns = 0) {
   const std::size_t n_rows = row_count.size();
-  A.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(n_rows));
+  A.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(std::max(n_rows, n_columns)));
   std::int64_t nnz = 0;
   for (int c : row_count) nnz += c;
   A.resizeNonZeros(static_cast<Eigen::Index>(nnz));

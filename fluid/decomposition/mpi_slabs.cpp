@@ -371,6 +371,12 @@ double MpiSlabs<D>::sum(double value) {
 }
 
 template <int D>
+void MpiSlabs<D>::sum(double* values, int n) {
+  Timer timer{counters_.seconds};
+  MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+template <int D>
 int MpiSlabs<D>::first_rank_with(bool flag) {
   int r = flag ? rank_ : size_;
   MPI_Allreduce(MPI_IN_PLACE, &r, 1, MPI_INT, MPI_MIN, comm_);

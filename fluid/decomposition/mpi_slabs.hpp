@@ -37,6 +37,7 @@ class MpiSlabs final : public RankExchange<D> {
   void max(double* values, int n) override;
   void min(double* values, int n) override;
   double sum(double value) override;
+  void sum(double* values, int n) override;
   int first_rank_with(bool flag) override;
   std::string broadcast(const std::string& text, int root) override;
   const ExchangeCounters& counters() const override { return counters_; }

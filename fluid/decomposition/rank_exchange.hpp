@@ -56,6 +56,7 @@ class RankExchange {
   virtual void max(double* values, int n) = 0;
   virtual void min(double* values, int n) = 0;
   virtual double sum(double value) = 0;
+  virtual void sum(double* values, int n) = 0;
   // The lowest rank for which `flag` is true, or -1 where none.
   virtual int first_rank_with(bool flag) = 0;
   // `text` of rank `root` on every rank.

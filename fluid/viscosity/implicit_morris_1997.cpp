@@ -36,7 +36,7 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const VerletList<D>& l
         RowBuffers rows(static_cast<std::size_t>(T));
         std::vector<int> row_count(row_particle_.size(), 0);
         assemble_rows<Shape>(p, list, m, dt, T, rows, row_count);
-        sparse_rows::set_matrix(A_, rows, row_count, T);
+        sparse_rows::set_matrix(A_, rows, row_count, T, row_particle_.size() + ghost_particle_.size());
       },
       m.kernel);
 }
@@ -50,6 +50,7 @@ void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
   wall_particle_ = std::move(u.wall_particle);
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
+  ghost_particle_ = std::move(u.ghost_particle);
 }
 
 template <int D>
@@ -106,7 +107,7 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<
   for (int t = 0; t < T; ++t) {
     auto& buf = row_buf[static_cast<std::size_t>(t)];
     buf.clear();
-    RowAccumulator row(n_rows);
+    RowAccumulator row(n_rows + ghost_particle_.size());
     const auto [b, e] = chunk(n_rows, t, T);
     for (std::size_t q = b; q < e; ++q) {
       const std::size_t i = row_particle_[q];
@@ -151,10 +152,11 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<
 }
 
 template <int D>
-ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations) {
+ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations,
+                                            RankExchange<D>* ranks) {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
   ImplicitSolveStats stats;
-  if (n == 0) return stats;
+  if (n == 0 && !ranks) return stats;
   Eigen::Matrix<double, Eigen::Dynamic, D> b(n, D), x0(n, D);
   for (Eigen::Index q = 0; q < n; ++q) {
     const std::size_t i = row_particle_[static_cast<std::size_t>(q)];
@@ -168,6 +170,10 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
   double b_max = 0.0;
   for (int a = 0; a < D; ++a) b_max = std::max(b_max, b.col(a).norm());
   Eigen::Matrix<double, Eigen::Dynamic, D> x(n, D);
+  if (ranks) {
+    x = x0;
+    stats = solve_across_ranks(p, b, x, tolerance, max_iterations, *ranks);
+  }
   auto run = [&](auto& solver) {
     solver.compute(A_);
     solver.setMaxIterations(max_iterations);
@@ -184,7 +190,9 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
       if (solver.info() != Eigen::Success || !std::isfinite(solver.error())) stats.converged = false;
     }
   };
-  if (adami_) {
+  if (ranks) {
+    // solved above
+  } else if (adami_) {
     Eigen::BiCGSTAB<Matrix> solver;
     run(solver);
   } else {
@@ -197,6 +205,102 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
     p.viscous_acceleration[i] = (v_new - p.velocity[i]) / dt_;
     p.velocity[i] = v_new;
   }
+  return stats;
+}
+
+// The ghost rows of v (past the n rows) from their owners: the rows written at their particles,
+// the halo exchanged, the ghosts read at theirs.
+template <int D>
+void ImplicitMorris<D>::exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchange<D>& ranks) {
+  const std::size_t n = row_particle_.size();
+  auto& s = ghost_scratch_.data();
+  s.resize(p.n_total);
+  for (std::size_t q = 0; q < n; ++q) s[row_particle_[q]] = v.row(static_cast<Eigen::Index>(q)).transpose();
+  ranks.refresh_halo(p, ghost_scratch_);
+  for (std::size_t g = 0; g < ghost_particle_.size(); ++g)
+    v.row(static_cast<Eigen::Index>(n + g)) = s[ghost_particle_[g]].transpose();
+}
+
+// Conjugate gradient with the Jacobi preconditioner, the D components in lockstep (one exchange of
+// the search direction's ghosts and one reduction of each dot product per iteration for all of
+// them); a component stops where its residual is under tolerance x the largest component's |b|,
+// as the one-rank solve does. A is symmetric positive definite across the ranks (dynamic walls).
+template <int D>
+ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
+                                                         int max_iterations, RankExchange<D>& ranks) {
+  const auto n = static_cast<Eigen::Index>(row_particle_.size());
+  const auto cols = static_cast<Eigen::Index>(row_particle_.size() + ghost_particle_.size());
+  ImplicitSolveStats stats;
+  Eigen::VectorXd inv_diag(n);
+  for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
+  Block xg(cols, D), d(cols, D);
+  xg.topRows(n) = x;
+  exchange_ghosts(p, xg, ranks);
+  Block r = b - A_ * xg;
+  Block z = inv_diag.asDiagonal() * r;
+  d.topRows(n) = z;
+  double sums[3 * D];
+  for (int a = 0; a < D; ++a) {
+    sums[a] = r.col(a).dot(z.col(a));
+    sums[D + a] = b.col(a).squaredNorm();
+    sums[2 * D + a] = r.col(a).squaredNorm();
+  }
+  ranks.sum(sums, 3 * D);
+  double rz[D], b_max = 0.0;
+  bool active[D];
+  for (int a = 0; a < D; ++a) b_max = std::max(b_max, std::sqrt(sums[D + a]));
+  if (b_max == 0.0) {  // at rest between resting walls
+    x.setZero();
+    return stats;
+  }
+  const double goal = tolerance * b_max;
+  int running = 0;
+  for (int a = 0; a < D; ++a) {
+    rz[a] = sums[a];
+    active[a] = b_max > 0.0 && std::sqrt(sums[2 * D + a]) > goal;
+    running += active[a] ? 1 : 0;
+  }
+  double residual = 0.0;
+  for (int a = 0; a < D; ++a) residual = std::max(residual, b_max > 0.0 ? std::sqrt(sums[2 * D + a]) / b_max : 0.0);
+  int it = 0;
+  while (running > 0 && it < max_iterations) {
+    ++it;
+    exchange_ghosts(p, d, ranks);
+    const Block Ad = A_ * d;
+    double dAd[D];
+    for (int a = 0; a < D; ++a) dAd[a] = d.col(a).head(n).dot(Ad.col(a));
+    ranks.sum(dAd, D);
+    for (int a = 0; a < D; ++a) {
+      if (!active[a]) continue;
+      const double alpha = rz[a] / dAd[a];
+      x.col(a) += alpha * d.col(a).head(n);
+      r.col(a) -= alpha * Ad.col(a);
+    }
+    z = inv_diag.asDiagonal() * r;
+    for (int a = 0; a < D; ++a) {
+      sums[a] = r.col(a).dot(z.col(a));
+      sums[D + a] = r.col(a).squaredNorm();
+    }
+    ranks.sum(sums, 2 * D);
+    running = 0;
+    residual = 0.0;
+    for (int a = 0; a < D; ++a) {
+      const double res = std::sqrt(sums[D + a]);
+      residual = std::max(residual, res / b_max);
+      if (!active[a]) continue;
+      if (res <= goal) {
+        active[a] = false;
+        continue;
+      }
+      const double beta = sums[a] / rz[a];
+      rz[a] = sums[a];
+      d.col(a).head(n) = z.col(a) + beta * d.col(a).head(n);
+      ++running;
+    }
+  }
+  stats.iterations = it;
+  stats.residual = residual;
+  stats.converged = running == 0 && std::isfinite(residual);
   return stats;
 }
 
@@ -222,8 +326,9 @@ void ImplicitMorris<D>::wall_reaction(ParticleSet<D>& p) const {
     const std::size_t w = wall_particle_[static_cast<std::size_t>(k)];
     const auto b = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k)]);
     const auto e = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k) + 1]);
-    auto v_of = [&](std::size_t s) -> const Vec<D>& {
-      return p.velocity[row_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
+    auto v_of = [&](std::size_t s) -> const Vec<D>& {  // a row's particle, or a ghost's (across ranks)
+      const auto r = static_cast<std::size_t>(wall_entries_[s].row);
+      return p.velocity[r < row_particle_.size() ? row_particle_[r] : ghost_particle_[r - row_particle_.size()]];
     };
     Vec<D> v_wall = p.velocity[w];
     if (adami_ && e > b) {  // the no-slip velocity the fluid saw: 2 v_w - sum_f c_wf v_f

@@ -27,6 +27,7 @@
 
 #include <Eigen/SparseCore>
 
+#include "fluid/decomposition/rank_exchange.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
@@ -52,7 +53,10 @@ class ImplicitMorris {
   // Replaces the fluid velocities v* by the solution of A v = M v* + wall terms, warm-started from
   // v* + dt a_visc with the viscous acceleration of the previous solve (p.viscous_acceleration),
   // which it then updates.
-  ImplicitSolveStats solve(ParticleSet<D>& p, double tolerance, int max_iterations);
+  // Across ranks (`ranks` given, dynamic walls): the rows are this rank's fluid, the columns also
+  // the halo's (ghosts), and a Jacobi-preconditioned conjugate gradient exchanges the ghosts of its
+  // search direction every iteration and reduces its dot products over the ranks.
+  ImplicitSolveStats solve(ParticleSet<D>& p, double tolerance, int max_iterations, RankExchange<D>* ranks = nullptr);
 
   // Sets each boundary particle's viscous_acceleration to the force per unit of its mass that the
   // fluid, at its current (solved) velocities, exerts on it through the operator: the reaction of
@@ -74,6 +78,10 @@ class ImplicitMorris {
     double g;  // m_f k_wf (times beta on dynamic walls): the reaction per unit wall mass
   };
   using RowBuffers = sparse_rows::RowBuffers;
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, D>;
+  ImplicitSolveStats solve_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
+                                        int max_iterations, RankExchange<D>& ranks);
+  void exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchange<D>& ranks);
   void number_unknowns(const ParticleSet<D>& p);
   // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
   template <class Shape>
@@ -86,10 +94,12 @@ class ImplicitMorris {
   Matrix A_;
   Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w
   std::vector<std::uint32_t> row_particle_;
-  std::vector<int> row_of_;                   // fluid row of each real particle, -1 for walls
-  std::vector<std::uint32_t> wall_particle_;  // real boundary particles
-  std::vector<int> wall_of_;                  // wall slot of each real particle, -1 for fluid
-  std::vector<std::int64_t> wall_start_;      // CSR of the walls' fluid neighbours
+  std::vector<int> row_of_;                    // fluid row (or ghost column) of each particle, -1 for walls
+  std::vector<std::uint32_t> ghost_particle_;  // across ranks: the halo particle of each ghost column
+  Field<Vec<D>> ghost_scratch_{"implicit_ghosts", "m/s", 0};  // a vector's rows by particle, for the exchange
+  std::vector<std::uint32_t> wall_particle_;                  // real boundary particles
+  std::vector<int> wall_of_;                                  // wall slot of each real particle, -1 for fluid
+  std::vector<std::int64_t> wall_start_;                      // CSR of the walls' fluid neighbours
   std::vector<WallEntry> wall_entries_;
   double dt_ = 0.0;
   bool adami_ = false;

@@ -197,3 +197,19 @@ TEST(RankExchange, ObstaclesAndAPorousMatrixSplitWithTheDomain) {
   expect_round_off(cylinders, 25e-6);
   expect_round_off(matrix, 10e-6);
 }
+
+// The implicit viscosity across ranks (a conjugate gradient over the ranks' rows, the halo's fluid
+// as ghost columns): the start-up channel at 10x the explicit viscous step, solved to 1e-12 on both
+// sides. The whole run solves with Eigen's CG, the split one with its own: the two stop at different
+// iterates within the tolerance, so the states agree to the tolerance, not to round-off: 1e-12 of
+// |b| per solve over 100 steps (200 solves), held at 1e-9 of the top speed and of rho0.
+TEST(RankExchange, ImplicitViscosityChannelSolvesAcrossRanks) {
+  const auto d = compare<2>(
+      shipped("cases/validation/poiseuille_2d_implicit_10x.yaml", {"methods.implicit_tolerance=1e-12"}), 100);
+  if (world_rank() != 0) return;
+  print("poiseuille_2d_implicit_10x", d);
+  EXPECT_LT(d.velocity, 1e-9);
+  EXPECT_LT(d.density, 1e-9);
+  EXPECT_LT(d.position, 1e-9 * 25e-6);
+  EXPECT_GT(d.speed, 0.0);
+}
