@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/check.hpp"
+#include "app/ranks/split_scene.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -226,12 +227,7 @@ class CheckReport {
     const auto& solver = *S_.solver;
     const auto& p = solver.particles();
     const auto& dom = solver.domain();
-    int axis = 0;
-    if (!S_.layout.vessel) {
-      fluid::Vec<D> lo = fluid::Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-      for (std::size_t i = 0; i < p.n_real; ++i) lo = lo.cwiseMin(p.position[i]), hi = hi.cwiseMax(p.position[i]);
-      (hi - lo).maxCoeff(&axis);
-    }
+    const int axis = slab_axis(S_);
     std::optional<std::pair<double, double>> period;
     if (dom.periodic[static_cast<std::size_t>(axis)]) period = std::make_pair(dom.lo[axis], dom.hi[axis]);
     std::vector<double> x(p.n_real);
@@ -256,7 +252,12 @@ class CheckReport {
         const double share = static_cast<double>(s.max_owned()) / static_cast<double>(p.n_real);
         o_ << fmt::format("  {:>7}  {:>29} ({:>+6.1f} %)  {:>12}  {:>19.1f} %  {}\n", N, s.max_owned(),
                           100.0 * s.imbalance(), s.max_halo(), 100.0 * s.halo_fraction(), human_time(wall * share));
-        if (s.max_halo() > s.max_owned())
+        if (const int r = fluid::thin_slab(s, reach, period.has_value()); r >= 0)
+          warn(fmt::format(
+              "{} ranks: the slab of rank {} is {:.3g} m wide, less than the reach {:.3g} m: "
+              "`mpirun -np {} hemosph run` refuses it (run on fewer ranks)",
+              N, r, s.bounds[static_cast<std::size_t>(r) + 1] - s.bounds[static_cast<std::size_t>(r)], reach, N));
+        else if (s.max_halo() > s.max_owned())
           warn(
               fmt::format("{} ranks: a rank receives more halo ({}) than it owns ({}); slabs this thin cost more "
                           "in exchange than they save",

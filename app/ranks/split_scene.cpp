@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,17 @@
 #include "app/errors.hpp"
 
 namespace hemosph::app {
+
+template <int D>
+int slab_axis(const Scene<D>& s) {
+  if (s.layout.vessel) return 0;
+  const auto& p = s.solver->particles();
+  fluid::Vec<D> lo = fluid::Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::size_t i = 0; i < p.n_real; ++i) lo = lo.cwiseMin(p.position[i]), hi = hi.cwiseMax(p.position[i]);
+  int axis = 0;
+  if (p.n_real > 0) (hi - lo).maxCoeff(&axis);
+  return axis;
+}
 
 template <int D>
 std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOptions& opt, bool has_view,
@@ -22,11 +34,7 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   if (s.cells) refuse("a case with red cells (`cells`)");
   if (s.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
   if (opt.rank == 0 && !has_view) throw std::logic_error("run across ranks: rank 0 needs the view scene");
-  const auto& d = s.solver->domain();
-  int axis = 0;
-  if (!s.layout.vessel)
-    for (int a = 1; a < D; ++a)
-      if (d.hi[a] - d.lo[a] > d.hi[axis] - d.lo[axis]) axis = a;
+  const int axis = slab_axis(s);
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {
     s.solver->set_exchange(x);

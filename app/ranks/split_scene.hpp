@@ -11,6 +11,11 @@
 
 namespace hemosph::app {
 
+// The axis the slabs cut: the vessel's (x), else the longest extent of the particles (the planner
+// of `hemosph check --ranks` and the run take the same).
+template <int D>
+int slab_axis(const Scene<D>& scene);
+
 // Refuses (InputError) what does not run across ranks yet before anything is computed, cuts the
 // slabs along the vessel's axis (else the domain's longest), keeps this rank's and says where on
 // `log` (rank 0's). has_view: this rank holds the view (rank 0 must).

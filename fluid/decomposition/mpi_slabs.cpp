@@ -137,17 +137,15 @@ template <int D>
 void MpiSlabs<D>::cut(std::vector<double> coordinates) {
   std::optional<std::pair<double, double>> period;
   if (periodic_) period = std::make_pair(lo_, hi_);
-  bounds_ = decompose_slabs(std::move(coordinates), static_cast<std::size_t>(size_), reach_, period).bounds;
-  // A slab between two others must reach past the halo, or its neighbours' halos miss particles of
-  // the slabs beyond it; along a periodic axis every slab lies between two others.
-  for (int r = 0; r < size_; ++r) {
-    const bool inner = periodic_ || (r > 0 && r + 1 < size_);
-    if (inner && size_ > 1 && bounds_[r + 1] - bounds_[r] < reach_)
-      throw std::invalid_argument("domain decomposition: the slab of rank " + std::to_string(r) + " is " +
-                                  std::to_string(bounds_[r + 1] - bounds_[r]) +
-                                  " m wide, less than the lists' reach of " + std::to_string(reach_) +
-                                  " m (kernel support plus skin): run on fewer ranks");
+  const auto s = decompose_slabs(std::move(coordinates), static_cast<std::size_t>(size_), reach_, period);
+  if (const int r = thin_slab(s, reach_, periodic_); r >= 0) {
+    const auto k = static_cast<std::size_t>(r);
+    throw std::invalid_argument("domain decomposition: the slab of rank " + std::to_string(r) + " is " +
+                                std::to_string(s.bounds[k + 1] - s.bounds[k]) +
+                                " m wide, less than the lists' reach of " + std::to_string(reach_) +
+                                " m (kernel support plus skin): run on fewer ranks");
   }
+  bounds_ = s.bounds;
 }
 
 template <int D>

@@ -46,6 +46,19 @@ struct SlabDecomposition {
   }
 };
 
+// The first slab that lies between two others (every slab along a periodic axis) and is narrower
+// than reach, or -1: its neighbours' halos would miss particles beyond it, so a run refuses it
+// (fluid/decomposition/mpi_slabs.cpp) and `hemosph check --ranks` warns of it.
+inline int thin_slab(const SlabDecomposition& s, double reach, bool periodic) {
+  const auto n = static_cast<int>(s.ranks());
+  if (n < 2) return -1;
+  for (int r = 0; r < n; ++r) {
+    const bool inner = periodic || (r > 0 && r + 1 < n);
+    if (inner && s.bounds[static_cast<std::size_t>(r) + 1] - s.bounds[static_cast<std::size_t>(r)] < reach) return r;
+  }
+  return -1;
+}
+
 // coordinate: every particle's position along the axis. period: the axis's periodic interval
 // [lo, hi) (every coordinate inside it), or none for an open or walled axis.
 inline SlabDecomposition decompose_slabs(std::vector<double> coordinate, std::size_t ranks, double reach,
