@@ -10,12 +10,12 @@ Inputs, all measured here (2 cores) except the network and the threads of a node
     and its halo for each rank count (the slab decomposition of the real vessel);
   * assumed: a node of 32 cores running one rank of 32 threads at 0.8 of linear speed-up (0.965 is
     measured at 2 threads here), and an InfiniBand HDR100 network: 12.5 GB/s per node, 1.5 us per
-    message (latency), each of the 3 reductions of a step 2 log2(N) latencies.
+    message (latency), each of the 8 reductions of a step 2 log2(N) latencies.
 A step on N nodes then takes
   T(N) = P (1 + imbalance) / (N r_core 32 e)      compute of the largest rank
        + 2 c_pack b H                            packing and unpacking its halo (measured, one thread)
        + m alpha + b H / beta                    its messages (m per step) and their bytes
-       + 3 * 2 alpha log2 N                      the reductions (step, rebuild, stop)
+       + 8 * 2 alpha log2 N                      the reductions (8 a step: see REDUCTIONS)
 with b the halo bytes per halo particle and step and H the largest halo. Strong scaling: the 2 mm
 vessel at its spacing on 1..64 nodes; weak scaling: a vessel growing with the nodes (2 mm per 16
 nodes' worth of particles per node, the halo per rank constant). The heartbeat estimate: one
@@ -36,7 +36,10 @@ import subprocess
 
 CORES, OMP_EFFICIENCY = 32, 0.8          # a node (assumed)
 BETA, ALPHA = 12.5e9, 1.5e-6             # HDR100 InfiniBand: bytes/s per node, s per message (assumed)
-REDUCTIONS = 3                           # per step: rebuild decision and stop check per evaluation, the step
+# Reductions per step: the solver's rebuild-and-stop decision at each of the 2 evaluations and the
+# step's limits; the run loop's error agreement, signal and checkpoint decision; the flow-rate
+# controller's flux and the growth check's top speed.
+REDUCTIONS = 8
 CELL_STEP_S = 0.28e-3                    # one cell of 492 vertices, one core, in a population (docs/performance.md)
 RBC_VOLUME = 94e-18                      # m^3
 RANKS = [2, 4, 8, 16, 32, 64]

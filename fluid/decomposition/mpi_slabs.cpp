@@ -350,28 +350,30 @@ void MpiSlabs<D>::refresh_halo(ParticleSet<D>& p, FieldBase& f) {
 }
 
 template <int D>
-void MpiSlabs<D>::max(double* values, int n) {
+void MpiSlabs<D>::reduce(double* values, int n, MPI_Op op) {
   Timer timer{counters_.seconds};
-  MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, op, comm_);
+}
+
+template <int D>
+void MpiSlabs<D>::max(double* values, int n) {
+  reduce(values, n, MPI_MAX);
 }
 
 template <int D>
 void MpiSlabs<D>::min(double* values, int n) {
-  Timer timer{counters_.seconds};
-  MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MIN, comm_);
-}
-
-template <int D>
-double MpiSlabs<D>::sum(double value) {
-  Timer timer{counters_.seconds};
-  MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_SUM, comm_);
-  return value;
+  reduce(values, n, MPI_MIN);
 }
 
 template <int D>
 void MpiSlabs<D>::sum(double* values, int n) {
-  Timer timer{counters_.seconds};
-  MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, comm_);
+  reduce(values, n, MPI_SUM);
+}
+
+template <int D>
+double MpiSlabs<D>::sum(double value) {
+  reduce(&value, 1, MPI_SUM);
+  return value;
 }
 
 template <int D>

@@ -53,6 +53,7 @@ class MpiSlabs final : public RankExchange<D> {
   // sizes expected from each rank, or empty (then exchanged first).
   std::vector<char> exchange(const std::vector<std::vector<char>>& blocks, std::vector<int>& recv_bytes);
   void refresh(ParticleSet<D>& p, const std::vector<FieldBase*>& fields);
+  void reduce(double* values, int n, MPI_Op op);  // in place over the ranks, timed
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1, axis_ = 0;
