@@ -218,7 +218,7 @@ void Solver<D>::update_neighbours() {
     report_trouble(static_cast<std::size_t>(first));
   }
   if (reuse) {
-    if (x_) x_->refresh_halo(p_);
+    if (x_) x_->refresh_halo(p_, evolving_fields());
     p_.refresh_all_images();
     cells_.refresh_positions(p_.position.data().data());
     ++reuses_;
@@ -413,6 +413,21 @@ void Solver<D>::check_state(std::int64_t first_bad) {
   what = x_->broadcast(what, r);
   id = x_->broadcast(id, r);
   throw SimulationError(what + " (on rank " + std::to_string(r) + ")", t_, step_, std::stoll(id));
+}
+
+// What a step can change in an imaged field between two neighbour rebuilds (a rebuild sends every
+// imaged field with the halo; a pass between the rates refreshes its own field: the Adami wall
+// state, the SPS stress, the summation density): the state, a moving particle's rate, the Verlet
+// scheme's lagged velocity, the solute; the wall geometry where bodies move their markers, and the
+// cells' compartments and viscosity. Mass, kind, id and body change only with the particle set,
+// which rebuilds. 64 of the 169 bytes a halo particle of the 3D vessel carries at a rebuild.
+template <int D>
+std::vector<FieldBase*> Solver<D>::evolving_fields() {
+  std::vector<FieldBase*> f = {&p_.position, &p_.velocity, &p_.density, &p_.pressure, &p_.solute};
+  if (p_.position_rate.active()) f.insert(f.end(), {&p_.position_rate, &p_.wall_normal, &p_.wall_distance});
+  if (m_.integrator == IntegratorKind::verlet) f.push_back(&p_.velocity0);
+  if (m_.compartments) f.insert(f.end(), {&p_.compartment, &p_.viscosity});
+  return f;
 }
 
 template <int D>

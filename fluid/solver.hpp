@@ -177,7 +177,8 @@ class Solver {
   bool verlet_euler_step() const;            // is the next Verlet step one of the periodic Euler steps
   int implicit_solve(double dt);             // with the operator assembled on the last evaluation
   void isph_step(double dt);
-  void check_state(std::int64_t first_bad);  // every rank: throws where some particle is in trouble
+  void check_state(std::int64_t first_bad);   // every rank: throws where some particle is in trouble
+  std::vector<FieldBase*> evolving_fields();  // the imaged fields a step can change (the halo's refresh)
 
   Model<D> m_;
   Domain<D> d_;

@@ -16,7 +16,7 @@
 # (55 days). Slabs along x: 2 ranks 480 006 particles each (+0.0 %) with a halo of 4138; 16 ranks 60
 # 089 (+0.1 %) with a halo of 5660 (8.6 %); 64 ranks 15 168 (+1.1 %) with 5933 (35 %).
 # Across nodes (docs/scaling.md, the model from measured per-rank costs, 32 cores a node on
-# HDR100): 11.3 ms a step on 16 nodes (efficiency 0.78), so the 2 ms window in under 2 minutes.
+# HDR100): 9.7 ms a step on 16 nodes (efficiency 0.90), so the 2 ms window in about 70 s.
 # A short window on 2 ranks here: mpirun -np 2 build/hemosph run cases/vessels/stenosis_25_2mm.yaml
 #   --set time.end=0.01ms (38 steps, about 1.5 min).
 name: stenosis_25_2mm

@@ -17,7 +17,7 @@
 # 620 (+0.2 %) with a halo of 5404 (8.3 % of all particles in halos); 64 ranks 14 952 (+0.6 %) with
 # 5994 (35 %).
 # Across nodes (docs/scaling.md, the model from measured per-rank costs, 32 cores a node on
-# HDR100): 11.3 ms a step on 16 nodes (efficiency 0.78), so the 2 ms window in under 2 minutes.
+# HDR100): 9.7 ms a step on 16 nodes (efficiency 0.90), so the 2 ms window in about 70 s.
 # A short window on 2 ranks here: mpirun -np 2 build/hemosph run cases/vessels/stenosis_75_2mm.yaml
 #   --set time.end=0.01ms (38 steps, about 1.5 min).
 name: stenosis_75_2mm

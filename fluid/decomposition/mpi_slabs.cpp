@@ -340,8 +340,11 @@ void MpiSlabs<D>::refresh(ParticleSet<D>& p, const std::vector<FieldBase*>& fiel
 }
 
 template <int D>
-void MpiSlabs<D>::refresh_halo(ParticleSet<D>& p) {
-  refresh(p, active_fields(p.registry, kImaged));
+void MpiSlabs<D>::refresh_halo(ParticleSet<D>& p, const std::vector<FieldBase*>& fields) {
+  std::vector<FieldBase*> active;
+  for (FieldBase* f : fields)
+    if (f->active()) active.push_back(f);
+  refresh(p, active);
 }
 
 template <int D>

@@ -32,7 +32,7 @@ class MpiSlabs final : public RankExchange<D> {
   void distribute(ParticleSet<D>& p, const Domain<D>& domain, double reach) override;
   void migrate(ParticleSet<D>& p) override;
   void build_halo(ParticleSet<D>& p, double reach) override;
-  void refresh_halo(ParticleSet<D>& p) override;
+  void refresh_halo(ParticleSet<D>& p, const std::vector<FieldBase*>& fields) override;
   void refresh_halo(ParticleSet<D>& p, FieldBase& f) override;
   void max(double* values, int n) override;
   void min(double* values, int n) override;

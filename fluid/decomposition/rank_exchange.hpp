@@ -10,6 +10,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "fluid/domain.hpp"
 #include "fluid/particles.hpp"
@@ -47,8 +48,9 @@ class RankExchange {
   virtual void migrate(ParticleSet<D>& p) = 0;
   // After the sort: the halo, appended as the first images (p.n_halo of them).
   virtual void build_halo(ParticleSet<D>& p, double reach) = 0;
-  // Positions and every imaged field of the halo, from their owners (before each evaluation).
-  virtual void refresh_halo(ParticleSet<D>& p) = 0;
+  // These fields of the halo (active ones; imaged, the position shifted across a periodic end), from
+  // their owners: before each evaluation the fields a step changes (Solver::evolving_fields).
+  virtual void refresh_halo(ParticleSet<D>& p, const std::vector<FieldBase*>& fields) = 0;
   // One field of the halo (a pass changed it on the owners: density, pressure, wall state).
   virtual void refresh_halo(ParticleSet<D>& p, FieldBase& f) = 0;
 
