@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -96,8 +97,15 @@ std::vector<std::string> default_validation_folders() {
 }
 
 ExitStatus run_case(const Command& c, const MpiSession& mpi) {
-  const CaseReader reader(c.case_file, c.sets);
-  auto experiment = make_experiment(reader);
+  // Across ranks every rank reads the case and builds the scene; a bad case is every rank's error.
+  std::unique_ptr<CaseReader> read;
+  std::unique_ptr<Experiment> made;
+  const auto build = [&] {
+    read = std::make_unique<CaseReader>(c.case_file, c.sets);
+    made = make_experiment(*read);
+  };
+  on_every_rank_if(mpi.size() > 1, build);
+  const auto& experiment = made;
   RunOptions opt;
   opt.rank = mpi.rank();
   opt.ranks = mpi.size();
@@ -115,13 +123,9 @@ ExitStatus run_case(const Command& c, const MpiSession& mpi) {
   opt.handle_signals = true;
   const FolderUse use = !c.restart.empty() ? FolderUse::resume : c.overwrite ? FolderUse::overwrite : FolderUse::fresh;
   std::optional<OutputFolder> folder;  // rank 0 prepares it, the others wait for it
-  if (mpi.size() > 1) {
-    on_every_rank([&] {
-      if (opt.rank == 0) folder.emplace(opt.out_dir, use, "case " + c.case_file);
-    });
-  } else {
-    folder.emplace(opt.out_dir, use, "case " + c.case_file);
-  }
+  on_every_rank_if(mpi.size() > 1, [&] {
+    if (opt.rank == 0) folder.emplace(opt.out_dir, use, "case " + c.case_file);
+  });
   const RunOutcome o = experiment->run(opt);
   return o.exit_status();
 }
@@ -178,14 +182,19 @@ int main(int argc, char** argv) {
   try {
     return code(dispatch(command, mpi));
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory (hemosph check CASE.yaml estimates the memory a case needs)\n";
+    std::cerr << "error: out of memory (hemosph check CASE.yaml estimates the memory a case needs)"
+              << (mpi.size() > 1 ? fmt::format(" on rank {}", mpi.rank()) : std::string()) << "\n";
+    if (mpi.size() > 1) abort_every_rank(code(ExitStatus::internal));
     return code(ExitStatus::internal);
   } catch (const std::exception& e) {
     const ExitStatus status = exit_status_of(e);
-    if (mpi.rank() != 0) return code(status);  // every rank has the error; rank 0 says it
+    const bool alone = mpi.size() > 1 && !error_shared_by_every_rank();    // the others may wait for this one
+    if (mpi.size() > 1 && !alone && mpi.rank() != 0) return code(status);  // rank 0 says it for all
+    if (alone) std::cerr << "rank " << mpi.rank() << " of " << mpi.size() << ": ";
     std::cerr << "error: "
               << (status == ExitStatus::internal ? "internal error (please report it with the case file): " : "")
               << e.what() << "\n";
+    if (alone) abort_every_rank(code(status));
     return code(status);
   }
 }

@@ -111,12 +111,7 @@ class RunLoop {
 
  private:
   void open_output_folder() const;
-  void together(const std::function<void()>& f) {
-    if (ranked_)
-      on_every_rank(f);
-    else
-      f();
-  }
+  void together(const std::function<void()>& f) { on_every_rank_if(ranked_, f); }
   template <class F>
   void for_each_observer(F&& f) const {
     for (const auto& o : checks_) f(*o);
@@ -370,11 +365,13 @@ void RunLoop<D>::progress(bool final_line) {
 
 template <int D>
 RunOutcome RunLoop<D>::run() {
-  if (opt_.rank == 0) open_output_folder();
   RunOutcome out;
   typename fluid::Solver<D>::Grid grid;
-  restore(grid);  // every rank reads the whole checkpoint, then keeps its slab
-  if (ranked_) x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_);
+  together([&] {  // an error here is every rank's (none waits in an exchange for another)
+    if (opt_.rank == 0) open_output_folder();
+    restore(grid);  // every rank reads the whole checkpoint, then keeps its slab
+  });
+  if (ranked_) together([&] { x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_); });
   start_observers();
   for (const auto& note : s_.notes) log_ << "note: " << note << "\n";
   s_.coupling.publish(solver_.particles());

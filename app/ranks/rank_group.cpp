@@ -34,6 +34,8 @@ MpiSession::~MpiSession() {
 
 namespace {
 
+bool g_shared_error = false;  // set by on_every_rank just before it throws
+
 enum Kind : int { kSimulation, kInput, kOutput, kCheckpoint, kOther };
 
 std::string share(const std::string& text, int root) {
@@ -80,6 +82,7 @@ void on_every_rank(const std::function<void()>& f) {
   what = share(what, first);
   if (size > 1 && kind == kSimulation && what.find("(on rank ") == std::string::npos)
     what += " (on rank " + std::to_string(first) + ")";
+  g_shared_error = true;
   switch (kind) {
     case kSimulation: throw fluid::SimulationError(what, time, static_cast<std::uint64_t>(step), id);
     case kInput: throw InputError(what);
@@ -89,6 +92,11 @@ void on_every_rank(const std::function<void()>& f) {
   }
 }
 
-void wait_for_every_rank() { MPI_Barrier(MPI_COMM_WORLD); }
+bool error_shared_by_every_rank() { return g_shared_error; }
+
+void abort_every_rank(int status) {
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::abort();  // MPI_Abort does not return
+}
 
 }  // namespace hemosph::app

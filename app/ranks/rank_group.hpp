@@ -31,7 +31,19 @@ bool launched_by_mpi_launcher();
 // InputError, OutputError, CheckpointError, or std::runtime_error for anything else).
 void on_every_rank(const std::function<void()>& f);
 
-// MPI_Barrier on MPI_COMM_WORLD (rank 0 made the output folder, the others wait for it).
-void wait_for_every_rank();
+// f, through on_every_rank where the run is across ranks.
+inline void on_every_rank_if(bool across_ranks, const std::function<void()>& f) {
+  if (across_ranks)
+    on_every_rank(f);
+  else
+    f();
+}
+
+// Whether the error being handled was one on_every_rank made every rank's (then every rank ends
+// alike and rank 0 says it); any other error on one rank ends the run with `abort_every_rank`.
+bool error_shared_by_every_rank();
+
+// MPI_Abort: the error of this rank alone ends every rank (the others may wait in an exchange).
+[[noreturn]] void abort_every_rank(int status);
 
 }  // namespace hemosph::app
