@@ -3,8 +3,9 @@
 # `mpirun -np N hemosph run` (issue 22): the quick 75 % stenosis (its flow-rate controller sums
 # the flux over the ranks) for 0.2 ms on 1, 2 and 3 ranks writes the same probes.csv, vessel.csv
 # and wall_profile.csv to round-off, and the same snapshot frames; a case that does not run across
-# ranks yet is refused with exit status 2 and a message that says so; a 2-rank checkpoint continues
-# on 3 ranks and on one process as the uninterrupted run does.
+# ranks yet is refused with exit status 2 and a message that says so, a broken case with exit 2 and
+# its message once; a 2-rank checkpoint continues on 3 ranks and on one process as the
+# uninterrupted run does.
 # Usage: hemosph_across_ranks.sh HEMOSPH SOURCE_DIR MPIEXEC
 set -euo pipefail
 hemosph="$1" src="$2" mpiexec="$3"
@@ -111,4 +112,13 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || { echo "a cell case across ranks exited $status, not 2"; cat "$work/cells.log"; exit 1; }
 grep -q "does not run across ranks yet" "$work/cells.log" || { cat "$work/cells.log"; exit 1; }
-echo "hemosph across ranks: 1, 2 and 3 ranks agree, restarts 2 -> 3 and 2 -> 1 too; the cell case is refused"
+# A broken case is every rank's error: exit 2, and its located message once (rank 0 says it).
+set +e
+"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/tests/cases_broken/01_syntax_error.yaml" --out "$work/broken" \
+  >"$work/broken.log" 2>&1
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "a broken case across ranks exited $status, not 2"; cat "$work/broken.log"; exit 1; }
+[ "$(grep -c "01_syntax_error.yaml:6:11" "$work/broken.log")" -eq 1 ] ||
+  { echo "the broken case's message is not printed exactly once"; cat "$work/broken.log"; exit 1; }
+echo "hemosph across ranks: 1, 2 and 3 ranks agree, restarts 2 -> 3 and 2 -> 1 too; the cell case and a broken case are refused"
