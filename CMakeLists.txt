@@ -37,7 +37,15 @@ find_package(OpenMP REQUIRED)
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)  # expressions in case files
+# The parallel HDF5 (Open MPI's build): snapshots across ranks are written collectively into one
+# file (issue 22); a run on one process uses it as the serial one. scripts/setup.sh installs it.
+set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "hemosph needs the parallel HDF5 (Debian 12: libhdf5-openmpi-dev; scripts/setup.sh installs it), "
+                      "found the serial one (${HDF5_C_INCLUDE_DIRS}); after installing it configure a fresh build folder "
+                      "or run: cmake -U 'HDF5*' build")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

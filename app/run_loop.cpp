@@ -114,8 +114,8 @@ class RunLoop {
   void together(const std::function<void()>& f) { on_every_rank_if(ranked_, f); }
   template <class F>
   void for_each_observer(F&& f) const {
-    for (const auto& o : checks_) f(*o);
-    for (const auto& o : observers_) f(*o);
+    for (const auto& o : own_) f(*o);
+    for (const auto& o : on_view_) f(*o);
   }
   void restore(typename fluid::Solver<D>::Grid& grid);
   void start_observers();
@@ -139,8 +139,9 @@ class RunLoop {
   bool ranked_;
   std::shared_ptr<fluid::MpiSlabs<D>> x_;
   fluid::ParticleSet<D> gathered_;  // the other ranks' (empty) share of the view
-  Observers<D> checks_;             // act on this rank's particles (every rank)
-  Observers<D> observers_;          // the writers and the monitor (on the view; none on the other ranks)
+  Observers<D> own_;                // the checks and the collective writers: this rank's particles (every rank)
+  Observers<D> on_view_;            // the writers of the whole state and the monitor (the view; none on other ranks)
+  bool view_read_ = true;           // whether any observer reads the view (across ranks the gather is then due)
   std::optional<LoopState> resumed_;
   std::vector<double> extra_;  // the observers' own sample times, sorted
   std::size_t next_extra_ = 0;
@@ -188,8 +189,9 @@ template <int D>
 void RunLoop<D>::start_observers() {
   Resume r;
   if (resumed_) r.last_probe = resumed_->last_probe, r.last_frame = resumed_->last_frame;
-  checks_ = make_observers(s_, opt_.out_dir, r, ObserverRole::checks);
-  if (view_) observers_ = make_observers(*view_, opt_.out_dir, r, ObserverRole::writers);
+  own_ = make_observers(s_, opt_.out_dir, r, ObserverRole::checks);
+  for (auto& o : make_observers(s_, opt_.out_dir, r, ObserverRole::collective)) own_.push_back(std::move(o));
+  if (view_) on_view_ = make_observers(*view_, opt_.out_dir, r, ObserverRole::view);
   for_each_observer([&](Observer<D>& o) {
     if (resumed_)
       if (auto it = resumed_->observers.find(o.name()); it != resumed_->observers.end()) o.restore(it->second);
@@ -200,6 +202,9 @@ void RunLoop<D>::start_observers() {
     MPI_Bcast(&n, 1, MPI_INT, 0, x_->communicator());
     extra_.resize(static_cast<std::size_t>(n));
     MPI_Bcast(extra_.data(), n, MPI_DOUBLE, 0, x_->communicator());
+    int read = on_view_.empty() ? 0 : 1;
+    MPI_Bcast(&read, 1, MPI_INT, 0, x_->communicator());
+    view_read_ = read != 0;
   }
   std::sort(extra_.begin(), extra_.end());
 }
@@ -214,12 +219,19 @@ void RunLoop<D>::sample(bool force) {
   const bool extra_due = next_extra_ < extra_.size() && t >= extra_[next_extra_] - eps_;
   const bool frame_due = (force && t != last_frame_) || t >= static_cast<double>(k_out_) * output_interval - eps_;
   while (next_extra_ < extra_.size() && extra_[next_extra_] <= t + eps_) ++next_extra_;
-  if (ranked_ && (probe_due || extra_due || frame_due)) gather_view(*x_, solver_, view_, gathered_);
+  const auto samples = [&](const Observer<D>& o) { return probe_due || (extra_due && !o.sample_times().empty()); };
+  // Each observer of this rank's particles on its own: an error in one (a file that cannot be
+  // written) is every rank's before the next one's reductions.
+  for (auto& o : own_)
+    if (samples(*o)) together([&] { o->on_sample(s_, step_); });
+  if (frame_due)
+    for (auto& o : own_) together([&] { o->on_frame(s_); });
+  if (ranked_ && view_read_ && (probe_due || extra_due || frame_due)) gather_view(*x_, solver_, view_, gathered_);
   together([&] {
-    for (auto& o : observers_)
-      if (probe_due || (extra_due && !o->sample_times().empty())) o->on_sample(*view_, step_);
+    for (auto& o : on_view_)
+      if (samples(*o)) o->on_sample(*view_, step_);
     if (frame_due)
-      for (auto& o : observers_) o->on_frame(*view_);
+      for (auto& o : on_view_) o->on_frame(*view_);
   });
   if (probe_due) {
     last_probe_ = t;
@@ -277,8 +289,8 @@ void RunLoop<D>::step_once() {
   step_.dt = coupling::coupled_step(solver_, s_.coupling, dt_max);
   step_.limit = step_.dt < 0.5 * limit ? "output time" : dominant;
   together([&] {
-    for (auto& o : checks_) o->on_step(s_, step_);
-    for (auto& o : observers_) o->on_step(*view_, step_);
+    for (auto& o : own_) o->on_step(s_, step_);
+    for (auto& o : on_view_) o->on_step(*view_, step_);
   });
   sample(false);
 }

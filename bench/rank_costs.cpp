@@ -8,6 +8,9 @@
 //   [mpirun -np N] bench_rank_costs CASE.yaml [--steps S] [--warmup W] [--repeats R] [--set key=value]...
 //     [--csv FILE]   (appends one row per rank: case, ranks, threads, rank, particles, halo, step_s,
 //                     exchange_s, pack_s, halo_bytes, messages, refreshes; the last five per step)
+//     [--frames DIR]  (also times writing one snapshot frame, median of the repeats, into DIR: every
+//                      rank its own particles into one file collectively (parallel HDF5), and the
+//                      former way, every particle gathered to rank 0 which writes the file alone)
 #include <fmt/format.h>
 #include <mpi.h>
 #include <omp.h>
@@ -16,12 +19,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/case/reader.hpp"
+#include "app/output/snapshot_writer.hpp"
 #include "app/ranks/rank_group.hpp"
 #include "app/scene.hpp"
 #include "fluid/decomposition/mpi_slabs.hpp"
@@ -35,11 +40,26 @@ double median(std::vector<double> v) {
 
 struct Row {  // one rank's costs, per step
   double particles = 0, halo = 0, step_s = 0, exchange_s = 0, pack_s = 0, bytes = 0, messages = 0, refreshes = 0;
+  double frame_collective_s = 0, frame_gathered_s = 0;  // one snapshot frame (--frames)
 };
+
+// Seconds of f, median of `repeats`, the ranks synchronised around each.
+template <class F>
+double timed(int repeats, bool ranked, F&& f) {
+  std::vector<double> t;
+  for (int r = 0; r < repeats; ++r) {
+    if (ranked) MPI_Barrier(MPI_COMM_WORLD);
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    if (ranked) MPI_Barrier(MPI_COMM_WORLD);
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return median(t);
+}
 
 template <int D>
 Row measure(const hemosph::app::CaseReader& reader, const hemosph::app::MpiSession& mpi, int steps, int warmup,
-            int repeats) {
+            int repeats, const std::string& frames) {
   auto scene = hemosph::app::build_scene<D>(reader);
   auto& solver = *scene->solver;
   std::shared_ptr<hemosph::fluid::MpiSlabs<D>> x;
@@ -69,7 +89,7 @@ Row measure(const hemosph::app::CaseReader& reader, const hemosph::app::MpiSessi
     refreshes.push_back(static_cast<double>(c1.halo_refreshes - c0.halo_refreshes) / steps);
   }
   const auto& p = solver.particles();
-  return {static_cast<double>(p.n_real),
+  Row row{static_cast<double>(p.n_real),
           static_cast<double>(p.n_halo),
           median(step_s),
           median(exchange_s),
@@ -77,6 +97,24 @@ Row measure(const hemosph::app::CaseReader& reader, const hemosph::app::MpiSessi
           median(bytes),
           median(messages),
           median(refreshes)};
+  if (!frames.empty()) {
+    namespace fs = std::filesystem;
+    const bool ranked = mpi.size() > 1;
+    const std::string together = (fs::path(frames) / "collective").string();
+    const std::string alone = (fs::path(frames) / "gathered").string();
+    if (mpi.rank() == 0) fs::create_directories(together), fs::create_directories(alone);
+    if (ranked) MPI_Barrier(MPI_COMM_WORLD);
+    hemosph::app::SnapshotWriter collective(together, std::nullopt, ranked ? x->communicator() : MPI_COMM_NULL);
+    row.frame_collective_s = timed(repeats, ranked, [&] { collective.write(p, solver.time(), solver.step_count()); });
+    std::optional<hemosph::app::SnapshotWriter> serial;
+    if (mpi.rank() == 0) serial.emplace(alone);
+    hemosph::fluid::ParticleSet<D> all;
+    row.frame_gathered_s = timed(repeats, ranked, [&] {
+      if (ranked) hemosph::fluid::gather_particles(x->communicator(), p, all, 0);
+      if (serial) serial->write(ranked ? all : p, solver.time(), solver.step_count());
+    });
+  }
+  return row;
 }
 
 }  // namespace
@@ -86,6 +124,7 @@ int main(int argc, char** argv) {
   const MpiSession mpi;
   std::string file, csv;
   int steps = 20, warmup = 5, repeats = 3;
+  std::string frames;
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -99,6 +138,8 @@ int main(int argc, char** argv) {
       sets.emplace_back(argv[++i]);
     else if (a == "--csv" && i + 1 < argc)
       csv = argv[++i];
+    else if (a == "--frames" && i + 1 < argc)
+      frames = argv[++i];
     else
       file = a;
   }
@@ -106,13 +147,14 @@ int main(int argc, char** argv) {
     if (mpi.rank() == 0)
       fmt::print(stderr,
                  "usage: [mpirun -np N] bench_rank_costs CASE.yaml [--steps S] [--warmup W] [--repeats R] "
-                 "[--set k=v]... [--csv FILE]\n");
+                 "[--set k=v]... [--csv FILE] [--frames DIR]\n");
     return 2;
   }
   Row row;
   try {
     const CaseReader reader(file, sets);
-    row = with_dimension(reader.dimension(), [&]<int D>() { return measure<D>(reader, mpi, steps, warmup, repeats); });
+    row = with_dimension(reader.dimension(),
+                         [&]<int D>() { return measure<D>(reader, mpi, steps, warmup, repeats, frames); });
   } catch (const std::exception& e) {
     fmt::print(stderr, "rank {}: {}\n", mpi.rank(), e.what());
     if (mpi.active()) MPI_Abort(MPI_COMM_WORLD, 2);
@@ -137,6 +179,12 @@ int main(int argc, char** argv) {
                w.messages, w.refreshes);
   }
   fmt::print("particle-steps/s over all ranks: {:.4g}\n", total / rows[0].step_s);
+  if (!frames.empty())
+    fmt::print(
+        "one snapshot frame of {:.0f} particles: {:.4g} s written by every rank together, {:.4g} s gathered to "
+        "rank 0 and written there ({:.3g}x)\n",
+        total, rows[0].frame_collective_s, rows[0].frame_gathered_s,
+        rows[0].frame_gathered_s / rows[0].frame_collective_s);
   if (!csv.empty()) {
     std::FILE* f = std::fopen(csv.c_str(), "a");
     if (!f) {

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libbullet-dev libbullet-extras-dev libhdf5-dev libyaml-cpp-dev
   libgtest-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev libmuparser-dev libxsimd-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin libhdf5-openmpi-dev
   python3-numpy python3-h5py python3-matplotlib
 )
 missing=()

@@ -93,7 +93,7 @@ hemosph_test(test_porous porous porous/test_brownian_drug.cpp porous/test_drug_w
 
 # The fluid across ranks (issue 22): one binary under mpiexec at 2 and 3 ranks, oversubscribed on
 # two cores (label mpi; in the default suite). Open MPI refuses root without the two variables.
-add_executable(test_mpi mpi/mpi_main.cpp mpi/test_rank_exchange.cpp)
+add_executable(test_mpi mpi/mpi_main.cpp mpi/test_rank_exchange.cpp mpi/test_collective_output.cpp)
 target_link_libraries(test_mpi PRIVATE hemosph_app hemosph_mpi GTest::gtest HDF5::HDF5)
 target_compile_definitions(test_mpi PRIVATE HEMOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(ranks 2 3)

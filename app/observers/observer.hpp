@@ -54,13 +54,15 @@ class Observer {
 template <int D>
 using Observers = std::vector<std::unique_ptr<Observer<D>>>;
 
-// Which of them: the checks and the controller act on a rank's own particles (on every rank of a
-// run across ranks, with reductions where they need the whole flow), the writers and the monitor
-// on the whole state (rank 0's gathered view of it).
-enum class ObserverRole { all, checks, writers };
+// Which of them, across ranks (issue 22): `checks` (the blow-up checks, the controller) act on a
+// rank's own particles on every rank, with reductions where they need the whole flow; `collective`
+// (snapshots, probes.csv, vessel.csv, drug_crossing.csv) run on every rank on its own particles
+// and reduce or write together, rank 0 writing the rows; `view` (the cells' files, the validation
+// monitor) read the whole state, rank 0's gathered view of it. On one process: `all`.
+enum class ObserverRole { all, checks, collective, view };
 
-// The observers a scene's run needs, in the order they act: checks and controller first (on_step),
-// then the writers and the monitor (on_sample, on_frame).
+// The observers of one role a scene's run needs, in the order they act: checks and controller
+// first (on_step), then the writers and the monitor (on_sample, on_frame).
 template <int D>
 Observers<D> make_observers(Scene<D>& scene, const std::string& out_dir, const Resume& resume,
                             ObserverRole role = ObserverRole::all);

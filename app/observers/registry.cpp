@@ -17,6 +17,7 @@
 #include "app/output/suspension_probe.hpp"
 #include "app/output/vessel_probe.hpp"
 #include "app/validation/monitor.hpp"
+#include "fluid/decomposition/mpi_slabs.hpp"
 
 namespace hemosph::app {
 namespace {
@@ -147,8 +148,8 @@ class Validation final : public Observer<D> {
 template <int D>
 class Snapshots final : public Observer<D> {
  public:
-  Snapshots(const std::string& dir, const Resume& r, const std::string& provenance) : writer_(dir, r.last_frame) {
-    writer_.annotate(provenance);
+  Snapshots(const std::string& dir, const Resume& r, const Scene<D>& s) : writer_(dir, r.last_frame, communicator(s)) {
+    writer_.annotate(provenance_text(s.record));
   }
   std::string name() const override { return "snapshots"; }
   void on_frame(Scene<D>& s) override {
@@ -157,6 +158,11 @@ class Snapshots final : public Observer<D> {
   std::string files() const override { return fmt::format("snapshots.xdmf/.h5 ({} frames), ", writer_.frames()); }
 
  private:
+  // Across ranks the ranks' communicator: every rank writes its particles into the one file.
+  static MPI_Comm communicator(const Scene<D>& s) {
+    const auto* x = dynamic_cast<const fluid::MpiSlabs<D>*>(s.solver->exchange());
+    return x ? x->communicator() : MPI_COMM_NULL;
+  }
   SnapshotWriter writer_;
 };
 
@@ -165,7 +171,8 @@ class Snapshots final : public Observer<D> {
 template <int D>
 Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r, ObserverRole role) {
   Observers<D> all;
-  if (role != ObserverRole::writers) {
+  const auto has = [role](ObserverRole of) { return role == ObserverRole::all || role == of; };
+  if (has(ObserverRole::checks)) {
     if constexpr (D == 3)
       if (s.cells && s.cells->inflow) all.push_back(make_cell_inflow(s, dir, r.last_probe));  // cells in and out first
     if (s.coupling.has_dynamic_bodies()) all.push_back(make_ledger_check<D>());
@@ -174,16 +181,19 @@ Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r
     if (s.layout.vessel) all.push_back(make_vessel_wall_check<D>());
     all.push_back(make_growth_check<D>());
   }
-  if (role == ObserverRole::checks) return all;
-  if (s.run.snapshots) all.push_back(std::make_unique<Snapshots<D>>(dir, r, provenance_text(s.record)));
-  all.push_back(std::make_unique<Probes<D>>(dir, s, r));
-  if (s.layout.vessel) all.push_back(std::make_unique<Vessel<D>>(dir, s, r));
-  if (s.solute && s.solute->depth_plane) all.push_back(std::make_unique<DrugCrossing<D>>(dir, s, r));
-  if constexpr (D == 3) {
-    if (s.cells) all.push_back(std::make_unique<Cells>(dir, s, r));
-    if (s.cells && s.layout.vessel) all.push_back(std::make_unique<Suspension>(dir, s, r));
+  if (has(ObserverRole::collective)) {
+    if (s.run.snapshots) all.push_back(std::make_unique<Snapshots<D>>(dir, r, s));
+    all.push_back(std::make_unique<Probes<D>>(dir, s, r));
+    if (s.layout.vessel) all.push_back(std::make_unique<Vessel<D>>(dir, s, r));
+    if (s.solute && s.solute->depth_plane) all.push_back(std::make_unique<DrugCrossing<D>>(dir, s, r));
   }
-  if (s.monitor) all.push_back(std::make_unique<Validation<D>>(*s.monitor));
+  if (has(ObserverRole::view)) {
+    if constexpr (D == 3) {
+      if (s.cells) all.push_back(std::make_unique<Cells>(dir, s, r));
+      if (s.cells && s.layout.vessel) all.push_back(std::make_unique<Suspension>(dir, s, r));
+    }
+    if (s.monitor) all.push_back(std::make_unique<Validation<D>>(*s.monitor));
+  }
   return all;
 }
 

@@ -2,6 +2,7 @@
 #include "app/output/probe_writer.hpp"
 
 #include "app/output/csv_resume.hpp"
+#include "app/output/rank_sums.hpp"
 
 #include <fmt/format.h>
 
@@ -17,7 +18,8 @@ namespace hemosph::app {
 
 template <int D>
 ProbeWriter<D>::ProbeWriter(const std::string& path, const Scene<D>& scene, std::optional<double> resume_time)
-    : path_(path) {
+    : path_(path), writes_(RankSums<D>(*scene.solver).writes()) {
+  if (!writes_) return;
   if (resume_time) {
     reopen_csv_after(out_, path, *resume_time);
     return;
@@ -69,6 +71,20 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
     rmin = std::min(rmin, p.density[i]);
     rmax = std::max(rmax, p.density[i]);
   }
+  // Over every rank's particles (one process: as they are), and the bodies' forces from every
+  // rank's markers.
+  const RankSums<D> ranks(*scene.solver);
+  std::vector<double> sums{ke};
+  for (int a = 0; a < D; ++a) sums.push_back(mom[a]);
+  for (const auto& b : scene.coupling.bodies())
+    for (int a = 0; a < D; ++a) sums.push_back(b->force()[a]);
+  ranks.sum(sums);
+  double extremes[3] = {vmax, rmax, -rmin};
+  ranks.max(extremes, 3);
+  if (!writes_) return;
+  ke = sums[0];
+  for (int a = 0; a < D; ++a) mom[a] = sums[static_cast<std::size_t>(1 + a)];
+  vmax = extremes[0], rmax = extremes[1], rmin = -extremes[2];
   out_ << fmt::format("{:.9g},{},{:.6g},{},{:.9g}", scene.solver->time(), scene.solver->step_count(), dt, dt_limit, ke);
   if (const double K = scene.run.time_compression; K != 1.0) {
     const double t_phys = K * scene.solver->time(), T = scene.run.physical_period;
@@ -82,8 +98,7 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
     out_ << fmt::format(",{},{:.6g},{:.6g},{:.6g}", ps.iterations, ps.density_error_max, ps.density_error_mean,
                         ps.divergence_dt);
   }
-  for (const auto& b : scene.coupling.bodies())
-    for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", b->force()[a]);
+  for (std::size_t k = 1 + D; k < sums.size(); ++k) out_ << fmt::format(",{:.9g}", sums[k]);
   for (const auto& b : scene.coupling.bodies())
     if (const auto* r = dynamic_cast<const coupling::RigidBodyMarkers<D>*>(b.get())) {
       for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", r->position()[a]);

@@ -2,7 +2,8 @@
 // probes.csv: one row per probe interval with the run's integral quantities (kinetic energy,
 // momentum, extreme speed and density, the time step and its limiting term, the Krylov iterations
 // of the step with implicit viscosity) and the force the fluid
-// exerts on each body. Rows are flushed as written, so a stopped run keeps them.
+// exerts on each body. Rows are flushed as written, so a stopped run keeps them. Across ranks every
+// rank constructs it and calls write (the sums are taken over every rank's particles, rank 0 writes).
 #pragma once
 #include <fstream>
 #include <optional>
@@ -23,6 +24,7 @@ class ProbeWriter {
  private:
   std::string path_;
   std::ofstream out_;
+  bool writes_ = true;
 };
 
 }  // namespace hemosph::app

@@ -2,6 +2,7 @@
 #include "app/output/vessel_probe.hpp"
 
 #include "app/output/csv_resume.hpp"
+#include "app/output/rank_sums.hpp"
 
 #include <fmt/format.h>
 
@@ -18,7 +19,7 @@ namespace hemosph::app {
 template <int D>
 VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins, std::optional<double> reference,
                             std::optional<double> resume_series, std::optional<double> resume_profile)
-    : bins_(bins), reference_(reference) {
+    : bins_(bins), reference_(reference), writes_(RankSums<D>(*s.solver).writes()) {
   const auto& v = *s.layout.vessel;
   length_ = v.length;
   dx_ = length_ / bins_;
@@ -34,6 +35,7 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
     down_bin_ = bin_of(0.75 * length_);
   }
   namespace fs = std::filesystem;
+  if (!writes_) return;
   if (resume_series) {
     reopen_csv_after(series_, (fs::path(dir) / "vessel.csv").string(), *resume_series);
     reopen_csv_after(profile_, (fs::path(dir) / "wall_profile.csv").string(), resume_profile.value_or(*resume_series));
@@ -119,6 +121,10 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
       if (!corner) b.p_peak[k] = std::max(b.p_peak[k], pw);
     }
   }
+  // Every rank's particles (each rank its own: the halo is not counted).
+  const RankSums<D> ranks(*s.solver);
+  for (auto* vec : {&b.p_sum, &b.n_first, &b.normal, &b.shear, &b.fluid_p, &b.fluid_n, &b.flux}) ranks.sum(*vec);
+  ranks.max(b.p_peak);
   // The reference is the outlet's absolute pressure: with open ends the prescribed outlet pressure
   // (the fluid is held there), else the mean of the last bin (the periodic segment's outlet).
   const std::size_t last = static_cast<std::size_t>(bins_ - 1);
@@ -155,6 +161,9 @@ std::pair<double, double> disorder(const Scene<D>& s, double length) {
   };
   for (std::size_t i = 0; i < p.n_real; ++i)
     if (p.is_fluid(i)) sum[slice_of(i)] += p.pressure[i], count[slice_of(i)] += 1.0;
+  const RankSums<D> ranks(*s.solver);  // the slices of every rank's particles
+  ranks.sum(sum);
+  ranks.sum(count);
   double sq = 0.0, n = 0.0, voids = 0.0, interior = 0.0;
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (!p.is_fluid(i)) continue;
@@ -169,6 +178,9 @@ std::pair<double, double> disorder(const Scene<D>& s, double length) {
       if (p.concentration[i] < 0.9) voids += 1.0;
     }
   }
+  double totals[4] = {sq, n, voids, interior};
+  ranks.sum(totals, 4);
+  sq = totals[0], n = totals[1], voids = totals[2], interior = totals[3];
   return {n > 0 ? std::sqrt(sq / n) : 0.0, interior > 0 ? voids / interior : 0.0};
 }
 
@@ -195,6 +207,7 @@ void VesselProbe<D>::write_series(const Scene<D>& s) {
   if (peak > peak_.pressure) peak_ = {peak, peak_x, t};
   const auto [noise, voids] = disorder(s, length_);
   const auto& ob = s.solver->model().open_boundary;  // the mean speed the inlet prescribes (0: closed)
+  if (!writes_) return;
   series_ << fmt::format(
       "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{:.9g}\n", t, q, q / area0,
       b.fluid_p[static_cast<std::size_t>(up_bin_)] - b.fluid_p[static_cast<std::size_t>(down_bin_)], peak, peak_x,
@@ -206,6 +219,7 @@ template <int D>
 void VesselProbe<D>::write_profile(const Scene<D>& s) {
   const Bins b = measure(s);
   const double t = s.solver->time();
+  if (!writes_) return;
   for (std::size_t k = 0; k < b.x.size(); ++k)
     profile_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", t, b.x[k], b.p_sum[k],
                             b.p_peak[k], b.normal[k], b.shear[k], b.fluid_p[k], b.flux[k]);

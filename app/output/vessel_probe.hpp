@@ -13,6 +13,8 @@
 // pressure-driven vessel would show. WCSPH pressure is relative; with vessel.reference_pressure the
 // reported pressures are shifted so that the mean pressure in the last bin (the segment's outlet)
 // equals that level, or, with open ends, so that the prescribed outlet pressure does.
+// Across ranks every rank constructs it and calls each member: the bins are summed over every
+// rank's particles (each rank then holds the whole vessel's bins and peak), rank 0 writes.
 #pragma once
 #include <fstream>
 #include <optional>
@@ -54,6 +56,7 @@ class VesselProbe {
   std::optional<double> reference_;
   int up_bin_ = 0, down_bin_ = 0;
   std::ofstream series_, profile_;
+  bool writes_ = true;
   Peak peak_;
   double last_flow_rate_ = 0.0;
 };

@@ -45,8 +45,8 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   std::string cuts;
   for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
   log << fmt::format(
-      "note: running on {} ranks, slabs along {} cut at {} um; rank 0 writes every output and checkpoint from the "
-      "gathered state\n",
+      "note: running on {} ranks, slabs along {} cut at {} um; the snapshots are written by every rank together, "
+      "the probes summed over the ranks, the checkpoints by rank 0 from the gathered state\n",
       opt.ranks, "xyz"[axis], cuts);
   return x;
 }
