@@ -135,7 +135,8 @@ class RunLoop {
   std::ostream& log_;
   fluid::Solver<D>& solver_;
   std::unique_ptr<Scene<D>> own_view_;
-  Scene<D>* view_;  // the whole state the writers read: the scene itself, or rank 0's gathered view
+  Scene<D>* view_;  // the whole state the view's observers read: the scene itself, or rank 0's gathered view
+  std::size_t all_particles_ = 0;  // across ranks: every rank's (the count stays: no open boundaries there)
   bool ranked_;
   std::shared_ptr<fluid::MpiSlabs<D>> x_;
   fluid::ParticleSet<D> gathered_;  // the other ranks' (empty) share of the view
@@ -326,12 +327,10 @@ void RunLoop<D>::checkpoint() {
     write_checkpoint(opt_.out_dir, s_, L);
     return;
   }
-  // Across ranks rank 0 writes the whole state, gathered: the checkpoint of one process, which
-  // continues on any number of ranks (the lists are then built afresh: round-off, not bit for bit).
-  gather_view(*x_, solver_, view_, gathered_);
-  together([&] {
-    if (view_) write_checkpoint(opt_.out_dir, *view_, L);
-  });
+  // Across ranks every rank writes its particles into the one file, rank 0 the loop's state: the
+  // checkpoint of one process, which continues on any number of ranks (the lists are then built
+  // afresh: round-off, not bit for bit).
+  together([&] { write_checkpoint(opt_.out_dir, s_, L, x_->communicator()); });
 }
 
 template <int D>
@@ -383,7 +382,10 @@ RunOutcome RunLoop<D>::run() {
     if (opt_.rank == 0) open_output_folder();
     restore(grid);  // every rank reads the whole checkpoint, then keeps its slab
   });
-  if (ranked_) together([&] { x_ = split_across_ranks(s_, opt_, own_view_ != nullptr, log_); });
+  if (ranked_) {
+    together([&] { x_ = split_across_ranks(s_, opt_, log_); });
+    all_particles_ = static_cast<std::size_t>(std::llround(x_->sum(static_cast<double>(solver_.particles().n_real))));
+  }
   start_observers();
   for (const auto& note : s_.notes) log_ << "note: " << note << "\n";
   s_.coupling.publish(solver_.particles());
@@ -437,8 +439,8 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   j["steps"] = out.steps;
   j["simulated_time_s"] = out.simulated_time;
   j["wall_seconds"] = out.wall_seconds;
-  j["threads"] = omp_get_max_threads();                // per rank
-  j["particles"] = view_->solver->particles().n_real;  // of every rank
+  j["threads"] = omp_get_max_threads();                                           // per rank
+  j["particles"] = all_particles_ ? all_particles_ : solver_.particles().n_real;  // of every rank
   if (ranked_) {
     const auto& c = x_->counters();
     j["ranks"] = {{"ranks", opt_.ranks},
@@ -495,8 +497,8 @@ nlohmann::json RunLoop<D>::summary(const RunOutcome& out) const {
   for_each_observer([&](const Observer<D>& o) {
     if (auto part = o.summary()) j[o.name()] = *part;
   });
-  if (view_->monitor)
-    j["validation"] = {{"type", view_->validation->type},
+  if (s_.monitor)
+    j["validation"] = {{"type", s_.validation->type},
                        {"reference_file", s_.validation->reference},
                        {"rows", metric_rows_json(out.metrics)},
                        {"pass", out.validation_passed()}};
@@ -516,7 +518,7 @@ void RunLoop<D>::close_paragraph(const RunOutcome& out) const {
       : out.interrupted ? "INTERRUPTED after"
                         : "STOPPED after",
       out.steps, out.simulated_time, hms(out.wall_seconds), out.particle_steps_per_second,
-      view_->solver->particles().n_real, s_.layout.fluid_count, s_.layout.boundary_count,
+      all_particles_ ? all_particles_ : solver_.particles().n_real, s_.layout.fluid_count, s_.layout.boundary_count,
       ranked_ ? fmt::format("{} ranks x {} threads", opt_.ranks, omp_get_max_threads())
               : fmt::format("{} threads", omp_get_max_threads()),
       opt_.out_dir, files, out.error.empty() ? "" : "\n" + out.error);
@@ -537,7 +539,7 @@ void RunLoop<D>::finish(RunOutcome& out) {
   if (ranked_) updates = x_->sum(updates);  // every rank's particles
   out.particle_steps_per_second = updates / std::max(out.wall_seconds, 1e-9);
   if (opt_.rank != 0) return;  // rank 0 reports for all
-  if (view_->monitor && out.completed) out.metrics = view_->monitor->results();
+  if (view_ && view_->monitor && out.completed) out.metrics = view_->monitor->results();
   write_summary(opt_.out_dir, summary(out), out);
   close_paragraph(out);
 }

@@ -17,6 +17,7 @@
 #include "app/errors.hpp"
 #include "app/output/hdf5_handles.hpp"
 #include "app/output/provenance.hpp"
+#include "app/output/rows_across_ranks.hpp"
 
 namespace hemosph::app {
 namespace {
@@ -109,72 +110,136 @@ fluid::OpenBoundaryLedger read_ledger(hid_t root, const std::string& file) {
 
 }  // namespace
 
+namespace {
+
+// Every checkpoint field of the particles under /fields: on one process in the solver's order (a
+// restart continues bit for bit), across ranks every rank's rows in id order, written together.
 template <int D>
-void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState& loop) {
+void write_fields(hid_t root, const std::string& file, const fluid::ParticleSet<D>& p, MPI_Comm ranks) {
+  h5::Handle fields{H5Gcreate2(root, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+  h5::check(fields.id, "create group /fields in " + file);
+  const h5::RowPlan plan = ranks == MPI_COMM_NULL ? h5::RowPlan{} : h5::plan_rows(p, ranks);
+  for (const fluid::FieldBase* f : p.registry.fields()) {
+    if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
+    const hid_t type = hdf5_type(f->element_type());
+    if (ranks == MPI_COMM_NULL) {
+      h5::write_dataset(fields.id, f->name(), type, f->raw(), p.n_real, f->components());
+      continue;
+    }
+    switch (f->element_type()) {
+      case fluid::ElementType::f64:
+        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const double*>(f->raw()), f->components());
+        break;
+      case fluid::ElementType::u8:
+        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::uint8_t*>(f->raw()), f->components());
+        break;
+      case fluid::ElementType::u32:
+        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::uint32_t*>(f->raw()), f->components());
+        break;
+      case fluid::ElementType::i32:
+        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::int32_t*>(f->raw()), f->components());
+        break;
+    }
+  }
+}
+
+// Everything but the fields: the clock, the schedule, the observers, the grid, the case, the bodies.
+template <int D>
+void write_state(hid_t root, const std::string& tmp, const Scene<D>& s, const LoopState& loop, unsigned long long n,
+                 unsigned long long ps, unsigned long long pairs) {
+  const auto& solver = *s.solver;
+  attr(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, kVersion);
+  attr(root, "dimension", H5T_NATIVE_INT, D);
+  const unsigned long long step = solver.step_count(), its = solver.total_iterations();
+  attr(root, "particles", H5T_NATIVE_ULLONG, n);
+  attr(root, "time", H5T_NATIVE_DOUBLE, solver.time());
+  attr(root, "step", H5T_NATIVE_ULLONG, step);
+  attr(root, "particle_steps", H5T_NATIVE_ULLONG, ps);
+  attr(root, "pair_interactions", H5T_NATIVE_ULLONG, pairs);
+  attr(root, "krylov_iterations", H5T_NATIVE_ULLONG, its);
+  const unsigned long long pressure_its = solver.total_pressure_iterations();
+  attr(root, "pressure_iterations", H5T_NATIVE_ULLONG, pressure_its);
+  attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
+  if (solver.model().open_boundary) write_ledger(root, solver.open_boundary_ledger());
+  const long long k_out = loop.k_out, k_probe = loop.k_probe;
+  const unsigned long long next_extra = loop.next_extra;
+  attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
+  attr(root, "k_probe", H5T_NATIVE_LLONG, k_probe);
+  attr(root, "next_extra", H5T_NATIVE_ULLONG, next_extra);
+  attr(root, "last_dt", H5T_NATIVE_DOUBLE, loop.last_dt);
+  attr(root, "last_probe", H5T_NATIVE_DOUBLE, loop.last_probe);
+  attr(root, "last_frame", H5T_NATIVE_DOUBLE, loop.last_frame);
+  h5::Handle observers{H5Gcreate2(root, "observers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+  h5::check(observers.id, "create group /observers in " + tmp);
+  for (const auto& [name, state] : loop.observers)
+    h5::write_dataset(observers.id, name, H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
+  h5::write_dataset(root, "grid_lo", H5T_NATIVE_DOUBLE, solver.grid().lo.data(), D, 1);
+  h5::write_dataset(root, "grid_hi", H5T_NATIVE_DOUBLE, solver.grid().hi.data(), D, 1);
+  h5::write_text(root, "case_name", s.run.name);
+  h5::write_text(root, "case_keys", keys_text(s.record));
+  std::string sets;
+  for (const auto& set : s.record.sets) sets += set + "\n";
+  h5::write_text(root, "case_sets", sets);
+  h5::write_text(root, "provenance", provenance_text(s.record));
+  attr(root, "output_interval", H5T_NATIVE_DOUBLE, s.run.output_interval);
+  attr(root, "probe_interval", H5T_NATIVE_DOUBLE, s.run.probe_interval);
+  // Bodies with a state of their own (rigid bodies: position, orientation, velocities).
+  for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b) {
+    const auto state = s.coupling.bodies()[b]->state();
+    if (!state.empty())
+      h5::write_dataset(root, fmt::format("body_state_{}", b), H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
+  }
+}
+
+}  // namespace
+
+template <int D>
+void write_checkpoint(const std::string& dir, const Scene<D>& s, const LoopState& loop, MPI_Comm ranks) {
   namespace fs = std::filesystem;
   const std::string path = (fs::path(dir) / "checkpoint.h5").string();
   const std::string tmp = path + ".tmp", prev = (fs::path(dir) / "checkpoint.prev.h5").string();
   const auto& solver = *s.solver;
   const auto& p = solver.particles();
-  try {
-    h5::Handle file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
-    h5::check(file.id, "create " + tmp);
-    const hid_t root = file.id;
-    attr(root, "hemosph_checkpoint_version", H5T_NATIVE_INT, kVersion);
-    attr(root, "dimension", H5T_NATIVE_INT, D);
-    const unsigned long long n = p.n_real, step = solver.step_count(), ps = solver.particle_updates(),
-                             pairs = solver.pair_interactions(), its = solver.total_iterations();
-    attr(root, "particles", H5T_NATIVE_ULLONG, n);
-    attr(root, "time", H5T_NATIVE_DOUBLE, solver.time());
-    attr(root, "step", H5T_NATIVE_ULLONG, step);
-    attr(root, "particle_steps", H5T_NATIVE_ULLONG, ps);
-    attr(root, "pair_interactions", H5T_NATIVE_ULLONG, pairs);
-    attr(root, "krylov_iterations", H5T_NATIVE_ULLONG, its);
-    const unsigned long long pressure_its = solver.total_pressure_iterations();
-    attr(root, "pressure_iterations", H5T_NATIVE_ULLONG, pressure_its);
-    attr(root, "forcing_scale", H5T_NATIVE_DOUBLE, solver.model().body_force.scale);
-    if (solver.model().open_boundary) write_ledger(root, solver.open_boundary_ledger());
-    const long long k_out = loop.k_out, k_probe = loop.k_probe;
-    const unsigned long long next_extra = loop.next_extra;
-    attr(root, "k_out", H5T_NATIVE_LLONG, k_out);
-    attr(root, "k_probe", H5T_NATIVE_LLONG, k_probe);
-    attr(root, "next_extra", H5T_NATIVE_ULLONG, next_extra);
-    attr(root, "last_dt", H5T_NATIVE_DOUBLE, loop.last_dt);
-    attr(root, "last_probe", H5T_NATIVE_DOUBLE, loop.last_probe);
-    attr(root, "last_frame", H5T_NATIVE_DOUBLE, loop.last_frame);
-    h5::Handle observers{H5Gcreate2(root, "observers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
-    h5::check(observers.id, "create group /observers in " + tmp);
-    for (const auto& [name, state] : loop.observers)
-      h5::write_dataset(observers.id, name, H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
-    h5::write_dataset(root, "grid_lo", H5T_NATIVE_DOUBLE, solver.grid().lo.data(), D, 1);
-    h5::write_dataset(root, "grid_hi", H5T_NATIVE_DOUBLE, solver.grid().hi.data(), D, 1);
-    h5::write_text(root, "case_name", s.run.name);
-    h5::write_text(root, "case_keys", keys_text(s.record));
-    std::string sets;
-    for (const auto& set : s.record.sets) sets += set + "\n";
-    h5::write_text(root, "case_sets", sets);
-    h5::write_text(root, "provenance", provenance_text(s.record));
-    attr(root, "output_interval", H5T_NATIVE_DOUBLE, s.run.output_interval);
-    attr(root, "probe_interval", H5T_NATIVE_DOUBLE, s.run.probe_interval);
-    h5::Handle fields{H5Gcreate2(root, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
-    h5::check(fields.id, "create group /fields in " + tmp);
-    for (const fluid::FieldBase* f : p.registry.fields()) {
-      if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
-      h5::write_dataset(fields.id, f->name(), hdf5_type(f->element_type()), f->raw(), n, f->components());
-    }
-    // Bodies with a state of their own (rigid bodies: position, orientation, velocities).
-    for (std::size_t b = 0; b < s.coupling.bodies().size(); ++b) {
-      const auto state = s.coupling.bodies()[b]->state();
-      if (!state.empty())
-        h5::write_dataset(root, fmt::format("body_state_{}", b), H5T_NATIVE_DOUBLE, state.data(), state.size(), 1);
-    }
-    if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) h5::check(-1, "flush " + tmp);
-  } catch (...) {  // disk full, a file-size limit: no half-written checkpoint.h5.tmp stays behind
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
+  int rank = 0;
+  unsigned long long counts[3] = {p.n_real, solver.particle_updates(), solver.pair_interactions()};
+  if (ranks != MPI_COMM_NULL) {
+    MPI_Comm_rank(ranks, &rank);
+    MPI_Allreduce(MPI_IN_PLACE, counts, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, ranks);  // every rank's
   }
   std::error_code ec;
+  try {
+    {  // the fields: every rank its rows, together (MPI-IO); then rank 0 alone adds the rest
+      h5::Handle access{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+      if (ranks != MPI_COMM_NULL) H5Pset_fapl_mpio(access.id, ranks, MPI_INFO_NULL);
+      h5::Handle file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id), H5Fclose};
+      h5::check(file.id, "create " + tmp);
+      write_fields(file.id, tmp, p, ranks);
+      if (ranks == MPI_COMM_NULL) write_state(file.id, tmp, s, loop, counts[0], counts[1], counts[2]);
+      if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) h5::check(-1, "flush " + tmp);
+    }
+    if (ranks != MPI_COMM_NULL) {
+      // Rank 0 says whether it finished, so that every rank fails alike (none waits for the others).
+      int done = 1;
+      if (rank == 0) {
+        try {
+          h5::Handle file{H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+          h5::check(file.id, "open " + tmp);
+          write_state(file.id, tmp, s, loop, counts[0], counts[1], counts[2]);
+          if (H5Fflush(file.id, H5F_SCOPE_GLOBAL) < 0) h5::check(-1, "flush " + tmp);
+        } catch (...) {
+          done = 0;
+          MPI_Bcast(&done, 1, MPI_INT, 0, ranks);
+          throw;
+        }
+      }
+      MPI_Bcast(&done, 1, MPI_INT, 0, ranks);
+      if (!done) throw OutputError("the checkpoint " + tmp + " could not be completed on rank 0");
+      if (rank != 0) return;  // rank 0 makes it the checkpoint
+    }
+  } catch (...) {  // disk full, a file-size limit: no half-written checkpoint.h5.tmp stays behind
+    if (rank == 0) fs::remove(tmp, ec);
+    throw;
+  }
   try {
     fsync_file(tmp);
   } catch (...) {
@@ -345,8 +410,8 @@ LoopState read_checkpoint(const std::string& file, Scene<D>& s, typename fluid::
   return L;
 }
 
-template void write_checkpoint<2>(const std::string&, const Scene<2>&, const LoopState&);
-template void write_checkpoint<3>(const std::string&, const Scene<3>&, const LoopState&);
+template void write_checkpoint<2>(const std::string&, const Scene<2>&, const LoopState&, MPI_Comm);
+template void write_checkpoint<3>(const std::string&, const Scene<3>&, const LoopState&, MPI_Comm);
 template LoopState read_checkpoint<2>(const std::string&, Scene<2>&, fluid::Solver<2>::Grid&);
 template LoopState read_checkpoint<3>(const std::string&, Scene<3>&, fluid::Solver<3>::Grid&);
 

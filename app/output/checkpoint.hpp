@@ -6,8 +6,13 @@
 // the run loop's output counters and each run observer's state under its name (/observers/NAME). Written atomically: a
 // temporary file is written, flushed and fsync'ed, the previous checkpoint is kept as
 // checkpoint.prev.h5 and the new one renamed over checkpoint.h5, so a kill at any moment leaves
-// at least one complete checkpoint.
+// at least one complete checkpoint. Across ranks (issue 22) the ranks write the particle fields
+// together (rows in id order, app/output/rows_across_ranks.hpp), then rank 0 alone adds the rest;
+// the file is the checkpoint of one process holding every particle, so a run continues from it on
+// any number of ranks.
 #pragma once
+#include <mpi.h>
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -26,9 +31,11 @@ struct LoopState {
   std::map<std::string, std::vector<double>> observers;  // app/observers/observer.hpp
 };
 
-// DIR/checkpoint.h5 (the previous one kept as DIR/checkpoint.prev.h5).
+// DIR/checkpoint.h5 (the previous one kept as DIR/checkpoint.prev.h5). With a communicator every
+// rank of it calls this with its own particles (the loop state and texts are rank 0's).
 template <int D>
-void write_checkpoint(const std::string& dir, const Scene<D>& scene, const LoopState& loop);
+void write_checkpoint(const std::string& dir, const Scene<D>& scene, const LoopState& loop,
+                      MPI_Comm ranks = MPI_COMM_NULL);
 
 // Restores the particle fields, the solver's clock and the force scale into a scene built from
 // the same case, and returns the loop state and the solver grid through the arguments. Throws

@@ -6,6 +6,7 @@
 
 #include "app/output/atomic_file.hpp"
 #include "app/output/hdf5_handles.hpp"
+#include "app/output/rows_across_ranks.hpp"
 
 #include <algorithm>
 #include <array>
@@ -23,84 +24,6 @@ namespace {
 using h5::check;
 using H5Handle = h5::Handle;
 
-// Where this process's particles go in the file. On one process: the permutation into file
-// order. Across ranks rank r writes the contiguous block of rows [lo, hi) (a 1/ranks share): every
-// particle's values are first sent to the rank whose block holds its row (MPI_Alltoallv), so that
-// each rank writes one hyperslab. (Selecting each rank's scattered rows as points instead made the
-// collective write 1500x slower than gathering to one rank: 253 s against 0.16 s for a frame of
-// the 2 mm vessel on 2 ranks, bench/rank_costs.cpp --frames.)
-struct RowPlan {
-  MPI_Comm comm = MPI_COMM_NULL;
-  std::size_t total = 0, lo = 0, hi = 0;
-  std::vector<std::size_t> row;           // one process: the file row of particle i
-  std::vector<std::uint32_t> send_order;  // across ranks: this rank's particles by destination
-  std::vector<int> send_n, recv_n;        // particles to / from each rank
-  std::vector<std::size_t> place;         // received particle k: its row - lo
-};
-
-// A frame's values in the rows this process writes (local order in, file order out).
-template <class T>
-std::vector<T> to_rows(const RowPlan& plan, const std::vector<T>& local, int cols) {
-  const auto c = static_cast<std::size_t>(cols);
-  std::vector<T> out((plan.hi - plan.lo) * c);
-  if (plan.comm == MPI_COMM_NULL) {
-    for (std::size_t i = 0; i < plan.row.size(); ++i)
-      for (std::size_t k = 0; k < c; ++k) out[plan.row[i] * c + k] = local[i * c + k];
-    return out;
-  }
-  std::vector<T> send(local.size()), got(plan.place.size() * c);
-  for (std::size_t j = 0; j < plan.send_order.size(); ++j)
-    for (std::size_t k = 0; k < c; ++k) send[j * c + k] = local[plan.send_order[j] * c + k];
-  const std::size_t ranks = plan.send_n.size();
-  std::vector<int> sn(ranks), sd(ranks), rn(ranks), rd(ranks);
-  const int bytes = static_cast<int>(c * sizeof(T));
-  for (std::size_t r = 0, so = 0, ro = 0; r < ranks; ++r) {
-    sn[r] = plan.send_n[r] * bytes, sd[r] = static_cast<int>(so), so += static_cast<std::size_t>(sn[r]);
-    rn[r] = plan.recv_n[r] * bytes, rd[r] = static_cast<int>(ro), ro += static_cast<std::size_t>(rn[r]);
-  }
-  MPI_Alltoallv(send.data(), sn.data(), sd.data(), MPI_BYTE, got.data(), rn.data(), rd.data(), MPI_BYTE, plan.comm);
-  for (std::size_t j = 0; j < plan.place.size(); ++j)
-    for (std::size_t k = 0; k < c; ++k) out[plan.place[j] * c + k] = got[j * c + k];
-  return out;
-}
-
-// A dataset of `total` rows x cols (1D when cols == 1) of which this process writes its rows [lo, hi).
-template <class T>
-void write_rows(hid_t group, const std::string& name, hid_t type, const RowPlan& plan, const std::vector<T>& local,
-                int cols) {
-  const std::vector<T> rows = to_rows(plan, local, cols);
-  if (plan.comm == MPI_COMM_NULL) {
-    h5::write_dataset(group, name, type, rows.data(), plan.total, cols);
-    return;
-  }
-  const int dims_n = cols == 1 ? 1 : 2;
-  const hsize_t dims[2] = {plan.total, static_cast<hsize_t>(cols)};
-  H5Handle file_space{H5Screate_simple(dims_n, dims, nullptr), H5Sclose};
-  check(file_space.id, "create dataspace for " + name);
-  H5Handle set{H5Dcreate2(group, name.c_str(), type, file_space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
-  check(set.id, "create dataset " + name);
-  const hsize_t start[2] = {plan.lo, 0}, count[2] = {plan.hi - plan.lo, static_cast<hsize_t>(cols)};
-  H5Handle memory{H5Screate_simple(dims_n, count, nullptr), H5Sclose};
-  if (plan.hi > plan.lo) {
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  } else {  // no rows here (more ranks than rows)
-    H5Sselect_none(file_space.id);
-    H5Sselect_none(memory.id);
-  }
-  H5Handle transfer{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
-  H5Pset_dxpl_mpio(transfer.id, H5FD_MPIO_COLLECTIVE);
-  const T none{};
-  if (H5Dwrite(set.id, type, memory.id, file_space.id, transfer.id, rows.empty() ? &none : rows.data()) < 0)
-    check(-1, "write dataset " + name);
-}
-
-// One integer field of the registry, in local order.
-template <class T>
-std::vector<T> integers(const fluid::FieldBase& f, std::size_t n) {
-  const auto* src = static_cast<const T*>(f.raw());
-  return std::vector<T>(src, src + n);
-}
-
 using h5::write_attribute;
 
 // The file for writing: through MPI-IO across ranks (every rank opens it).
@@ -112,71 +35,6 @@ hid_t open_file(const std::string& path, MPI_Comm ranks) {
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, access.id);
   check(file, "open " + path);
   return file;
-}
-
-// The file row of each particle: its id, where the ids are 0..n-1 (the particles stay the same);
-// with open boundaries particles come and go, and each frame's rows are its particles sorted by id
-// (the `id` field names them). Across ranks the ids are every rank's 0..total-1 (open boundaries do
-// not run across ranks).
-template <int D>
-RowPlan plan_rows(const fluid::ParticleSet<D>& p, MPI_Comm comm) {
-  const std::size_t n = p.n_real;
-  RowPlan plan;
-  plan.comm = comm;
-  unsigned long long count = n, top = 0;
-  for (std::size_t i = 0; i < n; ++i) top = std::max<unsigned long long>(top, p.id[i] + 1ULL);
-  if (comm == MPI_COMM_NULL) {
-    plan.total = plan.hi = n;
-    plan.row.resize(n);
-    for (std::size_t i = 0; i < n; ++i) plan.row[i] = p.id[i];
-    if (top > n) {
-      std::vector<std::uint32_t> by_id(n);
-      for (std::size_t i = 0; i < n; ++i) by_id[i] = static_cast<std::uint32_t>(i);
-      std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
-      for (std::size_t k = 0; k < n; ++k) plan.row[by_id[k]] = k;
-    }
-    return plan;
-  }
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  MPI_Allreduce(MPI_IN_PLACE, &count, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-  MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
-  if (top > count)
-    throw std::logic_error(fmt::format("snapshots across ranks: particle ids up to {} for {} particles", top, count));
-  plan.total = count;
-  const auto ranks = static_cast<std::size_t>(size);
-  const std::size_t block = (plan.total + ranks - 1) / ranks;
-  plan.lo = std::min(plan.total, static_cast<std::size_t>(rank) * block);
-  plan.hi = std::min(plan.total, plan.lo + block);
-  plan.send_n.assign(ranks, 0);
-  for (std::size_t i = 0; i < n; ++i) ++plan.send_n[p.id[i] / block];
-  std::vector<std::size_t> at(ranks + 1, 0);
-  for (std::size_t r = 0; r < ranks; ++r) at[r + 1] = at[r] + static_cast<std::size_t>(plan.send_n[r]);
-  plan.send_order.resize(n);
-  for (std::size_t i = 0; i < n; ++i) plan.send_order[at[p.id[i] / block]++] = static_cast<std::uint32_t>(i);
-  plan.recv_n.assign(ranks, 0);
-  MPI_Alltoall(plan.send_n.data(), 1, MPI_INT, plan.recv_n.data(), 1, MPI_INT, comm);
-  std::vector<unsigned long long> ids(n);
-  for (std::size_t j = 0; j < n; ++j) ids[j] = p.id[plan.send_order[j]];
-  std::size_t received = 0;
-  for (int c : plan.recv_n) received += static_cast<std::size_t>(c);
-  if (received != plan.hi - plan.lo)
-    throw std::logic_error(
-        fmt::format("snapshots across ranks: {} rows for the block of {}", received, plan.hi - plan.lo));
-  std::vector<unsigned long long> rows(received);  // the rows travel first: where each received particle goes
-  {
-    std::vector<int> sn(ranks), sd(ranks), rn(ranks), rd(ranks);
-    for (std::size_t r = 0, so = 0, ro = 0; r < ranks; ++r) {
-      sn[r] = plan.send_n[r], sd[r] = static_cast<int>(so), so += static_cast<std::size_t>(sn[r]);
-      rn[r] = plan.recv_n[r], rd[r] = static_cast<int>(ro), ro += static_cast<std::size_t>(rn[r]);
-    }
-    MPI_Alltoallv(ids.data(), sn.data(), sd.data(), MPI_UNSIGNED_LONG_LONG, rows.data(), rn.data(), rd.data(),
-                  MPI_UNSIGNED_LONG_LONG, comm);
-  }
-  plan.place.resize(received);
-  for (std::size_t k = 0; k < received; ++k) plan.place[k] = rows[k] - plan.lo;
-  return plan;
 }
 
 }  // namespace
@@ -221,7 +79,7 @@ void SnapshotWriter::annotate(const std::string& provenance_json) {
 template <int D>
 void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uint64_t step) {
   const std::size_t n = p.n_real;
-  const RowPlan plan = plan_rows(p, ranks_);
+  const h5::RowPlan plan = h5::plan_rows(p, ranks_);
 
   H5Handle file{open_file(h5_, ranks_), H5Fclose};
   const std::string group_name = fmt::format("/frames/{:06d}", frames_.size());
@@ -243,20 +101,20 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
         const auto* src = static_cast<const double*>(f->raw());
         for (std::size_t i = 0; i < n; ++i)
           for (std::size_t c = 0; c < ic; ++c) data[i * oc + c] = src[i * ic + c];
-        write_rows(group.id, f->name(), H5T_NATIVE_DOUBLE, plan, data, out_comps);
+        h5::write_rows(group.id, f->name(), H5T_NATIVE_DOUBLE, plan, data.data(), out_comps);
         frame.fields.push_back({f->name(), "Float", 8, out_comps});
         break;
       }
       case fluid::ElementType::u8:
-        write_rows(group.id, f->name(), H5T_NATIVE_UINT8, plan, integers<std::uint8_t>(*f, n), 1);
+        h5::write_rows(group.id, f->name(), H5T_NATIVE_UINT8, plan, static_cast<const std::uint8_t*>(f->raw()), 1);
         frame.fields.push_back({f->name(), "UChar", 1, 1});
         break;
       case fluid::ElementType::u32:
-        write_rows(group.id, f->name(), H5T_NATIVE_UINT32, plan, integers<std::uint32_t>(*f, n), 1);
+        h5::write_rows(group.id, f->name(), H5T_NATIVE_UINT32, plan, static_cast<const std::uint32_t*>(f->raw()), 1);
         frame.fields.push_back({f->name(), "UInt", 4, 1});
         break;
       case fluid::ElementType::i32:
-        write_rows(group.id, f->name(), H5T_NATIVE_INT32, plan, integers<std::int32_t>(*f, n), 1);
+        h5::write_rows(group.id, f->name(), H5T_NATIVE_INT32, plan, static_cast<const std::int32_t*>(f->raw()), 1);
         frame.fields.push_back({f->name(), "Int", 4, 1});
         break;
     }

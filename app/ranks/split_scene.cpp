@@ -25,15 +25,13 @@ int slab_axis(const Scene<D>& s) {
 }
 
 template <int D>
-std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOptions& opt, bool has_view,
-                                                       std::ostream& log) {
+std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOptions& opt, std::ostream& log) {
   const auto refuse = [&](const std::string& what) {
     throw InputError(
         fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt.ranks));
   };
   if (s.cells) refuse("a case with red cells (`cells`)");
   if (s.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
-  if (opt.rank == 0 && !has_view) throw std::logic_error("run across ranks: rank 0 needs the view scene");
   const int axis = slab_axis(s);
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {
@@ -45,8 +43,9 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   std::string cuts;
   for (std::size_t k = 1; k + 1 < b.size(); ++k) cuts += fmt::format("{}{:.4g}", k > 1 ? ", " : "", b[k] * 1e6);
   log << fmt::format(
-      "note: running on {} ranks, slabs along {} cut at {} um; the snapshots are written by every rank together, "
-      "the probes summed over the ranks, the checkpoints by rank 0 from the gathered state\n",
+      "note: running on {} ranks, slabs along {} cut at {} um; the snapshots and checkpoints are written by every rank "
+      "together, "
+      "the probes summed over the ranks\n",
       opt.ranks, "xyz"[axis], cuts);
   return x;
 }
@@ -69,9 +68,8 @@ void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>
   view->coupling.collect(into);
 }
 
-#define HEMOSPH_SPLIT(D)                                                                                 \
-  template std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks<D>(Scene<D>&, const RunOptions&, bool, \
-                                                                     std::ostream&);                     \
+#define HEMOSPH_SPLIT(D)                                                                                           \
+  template std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks<D>(Scene<D>&, const RunOptions&, std::ostream&); \
   template void gather_view<D>(fluid::MpiSlabs<D>&, const fluid::Solver<D>&, Scene<D>*, fluid::ParticleSet<D>&);
 HEMOSPH_SPLIT(2)
 HEMOSPH_SPLIT(3)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A scene's run across ranks (issue 22, docs/scaling.md): the split of its particles into slabs
-// and rank 0's view of the whole state, which the writers and the monitor read.
+// and, for the observers that read the whole state (the validation monitor, the cells' files),
+// rank 0's view of it.
 #pragma once
 #include <memory>
 #include <ostream>
@@ -18,10 +19,9 @@ int slab_axis(const Scene<D>& scene);
 
 // Refuses (InputError) what does not run across ranks yet before anything is computed, cuts the
 // slabs along the vessel's axis (else the domain's longest), keeps this rank's and says where on
-// `log` (rank 0's). has_view: this rank holds the view (rank 0 must).
+// `log` (rank 0's).
 template <int D>
-std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& scene, const RunOptions& options, bool has_view,
-                                                       std::ostream& log);
+std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& scene, const RunOptions& options, std::ostream& log);
 
 // Every rank's particles gathered into the view's solver on rank 0 (ordered by id; `scratch` on
 // the others), with the clock, the driving force's scale and the walls' forces (every rank calls it).
