@@ -227,7 +227,7 @@ void RunLoop<D>::sample(bool force) {
     if (samples(*o)) together([&] { o->on_sample(s_, step_); });
   if (frame_due)
     for (auto& o : own_) together([&] { o->on_frame(s_); });
-  if (ranked_ && view_read_ && (probe_due || extra_due || frame_due)) gather_view(*x_, solver_, view_, gathered_);
+  if (ranked_ && view_read_ && (probe_due || extra_due || frame_due)) gather_view(*x_, s_, view_, gathered_);
   together([&] {
     for (auto& o : on_view_)
       if (samples(*o)) o->on_sample(*view_, step_);
@@ -390,7 +390,7 @@ RunOutcome RunLoop<D>::run() {
   for (const auto& note : s_.notes) log_ << "note: " << note << "\n";
   s_.coupling.publish(solver_.particles());
   solver_.initialize(resumed_ ? std::optional(grid) : std::nullopt);
-  s_.coupling.collect(solver_.particles());
+  s_.coupling.collect(solver_.particles(), true, solver_.exchange());
   particle_steps0_ = solver_.particle_updates();
   step_at_start_ = solver_.step_count();
   const SignalScope signals(opt_.handle_signals);

@@ -77,8 +77,11 @@ class CouplingLayer {
   }
 
   // Marker forces -> bodies (marker order), and the ledger of this evaluation (its balance only where
-  // the particles are still those the evaluation saw: `balance`).
-  void collect(const fluid::ParticleSet<D>& p, bool balance = true) {
+  // the particles are still those the evaluation saw: `balance`). Across ranks (`ranks`) each rank
+  // holds the markers in its slab: the ledger adds every rank's sums, and a body that moves under
+  // the forces (a free rigid body, replicated on every rank) receives every rank's marker forces;
+  // a fixed body keeps this rank's share (its force is summed where it is reported).
+  void collect(const fluid::ParticleSet<D>& p, bool balance = true, fluid::RankExchange<D>* ranks = nullptr) {
     std::vector<std::vector<fluid::Vec<D>>> f(bodies_.size());
     for (std::size_t b = 0; b < bodies_.size(); ++b) f[b].assign(counts_[b], fluid::Vec<D>::Zero());
     const auto n = static_cast<std::int64_t>(p.n_real);
@@ -89,7 +92,26 @@ class CouplingLayer {
         f[static_cast<std::size_t>(p.body[i])][marker_of_id_[p.id[i]]] = p.mass[i] * p.acceleration[i];
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_[b]->receive(std::move(f[b]));
-    ledger_.record(p, bodies_, balance);
+    ledger_.record(p, bodies_, balance, ranks);
+    if (!ranks) return;
+    for (auto& b : bodies_)
+      if (b->dynamic()) {
+        std::vector<fluid::Vec<D>> all = b->marker_forces();
+        if (!all.empty()) ranks->sum(all[0].data(), static_cast<int>(all.size()) * D);
+        b->receive(std::move(all));
+      }
+  }
+
+  // Across ranks: every replicated body's state as rank 0 advanced it (every rank advanced it from
+  // the same forces; this keeps them bit for bit alike whatever order the reductions summed in).
+  void align_states(fluid::RankExchange<D>& ranks) {
+    for (auto& b : bodies_)
+      if (b->dynamic()) {
+        std::vector<double> s = b->state();
+        if (s.empty()) continue;
+        ranks.broadcast(s.data(), static_cast<int>(s.size()), 0);
+        b->restore(s);
+      }
   }
 
   // Dynamic bodies step over dt from time t (the time of the forces collected last); immersed ones

@@ -9,6 +9,8 @@
 // The fluid side needs the field boundary_acceleration (Model::track_boundary_force); without it
 // the ledger records the bodies' side only and reports no residual. Immersed bodies (the
 // immersed-boundary membranes) are balanced against the force their spread put on the fluid.
+// Across ranks (issue 22) each rank sums its own particles and markers, and the sums are added
+// over the ranks before the residual is taken: the ledger of the whole flow, on every rank.
 #pragma once
 #include <cmath>
 #include <memory>
@@ -16,6 +18,7 @@
 
 #include "coupling/body.hpp"
 #include "fluid/boundary/open_boundary.hpp"
+#include "fluid/decomposition/rank_exchange.hpp"
 #include "fluid/particles.hpp"
 
 namespace hemosph::coupling {
@@ -36,8 +39,8 @@ struct Ledger {
 
   // balance = false: the particles changed kinds since the evaluation (open boundaries' transfers),
   // so only the bodies' side is recorded.
-  void record(const fluid::ParticleSet<D>& p, const std::vector<std::unique_ptr<Body<D>>>& bodies,
-              bool balance = true) {
+  void record(const fluid::ParticleSet<D>& p, const std::vector<std::unique_ptr<Body<D>>>& bodies, bool balance = true,
+              fluid::RankExchange<D>* ranks = nullptr) {
     on_bodies.setZero();
     magnitude = 0.0;
     // Without the boundary pairs' side only the immersed bodies can be balanced.
@@ -68,6 +71,14 @@ struct Ledger {
         on_fluid += b->force_on_fluid();
         has_fluid_side = true;
       }
+    if (ranks) {
+      double sums[2 * D + 1];
+      for (int a = 0; a < D; ++a) sums[a] = on_bodies[a], sums[D + a] = on_fluid[a];
+      sums[2 * D] = magnitude;
+      ranks->sum(sums, 2 * D + 1);
+      for (int a = 0; a < D; ++a) on_bodies[a] = sums[a], on_fluid[a] = sums[D + a];
+      magnitude = sums[2 * D];
+    }
     max_residual = std::max(max_residual, residual());
   }
 };

@@ -76,9 +76,15 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
   const RankSums<D> ranks(*scene.solver);
   std::vector<double> sums{ke};
   for (int a = 0; a < D; ++a) sums.push_back(mom[a]);
-  for (const auto& b : scene.coupling.bodies())
-    for (int a = 0; a < D; ++a) sums.push_back(b->force()[a]);
+  // (A free body holds every rank's marker forces already: CouplingLayer::collect.)
+  const auto& bodies = scene.coupling.bodies();
+  const std::size_t first_force = sums.size();
+  for (const auto& b : bodies)
+    for (int a = 0; a < D; ++a) sums.push_back(b->dynamic() ? 0.0 : b->force()[a]);
   ranks.sum(sums);
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    if (bodies[k]->dynamic())
+      for (int a = 0; a < D; ++a) sums[first_force + k * D + static_cast<std::size_t>(a)] = bodies[k]->force()[a];
   double extremes[3] = {vmax, rmax, -rmin};
   ranks.max(extremes, 3);
   if (!writes_) return;
@@ -109,7 +115,8 @@ void ProbeWriter<D>::write(const Scene<D>& scene, double dt, const std::string& 
         for (int a = 0; a < 3; ++a) out_ << fmt::format(",{:.9g}", r->angular_velocity()[a]);
     }
   if (scene.coupling.has_dynamic_bodies()) {
-    const fluid::Vec<D> P = scene.coupling.momentum(p);
+    fluid::Vec<D> P = mom;  // the fluid's over every rank and each body's (replicated) once
+    for (const auto& b : bodies) P += b->momentum();
     for (int a = 0; a < D; ++a) out_ << fmt::format(",{:.9g}", P[a]);
     out_ << fmt::format(",{:.3g}", scene.coupling.ledger().residual());
   }

@@ -31,7 +31,6 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
         fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt.ranks));
   };
   if (s.cells) refuse("a case with red cells (`cells`)");
-  if (s.coupling.has_dynamic_bodies()) refuse("a case with moving or free bodies");
   const int axis = slab_axis(s);
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {
@@ -51,8 +50,8 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
 }
 
 template <int D>
-void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>* view,
-                 fluid::ParticleSet<D>& scratch) {
+void gather_view(fluid::MpiSlabs<D>& x, const Scene<D>& scene, Scene<D>* view, fluid::ParticleSet<D>& scratch) {
+  const auto& solver = *scene.solver;
   auto& into = view ? view->solver->particles() : scratch;
   fluid::gather_particles(x.communicator(), solver.particles(), into, 0);
   if (!view) return;
@@ -66,11 +65,13 @@ void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>
   v.set_forcing_scale(solver.model().body_force.scale);
   v.adopt_grid(solver.grid());  // every rank's grid is the same (over all particles): the checkpoint's
   view->coupling.collect(into);
+  for (std::size_t b = 0; b < scene.coupling.bodies().size(); ++b)
+    if (scene.coupling.bodies()[b]->dynamic()) view->coupling.body(b).restore(scene.coupling.bodies()[b]->state());
 }
 
 #define HEMOSPH_SPLIT(D)                                                                                           \
   template std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks<D>(Scene<D>&, const RunOptions&, std::ostream&); \
-  template void gather_view<D>(fluid::MpiSlabs<D>&, const fluid::Solver<D>&, Scene<D>*, fluid::ParticleSet<D>&);
+  template void gather_view<D>(fluid::MpiSlabs<D>&, const Scene<D>&, Scene<D>*, fluid::ParticleSet<D>&);
 HEMOSPH_SPLIT(2)
 HEMOSPH_SPLIT(3)
 #undef HEMOSPH_SPLIT

@@ -24,8 +24,9 @@ template <int D>
 std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& scene, const RunOptions& options, std::ostream& log);
 
 // Every rank's particles gathered into the view's solver on rank 0 (ordered by id; `scratch` on
-// the others), with the clock, the driving force's scale and the walls' forces (every rank calls it).
+// the others), with the clock, the driving force's scale, the walls' forces and the free bodies'
+// states (every rank calls it).
 template <int D>
-void gather_view(fluid::MpiSlabs<D>& x, const fluid::Solver<D>& solver, Scene<D>* view, fluid::ParticleSet<D>& scratch);
+void gather_view(fluid::MpiSlabs<D>& x, const Scene<D>& scene, Scene<D>* view, fluid::ParticleSet<D>& scratch);
 
 }  // namespace hemosph::app

@@ -396,6 +396,11 @@ std::string MpiSlabs<D>::broadcast(const std::string& text, int root) {
 }
 
 template <int D>
+void MpiSlabs<D>::broadcast(double* values, int n, int root) {
+  MPI_Bcast(values, n, MPI_DOUBLE, root, comm_);
+}
+
+template <int D>
 void gather_particles(MPI_Comm comm, const ParticleSet<D>& from, ParticleSet<D>& into, int root) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);

@@ -40,6 +40,7 @@ class MpiSlabs final : public RankExchange<D> {
   void sum(double* values, int n) override;
   int first_rank_with(bool flag) override;
   std::string broadcast(const std::string& text, int root) override;
+  void broadcast(double* values, int n, int root) override;
   const ExchangeCounters& counters() const override { return counters_; }
 
   MPI_Comm communicator() const { return comm_; }

@@ -63,6 +63,8 @@ class RankExchange {
   virtual int first_rank_with(bool flag) = 0;
   // `text` of rank `root` on every rank.
   virtual std::string broadcast(const std::string& text, int root) = 0;
+  // n values of rank `root` on every rank (a state every rank must hold bit for bit alike).
+  virtual void broadcast(double* values, int n, int root) = 0;
 
   virtual const ExchangeCounters& counters() const = 0;
 };

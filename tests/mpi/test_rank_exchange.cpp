@@ -17,6 +17,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
+#include "coupling/coupled_step.hpp"
 #include "fluid/decomposition/mpi_slabs.hpp"
 #include "fluid/simulation_error.hpp"
 
@@ -46,25 +47,49 @@ struct Difference {
   std::uint64_t steps = 0;
   std::uint64_t rebuilds = 0;
   fluid::ExchangeCounters counters;
+  // Free bodies (coupled runs): the largest difference of a body's state (position, orientation,
+  // velocities: Bullet's state vector) from the whole run's, over that vector's largest magnitude;
+  // and the split run's largest ledger residual over the steps.
+  double body_state = 0.0;
+  double ledger = 0.0, ledger_whole = 0.0;
+  std::size_t free_bodies = 0;
 };
 
 // Runs `steps` steps of the case whole (every rank) and split over MPI_COMM_WORLD; compares on rank 0.
+// coupled: through the coupling layer (coupling::coupled_step, as the run loop steps), the bodies
+// moving under the fluid's forces.
 template <int D>
-Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance = 0.1) {
+Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance = 0.1, bool coupled = false) {
   auto whole = app::build_scene<D>(reader);
   auto split = app::build_scene<D>(reader);
   auto exchange = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, 0, rebalance);
   split->solver->set_exchange(exchange);
-  whole->solver->initialize();
-  split->solver->initialize();
+  for (auto* s : {whole.get(), split.get()}) {
+    if (coupled) s->coupling.publish(s->solver->particles());
+    s->solver->initialize();
+    if (coupled) s->coupling.collect(s->solver->particles(), true, s->solver->exchange());
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  Difference<D> d;
   for (int s = 0; s < steps; ++s) {
-    const double dt = whole->solver->advance(std::numeric_limits<double>::infinity());
-    const double dt_split = split->solver->advance(std::numeric_limits<double>::infinity());
+    const double dt = coupled ? coupling::coupled_step(*whole->solver, whole->coupling) : whole->solver->advance(inf);
+    const double dt_split =
+        coupled ? coupling::coupled_step(*split->solver, split->coupling) : split->solver->advance(inf);
     EXPECT_NEAR(dt_split, dt, 1e-9 * dt) << "step " << s;  // the limits are reduced over the ranks
+    d.ledger = std::max(d.ledger, split->coupling.ledger().residual());
+    d.ledger_whole = std::max(d.ledger_whole, whole->coupling.ledger().residual());
+  }
+  for (std::size_t b = 0; b < whole->coupling.bodies().size(); ++b) {
+    const auto a = whole->coupling.bodies()[b]->state(), c = split->coupling.bodies()[b]->state();
+    if (a.empty()) continue;
+    ++d.free_bodies;
+    double top = 0.0, diff = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      top = std::max(top, std::abs(a[k])), diff = std::max(diff, std::abs(a[k] - c[k]));
+    d.body_state = std::max(d.body_state, diff / top);
   }
   fluid::ParticleSet<D> gathered;
   fluid::gather_particles(MPI_COMM_WORLD, split->solver->particles(), gathered);
-  Difference<D> d;
   d.steps = split->solver->step_count();
   d.rebuilds = split->solver->neighbour_rebuilds();
   d.counters = exchange->counters();
@@ -212,4 +237,32 @@ TEST(RankExchange, ImplicitViscosityChannelSolvesAcrossRanks) {
   EXPECT_LT(d.density, 1e-9);
   EXPECT_LT(d.position, 1e-9 * 25e-6);
   EXPECT_GT(d.speed, 0.0);
+}
+
+// Free bodies across ranks (issue 22): every rank advances each free rigid body from the marker
+// forces of all ranks (coupling::CouplingLayer::collect) and moves the markers in its slab; the
+// ledger adds every rank's sums. Jeffery's disc in Couette flow (2D, its markers cut by the slabs)
+// and the freely moving sphere of the Hasimoto array (3D), 150 and 40 steps: the fluid and each
+// body's state (position, orientation, velocities) agree with the whole run to round-off (the body
+// integrates forces summed in another order: 1e-12 of the state's largest magnitude, as the fluid),
+// and the ledger across ranks balances as the whole run's does (pair forces equal and opposite:
+// residual at round-off, below 1e-12 in both).
+TEST(RankExchange, FreeBodiesMoveAcrossRanksAsInTheWholeRun) {
+  const auto disc = compare<2>(shipped("cases/validation/jeffery_disc_couette_2d.yaml"), 150, 0.1, true);
+  const auto sphere = compare<3>(shipped("cases/validation/sphere_settling_hasimoto_3d.yaml"), 40, 0.1, true);
+  if (world_rank() != 0) return;
+  print("jeffery_disc_couette_2d", disc);
+  print("sphere_settling_hasimoto_3d", sphere);
+  const auto bodies = [](const auto& d) {
+    std::printf("  free bodies %zu: state %.3g of its scale apart; ledger residual %.3g (whole run %.3g)\n",
+                d.free_bodies, d.body_state, d.ledger, d.ledger_whole);
+    EXPECT_EQ(d.free_bodies, 1u);
+    EXPECT_LT(d.body_state, 1e-12);
+    EXPECT_LT(d.ledger, 1e-12);
+    EXPECT_LT(d.ledger_whole, 1e-12);
+  };
+  bodies(disc);
+  bodies(sphere);
+  expect_round_off(disc, 12.5e-6);
+  expect_round_off(sphere, 41.6667e-6);
 }
