@@ -30,10 +30,9 @@ class FlowExperiment final : public Experiment {
   RunOutcome run(const RunOptions& options) override {
     return std::visit(
         [&]<int D>(std::unique_ptr<Scene<D>>& s) {
-          // Across ranks, where an observer reads the whole state (the validation monitor, the
-          // cells' files), rank 0 holds a second build of the case for it (the gathered view).
-          const bool viewed = s->monitor || s->cells;
-          auto view = options.ranks > 1 && options.rank == 0 && viewed ? build_scene<D>(reader_) : nullptr;
+          // Across ranks, where an observer reads the whole state (the validation monitor), rank 0
+          // holds a second build of the case for it (the gathered view).
+          auto view = options.ranks > 1 && options.rank == 0 && s->monitor ? build_scene<D>(reader_) : nullptr;
           return run_scene(*s, options, std::move(view));
         },
         scene_);

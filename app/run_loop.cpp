@@ -115,6 +115,7 @@ class RunLoop {
   template <class F>
   void for_each_observer(F&& f) const {
     for (const auto& o : own_) f(*o);
+    for (const auto& o : bodies_) f(*o);
     for (const auto& o : on_view_) f(*o);
   }
   void restore(typename fluid::Solver<D>::Grid& grid);
@@ -141,7 +142,8 @@ class RunLoop {
   std::shared_ptr<fluid::MpiSlabs<D>> x_;
   fluid::ParticleSet<D> gathered_;  // the other ranks' (empty) share of the view
   Observers<D> own_;                // the checks and the collective writers: this rank's particles (every rank)
-  Observers<D> on_view_;            // the writers of the whole state and the monitor (the view; none on other ranks)
+  Observers<D> bodies_;             // the bodies' writers on rank 0's own scene (every rank holds the bodies whole)
+  Observers<D> on_view_;            // the monitor: the whole state (the view; none on other ranks)
   bool view_read_ = true;           // whether any observer reads the view (across ranks the gather is then due)
   std::optional<LoopState> resumed_;
   std::vector<double> extra_;  // the observers' own sample times, sorted
@@ -192,6 +194,7 @@ void RunLoop<D>::start_observers() {
   if (resumed_) r.last_probe = resumed_->last_probe, r.last_frame = resumed_->last_frame;
   own_ = make_observers(s_, opt_.out_dir, r, ObserverRole::checks);
   for (auto& o : make_observers(s_, opt_.out_dir, r, ObserverRole::collective)) own_.push_back(std::move(o));
+  if (opt_.rank == 0) bodies_ = make_observers(s_, opt_.out_dir, r, ObserverRole::bodies);
   if (view_) on_view_ = make_observers(*view_, opt_.out_dir, r, ObserverRole::view);
   for_each_observer([&](Observer<D>& o) {
     if (resumed_)
@@ -229,10 +232,14 @@ void RunLoop<D>::sample(bool force) {
     for (auto& o : own_) together([&] { o->on_frame(s_); });
   if (ranked_ && view_read_ && (probe_due || extra_due || frame_due)) gather_view(*x_, s_, view_, gathered_);
   together([&] {
+    for (auto& o : bodies_)
+      if (samples(*o)) o->on_sample(s_, step_);
     for (auto& o : on_view_)
       if (samples(*o)) o->on_sample(*view_, step_);
-    if (frame_due)
+    if (frame_due) {
+      for (auto& o : bodies_) o->on_frame(s_);
       for (auto& o : on_view_) o->on_frame(*view_);
+    }
   });
   if (probe_due) {
     last_probe_ = t;
@@ -291,6 +298,7 @@ void RunLoop<D>::step_once() {
   step_.limit = step_.dt < 0.5 * limit ? "output time" : dominant;
   together([&] {
     for (auto& o : own_) o->on_step(s_, step_);
+    for (auto& o : bodies_) o->on_step(s_, step_);
     for (auto& o : on_view_) o->on_step(*view_, step_);
   });
   sample(false);

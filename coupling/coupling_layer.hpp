@@ -96,9 +96,9 @@ class CouplingLayer {
     if (!ranks) return;
     for (auto& b : bodies_)
       if (b->dynamic()) {
-        std::vector<fluid::Vec<D>> all = b->marker_forces();
+        std::vector<fluid::Vec<D>> all = b->marker_forces();  // with what its receive added (barriers)
         if (!all.empty()) ranks->sum(all[0].data(), static_cast<int>(all.size()) * D);
-        b->receive(std::move(all));
+        b->Body<D>::receive(std::move(all));  // every rank's shares as they are: nothing added twice
       }
   }
 
@@ -110,7 +110,7 @@ class CouplingLayer {
         std::vector<double> s = b->state();
         if (s.empty()) continue;
         ranks.broadcast(s.data(), static_cast<int>(s.size()), 0);
-        b->restore(s);
+        if (ranks.rank() != 0) b->restore(s);
       }
   }
 

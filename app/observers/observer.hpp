@@ -57,9 +57,11 @@ using Observers = std::vector<std::unique_ptr<Observer<D>>>;
 // Which of them, across ranks (issue 22): `checks` (the blow-up checks, the controller) act on a
 // rank's own particles on every rank, with reductions where they need the whole flow; `collective`
 // (snapshots, probes.csv, vessel.csv, drug_crossing.csv) run on every rank on its own particles
-// and reduce or write together, rank 0 writing the rows; `view` (the cells' files, the validation
-// monitor) read the whole state, rank 0's gathered view of it. On one process: `all`.
-enum class ObserverRole { all, checks, collective, view };
+// and reduce or write together, rank 0 writing the rows; `bodies` (the cells' files) read the
+// bodies only, which every rank holds whole (replicated): rank 0 writes them from its own scene;
+// `view` (the validation monitor) reads the whole state, rank 0's gathered view of it. On one
+// process: `all`.
+enum class ObserverRole { all, checks, collective, bodies, view };
 
 // The observers of one role a scene's run needs, in the order they act: checks and controller
 // first (on_step), then the writers and the monitor (on_sample, on_frame).

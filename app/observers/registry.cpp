@@ -187,11 +187,12 @@ Observers<D> make_observers(Scene<D>& s, const std::string& dir, const Resume& r
     if (s.layout.vessel) all.push_back(std::make_unique<Vessel<D>>(dir, s, r));
     if (s.solute && s.solute->depth_plane) all.push_back(std::make_unique<DrugCrossing<D>>(dir, s, r));
   }
-  if (has(ObserverRole::view)) {
-    if constexpr (D == 3) {
+  if constexpr (D == 3)
+    if (has(ObserverRole::bodies)) {
       if (s.cells) all.push_back(std::make_unique<Cells>(dir, s, r));
       if (s.cells && s.layout.vessel) all.push_back(std::make_unique<Suspension>(dir, s, r));
     }
+  if (has(ObserverRole::view)) {
     if (s.monitor) all.push_back(std::make_unique<Validation<D>>(*s.monitor));
   }
   return all;

@@ -30,7 +30,7 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
     throw InputError(
         fmt::format("{} does not run across ranks yet (mpirun -np {}); run it on one rank", what, opt.ranks));
   };
-  if (s.cells) refuse("a case with red cells (`cells`)");
+  if (s.cells && s.cells->inflow) refuse("a case whose cells flow in and out (`cells.inflow`)");
   const int axis = slab_axis(s);
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {

@@ -2,9 +2,10 @@
 # SPDX-License-Identifier: MIT
 # `mpirun -np N hemosph run` (issue 22): the quick 75 % stenosis (its flow-rate controller sums
 # the flux over the ranks) for 0.2 ms on 1, 2 and 3 ranks writes the same probes.csv, vessel.csv
-# and wall_profile.csv to round-off, and the same snapshot frames; a case that does not run across
-# ranks yet is refused with exit status 2 and a message that says so, a broken case with exit 2 and
-# its message once; a 2-rank checkpoint continues on 3 ranks and on one process as the
+# and wall_profile.csv to round-off, and the same snapshot frames; so does the quick stenosis with
+# 3 red cells, and the same cells.csv, cell_traffic.csv and suspension.csv; a case that does not
+# run across ranks yet (cells flowing in and out) is refused with exit status 2 and a message that
+# says so, a broken case with exit 2 and its message once; a 2-rank checkpoint continues on 3 ranks and on one process as the
 # uninterrupted run does.
 # Usage: hemosph_across_ranks.sh HEMOSPH SOURCE_DIR MPIEXEC
 set -euo pipefail
@@ -12,30 +13,28 @@ hemosph="$1" src="$2" mpiexec="$3"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-case_file="$src/cases/vessels/stenosis_75_quick.yaml"
-"$hemosph" run "$case_file" --out "$work/one" --set "time.end=0.2 ms" >"$work/one.log" 2>&1
-for n in 2 3; do
-  "$mpiexec" -n "$n" --oversubscribe "$hemosph" run "$case_file" --out "$work/r$n" --set "time.end=0.2 ms" \
-    >"$work/r$n.log" 2>&1 || { cat "$work/r$n.log"; exit 1; }
-  grep -q "running on $n ranks" "$work/r$n.log" || { echo "no note of the $n ranks"; cat "$work/r$n.log"; exit 1; }
-done
-# Every numeric column agrees to 1e-9 of its largest magnitude, a vector's component of its
-# vector's (the transverse momentum is round-off about zero; the neighbour sums' order moves it:
-# tests/mpi/test_rank_exchange.cpp measures 1e-14 on the states); text columns exactly.
-/usr/bin/python3 - "$work" <<'PY'
+# Every numeric column of each file agrees to 1e-9 of its largest magnitude, a vector's component
+# of its vector's (the transverse momentum is round-off about zero; the neighbour sums' order moves
+# it: tests/mpi/test_rank_exchange.cpp measures 1e-14 on the states); text columns exactly; the
+# last snapshot frame's fields likewise, particle by particle.
+# compare.py ONE_DIR FILES... -- OTHER_DIRS...
+cat >"$work/compare.py" <<'PY'
 import csv, re, sys, h5py
-work = sys.argv[1]
-def family(name):  # momentum_y_kg_m_s -> momentum_?_kg_m_s
-    return re.sub(r"_[xyz](_|$)", r"_?\1", name)
+args = sys.argv[1:]
+one, files, others = args[0], args[1:args.index("--")], args[args.index("--") + 1:]
+def family(name):  # momentum_y_kg_m_s -> momentum_?_kg_m_s, z_m -> ?_m, vz_m_s -> v?_m_s
+    return re.sub(r"(^|_)(v?)[xyz](_|$)", r"\1\2?\3", name)
 def rows(path):
     return [r for r in csv.reader(open(path)) if r and not r[0].startswith("#")]
 bad = 0
-for f in ["probes.csv", "vessel.csv", "wall_profile.csv"]:
-    a = rows(f"{work}/one/{f}")
-    for n in (2, 3):
-        b = rows(f"{work}/r{n}/{f}")
+# The ledger's residual is itself round-off (equal and opposite pair forces): below 1e-12 everywhere.
+ROUND_OFF = {"ledger_residual": 1e-12}
+for f in files:
+    a = rows(f"{one}/{f}")
+    for other in others:
+        b = rows(f"{other}/{f}")
         if len(a) != len(b) or a[0] != b[0]:
-            print(f"{f}: {len(a)} rows on one rank, {len(b)} on {n}"); bad += 1; continue
+            print(f"{f}: {len(a)} rows in {one}, {len(b)} in {other}"); bad += 1; continue
         scales = {}
         for k, name in enumerate(a[0]):
             try:
@@ -44,21 +43,26 @@ for f in ["probes.csv", "vessel.csv", "wall_profile.csv"]:
                 continue
             scales[family(name)] = max(scales.get(family(name), 0.0), m)
         for k, name in enumerate(a[0]):
+            if name in ROUND_OFF:
+                top = max(abs(float(r[k])) for r in a[1:] + b[1:])
+                if top > ROUND_OFF[name]:
+                    print(f"{f} {name}: {top:.3g} in {one} or {other}"); bad += 1
+                continue
             try:
                 x = [float(r[k]) for r in a[1:]]; y = [float(r[k]) for r in b[1:]]
             except ValueError:
                 if [r[k] for r in a[1:]] != [r[k] for r in b[1:]]:
-                    print(f"{f} {name}: text differs on {n} ranks"); bad += 1
+                    print(f"{f} {name}: text differs in {other}"); bad += 1
                 continue
             scale = max(scales[family(name)], 1e-300)
             worst = max(abs(u - v) for u, v in zip(x, y)) / scale
             if worst > 1e-9:
-                print(f"{f} {name}: {worst:.3g} of its largest value apart on {n} ranks"); bad += 1
-for n in (2, 3):
-    a = h5py.File(f"{work}/one/snapshots.h5"); b = h5py.File(f"{work}/r{n}/snapshots.h5")
+                print(f"{f} {name}: {worst:.3g} of its largest value apart in {other}"); bad += 1
+for other in others:
+    a = h5py.File(f"{one}/snapshots.h5"); b = h5py.File(f"{other}/snapshots.h5")
     fa, fb = sorted(a["frames"].keys()), sorted(b["frames"].keys())
     if fa != fb:
-        print(f"snapshots: frames {fa} vs {fb} on {n} ranks"); bad += 1; continue
+        print(f"snapshots: frames {fa} vs {fb} in {other}"); bad += 1; continue
     last = fa[-1]
     for field in ("id", "position", "velocity", "density"):
         if field not in a["frames"][last]: continue
@@ -66,9 +70,30 @@ for n in (2, 3):
         ia, ib = a["frames"][last]["id"][()].argsort(), b["frames"][last]["id"][()].argsort()
         d = abs(u[ia] - v[ib]).max() / max(abs(u).max(), 1e-300)
         if d > 1e-9:
-            print(f"snapshots {last} {field}: {d:.3g} apart on {n} ranks"); bad += 1
+            print(f"snapshots {last} {field}: {d:.3g} apart in {other}"); bad += 1
 sys.exit(1 if bad else 0)
 PY
+# run_on LABEL CASE SETTINGS...: one process into $work/LABEL1, 2 and 3 ranks into LABEL2, LABEL3.
+run_on() {
+  local label="$1" file="$2"
+  shift 2
+  "$hemosph" run "$file" --out "$work/${label}1" "$@" >"$work/${label}1.log" 2>&1 || { cat "$work/${label}1.log"; exit 1; }
+  for n in 2 3; do
+    "$mpiexec" -n "$n" --oversubscribe "$hemosph" run "$file" --out "$work/$label$n" "$@" \
+      >"$work/$label$n.log" 2>&1 || { cat "$work/$label$n.log"; exit 1; }
+    grep -q "running on $n ranks" "$work/$label$n.log" || { echo "no note of the $n ranks"; cat "$work/$label$n.log"; exit 1; }
+  done
+}
+case_file="$src/cases/vessels/stenosis_75_quick.yaml"
+run_on r "$case_file" --set "time.end=0.2 ms"
+mv "$work/r1" "$work/one"
+/usr/bin/python3 "$work/compare.py" "$work/one" probes.csv vessel.csv wall_profile.csv -- "$work/r2" "$work/r3"
+# Red cells across ranks (every rank holds every cell and advances it from every rank's marker
+# forces): the quick 75 % stenosis with 3 cells, 230 steps; the cells' files too.
+run_on cells "$src/cases/vessels/stenosis_75_cells_quick.yaml" --set "time.end=0.05 ms" \
+  --set "output.interval=0.025 ms" --set "output.probe_interval=0.01 ms"
+/usr/bin/python3 "$work/compare.py" "$work/cells1" probes.csv vessel.csv cells.csv cell_traffic.csv suspension.csv \
+  -- "$work/cells2" "$work/cells3"
 # A checkpoint of 2 ranks continues on 3 ranks and on one process: 0.1 ms, then to 0.2 ms, against
 # the uninterrupted run above (the same tolerance: the lists are built afresh, round-off).
 for n in 1 3; do
@@ -104,14 +129,14 @@ for f in ["probes.csv", "vessel.csv"]:
                 print(f"restart on {n}: {f} {name} {worst:.3g} apart"); bad += 1
 sys.exit(1 if bad else 0)
 PY
-# A case with red cells is refused across ranks, before anything runs.
+# Cells that flow in and out are refused across ranks, before anything runs.
 set +e
-"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/cases/cells/rbc_capillary.yaml" --out "$work/cells" \
-  >"$work/cells.log" 2>&1
+"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/cases/cells/rbc_capillary_inflow.yaml" --out "$work/inflow" \
+  >"$work/inflow.log" 2>&1
 status=$?
 set -e
-[ "$status" -eq 2 ] || { echo "a cell case across ranks exited $status, not 2"; cat "$work/cells.log"; exit 1; }
-grep -q "does not run across ranks yet" "$work/cells.log" || { cat "$work/cells.log"; exit 1; }
+[ "$status" -eq 2 ] || { echo "a cell inflow case across ranks exited $status, not 2"; cat "$work/inflow.log"; exit 1; }
+grep -q "does not run across ranks yet" "$work/inflow.log" || { cat "$work/inflow.log"; exit 1; }
 # A broken case is every rank's error: exit 2, and its located message once (rank 0 says it).
 set +e
 "$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/tests/cases_broken/01_syntax_error.yaml" --out "$work/broken" \
@@ -121,4 +146,4 @@ set -e
 [ "$status" -eq 2 ] || { echo "a broken case across ranks exited $status, not 2"; cat "$work/broken.log"; exit 1; }
 [ "$(grep -c "01_syntax_error.yaml:6:11" "$work/broken.log")" -eq 1 ] ||
   { echo "the broken case's message is not printed exactly once"; cat "$work/broken.log"; exit 1; }
-echo "hemosph across ranks: 1, 2 and 3 ranks agree, restarts 2 -> 3 and 2 -> 1 too; the cell case and a broken case are refused"
+echo "hemosph across ranks: 1, 2 and 3 ranks agree (the stenosis, the stenosis with cells), restarts 2 -> 3 and 2 -> 1 too; a cell inflow and a broken case are refused"

@@ -17,6 +17,7 @@
 
 #include "app/case/reader.hpp"
 #include "app/scene.hpp"
+#include "coupling/cell_markers.hpp"
 #include "coupling/coupled_step.hpp"
 #include "fluid/decomposition/mpi_slabs.hpp"
 #include "fluid/simulation_error.hpp"
@@ -53,6 +54,7 @@ struct Difference {
   double body_state = 0.0;
   double ledger = 0.0, ledger_whole = 0.0;
   std::size_t free_bodies = 0;
+  std::size_t straddling = 0;  // red cells with nodes on both sides of a cut between slabs (at the end)
 };
 
 // Runs `steps` steps of the case whole (every rank) and split over MPI_COMM_WORLD; compares on rank 0.
@@ -87,6 +89,18 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
     for (std::size_t k = 0; k < a.size(); ++k)
       top = std::max(top, std::abs(a[k])), diff = std::max(diff, std::abs(a[k] - c[k]));
     d.body_state = std::max(d.body_state, diff / top);
+    if constexpr (D == 3)
+      if (const auto* cells = dynamic_cast<const coupling::CellMarkers*>(split->coupling.bodies()[b].get()))
+        for (std::size_t c = 0; c < cells->count(); ++c) {
+          double lo = 1e300, hi = -1e300;
+          for (const auto& x : cells->cell(c).positions())
+            lo = std::min(lo, x[0] * 1e-6), hi = std::max(hi, x[0] * 1e-6);
+          // The slabs' edges, the domain's ends among them: a cell past an end of the periodic
+          // axis lies across the wrap, between the last rank and the first.
+          const auto& cuts = exchange->bounds();
+          for (const double cut : cuts)
+            if (lo < cut && cut < hi) ++d.straddling;
+        }
   }
   fluid::ParticleSet<D> gathered;
   fluid::gather_particles(MPI_COMM_WORLD, split->solver->particles(), gathered);
@@ -265,4 +279,31 @@ TEST(RankExchange, FreeBodiesMoveAcrossRanksAsInTheWholeRun) {
   bodies(sphere);
   expect_round_off(disc, 12.5e-6);
   expect_round_off(sphere, 41.6667e-6);
+}
+
+// Red cells across ranks (issue 22): every rank holds every cell (its Bullet membrane) and advances
+// it from the marker forces of all ranks, the markers going with the slab they lie in; contact
+// between cells is then every rank's own. The quick 75 % stenosis with 3 cells of 252 vertices
+// (the explicit marker coupling), 150 steps: a cell lies across a slab edge (the one at x = 19.6 um
+// reaches past the periodic end, across the wrap from the last rank to the first), its markers on
+// two ranks; every node's position and velocity (the membranes' shapes and momentum) agree with the
+// whole run to 1e-12 of the state's scale, and the ledger across ranks balances as the whole run's.
+// The fluid's velocity differs by 1.8e-14 of the top speed at 25 steps, then by 4.4-4.6e-12 from
+// step 50 to 300 (measured at 2 ranks: one jump, a pair at the edge of a range switching on the
+// round-off of the markers' positions, and no growth after it): held at 1e-10.
+TEST(RankExchange, RedCellsAcrossTheSlabsMoveAsInTheWholeRun) {
+  const auto d = compare<3>(shipped("cases/vessels/stenosis_75_cells_quick.yaml"), 150, 0.1, true);
+  if (world_rank() != 0) return;
+  print("stenosis_75_cells_quick", d);
+  std::printf("  cells across a cut: %zu; state %.3g of its scale apart; ledger residual %.3g (whole run %.3g)\n",
+              d.straddling, d.body_state, d.ledger, d.ledger_whole);
+  EXPECT_EQ(d.free_bodies, 1u);  // the cells are one body of the layer
+  EXPECT_GE(d.straddling, 1u);
+  EXPECT_LT(d.body_state, 1e-12);
+  EXPECT_LT(d.ledger, 1e-12);
+  EXPECT_LT(d.ledger_whole, 1e-12);
+  EXPECT_LT(d.velocity, 1e-10);
+  EXPECT_LT(d.density, 1e-12);
+  EXPECT_LT(d.position, 1e-12 * 0.8e-6);
+  EXPECT_GT(d.speed, 0.0);
 }
