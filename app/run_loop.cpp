@@ -144,7 +144,6 @@ class RunLoop {
   Observers<D> own_;                // the checks and the collective writers: this rank's particles (every rank)
   Observers<D> bodies_;             // the bodies' writers on rank 0's own scene (every rank holds the bodies whole)
   Observers<D> on_view_;            // the monitor: the whole state (the view; none on other ranks)
-  bool view_read_ = true;           // whether any observer reads the view (across ranks the gather is then due)
   std::optional<LoopState> resumed_;
   std::vector<double> extra_;  // the observers' own sample times, sorted
   std::size_t next_extra_ = 0;
@@ -206,9 +205,6 @@ void RunLoop<D>::start_observers() {
     MPI_Bcast(&n, 1, MPI_INT, 0, x_->communicator());
     extra_.resize(static_cast<std::size_t>(n));
     MPI_Bcast(extra_.data(), n, MPI_DOUBLE, 0, x_->communicator());
-    int read = on_view_.empty() ? 0 : 1;
-    MPI_Bcast(&read, 1, MPI_INT, 0, x_->communicator());
-    view_read_ = read != 0;
   }
   std::sort(extra_.begin(), extra_.end());
 }
@@ -230,7 +226,8 @@ void RunLoop<D>::sample(bool force) {
     if (samples(*o)) together([&] { o->on_sample(s_, step_); });
   if (frame_due)
     for (auto& o : own_) together([&] { o->on_frame(s_); });
-  if (ranked_ && view_read_ && (probe_due || extra_due || frame_due)) gather_view(*x_, s_, view_, gathered_);
+  // Only a validation monitor reads the view (every rank knows: the same case everywhere).
+  if (ranked_ && s_.monitor && (probe_due || extra_due || frame_due)) gather_view(*x_, s_, view_, gathered_);
   together([&] {
     for (auto& o : bodies_)
       if (samples(*o)) o->on_sample(s_, step_);

@@ -149,6 +149,13 @@ def main():
         hours = steps * (c + x + cell) / 3600
         print(f"{n:>5} nodes: fluid {c * 1e3:.1f} + exchange {x * 1e3:.2f} + cells {cell * 1e3:.2f} ms a step: "
               f"{hours:.2f} h (efficiency of the fluid {c / (c + x):.3f})")
+    # As built, every rank holds every cell (replicated): each node steps the whole population on its
+    # cores and receives rank 0's state of it (9 doubles a node, 492 nodes a cell) every step.
+    c, x = step_time(16, p08, table[16][1], halo08, m)
+    cell = cells * CELL_STEP_S / (CORES * OMP_EFFICIENCY)
+    state = cells * 492 * 9 * 8 / BETA * math.log2(16)  # a broadcast tree over 16 nodes
+    print(f"   16 nodes, cells replicated (as built): cells {cell * 1e3:.1f} ms + their state {state * 1e3:.1f} ms a "
+          f"step: {steps * (c + x + cell + state) / 3600:.1f} h; the target needs each cell owned by one rank")
     try:
         import matplotlib
         matplotlib.use("Agg")

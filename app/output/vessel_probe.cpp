@@ -58,6 +58,34 @@ VesselProbe<D>::VesselProbe(const std::string& dir, const Scene<D>& s, int bins,
               "fluid_pressure_mean_Pa,flow_rate\n";
 }
 
+// The bins of every rank's particles (each rank its own: the halo is not counted), their means and
+// stresses, the pressures shifted to the reference.
+template <int D>
+void VesselProbe<D>::finish(Bins& b, const Scene<D>& s) const {
+  const auto& m = s.solver->model();
+  const double gradient = m.body_force.slab ? 0.0 : m.rho0 * m.body_force.at(s.solver->time())[0];
+  const bool open = m.open_boundary.has_value();
+  const RankSums<D> ranks(*s.solver);
+  for (auto* vec : {&b.p_sum, &b.n_first, &b.normal, &b.shear, &b.fluid_p, &b.fluid_n, &b.flux}) ranks.sum(*vec);
+  ranks.max(b.p_peak);
+  // The reference is the outlet's absolute pressure: with open ends the prescribed outlet pressure
+  // (the fluid is held there), else the mean of the last bin (the periodic segment's outlet).
+  const std::size_t last = static_cast<std::size_t>(bins_ - 1);
+  double shift = 0.0;
+  if (reference_ && open)
+    shift = *reference_ - m.open_boundary->outlet_pressure;
+  else if (reference_ && b.fluid_n[last] > 0)
+    shift = *reference_ - b.fluid_p[last] / b.fluid_n[last];
+  for (std::size_t k = 0; k < static_cast<std::size_t>(bins_); ++k) {
+    b.p_sum[k] = b.n_first[k] > 0 ? b.p_sum[k] / b.n_first[k] + shift : std::nan("");
+    b.p_peak[k] = b.p_peak[k] > -1e299 ? b.p_peak[k] + shift : std::nan("");  // nan: no wall, or corners only
+    b.normal[k] = b.normal[k] / b.area[k] + gradient * (length_ - b.x[k]) + shift;
+    b.shear[k] /= b.area[k];
+    b.fluid_p[k] = b.fluid_n[k] > 0 ? b.fluid_p[k] / b.fluid_n[k] + shift : std::nan("");
+    b.flux[k] /= dx_;
+  }
+}
+
 template <int D>
 typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
   const auto& v = *s.layout.vessel;
@@ -121,26 +149,7 @@ typename VesselProbe<D>::Bins VesselProbe<D>::measure(const Scene<D>& s) const {
       if (!corner) b.p_peak[k] = std::max(b.p_peak[k], pw);
     }
   }
-  // Every rank's particles (each rank its own: the halo is not counted).
-  const RankSums<D> ranks(*s.solver);
-  for (auto* vec : {&b.p_sum, &b.n_first, &b.normal, &b.shear, &b.fluid_p, &b.fluid_n, &b.flux}) ranks.sum(*vec);
-  ranks.max(b.p_peak);
-  // The reference is the outlet's absolute pressure: with open ends the prescribed outlet pressure
-  // (the fluid is held there), else the mean of the last bin (the periodic segment's outlet).
-  const std::size_t last = static_cast<std::size_t>(bins_ - 1);
-  double shift = 0.0;
-  if (reference_ && open)
-    shift = *reference_ - m.open_boundary->outlet_pressure;
-  else if (reference_ && b.fluid_n[last] > 0)
-    shift = *reference_ - b.fluid_p[last] / b.fluid_n[last];
-  for (std::size_t k = 0; k < static_cast<std::size_t>(bins_); ++k) {
-    b.p_sum[k] = b.n_first[k] > 0 ? b.p_sum[k] / b.n_first[k] + shift : std::nan("");
-    b.p_peak[k] = b.p_peak[k] > -1e299 ? b.p_peak[k] + shift : std::nan("");  // nan: no wall, or corners only
-    b.normal[k] = b.normal[k] / b.area[k] + gradient * (length_ - b.x[k]) + shift;
-    b.shear[k] /= b.area[k];
-    b.fluid_p[k] = b.fluid_n[k] > 0 ? b.fluid_p[k] / b.fluid_n[k] + shift : std::nan("");
-    b.flux[k] /= dx_;
-  }
+  finish(b, s);
   return b;
 }
 

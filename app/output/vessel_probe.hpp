@@ -51,6 +51,7 @@ class VesselProbe {
   Bins measure(const Scene<D>& scene) const;
 
  private:
+  void finish(Bins& b, const Scene<D>& scene) const;
   int bins_;
   double length_, dx_;
   std::optional<double> reference_;
