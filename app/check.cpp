@@ -78,9 +78,18 @@ class CheckReport {
     const auto initial = solver.limits();
     calib_steps_ = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
     const auto t1 = std::chrono::steady_clock::now();
+    const fluid::StageSeconds s0 = solver.stage_seconds();
     S_.coupling.collect(solver.particles());
     for (int k = 0; k < calib_steps_; ++k) coupling::coupled_step(solver, S_.coupling, initial.min());
     const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps_;
+    // The moving bodies' share of a step (Bullet: cells, free rigid bodies): what the fluid's stages
+    // did not take. Across ranks every rank steps them whole (they are replicated).
+    if (S_.coupling.has_dynamic_bodies()) {
+      const fluid::StageSeconds s1 = solver.stage_seconds();
+      const double fluid = (s1.neighbours - s0.neighbours) + (s1.rates - s0.rates) + (s1.integrate - s0.integrate) +
+                           (s1.implicit - s0.implicit) + (s1.pressure - s0.pressure);
+      bodies_share_ = std::clamp(1.0 - fluid / (per_step * calib_steps_), 0.0, 1.0);
+    }
     if constexpr (D == 3) {
       if (S_.cells) {
         const auto& cells = *S_.cells->markers;
@@ -222,7 +231,8 @@ class CheckReport {
   // slabs along the vessel's axis (else the domain's longest), cut by particle count; the halo is
   // every particle within the lists' reach (support plus skin) of a slab. The time is the largest
   // rank's share of this machine's estimate at the same threads per rank, the halo exchange not
-  // included (its volume is printed).
+  // included (its volume is printed); the moving bodies' share of a step is not divided (every rank
+  // steps every body).
   void decomposition(double wall) {
     const auto& solver = *S_.solver;
     const auto& p = solver.particles();
@@ -244,6 +254,11 @@ class CheckReport {
         "domain decomposition (the plan of `mpirun -np N hemosph run`, compute only): slabs along {}{}, halo "
         "reach {:.4g} m (support + skin), {} bytes per halo particle\n",
         "xyz"[axis], period ? " (periodic)" : "", reach, imaged_bytes);
+    if (bodies_share_ > 0.0)
+      o_ << fmt::format(
+          "  the moving bodies (cells, free rigid bodies) are held whole by every rank: their {:.1f} % of a step "
+          "here is every rank's, whatever N\n",
+          100.0 * bodies_share_);
     o_ << "    ranks  particles of the largest rank (over the mean)  largest halo  all halos / particles  "
           "estimated wall time\n";
     for (const int N : ranks_) {
@@ -251,7 +266,8 @@ class CheckReport {
         const auto s = fluid::decompose_slabs(x, static_cast<std::size_t>(N), reach, period);
         const double share = static_cast<double>(s.max_owned()) / static_cast<double>(p.n_real);
         o_ << fmt::format("  {:>7}  {:>29} ({:>+6.1f} %)  {:>12}  {:>19.1f} %  {}\n", N, s.max_owned(),
-                          100.0 * s.imbalance(), s.max_halo(), 100.0 * s.halo_fraction(), human_time(wall * share));
+                          100.0 * s.imbalance(), s.max_halo(), 100.0 * s.halo_fraction(),
+                          human_time(wall * ((1.0 - bodies_share_) * share + bodies_share_)));
         if (const int r = fluid::thin_slab(s, reach, period.has_value()); r >= 0)
           warn(fmt::format(
               "{} ranks: the slab of rank {} is {:.3g} m wide, less than the reach {:.3g} m: "
@@ -361,6 +377,7 @@ class CheckReport {
   std::ostream& o_;
   const fluid::Model<D>& m_;
   std::vector<int> ranks_;
+  double bodies_share_ = 0.0;  // of a calibration step, the moving bodies' (calibrate)
   fluid::TimeStepLimits L_;
   int warnings_ = 0, calib_steps_ = 0;
 };

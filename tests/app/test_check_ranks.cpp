@@ -35,3 +35,34 @@ TEST(CheckRanks, OneRankHaloIsTheSolversPeriodicImages) {
   for (int N : {2, 3}) EXPECT_GE(rows[N].first * static_cast<std::size_t>(N), n) << N;
   EXPECT_NE(text.find("slabs along x (periodic)"), std::string::npos) << text;
 }
+
+// A case with red cells: every rank steps every cell (they are replicated across ranks), so the
+// plan names the cells' share of a step and keeps it undivided: the estimate of N ranks is at
+// least that share of the one-rank estimate, and above the particles' share alone.
+TEST(CheckRanks, TheCellsShareOfAStepIsEveryRanks) {
+  const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_cells_quick.yaml");
+  auto scene = build_scene<3>(r);
+  std::ostringstream out;
+  check_scene(r, *scene, out, {1, 3});
+  const std::string text = out.str();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(held whole by every rank: their ([0-9.]+) % of a step)")))
+      << text;
+  const double share = std::stod(m[1]) / 100.0;
+  EXPECT_GT(share, 0.0);  // 3 cells of 252 vertices: 15 % of a step measured on this machine
+  EXPECT_LT(share, 1.0);
+  // "  N  largest (+x.x %)  halo  share %  time" (the time in s, min or h)
+  const std::regex row(R"(\n +(\d+) +(\d+) \( *[+-][0-9.]+ %\) +\d+ +[0-9.]+ %  ([0-9.]+) (s|min|h)(?=\n))");
+  std::map<int, std::pair<double, double>> rows;  // particles of the largest rank, time (s)
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), row); it != std::sregex_iterator(); ++it) {
+    const std::string unit = (*it)[4];
+    const double scale = unit == "s" ? 1.0 : unit == "min" ? 60.0 : 3600.0;
+    rows[std::stoi((*it)[1])] = {std::stod((*it)[2]), std::stod((*it)[3]) * scale};
+  }
+  ASSERT_EQ(rows.size(), 2u) << text;
+  const double particles_share = rows[3].first / rows[1].first;
+  // The printed times are rounded to 3 digits (0.1 s, 0.1 min): 1 % room where both print in the
+  // same unit, which the 3-rank time (above 40 % of the 1-rank one) keeps within a factor 3.
+  EXPECT_GT(rows[3].second, 0.99 * (particles_share * (1.0 - share) + share) * rows[1].second) << text;
+  EXPECT_GT(rows[3].second, 1.01 * particles_share * rows[1].second) << text;
+}
