@@ -79,6 +79,7 @@ class CheckReport {
     calib_steps_ = n > 1000000 ? 1 : n > 100000 ? 3 : 10;
     const auto t1 = std::chrono::steady_clock::now();
     const fluid::StageSeconds s0 = solver.stage_seconds();
+    const double membranes0 = membrane_seconds();
     S_.coupling.collect(solver.particles());
     for (int k = 0; k < calib_steps_; ++k) coupling::coupled_step(solver, S_.coupling, initial.min());
     const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps_;
@@ -89,6 +90,8 @@ class CheckReport {
       const double fluid = (s1.neighbours - s0.neighbours) + (s1.rates - s0.rates) + (s1.integrate - s0.integrate) +
                            (s1.implicit - s0.implicit) + (s1.pressure - s0.pressure);
       bodies_share_ = std::clamp(1.0 - fluid / (per_step * calib_steps_), 0.0, 1.0);
+      membranes_share_ = std::clamp((membrane_seconds() - membranes0) / (per_step * calib_steps_), 0.0, bodies_share_);
+      bodies_share_ -= membranes_share_;
     }
     if constexpr (D == 3) {
       if (S_.cells) {
@@ -254,20 +257,23 @@ class CheckReport {
         "domain decomposition (the plan of `mpirun -np N hemosph run`, compute only): slabs along {}{}, halo "
         "reach {:.4g} m (support + skin), {} bytes per halo particle\n",
         "xyz"[axis], period ? " (periodic)" : "", reach, imaged_bytes);
-    if (bodies_share_ > 0.0)
+    if (bodies_share_ + membranes_share_ > 0.0)
       o_ << fmt::format(
-          "  the moving bodies (cells, free rigid bodies) are held whole by every rank: their {:.1f} % of a step "
-          "here is every rank's, whatever N\n",
-          100.0 * bodies_share_);
+          "  the moving bodies (cells, free rigid bodies) are held whole by every rank: of a step here the cells' "
+          "membranes take {:.1f} % (rank r steps the cells c with c mod N = r), the rest of the bodies' part "
+          "(contact, rigid bodies, markers) {:.1f} %, every rank's whatever N\n",
+          100.0 * membranes_share_, 100.0 * bodies_share_);
     o_ << "    ranks  particles of the largest rank (over the mean)  largest halo  all halos / particles  "
           "estimated wall time\n";
     for (const int N : ranks_) {
       try {
         const auto s = fluid::decompose_slabs(x, static_cast<std::size_t>(N), reach, period);
         const double share = static_cast<double>(s.max_owned()) / static_cast<double>(p.n_real);
-        o_ << fmt::format("  {:>7}  {:>29} ({:>+6.1f} %)  {:>12}  {:>19.1f} %  {}\n", N, s.max_owned(),
-                          100.0 * s.imbalance(), s.max_halo(), 100.0 * s.halo_fraction(),
-                          human_time(wall * ((1.0 - bodies_share_) * share + bodies_share_)));
+        o_ << fmt::format(
+            "  {:>7}  {:>29} ({:>+6.1f} %)  {:>12}  {:>19.1f} %  {}\n", N, s.max_owned(), 100.0 * s.imbalance(),
+            s.max_halo(), 100.0 * s.halo_fraction(),
+            human_time(wall * ((1.0 - bodies_share_ - membranes_share_) * share + bodies_share_ +
+                               membranes_share_ / std::min<double>(N, std::max<std::size_t>(1, cells())))));
         if (const int r = fluid::thin_slab(s, reach, period.has_value()); r >= 0)
           warn(fmt::format(
               "{} ranks: the slab of rank {} is {:.3g} m wide, less than the reach {:.3g} m: "
@@ -377,7 +383,19 @@ class CheckReport {
   std::ostream& o_;
   const fluid::Model<D>& m_;
   std::vector<int> ranks_;
-  double bodies_share_ = 0.0;  // of a calibration step, the moving bodies' (calibrate)
+  double bodies_share_ = 0.0;     // of a calibration step, the moving bodies' but their membranes' (calibrate)
+  double membranes_share_ = 0.0;  // the cells' Bullet steps (split among the ranks)
+  // The cells' count, and the seconds their Bullet steps took so far (3D cases with cells).
+  std::size_t cells() const {
+    if constexpr (D == 3)
+      if (S_.cells) return S_.cells->markers->count();
+    return 0;
+  }
+  double membrane_seconds() const {
+    if constexpr (D == 3)
+      if (S_.cells) return S_.cells->markers->cells().stage_seconds().cells;
+    return 0.0;
+  }
   fluid::TimeStepLimits L_;
   int warnings_ = 0, calib_steps_ = 0;
 };

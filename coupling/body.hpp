@@ -88,6 +88,13 @@ class Body {
   // Body state for checkpoints (empty for bodies without state of their own).
   virtual std::vector<double> state() const { return {}; }
   virtual void restore(const std::vector<double>& /*state*/) {}
+  // Across ranks every rank holds the whole body (issue 22). A body whose step splits into parts
+  // (the cells: one membrane each) steps only the parts of this rank (`share`), and after the step
+  // `zero_others` clears, in its state, what other ranks stepped: the sum of every rank's state is
+  // then the whole body's step (CouplingLayer::align_states). A body that does not split is stepped
+  // whole by every rank and takes rank 0's state. Returns whether the body splits.
+  virtual bool share(int /*rank*/, int /*ranks*/) { return false; }
+  virtual void zero_others(std::vector<double>& /*state*/) const {}
 
  protected:
   std::vector<fluid::Vec<D>> marker_forces_;

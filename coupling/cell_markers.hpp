@@ -298,6 +298,25 @@ class CellMarkers final : public Body<3> {
     refresh_stiffness();
   }
 
+  // Across ranks cell c is stepped by rank c mod ranks (the population's steps are independent once
+  // the contact forces of the step's start are known, which every rank computes alike: each cell's
+  // step is then the one-process step, bit for bit). Immersed cells do not run across ranks.
+  bool share(int rank, int ranks) override {
+    std::vector<char> mine(cells_->size());
+    for (std::size_t c = 0; c < mine.size(); ++c)
+      mine[c] = static_cast<int>(c % static_cast<std::size_t>(ranks)) == rank;
+    cells_->step_only(mine);
+    rank_ = rank, ranks_ = ranks;
+    return true;
+  }
+  void zero_others(std::vector<double>& s) const override {
+    for (std::size_t c = 0; c < cells_->size(); ++c) {
+      if (static_cast<int>(c % static_cast<std::size_t>(ranks_)) == rank_) continue;
+      std::fill_n(s.begin() + static_cast<long>(9 * offsets_[c]), 9 * cells_->cell(c).nodes(), 0.0);
+      s[9 * positions_.size() + c] = 0.0;  // its mode
+    }
+  }
+
   // Cell c moved to x with node velocities v (um, um/us) and mode m, between steps (an inflow puts
   // it at the inlet or parks it): the markers follow at the next publish.
   void place(std::size_t c, const bodies::Positions& x, const bodies::Positions& v, bodies::CellMode m) {
@@ -364,6 +383,7 @@ class CellMarkers final : public Body<3> {
   bodies::Positions positions_, average_velocity_;
   std::vector<Eigen::Vector3d> normals_;
   int substeps_ = 0;
+  int rank_ = 0, ranks_ = 1;  // across ranks: this rank steps the cells c with c mod ranks_ == rank_
   // The membranes' stable explicit step (us) for the current shapes: evaluated once per step (after
   // the step, at construction and on restore), read by the sub-step count and by max_step().
   double stable_us_ = 0.0;

@@ -102,16 +102,32 @@ class CouplingLayer {
       }
   }
 
-  // Across ranks: every replicated body's state as rank 0 advanced it (every rank advanced it from
-  // the same forces; this keeps them bit for bit alike whatever order the reductions summed in).
+  // Across ranks: which rank steps which part of each moving body (Body::share), once.
+  void share(int rank, int ranks) {
+    split_.assign(bodies_.size(), false);
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      split_[b] = bodies_[b]->dynamic() && bodies_[b]->share(rank, ranks);
+  }
+  // Across ranks, after the bodies' step: every replicated body whole and alike on every rank. A
+  // body split into parts gets each part from the rank that stepped it (the ranks' states summed,
+  // each with the others' parts zeroed: x + 0 is exact); a body stepped whole by every rank takes
+  // rank 0's state (every rank advanced it from the same forces; this keeps them bit for bit alike
+  // whatever order the reductions summed in).
   void align_states(fluid::RankExchange<D>& ranks) {
-    for (auto& b : bodies_)
-      if (b->dynamic()) {
-        std::vector<double> s = b->state();
-        if (s.empty()) continue;
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      auto& b = bodies_[k];
+      if (!b->dynamic()) continue;
+      std::vector<double> s = b->state();
+      if (s.empty()) continue;
+      const bool split = k < split_.size() && split_[k];
+      if (split) {
+        b->zero_others(s);
+        ranks.sum(s.data(), static_cast<int>(s.size()));
+      } else {
         ranks.broadcast(s.data(), static_cast<int>(s.size()), 0);
-        if (ranks.rank() != 0) b->restore(s);
       }
+      if (split || ranks.rank() != 0) b->restore(s);
+    }
   }
 
   // Dynamic bodies step over dt from time t (the time of the forces collected last); immersed ones
@@ -154,6 +170,7 @@ class CouplingLayer {
   std::vector<std::unique_ptr<Body<D>>> bodies_;
   std::vector<std::size_t> counts_;
   std::vector<std::uint32_t> marker_of_id_;  // by particle id: the marker index within its body
+  std::vector<bool> split_;                  // across ranks: the bodies each rank steps in parts (share)
   Ledger<D> ledger_;
 };
 

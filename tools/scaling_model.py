@@ -149,13 +149,16 @@ def main():
         hours = steps * (c + x + cell) / 3600
         print(f"{n:>5} nodes: fluid {c * 1e3:.1f} + exchange {x * 1e3:.2f} + cells {cell * 1e3:.2f} ms a step: "
               f"{hours:.2f} h (efficiency of the fluid {c / (c + x):.3f})")
-    # As built, every rank holds every cell (replicated): each node steps the whole population on its
-    # cores and receives rank 0's state of it (9 doubles a node, 492 nodes a cell) every step.
+    # As built, every rank holds every cell (replicated) and steps its share of the membranes (cell c
+    # on rank c mod N); after the step the ranks add their states, each with the others' cells
+    # zeroed: an allreduce of the whole population's state (9 doubles a node, 492 nodes a cell),
+    # about twice its bytes through each node's link (ring), every step. The contact search over all
+    # nodes, every rank's, is not in the model.
     c, x = step_time(16, p08, table[16][1], halo08, m)
-    cell = cells * CELL_STEP_S / (CORES * OMP_EFFICIENCY)
-    state = cells * 492 * 9 * 8 / BETA * math.log2(16)  # a broadcast tree over 16 nodes
-    print(f"   16 nodes, cells replicated (as built): cells {cell * 1e3:.1f} ms + their state {state * 1e3:.1f} ms a "
-          f"step: {steps * (c + x + cell + state) / 3600:.1f} h; the target needs each cell owned by one rank")
+    cell = cells * CELL_STEP_S / (16 * CORES * OMP_EFFICIENCY)
+    state = 2 * cells * 492 * 9 * 8 / BETA
+    print(f"   16 nodes, cells replicated (as built): membranes {cell * 1e3:.1f} ms + their state {state * 1e3:.1f} ms a "
+          f"step: {steps * (c + x + cell + state) / 3600:.1f} h; the target needs each cell's state on its owner only")
     try:
         import matplotlib
         matplotlib.use("Agg")

@@ -35,6 +35,7 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {
     s.solver->set_exchange(x);
+    s.coupling.share(x->rank(), x->ranks());  // the bodies that step in parts: each rank its share
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{} (mpirun -np {}); run the case on one rank", e.what(), opt.ranks));
   }

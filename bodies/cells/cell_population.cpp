@@ -188,6 +188,7 @@ void CellPopulation::step(double dt, int substeps) {
 #pragma omp parallel for schedule(dynamic, 1)
   for (long c = 0; c < n; ++c) {
     if (mode_[c] == CellMode::parked) continue;
+    if (!stepped_.empty() && !stepped_[static_cast<std::size_t>(c)]) continue;
     Positions& load = cells_[c]->load();
     for (std::size_t i = 0; i < load.size(); ++i) load[i] = external_[c][i] + f_[offsets_[c] + i];
     cells_[c]->step(dt, substeps);

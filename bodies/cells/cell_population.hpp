@@ -54,8 +54,11 @@ class CellPopulation {
  public:
   CellPopulation(const MembraneMesh& rest, const MembraneModel& model, const std::vector<CellPlacement>& placements,
                  const CellContact& contact);
-  // One step of every cell (contact forces evaluated at the start), `substeps` Bullet sub-steps.
+  // One step of every cell (contact forces evaluated at the start), `substeps` Bullet sub-steps;
+  // with `stepped` set, only the cells it marks (across ranks: this rank's share; the others keep
+  // their state, which their own rank steps).
   void step(double dt, int substeps = 1);
+  void step_only(std::vector<char> stepped) { stepped_ = std::move(stepped); }
   // The contact forces (nN) on every node at the current shapes, cell after cell (as positions()).
   const Positions& contact_forces();
   std::size_t size() const { return cells_.size(); }
@@ -91,6 +94,7 @@ class CellPopulation {
   std::vector<char> near_;
   std::size_t contact_pairs_ = 0;
   StageSeconds stages_;
+  std::vector<char> stepped_;  // empty: every cell
 };
 
 }  // namespace hemosph::bodies

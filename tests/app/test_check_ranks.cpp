@@ -36,9 +36,11 @@ TEST(CheckRanks, OneRankHaloIsTheSolversPeriodicImages) {
   EXPECT_NE(text.find("slabs along x (periodic)"), std::string::npos) << text;
 }
 
-// A case with red cells: every rank steps every cell (they are replicated across ranks), so the
-// plan names the cells' share of a step and keeps it undivided: the estimate of N ranks is at
-// least that share of the one-rank estimate, and above the particles' share alone.
+// A case with red cells: every rank holds every cell (they are replicated across ranks) and steps
+// its share of the membranes (cell c on rank c mod N), the contact and the markers whole; the plan
+// names both parts of a step, divides the membranes' by min(N, cells) and keeps the rest: the
+// estimate of N ranks is at least that of the one-rank estimate, and above the particles' share
+// alone.
 TEST(CheckRanks, TheCellsShareOfAStepIsEveryRanks) {
   const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/vessels/stenosis_75_cells_quick.yaml");
   auto scene = build_scene<3>(r);
@@ -46,11 +48,14 @@ TEST(CheckRanks, TheCellsShareOfAStepIsEveryRanks) {
   check_scene(r, *scene, out, {1, 3});
   const std::string text = out.str();
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(held whole by every rank: their ([0-9.]+) % of a step)")))
+  ASSERT_TRUE(std::regex_search(
+      text, m,
+      std::regex(R"(membranes take ([0-9.]+) % \(rank r steps .*\), the rest of the bodies' part .* ([0-9.]+) %)")))
       << text;
-  const double share = std::stod(m[1]) / 100.0;
-  EXPECT_GT(share, 0.0);  // 3 cells of 252 vertices: 15 % of a step measured on this machine
-  EXPECT_LT(share, 1.0);
+  const double membranes = std::stod(m[1]) / 100.0, rest = std::stod(m[2]) / 100.0;
+  EXPECT_GT(membranes, 0.0);  // 3 cells of 252 vertices: 4 % and 11 % of a step measured on this machine
+  EXPECT_GT(rest, 0.0);
+  EXPECT_LT(membranes + rest, 1.0);
   // "  N  largest (+x.x %)  halo  share %  time" (the time in s, min or h)
   const std::regex row(R"(\n +(\d+) +(\d+) \( *[+-][0-9.]+ %\) +\d+ +[0-9.]+ %  ([0-9.]+) (s|min|h)(?=\n))");
   std::map<int, std::pair<double, double>> rows;  // particles of the largest rank, time (s)
@@ -63,6 +68,8 @@ TEST(CheckRanks, TheCellsShareOfAStepIsEveryRanks) {
   const double particles_share = rows[3].first / rows[1].first;
   // The printed times are rounded to 3 digits (0.1 s, 0.1 min): 1 % room where both print in the
   // same unit, which the 3-rank time (above 40 % of the 1-rank one) keeps within a factor 3.
-  EXPECT_GT(rows[3].second, 0.99 * (particles_share * (1.0 - share) + share) * rows[1].second) << text;
+  // 3 ranks, 3 cells: one membrane each.
+  const double expected = (1.0 - rest - membranes) * particles_share + rest + membranes / 3.0;
+  EXPECT_NEAR(rows[3].second, expected * rows[1].second, 0.01 * rows[1].second) << text;
   EXPECT_GT(rows[3].second, 1.01 * particles_share * rows[1].second) << text;
 }

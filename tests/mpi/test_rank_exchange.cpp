@@ -66,6 +66,7 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
   auto split = app::build_scene<D>(reader);
   auto exchange = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, 0, rebalance);
   split->solver->set_exchange(exchange);
+  if (coupled) split->coupling.share(exchange->rank(), exchange->ranks());  // as the run splits the cells' steps
   for (auto* s : {whole.get(), split.get()}) {
     if (coupled) s->coupling.publish(s->solver->particles());
     s->solver->initialize();
