@@ -26,16 +26,6 @@ namespace {
 // probe's in the root)
 constexpr int kVersion = 3;
 
-hid_t hdf5_type(fluid::ElementType t) {
-  switch (t) {
-    case fluid::ElementType::f64: return H5T_NATIVE_DOUBLE;
-    case fluid::ElementType::u8: return H5T_NATIVE_UINT8;
-    case fluid::ElementType::u32: return H5T_NATIVE_UINT32;
-    case fluid::ElementType::i32: return H5T_NATIVE_INT32;
-  }
-  return H5T_NATIVE_DOUBLE;
-}
-
 void fsync_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0 || ::fsync(fd) != 0) {
@@ -121,25 +111,12 @@ void write_fields(hid_t root, const std::string& file, const fluid::ParticleSet<
   const h5::RowPlan plan = ranks == MPI_COMM_NULL ? h5::RowPlan{} : h5::plan_rows(p, ranks);
   for (const fluid::FieldBase* f : p.registry.fields()) {
     if (!f->has(fluid::kCheckpoint) || !f->active()) continue;
-    const hid_t type = hdf5_type(f->element_type());
+    const hid_t type = h5::native_type(f->element_type());
     if (ranks == MPI_COMM_NULL) {
       h5::write_dataset(fields.id, f->name(), type, f->raw(), p.n_real, f->components());
       continue;
     }
-    switch (f->element_type()) {
-      case fluid::ElementType::f64:
-        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const double*>(f->raw()), f->components());
-        break;
-      case fluid::ElementType::u8:
-        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::uint8_t*>(f->raw()), f->components());
-        break;
-      case fluid::ElementType::u32:
-        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::uint32_t*>(f->raw()), f->components());
-        break;
-      case fluid::ElementType::i32:
-        h5::write_rows(fields.id, f->name(), type, plan, static_cast<const std::int32_t*>(f->raw()), f->components());
-        break;
-    }
+    h5::write_field_rows(fields.id, plan, *f);
   }
 }
 
@@ -340,7 +317,7 @@ void read_fields(hid_t root, const std::string& file, fluid::ParticleSet<D>& p, 
     if (points != n * static_cast<unsigned long long>(f->components()))
       throw CheckpointError(fmt::format("{}: field '{}' has {} values, expected {}", file, f->name(), points,
                                         n * static_cast<unsigned long long>(f->components())));
-    if (H5Dread(set.id, hdf5_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
+    if (H5Dread(set.id, h5::native_type(f->element_type()), H5S_ALL, H5S_ALL, H5P_DEFAULT, f->raw()) < 0)
       throw CheckpointError(fmt::format("{}: cannot read field '{}' (truncated?)", file, f->name()));
   }
 }

@@ -153,4 +153,30 @@ RowPlan plan_rows(const fluid::ParticleSet<D>& p, MPI_Comm comm) {
   return plan;
 }
 
+// The HDF5 type of a registry field's elements.
+inline hid_t native_type(fluid::ElementType t) {
+  switch (t) {
+    case fluid::ElementType::f64: return H5T_NATIVE_DOUBLE;
+    case fluid::ElementType::u8: return H5T_NATIVE_UINT8;
+    case fluid::ElementType::u32: return H5T_NATIVE_UINT32;
+    case fluid::ElementType::i32: return H5T_NATIVE_INT32;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
+// A registry field's rows as they are (every component), under its name.
+inline void write_field_rows(hid_t group, const RowPlan& plan, const fluid::FieldBase& f) {
+  const hid_t type = native_type(f.element_type());
+  switch (f.element_type()) {
+    case fluid::ElementType::f64:
+      return write_rows(group, f.name(), type, plan, static_cast<const double*>(f.raw()), f.components());
+    case fluid::ElementType::u8:
+      return write_rows(group, f.name(), type, plan, static_cast<const std::uint8_t*>(f.raw()), f.components());
+    case fluid::ElementType::u32:
+      return write_rows(group, f.name(), type, plan, static_cast<const std::uint32_t*>(f.raw()), f.components());
+    case fluid::ElementType::i32:
+      return write_rows(group, f.name(), type, plan, static_cast<const std::int32_t*>(f.raw()), f.components());
+  }
+}
+
 }  // namespace hemosph::app::h5

@@ -9,7 +9,6 @@
 #include "app/output/rows_across_ranks.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -106,15 +105,15 @@ void SnapshotWriter::write(const fluid::ParticleSet<D>& p, double time, std::uin
         break;
       }
       case fluid::ElementType::u8:
-        h5::write_rows(group.id, f->name(), H5T_NATIVE_UINT8, plan, static_cast<const std::uint8_t*>(f->raw()), 1);
+        h5::write_field_rows(group.id, plan, *f);
         frame.fields.push_back({f->name(), "UChar", 1, 1});
         break;
       case fluid::ElementType::u32:
-        h5::write_rows(group.id, f->name(), H5T_NATIVE_UINT32, plan, static_cast<const std::uint32_t*>(f->raw()), 1);
+        h5::write_field_rows(group.id, plan, *f);
         frame.fields.push_back({f->name(), "UInt", 4, 1});
         break;
       case fluid::ElementType::i32:
-        h5::write_rows(group.id, f->name(), H5T_NATIVE_INT32, plan, static_cast<const std::int32_t*>(f->raw()), 1);
+        h5::write_field_rows(group.id, plan, *f);
         frame.fields.push_back({f->name(), "Int", 4, 1});
         break;
     }

@@ -129,21 +129,17 @@ for f in ["probes.csv", "vessel.csv"]:
                 print(f"restart on {n}: {f} {name} {worst:.3g} apart"); bad += 1
 sys.exit(1 if bad else 0)
 PY
+# refused LABEL CASE: `mpiexec -n 2 hemosph run CASE` exits with status 2 (its log: $work/LABEL.log).
+refused() {
+  local label="$1" file="$2" status=0
+  "$mpiexec" -n 2 --oversubscribe "$hemosph" run "$file" --out "$work/$label" >"$work/$label.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] || { echo "$label across ranks exited $status, not 2"; cat "$work/$label.log"; exit 1; }
+}
 # Cells that flow in and out are refused across ranks, before anything runs.
-set +e
-"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/cases/cells/rbc_capillary_inflow.yaml" --out "$work/inflow" \
-  >"$work/inflow.log" 2>&1
-status=$?
-set -e
-[ "$status" -eq 2 ] || { echo "a cell inflow case across ranks exited $status, not 2"; cat "$work/inflow.log"; exit 1; }
+refused inflow "$src/cases/cells/rbc_capillary_inflow.yaml"
 grep -q "does not run across ranks yet" "$work/inflow.log" || { cat "$work/inflow.log"; exit 1; }
 # A broken case is every rank's error: exit 2, and its located message once (rank 0 says it).
-set +e
-"$mpiexec" -n 2 --oversubscribe "$hemosph" run "$src/tests/cases_broken/01_syntax_error.yaml" --out "$work/broken" \
-  >"$work/broken.log" 2>&1
-status=$?
-set -e
-[ "$status" -eq 2 ] || { echo "a broken case across ranks exited $status, not 2"; cat "$work/broken.log"; exit 1; }
+refused broken "$src/tests/cases_broken/01_syntax_error.yaml"
 [ "$(grep -c "01_syntax_error.yaml:6:11" "$work/broken.log")" -eq 1 ] ||
   { echo "the broken case's message is not printed exactly once"; cat "$work/broken.log"; exit 1; }
 echo "hemosph across ranks: 1, 2 and 3 ranks agree (the stenosis, the stenosis with cells), restarts 2 -> 3 and 2 -> 1 too; a cell inflow and a broken case are refused"
