@@ -377,8 +377,10 @@ void Solver<D>::isph_step(double dt) {
     seconds_.implicit += seconds_since(t0);
   }
   t0 = Clock::now();
-  ppe_.assemble(p_, list_, m_, dt, t_);
-  last_pressure_ = ppe_.solve(m_.pressure_tolerance, m_.pressure_max_iterations);
+  // Across ranks the divergence reads the halo's v* (the implicit solve has brought it already).
+  if (x_ && !m_.implicit_viscosity) p_.refresh_images(p_.velocity);
+  ppe_.assemble(p_, list_, m_, dt, t_, x_.get());
+  last_pressure_ = ppe_.solve(p_, m_.pressure_tolerance, m_.pressure_max_iterations, x_.get());
   if (!last_pressure_.converged) {
     seconds_.pressure += seconds_since(t0);
     std::ostringstream msg;
@@ -388,7 +390,7 @@ void Solver<D>::isph_step(double dt) {
     throw SimulationError(msg.str(), t_, step_);
   }
   total_pressure_iterations_ += static_cast<std::uint64_t>(last_pressure_.iterations);
-  ppe_.project(p_, list_, m_, dt);
+  ppe_.project(p_, list_, m_, dt, x_.get());
   seconds_.pressure += seconds_since(t0);
   t0 = Clock::now();
   integrators::projection_correct(p_, m_, dt, m_.implicit_viscosity);
@@ -432,8 +434,6 @@ std::vector<FieldBase*> Solver<D>::evolving_fields() {
 
 template <int D>
 void Solver<D>::set_exchange(std::shared_ptr<RankExchange<D>> x) {
-  if (m_.integrator == IntegratorKind::isph)
-    throw std::invalid_argument("the pressure solve (methods.integrator: isph) does not run across ranks yet");
   if (m_.implicit_viscosity && m_.wall_model == WallModel::adami_2012)
     throw std::invalid_argument(
         "the implicit viscosity with Adami walls (methods.wall_model: adami_2012) does not run across ranks yet: a "

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -111,13 +112,13 @@ struct FluidAndWalls {
 
 using RowBuffers = std::vector<std::vector<std::pair<int, double>>>;  // per thread: (column, value) of its rows
 
-// The CSR matrix (n_rows square, or n_rows x n_columns with ghost columns) from the threads' row
-// buffers; row_count[q] entries of row q.
+// The CSR matrix (n_rows square, or n_rows x n_columns: ghost columns, the halo's walls) from the
+// threads' row buffers; row_count[q] entries of row q.
 template <class Matrix>
 void set_matrix(Matrix& A, const RowBuffers& row_buf, const std::vector<int>& row_count, int T,
-                std::size_t n_columns = 0) {
+                std::optional<std::size_t> n_columns = std::nullopt) {
   const std::size_t n_rows = row_count.size();
-  A.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(std::max(n_rows, n_columns)));
+  A.resize(static_cast<Eigen::Index>(n_rows), static_cast<Eigen::Index>(n_columns.value_or(n_rows)));
   std::int64_t nnz = 0;
   for (int c : row_count) nnz += c;
   A.resizeNonZeros(static_cast<Eigen::Index>(nnz));

@@ -6,6 +6,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include "fluid/bicgstab_van_der_vorst_1992.hpp"
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/parallel.hpp"
 
@@ -26,25 +27,46 @@ constexpr double kNullSpaceShift = 1e-10;
 }  // namespace
 
 template <int D>
-void PressurePoisson<D>::assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
-                                  double t) {
+void PressurePoisson<D>::assemble(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, double t,
+                                  RankExchange<D>* ranks) {
   sparse_rows::FluidAndWalls u;
   u.number(p);
   row_particle_ = std::move(u.row_particle);
+  ghost_particle_ = std::move(u.ghost_particle);
   wall_particle_ = std::move(u.wall_particle);
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
+  column_particle_ = row_particle_;
+  column_particle_.insert(column_particle_.end(), ghost_particle_.begin(), ghost_particle_.end());
+  // The halo's walls: slots of B_'s columns (their particles' wall_of_ past the real ones).
+  ghost_wall_particle_.clear();
+  wall_of_.resize(p.n_real + p.n_halo, -1);
+  for (std::size_t i = p.n_real; i < p.n_real + p.n_halo; ++i) {
+    if (p.is_fluid(i)) continue;
+    wall_of_[i] = static_cast<int>(ghost_wall_particle_.size());
+    ghost_wall_particle_.push_back(static_cast<std::uint32_t>(i));
+  }
   const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? sparse_rows::thread_count() : 1;
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
         assemble_walls<Shape>(p, list, m, t, T);
-        sparse_rows::RowBuffers rows(static_cast<std::size_t>(T));
-        std::vector<int> row_count(row_particle_.size(), 0);
-        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count);
-        sparse_rows::set_matrix(A_, rows, row_count, T);
+        ghost_wall_offset_.assign(ghost_wall_particle_.size(), 0.0);
+        if (ranks) {  // the halo's walls' offsets from their owners
+          scratch_.data().assign(p.n_total, 0.0);
+          for (std::size_t k = 0; k < wall_particle_.size(); ++k) scratch_[wall_particle_[k]] = wall_offset_[k];
+          ranks->refresh_halo(p, scratch_);
+          for (std::size_t g = 0; g < ghost_wall_particle_.size(); ++g)
+            ghost_wall_offset_[g] = scratch_[ghost_wall_particle_[g]];
+        }
+        sparse_rows::RowBuffers rows(static_cast<std::size_t>(T)), wall_rows(static_cast<std::size_t>(T));
+        std::vector<int> row_count(row_particle_.size(), 0), wall_row_count(row_particle_.size(), 0);
+        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count, wall_rows, wall_row_count);
+        sparse_rows::set_matrix(A_, rows, row_count, T, column_particle_.size());
+        sparse_rows::set_matrix(B_, wall_rows, wall_row_count, T, ghost_wall_particle_.size());
       },
       m.kernel);
+  if (ranks) reduce_stats(*ranks);
 }
 
 // Walls: the fluid each sees, its Adami weights, and the offset r_w of the wall's increment,
@@ -88,12 +110,13 @@ void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const VerletLis
 }
 
 // Fluid rows, multiplied by m_i dt: A_ii = dt m_i sum_j k_ij, A_ij = -dt m_i k_ij (fluid j; a wall j
-// spreads -dt m_i k_ij c_wf over its fluid), b_i = -m_i div(v*)_i + dt m_i sum_w k_iw r_w, with
-// k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0.
+// spreads -dt m_i k_ij c_wf over its fluid; a halo wall: B_iw = -dt m_i k_iw), b_i = -m_i div(v*)_i
+// + dt m_i sum_w k_iw r_w, with k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0.
 template <int D>
 template <class Shape>
 void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
-                                       int T, sparse_rows::RowBuffers& row_buf, std::vector<int>& row_count) {
+                                       int T, sparse_rows::RowBuffers& row_buf, std::vector<int>& row_count,
+                                       sparse_rows::RowBuffers& wall_buf, std::vector<int>& wall_count) {
   const Kernel<Shape, D> W(m.h);
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
   const std::size_t n_rows = row_particle_.size();
@@ -103,8 +126,10 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
 #pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
   for (int th = 0; th < T; ++th) {
     auto& buf = row_buf[static_cast<std::size_t>(th)];
+    auto& wbuf = wall_buf[static_cast<std::size_t>(th)];
     buf.clear();
-    RowAccumulator row(n_rows);
+    wbuf.clear();
+    RowAccumulator row(column_particle_.size()), wall_row(ghost_wall_particle_.size());
     const auto [b, e] = chunk(n_rows, th, T);
     for (std::size_t q = b; q < e; ++q) {
       const std::size_t i = row_particle_[q];
@@ -130,6 +155,12 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
           return;
         }
         flux += p.mass[j] * (v_i - p.motion(src)).dot(gradW);  // the wall's own motion
+        if (src >= p.n_real) {                                 // a halo wall: its increment is its owner's unknown
+          const int g = wall_of_[src];
+          rhs += k * ghost_wall_offset_[static_cast<std::size_t>(g)];
+          wall_row.add(g, -k);
+          return;
+        }
         const auto slot = static_cast<std::size_t>(wall_of_[src]);
         rhs += k * wall_offset_[slot];
         for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
@@ -141,6 +172,9 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
       const std::size_t before = buf.size();
       row.emit([&](int col, double v) { buf.emplace_back(col, dt * m_i * v); });
       row_count[q] = static_cast<int>(buf.size() - before);
+      const std::size_t wall_before = wbuf.size();
+      wall_row.emit([&](int col, double v) { wbuf.emplace_back(col, dt * m_i * v); });
+      wall_count[q] = static_cast<int>(wbuf.size() - wall_before);
       // div(v*) = -flux / rho_i; the row: dt m_i sum k (p_i - p_j) = -m_i div(v*)
       b_[static_cast<Eigen::Index>(q)] = m_i * flux / rho_i + dt * m_i * rhs;
       // Density relaxation (Model::pressure_density_relaxation): ask div(v) = gamma (rho_sum/rho0 - 1)/dt.
@@ -164,14 +198,40 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
 }
 
 template <int D>
-PressureSolveStats PressurePoisson<D>::solve(double tolerance, int max_iterations) {
+void PressurePoisson<D>::reduce_stats(RankExchange<D>& ranks) {
+  const auto n = static_cast<double>(row_particle_.size());
+  double top[2] = {stats_.divergence_dt, stats_.density_error_max};
+  double sums[3] = {stats_.density_error_mean * n, n, b_scale_ * b_scale_};
+  ranks.max(top, 2);
+  ranks.sum(sums, 3);
+  stats_.divergence_dt = top[0];
+  stats_.density_error_max = top[1];
+  stats_.density_error_mean = sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+  b_scale_ = std::sqrt(sums[2]);
+}
+
+template <int D>
+PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations,
+                                             RankExchange<D>* ranks) {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
   x_.setZero(n);
   // The tolerance is relative to the larger of |b| and the b of a velocity field that varies by its
   // whole magnitude over h, so that a flow with no divergence to remove (a straight channel) is not
   // chased down to round-off: the divergence left is below tolerance |v|/h either way.
-  const double b_norm = b_.norm(), b_ref = std::max(b_norm, b_scale_);
-  if (n == 0 || b_norm <= tolerance * b_ref) return stats_;
+  const double b_norm = ranks ? std::sqrt(ranks->sum(b_.squaredNorm())) : b_.norm();
+  const double b_ref = std::max(b_norm, b_scale_);
+  if (b_norm <= tolerance * b_ref || b_norm == 0.0) return stats_;
+  if (ranks) {
+    Eigen::VectorXd inv_diag(n);
+    for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
+    const auto r = bicgstab_van_der_vorst_1992(
+        [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) { apply_across_ranks(p, y, out, *ranks); }, inv_diag, b_,
+        x_, tolerance * b_ref, max_iterations, [&](double* v, int k) { ranks->sum(v, k); });
+    stats_.iterations = r.iterations;
+    stats_.residual = r.residual / b_ref;
+    stats_.converged = r.converged;
+    return stats_;
+  }
   Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> solver;
   solver.compute(A_);
   solver.setMaxIterations(max_iterations);
@@ -183,34 +243,71 @@ PressureSolveStats PressurePoisson<D>::solve(double tolerance, int max_iteration
   return stats_;
 }
 
+// A y over this rank's rows: the fluid ghosts of y from their owners, A_f y, the own walls'
+// increments sum_f c_wf y_f (ghost fluid included), those of the halo's walls from their owners, + B y_walls.
 template <int D>
-void PressurePoisson<D>::project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt) {
-  std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, list, m, dt); }, m.kernel);
+void PressurePoisson<D>::apply_across_ranks(ParticleSet<D>& p, const Eigen::VectorXd& y, Eigen::VectorXd& out,
+                                            RankExchange<D>& ranks) {
+  const std::size_t n = row_particle_.size(), cols = column_particle_.size();
+  scratch_.data().resize(p.n_total);
+  for (std::size_t q = 0; q < n; ++q) scratch_[row_particle_[q]] = y[static_cast<Eigen::Index>(q)];
+  ranks.refresh_halo(p, scratch_);
+  Eigen::VectorXd yg(static_cast<Eigen::Index>(cols));
+  yg.head(static_cast<Eigen::Index>(n)) = y;
+  for (std::size_t c = n; c < cols; ++c) yg[static_cast<Eigen::Index>(c)] = scratch_[column_particle_[c]];
+  out = A_ * yg;
+  for (std::size_t k = 0; k < wall_particle_.size(); ++k) {
+    double w = 0.0;
+    for (auto s = wall_start_[k]; s < wall_start_[k + 1]; ++s) {
+      const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
+      w += we.c * yg[we.row];
+    }
+    scratch_[wall_particle_[k]] = w;
+  }
+  ranks.refresh_halo(p, scratch_);
+  Eigen::VectorXd wg(static_cast<Eigen::Index>(ghost_wall_particle_.size()));
+  for (std::size_t g = 0; g < ghost_wall_particle_.size(); ++g)
+    wg[static_cast<Eigen::Index>(g)] = scratch_[ghost_wall_particle_[g]];
+  if (wg.size() > 0) out += B_ * wg;
+}
+
+template <int D>
+void PressurePoisson<D>::project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
+                                 RankExchange<D>* ranks) {
+  std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, list, m, dt, ranks); }, m.kernel);
 }
 
 template <int D>
 template <class Shape>
-void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt) {
+void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
+                                        RankExchange<D>* ranks) {
   const std::size_t n_rows = row_particle_.size();
   // The mean fluid pressure after the step is held at zero (the constant a closed domain leaves free).
-  double mass = 0.0, mean = 0.0;
+  double sums[2] = {0.0, 0.0};  // mass, mass-weighted pressure
   for (std::size_t q = 0; q < n_rows; ++q) {
     const std::size_t i = row_particle_[q];
-    mass += p.mass[i];
-    mean += p.mass[i] * (p.pressure[i] + x_[static_cast<Eigen::Index>(q)]);
+    sums[0] += p.mass[i];
+    sums[1] += p.mass[i] * (p.pressure[i] + x_[static_cast<Eigen::Index>(q)]);
   }
-  mean = mass > 0.0 ? mean / mass : 0.0;
-  increment_.assign(p.n_total, 0.0);
-  for (std::size_t q = 0; q < n_rows; ++q) increment_[row_particle_[q]] = x_[static_cast<Eigen::Index>(q)] - mean;
+  if (ranks) ranks->sum(sums, 2);
+  const double mean = sums[0] > 0.0 ? sums[1] / sums[0] : 0.0;
+  auto& inc = increment_.data();
+  inc.assign(p.n_total, 0.0);
+  for (std::size_t q = 0; q < n_rows; ++q) inc[row_particle_[q]] = x_[static_cast<Eigen::Index>(q)] - mean;
+  if (ranks) ranks->refresh_halo(p, increment_);  // the halo's fluid, which the own walls extrapolate from
   for (std::size_t k = 0; k < wall_particle_.size(); ++k) {
     const auto b = static_cast<std::size_t>(wall_start_[k]), e = static_cast<std::size_t>(wall_start_[k + 1]);
     if (b == e) continue;  // no fluid in reach: its pressure acts on nothing
     double dp = wall_offset_[k];
     for (std::size_t s = b; s < e; ++s)
-      dp += wall_entries_[s].c * increment_[row_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
-    increment_[wall_particle_[k]] = dp;
+      dp += wall_entries_[s].c * inc[column_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
+    inc[wall_particle_[k]] = dp;
   }
-  for (std::size_t k = p.n_real; k < p.n_total; ++k) increment_[k] = increment_[p.image_source[k - p.n_real]];
+  if (ranks) {
+    p.refresh_images(increment_);  // the halo (its walls now) and the images from it
+  } else {
+    for (std::size_t k = p.n_real; k < p.n_total; ++k) inc[k] = inc[p.image_source[k - p.n_real]];
+  }
 
   // The difference form over the kernel pairs. A fluid particle: -1/rho_i sum_j V_j (dp_j - dp_i) grad_i W_ij.
   // A boundary particle w: the symmetric form, -sum_f m_f / (rho_f rho_w) (dp_w + dp_f) grad_w W_wf: the
@@ -245,15 +342,16 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& 
   // untouched, and momentum is then conserved exactly. Measured without the two: the walls of the 75 %
   // stenosis carried 43 % of the driving force at steady state, and a periodic box at rest on
   // jittered particles drifted as a whole at up to 8e-4 m/s in 200 steps.
-  Vec<D> F = Vec<D>::Zero();
-  double fluid_mass = 0.0;
+  double F[D + 1] = {};  // the residual force, then the fluid's mass
   for (std::size_t q = 0; q < n_rows; ++q) {
     const std::size_t i = row_particle_[q];
-    F += (2.0 * p.mass[i] / p.density[i] * (p.pressure[i] + increment_[i])) * support_gradient_[q];
-    fluid_mass += p.mass[i];
+    const Vec<D> f = (2.0 * p.mass[i] / p.density[i] * (p.pressure[i] + increment_[i])) * support_gradient_[q];
+    for (int a = 0; a < D; ++a) F[a] += f[a];
+    F[D] += p.mass[i];
   }
-  if (fluid_mass > 0.0) {
-    const Vec<D> a = F / fluid_mass;
+  if (ranks) ranks->sum(F, D + 1);
+  if (F[D] > 0.0) {
+    const Vec<D> a = Eigen::Map<const Vec<D>>(F) / F[D];
     for (std::size_t q = 0; q < n_rows; ++q) {
       const std::size_t i = row_particle_[q];
       p.acceleration[i] -= a;

@@ -36,12 +36,23 @@
 //
 // Rows are gathered per particle over contiguous ranges of rows (fluid/sparse_rows.hpp): the matrix
 // and the solution do not depend on the thread count.
+//
+// Across ranks (`ranks` given): the rows are this rank's fluid, the columns also the halo's fluid
+// (ghosts). A wall of this rank's is extrapolated from fluid within one support, all of it here or
+// in the halo, and folded into the rows as on one process; a wall of the halo extrapolates from
+// fluid up to two supports away, beyond the halo, so it stays an unknown of its owner's: its
+// increment sum_f c_wf dp_f is computed there and exchanged, and the rows carry it through a
+// second, rectangular matrix B (rows x halo walls). One product A dp is then: exchange the fluid
+// ghosts, A_f dp, the own walls' increments, exchange them, + B dp_walls. No wider halo is needed.
+// The solve is the BiCGSTAB of bicgstab_van_der_vorst_1992.hpp with the reductions over the ranks,
+// the mean pressure, the momentum correction and the reported errors summed over the ranks.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include <Eigen/SparseCore>
 
+#include "fluid/decomposition/rank_exchange.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
@@ -68,13 +79,15 @@ class PressurePoisson {
   // Builds the equation on the current positions (neighbour lists and images current) and velocities (v* of
   // the fluid, the walls' prescribed motion), with the body acceleration at time t in the wall
   // condition.
-  void assemble(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, double t);
+  void assemble(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, double t,
+                RankExchange<D>* ranks = nullptr);
   // Solves for the fluid increments from 0 (stats of the assembly included).
-  PressureSolveStats solve(double tolerance, int max_iterations);
+  PressureSolveStats solve(ParticleSet<D>& p, double tolerance, int max_iterations, RankExchange<D>* ranks = nullptr);
   // p += dp on every particle (fluid: less the mean of p^{n+1}; walls: the extrapolation); every
   // real particle's acceleration gains -grad(dp)/rho, and the fluid's velocity dt times that:
   // v^{n+1} = v* - dt grad(dp)/rho.
-  void project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt);
+  void project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
+               RankExchange<D>* ranks = nullptr);
 
   const Matrix& matrix() const { return A_; }
   const Eigen::VectorXd& rhs() const { return b_; }
@@ -89,22 +102,33 @@ class PressurePoisson {
   void assemble_walls(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double t, int threads);
   template <class Shape>
   void assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, int threads,
-                     sparse_rows::RowBuffers& rows, std::vector<int>& row_count);
+                     sparse_rows::RowBuffers& rows, std::vector<int>& row_count, sparse_rows::RowBuffers& wall_rows,
+                     std::vector<int>& wall_row_count);
   template <class Shape>
-  void apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt);
+  void apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
+                      RankExchange<D>* ranks);
+  // Across ranks: the reported errors over every rank; A y for this rank's rows (the exchanges inside).
+  void reduce_stats(RankExchange<D>& ranks);
+  void apply_across_ranks(ParticleSet<D>& p, const Eigen::VectorXd& y, Eigen::VectorXd& out, RankExchange<D>& ranks);
 
-  Matrix A_;
+  Matrix A_;  // fluid columns: the rows, then the halo's fluid (ghosts); own walls folded in
+  Matrix B_;  // across ranks: the rows' coupling to the halo's walls, -dt m_i k_iw
   Eigen::VectorXd b_, x_;
   double b_scale_ = 0.0;
   std::vector<std::uint32_t> row_particle_;
-  std::vector<int> row_of_;                   // fluid row of each real particle, -1 for walls
-  std::vector<std::uint32_t> wall_particle_;  // real boundary particles
-  std::vector<int> wall_of_;                  // wall slot of each real particle, -1 for fluid
-  std::vector<std::int64_t> wall_start_;      // CSR of the walls' fluid neighbours
+  std::vector<std::uint32_t> ghost_particle_;       // the halo's fluid: columns past the rows
+  std::vector<std::uint32_t> column_particle_;      // the particle of each column of A_ (rows, then ghosts)
+  std::vector<int> row_of_;                         // fluid row or ghost column of each particle, -1 for walls
+  std::vector<std::uint32_t> wall_particle_;        // real boundary particles
+  std::vector<std::uint32_t> ghost_wall_particle_;  // the halo's boundary particles: columns of B_
+  std::vector<int> wall_of_;  // wall slot of each real particle (-1 for fluid), ghost wall slot of a halo one
+  std::vector<double> ghost_wall_offset_;           // r_w of the halo's walls, from their owners
+  Field<double> scratch_{"ppe_exchange", "Pa", 0};  // one value per particle, for the exchanges
+  std::vector<std::int64_t> wall_start_;            // CSR of the walls' fluid neighbours
   std::vector<WallEntry> wall_entries_;
-  std::vector<double> wall_offset_;       // r_w: the wall's increment is sum_f c_wf dp_f + r_w
-  std::vector<double> increment_;         // dp of every particle, images included
-  std::vector<Vec<D>> support_gradient_;  // c_i = sum_j V_j grad_i W_ij (fluid and walls) per fluid row
+  std::vector<double> wall_offset_;                    // r_w: the wall's increment is sum_f c_wf dp_f + r_w
+  Field<double> increment_{"ppe_increment", "Pa", 0};  // dp of every particle, halo and images included
+  std::vector<Vec<D>> support_gradient_;               // c_i = sum_j V_j grad_i W_ij (fluid and walls) per fluid row
   PressureSolveStats stats_;
 };
 

@@ -307,8 +307,11 @@ ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, cons
 template <int D>
 std::vector<Vec<D>> ImplicitMorris<D>::acceleration(const ParticleSet<D>& p) const {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
-  Eigen::Matrix<double, Eigen::Dynamic, D> v(n, D);
+  // Across ranks the columns go on over the halo's fluid (their velocities: the last refresh's).
+  Eigen::Matrix<double, Eigen::Dynamic, D> v(n + static_cast<Eigen::Index>(ghost_particle_.size()), D);
   for (Eigen::Index q = 0; q < n; ++q) v.row(q) = p.velocity[row_particle_[static_cast<std::size_t>(q)]].transpose();
+  for (std::size_t g = 0; g < ghost_particle_.size(); ++g)
+    v.row(n + static_cast<Eigen::Index>(g)) = p.velocity[ghost_particle_[g]].transpose();
   const Eigen::Matrix<double, Eigen::Dynamic, D> Av = A_ * v;
   std::vector<Vec<D>> a(static_cast<std::size_t>(n));
   for (Eigen::Index q = 0; q < n; ++q) {

@@ -44,6 +44,7 @@ struct Difference {
   double position = 0.0;      // largest |x - x_whole| (m)
   double velocity = 0.0;      // largest |v - v_whole| over the whole run's largest |v|
   double density = 0.0;       // largest |rho - rho_whole| / rho0
+  double pressure = 0.0;      // largest |p - p_whole| (Pa)
   double speed = 0.0;         // the whole run's largest |v|
   std::uint64_t steps = 0;
   std::uint64_t rebuilds = 0;
@@ -60,8 +61,10 @@ struct Difference {
 // Runs `steps` steps of the case whole (every rank) and split over MPI_COMM_WORLD; compares on rank 0.
 // coupled: through the coupling layer (coupling::coupled_step, as the run loop steps), the bodies
 // moving under the fluid's forces.
+// step_tolerance: how far the split run's steps may differ (relative), where the state does by more than round-off.
 template <int D>
-Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance = 0.1, bool coupled = false) {
+Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance = 0.1, bool coupled = false,
+                      double step_tolerance = 1e-9) {
   auto whole = app::build_scene<D>(reader);
   auto split = app::build_scene<D>(reader);
   auto exchange = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, 0, rebalance);
@@ -78,7 +81,7 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
     const double dt = coupled ? coupling::coupled_step(*whole->solver, whole->coupling) : whole->solver->advance(inf);
     const double dt_split =
         coupled ? coupling::coupled_step(*split->solver, split->coupling) : split->solver->advance(inf);
-    EXPECT_NEAR(dt_split, dt, 1e-9 * dt) << "step " << s;  // the limits are reduced over the ranks
+    EXPECT_NEAR(dt_split, dt, step_tolerance * dt) << "step " << s;  // the limits are reduced over the ranks
     d.ledger = std::max(d.ledger, split->coupling.ledger().residual());
     d.ledger_whole = std::max(d.ledger_whole, whole->coupling.ledger().residual());
   }
@@ -125,6 +128,7 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
     d.position = std::max(d.position, (gathered.position[k] - w.position[i]).norm());
     d.velocity = std::max(d.velocity, (gathered.velocity[k] - w.velocity[i]).norm());
     d.density = std::max(d.density, std::abs(gathered.density[k] - w.density[i]) / rho0);
+    d.pressure = std::max(d.pressure, std::abs(gathered.pressure[k] - w.pressure[i]));
   }
   d.velocity /= d.speed;
   EXPECT_EQ(d.particles, w.n_real) << "migration lost or doubled particles";
@@ -151,10 +155,10 @@ template <int D>
 void print(const char* name, const Difference<D>& d) {
   std::printf(
       "%s on %d ranks: %zu particles, %llu steps, %llu rebuilds; |dx| %.3g m, |dv|/vmax %.3g, "
-      "|drho|/rho0 %.3g; rank 0: halo %llu bytes in %llu messages over %llu refreshes, %llu migrated, "
+      "|drho|/rho0 %.3g, |dp| %.3g Pa; rank 0: halo %llu bytes in %llu messages over %llu refreshes, %llu migrated, "
       "%llu re-cuts\n",
       name, world_size(), d.particles, static_cast<unsigned long long>(d.steps),
-      static_cast<unsigned long long>(d.rebuilds), d.position, d.velocity, d.density,
+      static_cast<unsigned long long>(d.rebuilds), d.position, d.velocity, d.density, d.pressure,
       static_cast<unsigned long long>(d.counters.halo_bytes), static_cast<unsigned long long>(d.counters.halo_messages),
       static_cast<unsigned long long>(d.counters.halo_refreshes), static_cast<unsigned long long>(d.counters.migrated),
       static_cast<unsigned long long>(d.counters.rebalances));
@@ -252,6 +256,43 @@ TEST(RankExchange, ImplicitViscosityChannelSolvesAcrossRanks) {
   EXPECT_LT(d.density, 1e-9);
   EXPECT_LT(d.position, 1e-9 * 25e-6);
   EXPECT_GT(d.speed, 0.0);
+}
+
+// The incompressible step across ranks (methods.integrator: isph): the pressure Poisson equation
+// with the halo's fluid as ghost columns and the halo's walls as their owners' unknowns
+// (pressure/ppe_cummins_rudman_1999.hpp), solved by a BiCGSTAB over the ranks, with the implicit
+// viscosity's conjugate gradient across ranks and Lind's shifting: the start-up channel (walls on
+// both sides, periodic along the slabs) and the 75 % stenosis at R0/16 (the walls' pressure
+// extrapolated through the throat, where the slabs cut it), 60 steps of each, both solves to 1e-12.
+// On one rank the split run repeats the whole run bit for bit (the BiCGSTAB across ranks takes
+// Eigen's steps in Eigen's order). Across ranks the dot products are summed in another order, and
+// what that changes of the pressure solution is the round-off times the pressure equation's
+// condition number (about 1e4 at R0/16): measured on the stenosis at 2 ranks, |dv|/vmax 3e-14 after
+// the first step, 2e-9..5e-9 from the second to the 60th (flat, and the same with both tolerances at
+// 1e-10 or 1e-14; without the implicit viscosity, whose 100x larger step makes each pressure
+// increment 100x larger, 5e-14), 1e-8 at 3 ranks. Held at 5e-8 of the top speed, and the pressure at
+// 5e-8 of the drive's pressure over the period, rho |g| L (1.2e-4 Pa and 1.44 Pa); the step (the
+// force limit of the state) to 5e-8 alike, the positions to 1e-8 of the spacing.
+TEST(RankExchange, IncompressibleStepsSolveThePressureAcrossRanks) {
+  const std::vector<std::string> tight = {"methods.pressure_tolerance=1e-12", "methods.implicit_tolerance=1e-12"};
+  auto longer = tight;  // 12 spacings along the slabs: 4 per slab of three ranks, more than the reach (3.3)
+  longer.push_back("domain.max=[0.6 mm, 1 mm]");
+  const auto channel = compare<2>(shipped("cases/validation/poiseuille_2d_isph.yaml", longer), 60, 0.1, false, 5e-8);
+  auto narrowed = tight;
+  narrowed.push_back("particles.spacing=1.25 um");
+  const auto stenosis =
+      compare<2>(shipped("cases/validation/stenosis_lubrication_75_2d_isph.yaml", narrowed), 60, 0.1, false, 5e-8);
+  if (world_rank() != 0) return;
+  print("poiseuille_2d_isph", channel);
+  print("stenosis_lubrication_75_2d_isph (R0/16)", stenosis);
+  for (const auto* d : {&channel, &stenosis}) {
+    EXPECT_LT(d->velocity, 5e-8);
+    EXPECT_GT(d->speed, 0.0);
+  }
+  EXPECT_LT(channel.pressure, 5e-8 * 1000 * 2.0e-4 * 0.6e-3);
+  EXPECT_LT(stenosis.pressure, 5e-8 * 1025 * 8.8 * 160e-6);
+  EXPECT_LT(channel.position, 1e-8 * 50e-6);
+  EXPECT_LT(stenosis.position, 1e-8 * 1.25e-6);
 }
 
 // Free bodies across ranks (issue 22): every rank advances each free rigid body from the marker
