@@ -434,10 +434,6 @@ std::vector<FieldBase*> Solver<D>::evolving_fields() {
 
 template <int D>
 void Solver<D>::set_exchange(std::shared_ptr<RankExchange<D>> x) {
-  if (m_.implicit_viscosity && m_.wall_model == WallModel::adami_2012)
-    throw std::invalid_argument(
-        "the implicit viscosity with Adami walls (methods.wall_model: adami_2012) does not run across ranks yet: a "
-        "wall's no-slip velocity sums fluid beyond the halo (dynamic walls do run)");
   if (m_.open_boundary) throw std::invalid_argument("open boundaries do not run across ranks yet");
   if (immersed_) throw std::invalid_argument("immersed membranes do not run across ranks yet");
   x_ = std::move(x);

@@ -38,32 +38,21 @@ void PressurePoisson<D>::assemble(ParticleSet<D>& p, const VerletList<D>& list, 
   wall_of_ = std::move(u.wall_of);
   column_particle_ = row_particle_;
   column_particle_.insert(column_particle_.end(), ghost_particle_.begin(), ghost_particle_.end());
-  // The halo's walls: slots of B_'s columns (their particles' wall_of_ past the real ones).
-  ghost_wall_particle_.clear();
-  wall_of_.resize(p.n_real + p.n_halo, -1);
-  for (std::size_t i = p.n_real; i < p.n_real + p.n_halo; ++i) {
-    if (p.is_fluid(i)) continue;
-    wall_of_[i] = static_cast<int>(ghost_wall_particle_.size());
-    ghost_wall_particle_.push_back(static_cast<std::uint32_t>(i));
-  }
+  halo_walls_.number(p, wall_of_);  // the halo's walls: the columns of B_
   const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? sparse_rows::thread_count() : 1;
   std::visit(
       [&](auto shape) {
         using Shape = decltype(shape);
         assemble_walls<Shape>(p, list, m, t, T);
-        ghost_wall_offset_.assign(ghost_wall_particle_.size(), 0.0);
-        if (ranks) {  // the halo's walls' offsets from their owners
-          scratch_.data().assign(p.n_total, 0.0);
-          for (std::size_t k = 0; k < wall_particle_.size(); ++k) scratch_[wall_particle_[k]] = wall_offset_[k];
-          ranks->refresh_halo(p, scratch_);
-          for (std::size_t g = 0; g < ghost_wall_particle_.size(); ++g)
-            ghost_wall_offset_[g] = scratch_[ghost_wall_particle_[g]];
-        }
+        ghost_wall_offset_.assign(halo_walls_.count(), 0.0);
+        if (ranks)  // the halo's walls' offsets from their owners
+          ghost_wall_offset_ =
+              halo_walls_.from_owners(p, *ranks, wall_particle_, [&](std::size_t k) { return wall_offset_[k]; });
         sparse_rows::RowBuffers rows(static_cast<std::size_t>(T)), wall_rows(static_cast<std::size_t>(T));
         std::vector<int> row_count(row_particle_.size(), 0), wall_row_count(row_particle_.size(), 0);
         assemble_rows<Shape>(p, list, m, dt, T, rows, row_count, wall_rows, wall_row_count);
         sparse_rows::set_matrix(A_, rows, row_count, T, column_particle_.size());
-        sparse_rows::set_matrix(B_, wall_rows, wall_row_count, T, ghost_wall_particle_.size());
+        sparse_rows::set_matrix(B_, wall_rows, wall_row_count, T, halo_walls_.count());
       },
       m.kernel);
   if (ranks) reduce_stats(*ranks);
@@ -129,7 +118,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
     auto& wbuf = wall_buf[static_cast<std::size_t>(th)];
     buf.clear();
     wbuf.clear();
-    RowAccumulator row(column_particle_.size()), wall_row(ghost_wall_particle_.size());
+    RowAccumulator row(column_particle_.size()), wall_row(halo_walls_.count());
     const auto [b, e] = chunk(n_rows, th, T);
     for (std::size_t q = b; q < e; ++q) {
       const std::size_t i = row_particle_[q];
@@ -225,8 +214,10 @@ PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance
     Eigen::VectorXd inv_diag(n);
     for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
     const auto r = bicgstab_van_der_vorst_1992(
-        [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) { apply_across_ranks(p, y, out, *ranks); }, inv_diag, b_,
-        x_, tolerance * b_ref, max_iterations, [&](double* v, int k) { ranks->sum(v, k); });
+        [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+          halo_walls_.apply(p, *ranks, A_, B_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
+        },
+        inv_diag, b_, x_, tolerance * b_ref, max_iterations, [&](double* v, int k) { ranks->sum(v, k); });
     stats_.iterations = r.iterations;
     stats_.residual = r.residual / b_ref;
     stats_.converged = r.converged;
@@ -241,34 +232,6 @@ PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance
   stats_.residual = solver.error() * b_norm / b_ref;
   stats_.converged = solver.info() == Eigen::Success && std::isfinite(solver.error());
   return stats_;
-}
-
-// A y over this rank's rows: the fluid ghosts of y from their owners, A_f y, the own walls'
-// increments sum_f c_wf y_f (ghost fluid included), those of the halo's walls from their owners, + B y_walls.
-template <int D>
-void PressurePoisson<D>::apply_across_ranks(ParticleSet<D>& p, const Eigen::VectorXd& y, Eigen::VectorXd& out,
-                                            RankExchange<D>& ranks) {
-  const std::size_t n = row_particle_.size(), cols = column_particle_.size();
-  scratch_.data().resize(p.n_total);
-  for (std::size_t q = 0; q < n; ++q) scratch_[row_particle_[q]] = y[static_cast<Eigen::Index>(q)];
-  ranks.refresh_halo(p, scratch_);
-  Eigen::VectorXd yg(static_cast<Eigen::Index>(cols));
-  yg.head(static_cast<Eigen::Index>(n)) = y;
-  for (std::size_t c = n; c < cols; ++c) yg[static_cast<Eigen::Index>(c)] = scratch_[column_particle_[c]];
-  out = A_ * yg;
-  for (std::size_t k = 0; k < wall_particle_.size(); ++k) {
-    double w = 0.0;
-    for (auto s = wall_start_[k]; s < wall_start_[k + 1]; ++s) {
-      const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
-      w += we.c * yg[we.row];
-    }
-    scratch_[wall_particle_[k]] = w;
-  }
-  ranks.refresh_halo(p, scratch_);
-  Eigen::VectorXd wg(static_cast<Eigen::Index>(ghost_wall_particle_.size()));
-  for (std::size_t g = 0; g < ghost_wall_particle_.size(); ++g)
-    wg[static_cast<Eigen::Index>(g)] = scratch_[ghost_wall_particle_[g]];
-  if (wg.size() > 0) out += B_ * wg;
 }
 
 template <int D>

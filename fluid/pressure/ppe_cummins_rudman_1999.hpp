@@ -38,12 +38,8 @@
 // and the solution do not depend on the thread count.
 //
 // Across ranks (`ranks` given): the rows are this rank's fluid, the columns also the halo's fluid
-// (ghosts). A wall of this rank's is extrapolated from fluid within one support, all of it here or
-// in the halo, and folded into the rows as on one process; a wall of the halo extrapolates from
-// fluid up to two supports away, beyond the halo, so it stays an unknown of its owner's: its
-// increment sum_f c_wf dp_f is computed there and exchanged, and the rows carry it through a
-// second, rectangular matrix B (rows x halo walls). One product A dp is then: exchange the fluid
-// ghosts, A_f dp, the own walls' increments, exchange them, + B dp_walls. No wider halo is needed.
+// (ghosts); a wall of the halo stays its owner's unknown, its increment sum_f c_wf dp_f exchanged
+// and carried by a second matrix B (halo_walls.hpp): no wider halo is needed.
 // The solve is the BiCGSTAB of bicgstab_van_der_vorst_1992.hpp with the reductions over the ranks,
 // the mean pressure, the momentum correction and the reported errors summed over the ranks.
 #pragma once
@@ -53,6 +49,7 @@
 #include <Eigen/SparseCore>
 
 #include "fluid/decomposition/rank_exchange.hpp"
+#include "fluid/halo_walls.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
@@ -107,24 +104,22 @@ class PressurePoisson {
   template <class Shape>
   void apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                       RankExchange<D>* ranks);
-  // Across ranks: the reported errors over every rank; A y for this rank's rows (the exchanges inside).
+  // Across ranks: the reported errors over every rank.
   void reduce_stats(RankExchange<D>& ranks);
-  void apply_across_ranks(ParticleSet<D>& p, const Eigen::VectorXd& y, Eigen::VectorXd& out, RankExchange<D>& ranks);
 
   Matrix A_;  // fluid columns: the rows, then the halo's fluid (ghosts); own walls folded in
   Matrix B_;  // across ranks: the rows' coupling to the halo's walls, -dt m_i k_iw
   Eigen::VectorXd b_, x_;
   double b_scale_ = 0.0;
   std::vector<std::uint32_t> row_particle_;
-  std::vector<std::uint32_t> ghost_particle_;       // the halo's fluid: columns past the rows
-  std::vector<std::uint32_t> column_particle_;      // the particle of each column of A_ (rows, then ghosts)
-  std::vector<int> row_of_;                         // fluid row or ghost column of each particle, -1 for walls
-  std::vector<std::uint32_t> wall_particle_;        // real boundary particles
-  std::vector<std::uint32_t> ghost_wall_particle_;  // the halo's boundary particles: columns of B_
+  std::vector<std::uint32_t> ghost_particle_;   // the halo's fluid: columns past the rows
+  std::vector<std::uint32_t> column_particle_;  // the particle of each column of A_ (rows, then ghosts)
+  std::vector<int> row_of_;                     // fluid row or ghost column of each particle, -1 for walls
+  std::vector<std::uint32_t> wall_particle_;    // real boundary particles
+  HaloWalls<D> halo_walls_;                     // the halo's boundary particles: columns of B_
   std::vector<int> wall_of_;  // wall slot of each real particle (-1 for fluid), ghost wall slot of a halo one
-  std::vector<double> ghost_wall_offset_;           // r_w of the halo's walls, from their owners
-  Field<double> scratch_{"ppe_exchange", "Pa", 0};  // one value per particle, for the exchanges
-  std::vector<std::int64_t> wall_start_;            // CSR of the walls' fluid neighbours
+  std::vector<double> ghost_wall_offset_;  // r_w of the halo's walls, from their owners
+  std::vector<std::int64_t> wall_start_;   // CSR of the walls' fluid neighbours
   std::vector<WallEntry> wall_entries_;
   std::vector<double> wall_offset_;                    // r_w: the wall's increment is sum_f c_wf dp_f + r_w
   Field<double> increment_{"ppe_increment", "Pa", 0};  // dp of every particle, halo and images included

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include "fluid/bicgstab_van_der_vorst_1992.hpp"
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/sparse_rows.hpp"
@@ -33,10 +35,11 @@ void ImplicitMorris<D>::assemble(const ParticleSet<D>& p, const VerletList<D>& l
       [&](auto shape) {
         using Shape = decltype(shape);
         assemble_walls<Shape>(p, list, m, T);
-        RowBuffers rows(static_cast<std::size_t>(T));
-        std::vector<int> row_count(row_particle_.size(), 0);
-        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count);
-        sparse_rows::set_matrix(A_, rows, row_count, T, row_particle_.size() + ghost_particle_.size());
+        RowBuffers rows(static_cast<std::size_t>(T)), wall_rows(static_cast<std::size_t>(T));
+        std::vector<int> row_count(row_particle_.size(), 0), wall_row_count(row_particle_.size(), 0);
+        assemble_rows<Shape>(p, list, m, dt, T, rows, row_count, wall_rows, wall_row_count);
+        sparse_rows::set_matrix(A_, rows, row_count, T, column_particle_.size());
+        sparse_rows::set_matrix(B_, wall_rows, wall_row_count, T, halo_walls_.count());
       },
       m.kernel);
 }
@@ -51,6 +54,9 @@ void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
   ghost_particle_ = std::move(u.ghost_particle);
+  column_particle_ = row_particle_;
+  column_particle_.insert(column_particle_.end(), ghost_particle_.begin(), ghost_particle_.end());
+  halo_walls_.number(p, wall_of_);  // Adami walls across ranks: the halo's, columns of B_
 }
 
 template <int D>
@@ -97,7 +103,8 @@ void ImplicitMorris<D>::assemble_walls(const ParticleSet<D>& p, const VerletList
 template <int D>
 template <class Shape>
 void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
-                                      int T, RowBuffers& row_buf, std::vector<int>& row_count) {
+                                      int T, RowBuffers& row_buf, std::vector<int>& row_count, RowBuffers& wall_buf,
+                                      std::vector<int>& wall_count) {
   const Kernel<Shape, D> W(m.h);
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
   const std::size_t n_rows = row_particle_.size();
@@ -106,8 +113,10 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<
 #pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
   for (int t = 0; t < T; ++t) {
     auto& buf = row_buf[static_cast<std::size_t>(t)];
+    auto& wbuf = wall_buf[static_cast<std::size_t>(t)];
     buf.clear();
-    RowAccumulator row(n_rows + ghost_particle_.size());
+    wbuf.clear();
+    RowAccumulator row(column_particle_.size()), wall_row(halo_walls_.count());
     const auto [b, e] = chunk(n_rows, t, T);
     for (std::size_t q = b; q < e; ++q) {
       const std::size_t i = row_particle_[q];
@@ -136,7 +145,12 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<
         // Adami: -k (v_i - 2 v_w + sum_f c_wf v_f)
         diag += k;
         rhs += (2.0 * k) * p.velocity[j];
-        const auto slot = static_cast<std::size_t>(wall_of_[source_of(p, j)]);
+        const std::size_t src = source_of(p, j);
+        if (src >= p.n_real) {  // a halo wall: its sum_f c_wf v_f is its owner's (halo_walls.hpp)
+          wall_row.add(wall_of_[src], k);
+          return;
+        }
+        const auto slot = static_cast<std::size_t>(wall_of_[src]);
         for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
           const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
           row.add(we.row, k * we.c);
@@ -146,6 +160,9 @@ void ImplicitMorris<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<
       const std::size_t before = buf.size();
       row.emit([&](int col, double v) { buf.emplace_back(col, dt * m_i * v); });
       row_count[q] = static_cast<int>(buf.size() - before);
+      const std::size_t wall_before = wbuf.size();
+      wall_row.emit([&](int col, double v) { wbuf.emplace_back(col, dt * m_i * v); });
+      wall_count[q] = static_cast<int>(wbuf.size() - wall_before);
       for (int a = 0; a < D; ++a) wall_rhs_(static_cast<Eigen::Index>(q), a) = dt * m_i * rhs[a];
     }
   }
@@ -172,7 +189,8 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
   Eigen::Matrix<double, Eigen::Dynamic, D> x(n, D);
   if (ranks) {
     x = x0;
-    stats = solve_across_ranks(p, b, x, tolerance, max_iterations, *ranks);
+    stats = adami_ ? solve_adami_across_ranks(p, b, x, tolerance, max_iterations, *ranks)
+                   : solve_across_ranks(p, b, x, tolerance, max_iterations, *ranks);
   }
   auto run = [&](auto& solver) {
     solver.compute(A_);
@@ -304,8 +322,50 @@ ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, cons
   return stats;
 }
 
+// Adami walls across ranks: the matrix is not symmetric; one BiCGSTAB over the ranks per velocity
+// component (bicgstab_van_der_vorst_1992.hpp, the steps of the one-process Eigen solve), each
+// product exchanging the fluid ghosts and the halo walls' sum_f c_wf v_f (halo_walls.hpp); a
+// component stops where its residual is under tolerance x the largest component's |b|.
+template <int D>
+ImplicitSolveStats ImplicitMorris<D>::solve_adami_across_ranks(ParticleSet<D>& p, const Block& b, Block& x,
+                                                               double tolerance, int max_iterations,
+                                                               RankExchange<D>& ranks) {
+  const auto n = static_cast<Eigen::Index>(row_particle_.size());
+  ImplicitSolveStats stats;
+  double norms[D];
+  for (int a = 0; a < D; ++a) norms[a] = b.col(a).squaredNorm();
+  ranks.sum(norms, D);
+  double b_max = 0.0;
+  for (int a = 0; a < D; ++a) b_max = std::max(b_max, std::sqrt(norms[a]));
+  if (b_max == 0.0) {
+    x.setZero();
+    return stats;
+  }
+  Eigen::VectorXd inv_diag(n);
+  for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
+  const auto apply = [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+    halo_walls_.apply(p, ranks, A_, B_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
+  };
+  const auto sum = [&](double* v, int k) { ranks.sum(v, k); };
+  for (int a = 0; a < D; ++a) {
+    if (norms[a] == 0.0) {
+      x.col(a).setZero();
+      continue;
+    }
+    Eigen::VectorXd xa = x.col(a);
+    const auto r = bicgstab_van_der_vorst_1992(apply, inv_diag, b.col(a), xa, tolerance * b_max, max_iterations, sum);
+    x.col(a) = xa;
+    stats.iterations = std::max(stats.iterations, r.iterations);
+    stats.residual = std::max(stats.residual, r.residual / b_max);
+    if (!r.converged) stats.converged = false;
+  }
+  return stats;
+}
+
 template <int D>
 std::vector<Vec<D>> ImplicitMorris<D>::acceleration(const ParticleSet<D>& p) const {
+  if (B_.nonZeros() > 0)  // the halo walls' share needs an exchange: isph, its only user, takes dynamic walls
+    throw std::logic_error("ImplicitMorris::acceleration across ranks with Adami walls");
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
   // Across ranks the columns go on over the halo's fluid (their velocities: the last refresh's).
   Eigen::Matrix<double, Eigen::Dynamic, D> v(n + static_cast<Eigen::Index>(ghost_particle_.size()), D);

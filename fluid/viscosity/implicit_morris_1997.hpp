@@ -28,6 +28,7 @@
 #include <Eigen/SparseCore>
 
 #include "fluid/decomposition/rank_exchange.hpp"
+#include "fluid/halo_walls.hpp"
 #include "fluid/model.hpp"
 #include "fluid/neighbours/verlet_list.hpp"
 #include "fluid/particles.hpp"
@@ -53,9 +54,10 @@ class ImplicitMorris {
   // Replaces the fluid velocities v* by the solution of A v = M v* + wall terms, warm-started from
   // v* + dt a_visc with the viscous acceleration of the previous solve (p.viscous_acceleration),
   // which it then updates.
-  // Across ranks (`ranks` given, dynamic walls): the rows are this rank's fluid, the columns also
-  // the halo's (ghosts), and a Jacobi-preconditioned conjugate gradient exchanges the ghosts of its
-  // search direction every iteration and reduces its dot products over the ranks.
+  // Across ranks (`ranks` given): the rows are this rank's fluid, the columns also the halo's
+  // (ghosts). Dynamic walls: a Jacobi-preconditioned conjugate gradient exchanges the ghosts of its
+  // search direction every iteration and reduces its dot products over the ranks. Adami walls: a
+  // halo wall's sum_f c_wf v_f is its owner's (halo_walls.hpp), one BiCGSTAB per component.
   ImplicitSolveStats solve(ParticleSet<D>& p, double tolerance, int max_iterations, RankExchange<D>* ranks = nullptr);
 
   // Sets each boundary particle's viscous_acceleration to the force per unit of its mass that the
@@ -81,6 +83,8 @@ class ImplicitMorris {
   using Block = Eigen::Matrix<double, Eigen::Dynamic, D>;
   ImplicitSolveStats solve_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
                                         int max_iterations, RankExchange<D>& ranks);
+  ImplicitSolveStats solve_adami_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
+                                              int max_iterations, RankExchange<D>& ranks);
   void exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchange<D>& ranks);
   void number_unknowns(const ParticleSet<D>& p);
   // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
@@ -89,13 +93,17 @@ class ImplicitMorris {
   // Pass 2, fluid rows: each row's entries into the threads' buffers, and the walls' right-hand side.
   template <class Shape>
   void assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt, int threads,
-                     RowBuffers& rows, std::vector<int>& row_count);
+                     RowBuffers& rows, std::vector<int>& row_count, RowBuffers& wall_rows,
+                     std::vector<int>& wall_row_count);
 
   Matrix A_;
+  Matrix B_;  // Adami walls across ranks: the rows' coupling to the halo's walls, dt m_i k_iw
   Eigen::Matrix<double, Eigen::Dynamic, D> wall_rhs_;  // dt m_i sum_w k_iw (beta or 2) v_w
   std::vector<std::uint32_t> row_particle_;
-  std::vector<int> row_of_;                    // fluid row (or ghost column) of each particle, -1 for walls
-  std::vector<std::uint32_t> ghost_particle_;  // across ranks: the halo particle of each ghost column
+  std::vector<int> row_of_;                     // fluid row (or ghost column) of each particle, -1 for walls
+  std::vector<std::uint32_t> ghost_particle_;   // across ranks: the halo particle of each ghost column
+  std::vector<std::uint32_t> column_particle_;  // the particle of each column (rows, then ghosts)
+  HaloWalls<D> halo_walls_;                     // Adami walls across ranks: the halo's walls
   Field<Vec<D>> ghost_scratch_{"implicit_ghosts", "m/s", 0};  // a vector's rows by particle, for the exchange
   std::vector<std::uint32_t> wall_particle_;                  // real boundary particles
   std::vector<int> wall_of_;                                  // wall slot of each real particle, -1 for fluid

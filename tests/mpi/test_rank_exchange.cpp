@@ -295,6 +295,32 @@ TEST(RankExchange, IncompressibleStepsSolveThePressureAcrossRanks) {
   EXPECT_LT(stenosis.position, 1e-8 * 1.25e-6);
 }
 
+// The implicit viscosity with Adami walls across ranks: a halo wall's no-slip velocity
+// 2 v_w - sum_f c_wf v_f averages fluid beyond the halo, so it is its owner's, exchanged in each
+// product (fluid/halo_walls.hpp), and each velocity component is solved by a BiCGSTAB over the
+// ranks. The start-up channel of the test above with Adami walls, and the quick 75 % stenosis in
+// 3D (its walls cut by the slabs through the throat) with the implicit viscosity. Both solves to
+// 1e-12; as above the states agree to that, not to round-off: held at 1e-9.
+TEST(RankExchange, ImplicitViscosityWithAdamiWallsSolvesAcrossRanks) {
+  const auto channel = compare<2>(shipped("cases/validation/poiseuille_2d_implicit_10x.yaml",
+                                          {"methods.implicit_tolerance=1e-12", "methods.wall_model=adami_2012"}),
+                                  100);
+  const auto stenosis = compare<3>(shipped("cases/vessels/stenosis_75_quick.yaml",
+                                           {"methods.implicit_tolerance=1e-12", "methods.implicit_viscosity=true"}),
+                                   40);
+  if (world_rank() != 0) return;
+  print("poiseuille_2d_implicit_10x, Adami walls", channel);
+  print("stenosis_75_quick, implicit viscosity", stenosis);
+  EXPECT_LT(channel.velocity, 1e-9);
+  EXPECT_LT(channel.density, 1e-9);
+  EXPECT_LT(channel.position, 1e-9 * 25e-6);
+  EXPECT_GT(channel.speed, 0.0);
+  EXPECT_LT(stenosis.velocity, 1e-9);
+  EXPECT_LT(stenosis.density, 1e-9);
+  EXPECT_LT(stenosis.position, 1e-9 * 4e-6);
+  EXPECT_GT(stenosis.speed, 0.0);
+}
+
 // Free bodies across ranks (issue 22): every rank advances each free rigid body from the marker
 // forces of all ranks (coupling::CouplingLayer::collect) and moves the markers in its slab; the
 // ledger adds every rank's sums. Jeffery's disc in Couette flow (2D, its markers cut by the slabs)
