@@ -8,8 +8,9 @@
 // three reductions of an iteration are what every rank decides on, so every rank takes the same
 // number of iterations and stops together. Where rho = (r^, r) vanishes against |r^|^2 (the
 // shadow residual orthogonal to the residual) the iteration restarts with r^ = r, as Eigen's
-// BiCGSTAB does. Used by the pressure equation across ranks (pressure/ppe_cummins_rudman_1999.cpp);
-// one process keeps Eigen's own.
+// BiCGSTAB does. Used across ranks by the pressure equation (pressure/ppe_cummins_rudman_1999.cpp)
+// and the implicit viscosity with Adami walls (viscosity/implicit_morris_1997.cpp); one process keeps
+// Eigen's own, whose steps these are in the same order (bit for bit alike on one rank).
 #pragma once
 #include <cmath>
 #include <limits>
