@@ -80,9 +80,12 @@ class CheckReport {
     const auto t1 = std::chrono::steady_clock::now();
     const fluid::StageSeconds s0 = solver.stage_seconds();
     const double membranes0 = membrane_seconds();
+    const std::uint64_t pressure0 = solver.total_pressure_iterations(), viscous0 = solver.total_iterations();
     S_.coupling.collect(solver.particles());
     for (int k = 0; k < calib_steps_; ++k) coupling::coupled_step(solver, S_.coupling, initial.min());
     const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / calib_steps_;
+    pressure_iterations_ = static_cast<double>(solver.total_pressure_iterations() - pressure0) / calib_steps_;
+    viscous_iterations_ = static_cast<double>(solver.total_iterations() - viscous0) / calib_steps_;
     // The moving bodies' share of a step (Bullet: cells, free rigid bodies): what the fluid's stages
     // did not take. Across ranks every rank steps them whole (they are replicated).
     if (S_.coupling.has_dynamic_bodies()) {
@@ -263,6 +266,7 @@ class CheckReport {
           "membranes take {:.1f} % (rank r steps the cells c with c mod N = r), the rest of the bodies' part "
           "(contact, rigid bodies, markers) {:.1f} %, every rank's whatever N\n",
           100.0 * membranes_share_, 100.0 * bodies_share_);
+    solves_across_ranks();
     o_ << "    ranks  particles of the largest rank (over the mean)  largest halo  all halos / particles  "
           "estimated wall time\n";
     for (const int N : ranks_) {
@@ -288,6 +292,25 @@ class CheckReport {
         warn(fmt::format("{} ranks: {}", N, e.what()));
       }
     }
+  }
+
+  // The linear solves' traffic across ranks, per step at the calibration's iterations: a pressure
+  // BiCGSTAB iteration refreshes the halo four times (one double a particle: the fluid ghosts and
+  // the halo walls' increments, for each of its two products) and reduces three times; a
+  // dynamic-wall viscosity CG iteration once (D doubles) and twice; with Adami walls a BiCGSTAB per
+  // component (fluid/halo_walls.hpp; at most D times the iterations the slowest one reports). Latency the estimate
+  // below leaves out: docs/scaling.md.
+  void solves_across_ranks() {
+    if (pressure_iterations_ <= 0.0 && viscous_iterations_ <= 0.0) return;
+    const bool adami = m_.wall_model == fluid::WallModel::adami_2012;
+    const double refreshes = 4.0 * pressure_iterations_ + (adami ? 4.0 * D : 1.0) * viscous_iterations_;
+    const double reductions = 3.0 * pressure_iterations_ + (adami ? 3.0 * D : 2.0) * viscous_iterations_;
+    o_ << fmt::format(
+        "  the linear solves across ranks: {:.0f} pressure and {:.0f} viscosity iterations a step here, so about "
+        "{:.0f} "
+        "halo refreshes and {:.0f} reductions a step (each a message to each neighbouring rank; not in the "
+        "estimated time)\n",
+        pressure_iterations_, viscous_iterations_, refreshes, reductions);
   }
 
   // Time compression of the pulse: the largest factors for 1 % and 5 % error (time_compression.hpp).
@@ -383,8 +406,9 @@ class CheckReport {
   std::ostream& o_;
   const fluid::Model<D>& m_;
   std::vector<int> ranks_;
-  double bodies_share_ = 0.0;     // of a calibration step, the moving bodies' but their membranes' (calibrate)
-  double membranes_share_ = 0.0;  // the cells' Bullet steps (split among the ranks)
+  double bodies_share_ = 0.0;  // of a calibration step, the moving bodies' but their membranes' (calibrate)
+  double pressure_iterations_ = 0.0, viscous_iterations_ = 0.0;  // a calibration step's, its solves' (calibrate)
+  double membranes_share_ = 0.0;                                 // the cells' Bullet steps (split among the ranks)
   // The cells' count, and the seconds their Bullet steps took so far (3D cases with cells).
   std::size_t cells() const {
     if constexpr (D == 3)

@@ -73,3 +73,26 @@ TEST(CheckRanks, TheCellsShareOfAStepIsEveryRanks) {
   EXPECT_NEAR(rows[3].second, expected * rows[1].second, 0.01 * rows[1].second) << text;
   EXPECT_GT(rows[3].second, 1.01 * particles_share * rows[1].second) << text;
 }
+
+// The incompressible scheme across ranks: the plan says how many halo refreshes and reductions its
+// solves take a step (four refreshes and three reductions per pressure iteration, one and two per
+// viscosity iteration with dynamic walls), from the iterations the calibration counted.
+TEST(CheckRanks, TheSolvesTrafficIsPrintedFromTheCalibrationsIterations) {
+  const CaseReader r(HEMOSPH_SOURCE_DIR "/cases/validation/stenosis_lubrication_75_2d_isph.yaml",
+                     {"particles.spacing=1.25 um"});
+  auto scene = build_scene<2>(r);
+  std::ostringstream out;
+  check_scene(r, *scene, out, {2});
+  const std::string text = out.str();
+  const std::regex line(
+      R"(the linear solves across ranks: (\d+) pressure and (\d+) viscosity iterations a step here, so about (\d+) )"
+      R"(halo refreshes and (\d+) reductions)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, line)) << text;
+  const double p = std::stod(m[1]), v = std::stod(m[2]), refreshes = std::stod(m[3]), reductions = std::stod(m[4]);
+  EXPECT_GT(p, 1.0);
+  EXPECT_GT(v, 1.0);
+  // The printed iterations are rounded: the totals within one iteration's share of each.
+  EXPECT_NEAR(refreshes, 4 * p + v, 5.0) << text;
+  EXPECT_NEAR(reductions, 3 * p + 2 * v, 5.0) << text;
+}
