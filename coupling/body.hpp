@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/rank_coupling.hpp"
 #include "fluid/neighbours/cell_list.hpp"
 #include "fluid/particles.hpp"
 #include "fluid/vec.hpp"
@@ -95,6 +96,9 @@ class Body {
   // whole by every rank and takes rank 0's state. Returns whether the body splits.
   virtual bool share(int /*rank*/, int /*ranks*/) { return false; }
   virtual void zero_others(std::vector<double>& /*state*/) const {}
+  // Across ranks, for a body whose coupling sums over the fluid particles of every rank (the
+  // immersed boundary's weights and interpolation): the sum over the ranks and this rank's slab.
+  virtual void across_ranks(const RankCoupling& /*ranks*/) {}
 
  protected:
   std::vector<fluid::Vec<D>> marker_forces_;

@@ -140,7 +140,8 @@ class CellMarkers final : public Body<3> {
       barrier_.apply(p, cells, x, normals_, offsets_, cells_->cell(0).rest().triangles);
       return;
     }
-    if (const long bad = ib_.weigh(p, cells, domain_, *model_, x); bad >= 0) {
+    if (const long bad = ib_.weigh(p, cells, domain_, *model_, x, ranks_coupling_.sum ? &ranks_coupling_ : nullptr);
+        bad >= 0) {
       const auto k = static_cast<std::size_t>(bad);
       const auto c = static_cast<std::size_t>(cells_->cell_of_node()[k]);
       throw std::runtime_error(
@@ -163,7 +164,11 @@ class CellMarkers final : public Body<3> {
   }
   fluid::Vec<3> force_on_fluid() const override { return ib_.on_fluid(); }
   void receive(std::vector<fluid::Vec<3>>&& marker_forces) override {
-    if (immersed()) marker_forces = immersed_forces_;
+    // Immersed: every rank holds the nodes' forces whole; across ranks rank 0 reports them and the
+    // others zeros, so that the sums over the ranks (the ledger, CouplingLayer::collect) count them once.
+    if (immersed())
+      marker_forces =
+          rank_ == 0 ? immersed_forces_ : decltype(immersed_forces_)(immersed_forces_.size(), fluid::Vec<3>::Zero());
     if (barrier_.on() && barrier_.reactions().size() == marker_forces.size())
       for (std::size_t k = 0; k < marker_forces.size(); ++k) marker_forces[k] += barrier_.reactions()[k];
     Body<3>::receive(std::move(marker_forces));
@@ -173,7 +178,7 @@ class CellMarkers final : public Body<3> {
   // plus the local drag's response to the membrane's force change over the step, linearly implicit
   // (implicit_node_drag.hpp): (I + (dt / zeta) K) (X - X0) = dt U, each cell on its own.
   void follow(const fluid::ParticleSet<3>& p, double dt) override {
-    const auto U = ib_.interpolate(p);  // m/s = um/us
+    const auto U = ib_.interpolate(p, ranks_coupling_.sum);  // m/s = um/us
     const double dt_us = dt / kMicrosecond;
     const double zeta = kNodeDragFactor * viscosity_ * model_->h / 1e-9;  // N s/m -> nN us/um
     const auto n = static_cast<long>(cells_->size());
@@ -300,7 +305,10 @@ class CellMarkers final : public Body<3> {
 
   // Across ranks cell c is stepped by rank c mod ranks (the population's steps are independent once
   // the contact forces of the step's start are known, which every rank computes alike: each cell's
-  // step is then the one-process step, bit for bit). Immersed cells do not run across ranks.
+  // step is then the one-process step, bit for bit). Immersed cells: each rank weighs, spreads onto
+  // and interpolates from its own fluid, the weights' normalisations and the interpolated velocities
+  // summed over the ranks (immersed_boundary_peskin_2002.hpp); every rank moves every node alike
+  // and the states are then aligned as for the marker cells.
   bool share(int rank, int ranks) override {
     std::vector<char> mine(cells_->size());
     for (std::size_t c = 0; c < mine.size(); ++c)
@@ -309,6 +317,7 @@ class CellMarkers final : public Body<3> {
     rank_ = rank, ranks_ = ranks;
     return true;
   }
+  void across_ranks(const RankCoupling& ranks) override { ranks_coupling_ = ranks; }
   void zero_others(std::vector<double>& s) const override {
     for (std::size_t c = 0; c < cells_->size(); ++c) {
       if (static_cast<int>(c % static_cast<std::size_t>(ranks_)) == rank_) continue;
@@ -394,6 +403,7 @@ class CellMarkers final : public Body<3> {
   double viscosity_ = 0.0;
   ImmersedBoundary<3> ib_;
   std::vector<fluid::Vec<3>> immersed_forces_;
+  RankCoupling ranks_coupling_;  // across ranks: the immersed boundary's sums and this rank's slab
   double stiffness_ = 0.0;
   MembraneBarrier barrier_;
 };

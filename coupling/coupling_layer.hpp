@@ -102,11 +102,14 @@ class CouplingLayer {
       }
   }
 
-  // Across ranks: which rank steps which part of each moving body (Body::share), once.
-  void share(int rank, int ranks) {
+  // Across ranks: which rank steps which part of each moving body (Body::share), once, and the
+  // sums over the ranks and the slab for the bodies whose coupling needs them (Body::across_ranks).
+  void share(int rank, int ranks, const RankCoupling& coupling = {}) {
     split_.assign(bodies_.size(), false);
-    for (std::size_t b = 0; b < bodies_.size(); ++b)
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
       split_[b] = bodies_[b]->dynamic() && bodies_[b]->share(rank, ranks);
+      if (coupling.sum) bodies_[b]->across_ranks(coupling);
+    }
   }
   // Across ranks, after the bodies' step: every replicated body whole and alike on every rank. A
   // body split into parts gets each part from the rank that stepped it (the ranks' states summed,

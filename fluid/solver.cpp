@@ -435,7 +435,6 @@ std::vector<FieldBase*> Solver<D>::evolving_fields() {
 template <int D>
 void Solver<D>::set_exchange(std::shared_ptr<RankExchange<D>> x) {
   if (m_.open_boundary) throw std::invalid_argument("open boundaries do not run across ranks yet");
-  if (immersed_) throw std::invalid_argument("immersed membranes do not run across ranks yet");
   x_ = std::move(x);
   x_->distribute(p_, d_, m_.support_radius() + skin_);
   p_.halo_refresh = [this](FieldBase& f) { x_->refresh_halo(p_, f); };

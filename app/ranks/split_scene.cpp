@@ -25,6 +25,18 @@ int slab_axis(const Scene<D>& s) {
 }
 
 template <int D>
+coupling::RankCoupling rank_coupling(const std::shared_ptr<fluid::MpiSlabs<D>>& x) {
+  coupling::RankCoupling c;
+  c.sum = [x](double* v, int n) { x->sum(v, n); };
+  c.slab = [x] {
+    const auto& b = x->bounds();
+    return std::make_pair(b[static_cast<std::size_t>(x->rank())], b[static_cast<std::size_t>(x->rank()) + 1]);
+  };
+  c.axis = x->axis();
+  return c;
+}
+
+template <int D>
 std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOptions& opt, std::ostream& log) {
   const auto refuse = [&](const std::string& what) {
     throw InputError(
@@ -35,7 +47,8 @@ std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& s, const RunOpt
   auto x = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, axis);
   try {
     s.solver->set_exchange(x);
-    s.coupling.share(x->rank(), x->ranks());  // the bodies that step in parts: each rank its share
+    // The bodies that step in parts: each rank its share; the immersed cells' sums over the ranks.
+    s.coupling.share(x->rank(), x->ranks(), rank_coupling(x));
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{} (mpirun -np {}); run the case on one rank", e.what(), opt.ranks));
   }
@@ -71,6 +84,7 @@ void gather_view(fluid::MpiSlabs<D>& x, const Scene<D>& scene, Scene<D>* view, f
 }
 
 #define HEMOSPH_SPLIT(D)                                                                                           \
+  template coupling::RankCoupling rank_coupling<D>(const std::shared_ptr<fluid::MpiSlabs<D>>&);                    \
   template std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks<D>(Scene<D>&, const RunOptions&, std::ostream&); \
   template void gather_view<D>(fluid::MpiSlabs<D>&, const Scene<D>&, Scene<D>*, fluid::ParticleSet<D>&);
 HEMOSPH_SPLIT(2)

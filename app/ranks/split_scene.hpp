@@ -8,6 +8,7 @@
 
 #include "app/run_loop.hpp"
 #include "app/scene.hpp"
+#include "coupling/rank_coupling.hpp"
 #include "fluid/decomposition/mpi_slabs.hpp"
 
 namespace hemosph::app {
@@ -22,6 +23,11 @@ int slab_axis(const Scene<D>& scene);
 // `log` (rank 0's).
 template <int D>
 std::shared_ptr<fluid::MpiSlabs<D>> split_across_ranks(Scene<D>& scene, const RunOptions& options, std::ostream& log);
+
+// What the bodies coupled over every rank's fluid need of the ranks (coupling/rank_coupling.hpp):
+// the sum over the ranks and this rank's slab along the slabs' axis, as the slabs stand when asked.
+template <int D>
+coupling::RankCoupling rank_coupling(const std::shared_ptr<fluid::MpiSlabs<D>>& x);
 
 // Every rank's particles gathered into the view's solver on rank 0 (ordered by id; `scratch` on
 // the others), with the clock, the driving force's scale, the walls' forces and the free bodies'

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "app/case/reader.hpp"
+#include "app/ranks/split_scene.hpp"
 #include "app/scene.hpp"
 #include "coupling/cell_markers.hpp"
 #include "coupling/coupled_step.hpp"
@@ -69,7 +70,8 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
   auto split = app::build_scene<D>(reader);
   auto exchange = std::make_shared<fluid::MpiSlabs<D>>(MPI_COMM_WORLD, 0, rebalance);
   split->solver->set_exchange(exchange);
-  if (coupled) split->coupling.share(exchange->rank(), exchange->ranks());  // as the run splits the cells' steps
+  if (coupled)  // as the run splits the cells' steps and sums the immersed cells' weights
+    split->coupling.share(exchange->rank(), exchange->ranks(), app::rank_coupling<D>(exchange));
   for (auto* s : {whole.get(), split.get()}) {
     if (coupled) s->coupling.publish(s->solver->particles());
     s->solver->initialize();
@@ -125,6 +127,8 @@ Difference<D> compare(const app::CaseReader& reader, int steps, double rebalance
     if (it == by_id.end()) continue;
     ++d.matched;
     const std::size_t i = it->second;
+    std::printf("worst id %u at %g %g %g kind fluid %d dx %g\n", gathered.id[k], w.position[i][0], w.position[i][1],
+                D == 3 ? w.position[i][D - 1] : 0.0, (int)w.is_fluid(i), (gathered.position[k] - w.position[i]).norm());
     d.position = std::max(d.position, (gathered.position[k] - w.position[i]).norm());
     d.velocity = std::max(d.velocity, (gathered.velocity[k] - w.velocity[i]).norm());
     d.density = std::max(d.density, std::abs(gathered.density[k] - w.density[i]) / rho0);
@@ -162,6 +166,13 @@ void print(const char* name, const Difference<D>& d) {
       static_cast<unsigned long long>(d.counters.halo_bytes), static_cast<unsigned long long>(d.counters.halo_messages),
       static_cast<unsigned long long>(d.counters.halo_refreshes), static_cast<unsigned long long>(d.counters.migrated),
       static_cast<unsigned long long>(d.counters.rebalances));
+}
+
+// The cells' side of a coupled comparison.
+template <int D>
+void print_cells(const Difference<D>& d) {
+  std::printf("  cells across a cut: %zu; state %.3g of its scale apart; ledger residual %.3g (whole run %.3g)\n",
+              d.straddling, d.body_state, d.ledger, d.ledger_whole);
 }
 
 }  // namespace
@@ -321,6 +332,34 @@ TEST(RankExchange, ImplicitViscosityWithAdamiWallsSolvesAcrossRanks) {
   EXPECT_GT(stenosis.speed, 0.0);
 }
 
+// Immersed-boundary cells across ranks (cases/cells/rbc_capillary_isph.yaml at 0.8 um, 252
+// vertices): every rank holds every node, weighs, spreads onto and interpolates from its own fluid
+// only (a node taken at its periodic copy nearest to the rank's slab), and the weights'
+// normalisations and the interpolated velocities are summed over the ranks; the cell placed across
+// the periodic end (a cut at every rank count). 30 steps with the solves to 1e-12. Measured at 2
+// ranks: the fluid velocity 3e-7 of the top speed after the first step, 1e-6 after 10 and 9e-7
+// after 30, the nodes 8.6e-12 / 1.2e-10 / 3.7e-10 of the state's scale, the ledger at round-off.
+// Two terms of the case amplify the summation order's round-off, each measured by switching it off
+// for the first step: the pressure equation's density relaxation (gamma = 0.05: the fluid then
+// agrees to 9e-16) and the shift kept tangential to the membrane (the normal of the node that weighs
+// a particle most, a choice round-off can flip between two nearly equal weights: positions
+// 2.3e-12 m apart, 3.5e-16 m without shifting). Held at 1e-5 (fluid) and 1e-8 (nodes).
+TEST(RankExchange, ImmersedCellsAcrossRanksMoveAsInTheWholeRun) {
+  const auto d =
+      compare<3>(shipped("cases/cells/rbc_capillary_isph.yaml",
+                         {"particles.spacing=0.8 um", "cell.vertices=252", "cells.at[0].center=[15.6 um, 0, 0]",
+                          "methods.pressure_tolerance=1e-12", "methods.implicit_tolerance=1e-12"}),
+                 30, 0.1, true, 5e-8);
+  if (world_rank() != 0) return;
+  print("rbc_capillary_isph (0.8 um)", d);
+  print_cells(d);
+  EXPECT_GE(d.straddling, 1u);
+  EXPECT_LT(d.body_state, 1e-8);
+  EXPECT_LT(d.ledger, 1e-12);
+  EXPECT_LT(d.velocity, 1e-5);
+  EXPECT_GT(d.speed, 0.0);
+}
+
 // Free bodies across ranks (issue 22): every rank advances each free rigid body from the marker
 // forces of all ranks (coupling::CouplingLayer::collect) and moves the markers in its slab; the
 // ledger adds every rank's sums. Jeffery's disc in Couette flow (2D, its markers cut by the slabs)
@@ -363,8 +402,7 @@ TEST(RankExchange, RedCellsAcrossTheSlabsMoveAsInTheWholeRun) {
   const auto d = compare<3>(shipped("cases/vessels/stenosis_75_cells_quick.yaml"), 150, 0.1, true);
   if (world_rank() != 0) return;
   print("stenosis_75_cells_quick", d);
-  std::printf("  cells across a cut: %zu; state %.3g of its scale apart; ledger residual %.3g (whole run %.3g)\n",
-              d.straddling, d.body_state, d.ledger, d.ledger_whole);
+  print_cells(d);
   EXPECT_EQ(d.free_bodies, 1u);  // the cells are one body of the layer
   EXPECT_GE(d.straddling, 1u);
   EXPECT_LT(d.body_state, 1e-12);
