@@ -341,7 +341,9 @@ TEST(RankExchange, ImplicitViscosityWithAdamiWallsSolvesAcrossRanks) {
 // after 30, the nodes 8.6e-12 / 1.2e-10 / 3.7e-10 of the state's scale, the ledger at round-off.
 // Two terms of the case amplify the summation order's round-off, each measured by switching it off
 // for the first step: the pressure equation's density relaxation (gamma = 0.05: the fluid then
-// agrees to 9e-16) and the shift kept tangential to the membrane (the normal of the node that weighs
+// agrees to 9e-16; in the cell-free Womersley pipe too, 1.3e-15 without it and 1.6e-9 with it: its
+// right-hand side, gamma (rho_sum/rho0 - 1)/dt, is large against the start-up flow's, and the
+// solve's error is the tolerance of that times the conditioning) and the shift kept tangential to the membrane (the normal of the node that weighs
 // a particle most, a choice round-off can flip between two nearly equal weights: positions
 // 2.3e-12 m apart, 3.5e-16 m without shifting). Held at 1e-5 (fluid) and 1e-8 (nodes).
 TEST(RankExchange, ImmersedCellsAcrossRanksMoveAsInTheWholeRun) {
