@@ -174,6 +174,14 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
       rho_err[q] = std::abs(rho_sum / m.rho0 - 1.0);
     }
   }
+  set_stats(div_dt, rho_err, scale);
+}
+
+// This rank's reported errors and the scale of b from the rows' (reduce_stats adds the ranks').
+template <int D>
+void PressurePoisson<D>::set_stats(const std::vector<double>& div_dt, const std::vector<double>& rho_err,
+                                   const std::vector<double>& scale) {
+  const std::size_t n_rows = div_dt.size();
   stats_ = PressureSolveStats{};
   double sum_err = 0.0, scale2 = 0.0;
   for (std::size_t q = 0; q < n_rows; ++q) {
@@ -240,12 +248,11 @@ void PressurePoisson<D>::project(ParticleSet<D>& p, const VerletList<D>& list, c
   std::visit([&](auto shape) { apply_gradient<decltype(shape)>(p, list, m, dt, ranks); }, m.kernel);
 }
 
+// dp of every particle: the fluid's solution less the mean of p^{n+1} (the constant a closed domain
+// leaves free is held at zero), the walls' extrapolation, the halo's and the images' from their sources.
 template <int D>
-template <class Shape>
-void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
-                                        RankExchange<D>* ranks) {
+void PressurePoisson<D>::set_increments(ParticleSet<D>& p, RankExchange<D>* ranks) {
   const std::size_t n_rows = row_particle_.size();
-  // The mean fluid pressure after the step is held at zero (the constant a closed domain leaves free).
   double sums[2] = {0.0, 0.0};  // mass, mass-weighted pressure
   for (std::size_t q = 0; q < n_rows; ++q) {
     const std::size_t i = row_particle_[q];
@@ -271,6 +278,14 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& 
   } else {
     for (std::size_t k = p.n_real; k < p.n_total; ++k) inc[k] = inc[p.image_source[k - p.n_real]];
   }
+}
+
+template <int D>
+template <class Shape>
+void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
+                                        RankExchange<D>* ranks) {
+  const std::size_t n_rows = row_particle_.size();
+  set_increments(p, ranks);
 
   // The difference form over the kernel pairs. A fluid particle: -1/rho_i sum_j V_j (dp_j - dp_i) grad_i W_ij.
   // A boundary particle w: the symmetric form, -sum_f m_f / (rho_f rho_w) (dp_w + dp_f) grad_w W_wf: the

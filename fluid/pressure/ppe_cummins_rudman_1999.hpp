@@ -104,8 +104,11 @@ class PressurePoisson {
   template <class Shape>
   void apply_gradient(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                       RankExchange<D>* ranks);
+  void set_stats(const std::vector<double>& div_dt, const std::vector<double>& rho_err,
+                 const std::vector<double>& scale);
   // Across ranks: the reported errors over every rank.
   void reduce_stats(RankExchange<D>& ranks);
+  void set_increments(ParticleSet<D>& p, RankExchange<D>* ranks);
 
   Matrix A_;  // fluid columns: the rows, then the halo's fluid (ghosts); own walls folded in
   Matrix B_;  // across ranks: the rows' coupling to the halo's walls, -dt m_i k_iw
