@@ -84,7 +84,8 @@ void concatenate(const std::vector<std::vector<Entry>>& buf, const std::vector<s
 // particle, numbered in particle order; row_of / wall_of map a particle to them (-1: the other kind).
 struct FluidAndWalls {
   std::vector<std::uint32_t> row_particle, wall_particle;
-  std::vector<std::uint32_t> ghost_particle;  // several ranks: the halo's fluid, columns past the rows
+  std::vector<std::uint32_t> ghost_particle;   // several ranks: the halo's fluid, columns past the rows
+  std::vector<std::uint32_t> column_particle;  // the particle of each column: the rows, then the ghosts
   std::vector<int> row_of, wall_of;
   template <class Particles>
   void number(const Particles& p) {
@@ -107,6 +108,8 @@ struct FluidAndWalls {
       row_of[i] = static_cast<int>(row_particle.size() + ghost_particle.size());
       ghost_particle.push_back(static_cast<std::uint32_t>(i));
     }
+    column_particle = row_particle;
+    column_particle.insert(column_particle.end(), ghost_particle.begin(), ghost_particle.end());
   }
 };
 

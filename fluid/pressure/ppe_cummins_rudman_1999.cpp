@@ -32,12 +32,10 @@ void PressurePoisson<D>::assemble(ParticleSet<D>& p, const VerletList<D>& list, 
   sparse_rows::FluidAndWalls u;
   u.number(p);
   row_particle_ = std::move(u.row_particle);
-  ghost_particle_ = std::move(u.ghost_particle);
   wall_particle_ = std::move(u.wall_particle);
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
-  column_particle_ = row_particle_;
-  column_particle_.insert(column_particle_.end(), ghost_particle_.begin(), ghost_particle_.end());
+  column_particle_ = std::move(u.column_particle);
   halo_walls_.number(p, wall_of_);  // the halo's walls: the columns of B_
   const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? sparse_rows::thread_count() : 1;
   std::visit(

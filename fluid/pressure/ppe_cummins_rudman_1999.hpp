@@ -115,7 +115,6 @@ class PressurePoisson {
   Eigen::VectorXd b_, x_;
   double b_scale_ = 0.0;
   std::vector<std::uint32_t> row_particle_;
-  std::vector<std::uint32_t> ghost_particle_;   // the halo's fluid: columns past the rows
   std::vector<std::uint32_t> column_particle_;  // the particle of each column of A_ (rows, then ghosts)
   std::vector<int> row_of_;                     // fluid row or ghost column of each particle, -1 for walls
   std::vector<std::uint32_t> wall_particle_;    // real boundary particles

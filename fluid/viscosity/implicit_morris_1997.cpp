@@ -54,8 +54,7 @@ void ImplicitMorris<D>::number_unknowns(const ParticleSet<D>& p) {
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
   ghost_particle_ = std::move(u.ghost_particle);
-  column_particle_ = row_particle_;
-  column_particle_.insert(column_particle_.end(), ghost_particle_.begin(), ghost_particle_.end());
+  column_particle_ = std::move(u.column_particle);
   halo_walls_.number(p, wall_of_);  // Adami walls across ranks: the halo's, columns of B_
 }
 
@@ -390,8 +389,7 @@ void ImplicitMorris<D>::wall_reaction(ParticleSet<D>& p) const {
     const auto b = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k)]);
     const auto e = static_cast<std::size_t>(wall_start_[static_cast<std::size_t>(k) + 1]);
     auto v_of = [&](std::size_t s) -> const Vec<D>& {  // a row's particle, or a ghost's (across ranks)
-      const auto r = static_cast<std::size_t>(wall_entries_[s].row);
-      return p.velocity[r < row_particle_.size() ? row_particle_[r] : ghost_particle_[r - row_particle_.size()]];
+      return p.velocity[column_particle_[static_cast<std::size_t>(wall_entries_[s].row)]];
     };
     Vec<D> v_wall = p.velocity[w];
     if (adami_ && e > b) {  // the no-slip velocity the fluid saw: 2 v_w - sum_f c_wf v_f
