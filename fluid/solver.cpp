@@ -76,8 +76,10 @@ Solver<D>::Solver(const Model<D>& model, const Domain<D>& domain) : m_(model), d
     if (m_.density != DensityModel::continuity || m_.diffusion != DensityDiffusion::none)
       throw std::invalid_argument("isph holds the density at rho0: no density model or density diffusion applies");
     if (m_.compartments) throw std::invalid_argument("isph does not take compartments (cytoplasm) yet");
-    if (m_.track_boundary_force)
-      throw std::invalid_argument("isph does not couple cells or free bodies yet (their ledger lacks the projection)");
+    if (m_.track_boundary_force && m_.implicit_viscosity)
+      throw std::invalid_argument(
+          "isph couples free bodies with the explicit viscosity only (the implicit solve's wall terms are not in "
+          "the coupling ledger, and a body coupled explicitly to it is bounded by its viscous relaxation)");
     p_.pressure.add_flag(kCheckpoint);  // the incremental projection's state
   }
   if (m_.open_boundary) {

@@ -120,8 +120,8 @@ void cells_fit(const CaseReader& r, const Draft<D>& d) {
            "plasma and the cytoplasm on the membrane's markers (methods.wall_model)");
 }
 
-// Incompressible SPH (docs/isph.md): closed or periodic domains of fluid, walls, fixed or
-// prescribed obstacles and immersed-boundary cells; free rigid bodies are not coupled yet.
+// Incompressible SPH (docs/isph.md): closed or periodic domains of fluid, walls, fixed, prescribed
+// or free obstacles and immersed-boundary cells.
 template <int D>
 void isph_scope(const CaseReader& r, const Draft<D>& d) {
   const auto& m = d.model;
@@ -130,8 +130,6 @@ void isph_scope(const CaseReader& r, const Draft<D>& d) {
     r.fail("cells.coupling",
            "must be immersed_boundary with methods.integrator: isph (inertia-free membranes; the marker "
            "coupling needs the weakly compressible scheme: methods.integrator: symplectic)");
-  if (m.track_boundary_force)
-    r.fail("methods.integrator", "isph does not move free obstacles yet: use symplectic, or motion: fixed");
   if (m.wall_model != fluid::WallModel::dynamic)
     r.fail("methods.wall_model",
            "must be dynamic with methods.integrator: isph (the pressure solve imposes the "

@@ -291,21 +291,27 @@ void PressurePoisson<D>::apply_gradient(ParticleSet<D>& p, const VerletList<D>& 
   // (see the momentum note below and the header).
   const Kernel<Shape, D> W(m.h);
   const auto n = static_cast<std::int64_t>(p.n_real);
+  // The coupling ledger's fluid side (Model::track_boundary_force): the wall pairs in the symmetric
+  // form, the opposite of what the walls take (pair_terms/boundary_ledger.hpp).
+  const bool ledger = p.boundary_acceleration.active();
   choose_pair_schedule();
 #pragma omp parallel for schedule(runtime) if (parallel_pair_loop(n))
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const bool fluid_i = p.is_fluid(i);
     const double dp_i = increment_[i];
-    Vec<D> acc = Vec<D>::Zero();
+    Vec<D> acc = Vec<D>::Zero(), from_walls = Vec<D>::Zero();
     list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
       if (j == i || (!fluid_i && !p.is_fluid(j))) return;
-      const double c = fluid_i ? p.mass[j] / p.density[j] * (increment_[j] - dp_i)
-                               : p.mass[j] / p.density[j] * (dp_i + increment_[j]);
-      acc -= (c * W.gradient_factor(std::sqrt(r2))) * r;
+      const double V_j = p.mass[j] / p.density[j];
+      const double c = fluid_i ? V_j * (increment_[j] - dp_i) : V_j * (dp_i + increment_[j]);
+      const Vec<D> g = W.gradient_factor(std::sqrt(r2)) * r;
+      acc -= c * g;
+      if (ledger && fluid_i && !p.is_fluid(j)) from_walls -= (V_j * (dp_i + increment_[j])) * g;
     });
     acc /= p.density[i];
     p.acceleration[i] += acc;
+    if (ledger && fluid_i) p.boundary_acceleration[i] += from_walls / p.density[i];
     if (fluid_i) p.velocity[i] += dt * acc;
   }
   // Momentum. The fluid pairs' difference-form forces of the step's pressure (p^n in the rates, dp

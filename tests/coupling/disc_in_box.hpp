@@ -26,7 +26,8 @@ struct DiscBoxSpec {
   double disc_angular_velocity = 0.0;
   fluid::ViscosityModel viscosity = fluid::ViscosityModel::morris_1997;
   fluid::WallModel wall_model = fluid::WallModel::dynamic;
-  double background_pressure = 0.0;  // Pa, added to the Tait pressure
+  fluid::IntegratorKind integrator = fluid::IntegratorKind::symplectic;  // isph: no density diffusion
+  double background_pressure = 0.0;                                      // Pa, added to the Tait pressure
   unsigned seed = 3;
 };
 
@@ -49,7 +50,9 @@ inline std::unique_ptr<DiscBox> make_disc_box(const DiscBoxSpec& s) {
   m.artificial_alpha = 0.1;
   m.wall_model = s.wall_model;
   m.lj_strength = m.c0 * m.c0 / 40.0;  // the case default (Monaghan 1994)
-  m.diffusion = DensityDiffusion::molteni_colagrossi_2009;
+  m.integrator = s.integrator;
+  m.diffusion =
+      s.integrator == IntegratorKind::isph ? DensityDiffusion::none : DensityDiffusion::molteni_colagrossi_2009;
   m.track_boundary_force = true;
   const double mu = 1.0;  // Pa s: nu = 1e-3 m^2/s, Re = U 2R / nu ~ 1 at U = 1 m/s
   Domain<2> d;

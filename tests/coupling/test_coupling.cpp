@@ -4,7 +4,9 @@
 // body at rest stays at rest, a comoving body in uniform flow feels no force, determinism, and the
 // added-mass limit of the explicit partitioned coupling.
 #include <gtest/gtest.h>
+
 #include <omp.h>
+#include <cstdio>
 
 #include "tests/coupling/disc_in_box.hpp"
 
@@ -48,6 +50,38 @@ TEST(Coupling, ActionEqualsReactionForEveryPairType) {
                                      << static_cast<int>(visc);
       EXPECT_LT(L.max_residual, 1e-13);
     }
+}
+
+// Under incompressible SPH the disc's markers feel the pressure in the symmetric form (the rates'
+// p^n and the projection's increment) and the fluid's ledger side is its wall pairs in that form
+// (fluid/pair_terms/boundary_ledger.hpp): the two cancel to round-off, for both explicit laminar
+// viscosities, on the disordered, moving configuration above; and the fluid and the disc together
+// keep their momentum (the projection removes the fluid pairs' residual uniformly). Measured: ledger
+// 3.7e-16 / 6.4e-16, momentum 1.7e-16 / 2.1e-16 (Morris / Monaghan); with the rates' share left out
+// the ledger reads 1.64, with the projection's wall pairs left out 1.37.
+TEST(Coupling, ActionEqualsReactionUnderTheProjection) {
+  for (auto visc : {fluid::ViscosityModel::morris_1997, fluid::ViscosityModel::monaghan_2005}) {
+    DiscBoxSpec s;
+    s.integrator = fluid::IntegratorKind::isph;
+    s.viscosity = visc;
+    s.jitter = 0.15;
+    s.speed = 1.0;
+    s.disc_angular_velocity = 2.0;
+    s.uniform = fluid::Vec<2>(0.2, -0.1);
+    auto b = make_disc_box(s);
+    const fluid::Vec<2> p0 = b->layer.momentum(b->solver->particles());
+    const double scale = fluid_momentum_scale(b->solver->particles());
+    for (int k = 0; k < 20; ++k) coupled_step(*b);
+    const auto& L = b->layer.ledger();
+    ASSERT_TRUE(L.has_fluid_side);
+    EXPECT_GT(L.magnitude, 0.0);
+    // As above: round-off of sums of ~1e3 terms, 1e-13 of the summed magnitudes.
+    EXPECT_LT(L.max_residual, 1e-13) << static_cast<int>(visc);
+    const double drift = (b->layer.momentum(b->solver->particles()) - p0).norm() / scale;
+    std::printf("viscosity %d: ledger %.3g, momentum drift %.3g of sum |m v|\n", static_cast<int>(visc), L.max_residual,
+                drift);
+    EXPECT_LT(drift, 1e-13);  // round-off, as the ledger
+  }
 }
 
 // Fluid + free disc in a closed periodic box: the total momentum stays what it was over 400 steps

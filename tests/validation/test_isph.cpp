@@ -254,3 +254,7 @@ TEST(Isph, CylinderArraysAtEverySolidFractionQuickCasesPass) {
 TEST(Isph, WomersleyLowAlphaQuickCasePasses) { expect_quick_case_passes("womersley_channel_lowalpha_2d_isph", 16); }
 TEST(Isph, WomersleyPipeQuickCasePasses) { expect_quick_case_passes("womersley_pipe_3d_isph", 16); }
 TEST(Isph, SphereArrayQuickCasePasses) { expect_quick_case_passes("sphere_array_hasimoto_3d_isph", 4); }
+// A free rigid body under the projection: the disc's torque (and the ledger, which stops the run if
+// it does not balance). The free sphere's row (sphere_settling_hasimoto_3d_isph, 2 min on 2 threads
+// and its baseline as long) runs in `hemosph validate`, not in this suite.
+TEST(Isph, JefferyDiscQuickCasePasses) { expect_quick_case_passes("jeffery_disc_couette_2d_isph", 4); }
