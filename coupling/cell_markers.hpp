@@ -238,7 +238,9 @@ class CellMarkers final : public Body<3> {
   // global area modulus ka holds (about mu l^2 / R per node), which then stay explicit at a rate of
   // about ka / (mu R): the same cell ran 16 ms at dt = 3 us (3.8 mu R / ka) and blew up at 13.6 ms
   // at 10 us (12.8 mu R / ka; R = sqrt(A0 / 4 pi)). The second bound, C_R mu R / ka with C_R = 3,
-  // is that measurement.
+  // is that measurement. Re-measured with today's defaults (docs/isph.md): the capillary runs 30 ms
+  // at 12.8 and 25.6 and fails at 51; stenosis_75_cells_quick under this coupling sends a fluid
+  // particle through the vessel wall at 6.4 and 12.8 and runs its 4 ms at 3, so C_R stays 3.
   double immersed_limit() const {
     const double k = stiffness_ * 1e-3;  // nN/um -> N/m
     double dt = k > 0.0 ? kImmersedStepFactor * viscosity_ * model_->h / k : std::numeric_limits<double>::infinity();

@@ -12,8 +12,9 @@
 # still creeping), which lengthens the explicit viscous step 5-fold; `hemosph check` prints the rest.
 # Scheme: weakly compressible SPH (symplectic) with the marker coupling, the validated one. The
 # creeping flow would suit incompressible SPH with inertia-free membranes (rbc_capillary_isph.yaml),
-# but those are not validated yet (docs/isph.md: V/U 22 % below this scheme at 0.8 um, a leak, and
-# a cell-mode step bound that leaves no gain in cost); `hemosph check` prints what isph would step.
+# but those are not validated yet (docs/isph.md: V/U 16 % below this scheme at 0.8 um and 10 % at
+# 0.5 um, a leak, and a cell-mode step bound that leaves little gain in cost); `hemosph check`
+# prints what isph would step.
 name: rbc_capillary
 dimension: 3
 vessel:

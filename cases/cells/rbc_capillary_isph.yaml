@@ -4,17 +4,19 @@
 # the plasma's velocity interpolated at them, the membrane's forces are spread onto the plasma that
 # fills the cell on both sides (viscosity ratio 1), and the node drag is linearly implicit, so the
 # step is set neither by sound nor by node mass; what bounds it is the cell-scale shape mode that
-# the global area modulus holds, 3 mu R / ka = 2.3e-6 s (measured: 3 us ran, 10 us blew up).
+# the global area modulus holds, 3 mu R / ka = 2.3e-6 s (measured: this capillary runs at up to 8x
+# that, but the 75 % stenosis with three cells sent a particle through its wall at 2x and 4x).
 # Why this scheme here: Re = 0.017, the flow is inertia-free; the marker scheme
 # (cases/cells/rbc_capillary.yaml) needs its inertia scaled 5x for a 5.4e-7 s step at 0.8 um.
 # Shifting (Lind 2012, kept tangential to the membrane) and the density relaxation of the pressure
 # equation keep the particles ordered next to the membrane, where the spread forces and the
 # pressure jump across it let them clump (density error 0.77 and a particle through the wall at
 # 22 ms without the relaxation).
-# Status: runs, not validated, not yet faster. At 0.8 um / 252 vertices `hemosph check` estimates
-# 8.6 min for the 30 ms (the marker case 9.9 min); at 10 us steps the cell came out at V/U = 1.145
-# against the marker scheme's 1.469, and fluid leaks through the membrane (16 of 166 interior
-# particles in 3 ms). Measurements and the next steps: docs/isph.md.
+# Status: runs, not validated, not yet much faster. At 0.8 um / 252 vertices `hemosph check`
+# estimates 8.6 min for the 30 ms (the marker case 9.9 min); the cell comes out at V/U = 1.24 at
+# 0.8 um and 1.33 at 0.5 um against the marker scheme's 1.47, and the membrane exchanges fluid (37 %
+# of the interior particles by 30 ms at 0.8 um, 17 % at 0.5 um). Measurements and next steps:
+# docs/isph.md.
 name: rbc_capillary_isph
 dimension: 3
 vessel:
