@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fluid/boundary/buffer_zones_tafuni_2018.hpp"
+#include "fluid/integrators/membrane_following.hpp"
 #include "fluid/integrators/projection.hpp"
 #include "fluid/integrators/symplectic.hpp"
 #include "fluid/integrators/verlet.hpp"
@@ -395,7 +396,15 @@ void Solver<D>::isph_step(double dt) {
   ppe_.project(p_, list_, m_, dt, x_.get());
   seconds_.pressure += seconds_since(t0);
   t0 = Clock::now();
+  std::vector<Vec<D>> follow;  // next to immersed membranes: the positions follow the nodes' field
+  if (p_.membrane_normal.active()) {
+    p_.refresh_images(p_.velocity);
+    p_.refresh_images(p_.velocity0);
+    std::visit([&](auto shape) { follow = integrators::membrane_following<decltype(shape)>(p_, list_, m_.h, dt); },
+               m_.kernel);
+  }
   integrators::projection_correct(p_, m_, dt, m_.implicit_viscosity);
+  for (std::size_t i = 0; i < follow.size(); ++i) p_.position[i] += follow[i];
   seconds_.integrate += seconds_since(t0);
 }
 

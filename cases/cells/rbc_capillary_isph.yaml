@@ -13,9 +13,10 @@
 # pressure jump across it let them clump (density error 0.77 and a particle through the wall at
 # 22 ms without the relaxation).
 # Status: runs, not validated, not yet much faster. At 0.8 um / 252 vertices `hemosph check`
-# estimates 8.6 min for the 30 ms (the marker case 9.9 min); the cell comes out at V/U = 1.24 at
-# 0.8 um and 1.33 at 0.5 um against the marker scheme's 1.47, and the membrane exchanges fluid (37 %
-# of the interior particles by 30 ms at 0.8 um, 17 % at 0.5 um). Measurements and next steps:
+# estimates 8.6 min for the 30 ms (the marker case 9.9 min); the cell comes out at V/U = 1.23 at
+# 0.8 um and 1.33 at 0.5 um against the marker scheme's 1.47, and the membrane still lets fluid out
+# (13 % of the interior particles by 30 ms at 0.8 um, none in, with the fluid beside the membrane
+# moving with the nodes' field; 37 % out and 22 % in without). Measurements and next steps:
 # docs/isph.md.
 name: rbc_capillary_isph
 dimension: 3

@@ -258,6 +258,9 @@ TEST(ImmersedBoundaryCell, CapillaryBalancesTheLedgerAndFollowsTheFlow) {
   std::printf("fluid particles that changed side of the membrane: %ld of %ld inside\n", crossed,
               static_cast<long>(std::count(before.begin(), before.end(), 1)));
   EXPECT_LT(worst, 1e-12);
+  // Fluid next to the membrane moves with the nodes' field (fluid/integrators/membrane_following.hpp):
+  // measured 0 crossings of 166, 8 with each particle on its own velocity.
+  EXPECT_LE(crossed, 2);
   const double moved = cells.cell(0).measure().centroid.x() - x0;  // um
   EXPECT_GT(moved, 1.0);
   EXPECT_LT(moved, 2.5);

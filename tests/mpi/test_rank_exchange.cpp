@@ -338,14 +338,17 @@ TEST(RankExchange, ImplicitViscosityWithAdamiWallsSolvesAcrossRanks) {
 // normalisations and the interpolated velocities are summed over the ranks; the cell placed across
 // the periodic end (a cut at every rank count). 30 steps with the solves to 1e-12. Measured at 2
 // ranks: the fluid velocity 3e-7 of the top speed after the first step, 1e-6 after 10 and 9e-7
-// after 30, the nodes 8.6e-12 / 1.2e-10 / 3.7e-10 of the state's scale, the ledger at round-off.
+// after 30, the nodes 8.6e-12 / 1.2e-10 / 3.7e-10 of the state's scale, the ledger at round-off;
+// since the fluid next to a membrane follows the nodes' field (membrane_following.hpp: which
+// particles follow is the weighed set, another choice round-off can flip), 2.1e-6 and 1.4e-9 after
+// 30 steps at 2 ranks, 2.1e-6 and 1.5e-9 at 3.
 // Two terms of the case amplify the summation order's round-off, each measured by switching it off
 // for the first step: the pressure equation's density relaxation (gamma = 0.05: the fluid then
 // agrees to 9e-16; in the cell-free Womersley pipe too, 1.3e-15 without it and 1.6e-9 with it: its
 // right-hand side, gamma (rho_sum/rho0 - 1)/dt, is large against the start-up flow's, and the
-// solve's error is the tolerance of that times the conditioning) and the shift kept tangential to the membrane (the normal of the node that weighs
-// a particle most, a choice round-off can flip between two nearly equal weights: positions
-// 2.3e-12 m apart, 3.5e-16 m without shifting). Held at 1e-5 (fluid) and 1e-8 (nodes).
+// solve's error is the tolerance of that times the conditioning) and the shift kept tangential to the membrane (the
+// normal of the node that weighs a particle most, a choice round-off can flip between two nearly equal weights:
+// positions 2.3e-12 m apart, 3.5e-16 m without shifting). Held at 1e-5 (fluid) and 1e-8 (nodes).
 TEST(RankExchange, ImmersedCellsAcrossRanksMoveAsInTheWholeRun) {
   const auto d =
       compare<3>(shipped("cases/cells/rbc_capillary_isph.yaml",
