@@ -183,10 +183,16 @@ class CheckReport {
     for (const auto& row : rows)
       if (std::isfinite(row.value)) finite.push_back(row.value);
     std::sort(finite.begin(), finite.end());
+    // A free rigid body needs the explicit central viscosity (the implicit solve takes the Morris
+    // form, which free bodies refuse): check does not offer what the case cannot take.
+    bool free_body = false;
+    for (const auto& b : S_.coupling.bodies()) free_body |= b->dynamic() && std::string(b->kind()) == "rigid";
     if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
       warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}",
                        dominant, finite[1] / finite[0],
-                       dominant == "viscous"    ? " (implicit viscosity or a larger spacing would lift it)"
+                       dominant == "viscous" && free_body
+                           ? " (a larger spacing would lift it; implicit viscosity does not take free bodies)"
+                       : dominant == "viscous"  ? " (implicit viscosity or a larger spacing would lift it)"
                        : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
                        : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
                                                 : ""));
@@ -195,15 +201,16 @@ class CheckReport {
     if (!isph && Re > 0.0 && Re < 0.1) {
       fluid::Model<D> inc = m_;
       inc.integrator = fluid::IntegratorKind::isph;
-      inc.implicit_viscosity = m_.viscosity != fluid::ViscosityModel::artificial;
+      inc.implicit_viscosity = m_.viscosity != fluid::ViscosityModel::artificial && !free_body;
       const auto Li = fluid::time_step_limits(inc, inc.c0, sc.velocity, f, nu_limit, sc.velocity);
       const double dt_inc = std::min(Li.min(), coupling_limit);
       if (dt_inc > 2.0 * dt)
         warn(fmt::format(
             "creeping flow (Re = {:.2g}) on the weakly compressible scheme: methods.integrator: isph with "
-            "methods.implicit_viscosity: true would step {:.4g} s ({} limit) instead of {:.4g} s, {:.0f}x "
-            "fewer steps, each with a pressure solve (docs/isph.md)",
-            Re, dt_inc, coupling_limit < Li.min() ? std::string("coupling") : Li.dominant(), dt, dt_inc / dt));
+            "{} would step {:.4g} s ({} limit) instead of {:.4g} s, {:.0f}x fewer steps, each with a pressure "
+            "solve (docs/isph.md)",
+            Re, inc.implicit_viscosity ? "methods.implicit_viscosity: true" : "the explicit viscosity (free bodies)",
+            dt_inc, coupling_limit < Li.min() ? std::string("coupling") : Li.dominant(), dt, dt_inc / dt));
     }
     return dt;
   }

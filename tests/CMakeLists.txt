@@ -24,7 +24,8 @@ set_tests_properties(isa_objects_share_no_code PROPERTIES LABELS fluid)
 
 hemosph_test(test_app app
   app/test_units.cpp app/test_case_errors.cpp app/test_output.cpp app/test_restart.cpp app/test_blow_up.cpp
-  app/test_drug_crossing.cpp app/test_inertia_scale.cpp app/test_initial_conditions.cpp app/test_check_ranks.cpp)
+  app/test_drug_crossing.cpp app/test_inertia_scale.cpp app/test_initial_conditions.cpp app/test_check_ranks.cpp
+  app/test_check_advice.cpp)
 
 add_test(NAME broken_cases_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/broken_cases_cli.sh $<TARGET_FILE:hemosph>
          ${CMAKE_CURRENT_SOURCE_DIR}/cases_broken)
