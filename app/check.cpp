@@ -183,10 +183,7 @@ class CheckReport {
     for (const auto& row : rows)
       if (std::isfinite(row.value)) finite.push_back(row.value);
     std::sort(finite.begin(), finite.end());
-    // A free rigid body needs the explicit central viscosity (the implicit solve takes the Morris
-    // form, which free bodies refuse): check does not offer what the case cannot take.
-    bool free_body = false;
-    for (const auto& b : S_.coupling.bodies()) free_body |= b->dynamic() && std::string(b->kind()) == "rigid";
+    const bool free_body = has_free_rigid_body();
     if (finite.size() >= 2 && finite[1] > 10.0 * finite[0])
       warn(fmt::format("the {} limit is {:.0f}x smaller than the next one: the run pays for it at every step{}",
                        dominant, finite[1] / finite[0],
@@ -196,9 +193,23 @@ class CheckReport {
                        : dominant == "acoustic" ? " (the sound speed may be higher than the flow needs)"
                        : dominant == "coupling" ? " (a softer membrane, or membrane viscosity, would lift it)"
                                                 : ""));
-    // Creeping flow on the weakly compressible scheme: what the incompressible one would take.
+    if (!isph) advise_creeping_flow(dt, f, nu_limit, coupling_limit, free_body);
+    return dt;
+  }
+
+  // A free rigid body needs the explicit central viscosity (the implicit solve takes the Morris
+  // form, which free bodies refuse): check does not offer what the case cannot take.
+  bool has_free_rigid_body() const {
+    for (const auto& b : S_.coupling.bodies())
+      if (b->dynamic() && std::string(b->kind()) == "rigid") return true;
+    return false;
+  }
+
+  // Creeping flow on the weakly compressible scheme: what the incompressible one would take.
+  void advise_creeping_flow(double dt, double f, double nu_limit, double coupling_limit, bool free_body) {
+    const FlowScales& sc = S_.scales;
     const double Re = sc.kinematic_viscosity > 0.0 ? sc.velocity * sc.length / sc.kinematic_viscosity : 0.0;
-    if (!isph && Re > 0.0 && Re < 0.1) {
+    if (Re > 0.0 && Re < 0.1) {
       fluid::Model<D> inc = m_;
       inc.integrator = fluid::IntegratorKind::isph;
       inc.implicit_viscosity = m_.viscosity != fluid::ViscosityModel::artificial && !free_body;
@@ -212,7 +223,6 @@ class CheckReport {
             Re, inc.implicit_viscosity ? "methods.implicit_viscosity: true" : "the explicit viscosity (free bodies)",
             dt_inc, coupling_limit < Li.min() ? std::string("coupling") : Li.dominant(), dt, dt_inc / dt));
     }
-    return dt;
   }
 
   // Prints the step count and the estimated wall time; returns the time.
