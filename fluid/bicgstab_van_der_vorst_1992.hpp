@@ -1,19 +1,21 @@
 // SPDX-License-Identifier: MIT
 // The stabilised bi-conjugate gradient method of van der Vorst (1992), "Bi-CGSTAB: a fast and
 // smoothly converging variant of Bi-CG for the solution of nonsymmetric linear systems" (SIAM J.
-// Sci. Stat. Comput. 13:631-644), with a Jacobi preconditioner applied on the right (the form of
+// Sci. Stat. Comput. 13:631-644), with a preconditioner applied on the right (the form of
 // Barrett et al. 1994, "Templates for the solution of linear systems", Fig. 2.10), for rows split
 // between ranks: `apply` multiplies this rank's part of a vector by the operator (exchanging the
 // halo's entries it needs itself, collectively), `sum` adds n doubles in place over the ranks. The
 // three reductions of an iteration are what every rank decides on, so every rank takes the same
 // number of iterations and stops together. Where rho = (r^, r) vanishes against |r^|^2 (the
 // shadow residual orthogonal to the residual) the iteration restarts with r^ = r, as Eigen's
-// BiCGSTAB does. Used across ranks by the pressure equation (pressure/ppe_cummins_rudman_1999.cpp)
-// and the implicit viscosity with Adami walls (viscosity/implicit_morris_1997.cpp); one process keeps
-// Eigen's own, whose steps these are in the same order (bit for bit alike on one rank).
+// BiCGSTAB does. Used by the pressure equation (pressure/ppe_cummins_rudman_1999.cpp, on one process
+// too: its preconditioner is not Eigen's) and across ranks by the implicit viscosity with Adami walls
+// (viscosity/implicit_morris_1997.cpp), where one process keeps Eigen's own, whose steps these are in
+// the same order (bit for bit alike on one rank).
 #pragma once
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -25,10 +27,14 @@ struct BicgstabResult {
   bool converged = false;
 };
 
-// Solves A x = b from the x given until |b - A x| <= goal (an absolute norm over every rank).
-template <class Apply, class Sum>
-BicgstabResult bicgstab_van_der_vorst_1992(Apply&& apply, const Eigen::VectorXd& inv_diag, const Eigen::VectorXd& b,
+// Solves A x = b from the x given until |b - A x| <= goal (an absolute norm over every rank), with
+// the preconditioner precondition(r, z): z = M^-1 r, applied on the right.
+template <class Apply, class Precondition, class Sum>
+BicgstabResult bicgstab_van_der_vorst_1992(Apply&& apply, Precondition&& precondition, const Eigen::VectorXd& b,
                                            Eigen::VectorXd& x, double goal, int max_iterations, Sum&& sum) {
+  // A vector here would compile as an indexed view of itself and precondition nothing.
+  static_assert(!std::is_base_of_v<Eigen::EigenBase<std::decay_t<Precondition>>, std::decay_t<Precondition>>,
+                "precondition is a callable (r, z), not the inverse diagonal");
   const Eigen::Index n = b.size();
   Eigen::VectorXd r(n), Ax(n), r_hat(n), p = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), y(n), s(n), z(n),
                                          t(n);
@@ -57,14 +63,14 @@ BicgstabResult bicgstab_van_der_vorst_1992(Apply&& apply, const Eigen::VectorXd&
     }
     const double beta = (rho / rho_old) * (alpha / omega);
     p = r + beta * (p - omega * v);
-    y = inv_diag.cwiseProduct(p);
+    precondition(p, y);
     apply(y, v);
     sums[0] = r_hat.dot(v);
     sum(sums, 1);
     if (sums[0] == 0.0) break;  // breakdown: not converged
     alpha = rho / sums[0];
     s = r - alpha * v;
-    z = inv_diag.cwiseProduct(s);
+    precondition(s, z);
     apply(z, t);
     sums[0] = t.dot(s);
     sums[1] = t.squaredNorm();

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/IterativeLinearSolvers>
-
 #include "fluid/bicgstab_van_der_vorst_1992.hpp"
+#include "fluid/deflation_nicolaides_1987.hpp"
 #include "fluid/kernels/kernel.hpp"
 #include "fluid/parallel.hpp"
 
@@ -209,34 +208,32 @@ template <int D>
 PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations,
                                              RankExchange<D>* ranks) {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
-  x_.setZero(n);
   // The tolerance is relative to the larger of |b| and the b of a velocity field that varies by its
   // whole magnitude over h, so that a flow with no divergence to remove (a straight channel) is not
   // chased down to round-off: the divergence left is below tolerance |v|/h either way.
   const double b_norm = ranks ? std::sqrt(ranks->sum(b_.squaredNorm())) : b_.norm();
   const double b_ref = std::max(b_norm, b_scale_);
+  // From dp = 0. The last step's increment as the guess took 3.3 iterations a step against 11.7 on
+  // the immersed-cell stenosis, but where the tolerance is loose it is accepted as it stands and the
+  // pressure drifts by it step after step (the 75 % stenosis at 1e-3: flow drift 1.7 %).
+  x_.setZero(n);
   if (b_norm <= tolerance * b_ref || b_norm == 0.0) return stats_;
-  if (ranks) {
-    Eigen::VectorXd inv_diag(n);
-    for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
-    const auto r = bicgstab_van_der_vorst_1992(
-        [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
-          halo_walls_.apply(p, *ranks, A_, B_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
-        },
-        inv_diag, b_, x_, tolerance * b_ref, max_iterations, [&](double* v, int k) { ranks->sum(v, k); });
-    stats_.iterations = r.iterations;
-    stats_.residual = r.residual / b_ref;
-    stats_.converged = r.converged;
-    return stats_;
-  }
-  Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> solver;
-  solver.compute(A_);
-  solver.setMaxIterations(max_iterations);
-  solver.setTolerance(tolerance * b_ref / b_norm);
-  x_ = solver.solveWithGuess(b_, x_);
-  stats_.iterations = static_cast<int>(solver.iterations());
-  stats_.residual = solver.error() * b_norm / b_ref;
-  stats_.converged = solver.info() == Eigen::Success && std::isfinite(solver.error());
+  const auto apply = [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+    if (ranks)
+      halo_walls_.apply(p, *ranks, A_, B_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
+    else
+      out.noalias() = A_ * y;
+  };
+  auto sum = [&](double* v, int k) {
+    if (ranks) ranks->sum(v, k);
+  };
+  Eigen::VectorXd inv_diag(n);
+  for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
+  const ConstantModeDeflation<decltype(sum)> precondition(apply, std::move(inv_diag), sum);
+  const auto r = bicgstab_van_der_vorst_1992(apply, precondition, b_, x_, tolerance * b_ref, max_iterations, sum);
+  stats_.iterations = r.iterations;
+  stats_.residual = r.residual / b_ref;
+  stats_.converged = r.converged;
   return stats_;
 }
 

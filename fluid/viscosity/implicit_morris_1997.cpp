@@ -352,7 +352,8 @@ ImplicitSolveStats ImplicitMorris<D>::solve_adami_across_ranks(ParticleSet<D>& p
       continue;
     }
     Eigen::VectorXd xa = x.col(a);
-    const auto r = bicgstab_van_der_vorst_1992(apply, inv_diag, b.col(a), xa, tolerance * b_max, max_iterations, sum);
+    const auto jacobi = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = inv_diag.cwiseProduct(r); };
+    const auto r = bicgstab_van_der_vorst_1992(apply, jacobi, b.col(a), xa, tolerance * b_max, max_iterations, sum);
     x.col(a) = xa;
     stats.iterations = std::max(stats.iterations, r.iterations);
     stats.residual = std::max(stats.residual, r.residual / b_max);
