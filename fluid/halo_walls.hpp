@@ -8,8 +8,10 @@
 // owner's unknown, its extrapolation computed there and sent, and the rows carry it through a
 // second, rectangular matrix B (rows x halo walls). One product A u is then two halo refreshes of
 // one double per particle (the fluid ghosts, then the own walls' extrapolations).
-// Used by the pressure equation (pressure/ppe_cummins_rudman_1999.cpp) and the implicit viscosity
-// with Adami walls (viscosity/implicit_morris_1997.cpp).
+// The pressure equation (pressure/ppe_cummins_rudman_1999.cpp) keeps every wall's extrapolation as a
+// factor instead (apply_factored, on one process too: W's columns the own walls, then the halo's);
+// the implicit viscosity with Adami walls (viscosity/implicit_morris_1997.cpp) folds its own walls in
+// (apply).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -49,23 +51,49 @@ class HaloWalls {
     return out;
   }
 
-  // out = A y + B y_walls over this rank's rows (collective): y's ghosts (columns[n..], the halo's
-  // fluid) from their owners, then the halo walls' extrapolations, each own wall k's
-  // sum_f c_wf y_f over its entries [wall_start[k], wall_start[k + 1]) (an entry: .row, a column,
-  // and .c, the weight). columns: the particle of each column of A, the rows first.
+  // out = A y + W w over this rank's rows, the walls' increments kept as a factor (one process:
+  // ranks null): w = each own wall k's sum_f c_wf y_f over its entries (columns k of W), then,
+  // across ranks (collective), the halo walls' from their owners (columns past them); y's ghosts
+  // (columns[n..], the halo's fluid) first from their owners. The product A + W C itself fills each
+  // row next to a wall with the fluid its walls see, up to two supports away.
+  template <class Matrix, class Entry>
+  void apply_factored(ParticleSet<D>& p, RankExchange<D>* ranks, const Matrix& A, const Matrix& W,
+                      const std::vector<std::uint32_t>& columns, const std::vector<std::uint32_t>& walls,
+                      const std::vector<std::int64_t>& wall_start, const std::vector<Entry>& wall_entries,
+                      const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+    const Eigen::VectorXd* yg = &y;
+    if (ranks) {
+      gather_ghosts(p, *ranks, columns, y);
+      yg = &yg_;
+    }
+    out.noalias() = A * *yg;
+    w_.resize(W.cols());
+    for (std::size_t k = 0; k < walls.size(); ++k) {
+      double sum = 0.0;
+      for (auto s = wall_start[k]; s < wall_start[k + 1]; ++s) {
+        const Entry& e = wall_entries[static_cast<std::size_t>(s)];
+        sum += e.c * (*yg)[e.row];
+      }
+      w_[static_cast<Eigen::Index>(k)] = sum;
+    }
+    if (ranks) {
+      const std::vector<double> halo =
+          from_owners(p, *ranks, walls, [&](std::size_t k) { return w_[static_cast<Eigen::Index>(k)]; });
+      for (std::size_t g = 0; g < halo.size(); ++g) w_[static_cast<Eigen::Index>(walls.size() + g)] = halo[g];
+    }
+    out.noalias() += W * w_;
+  }
+
+  // out = A y + B y_walls over this rank's rows (collective), own walls folded into A: y's ghosts (columns[n..], the
+  // halo's fluid) from their owners, then the halo walls' extrapolations, each own wall k's sum_f c_wf y_f over its
+  // entries [wall_start[k], wall_start[k + 1]) (an entry: .row, a column, and .c, the weight). columns: the particle of
+  // each column of A, the rows first.
   template <class Matrix, class Entry>
   void apply(ParticleSet<D>& p, RankExchange<D>& ranks, const Matrix& A, const Matrix& B,
              const std::vector<std::uint32_t>& columns, const std::vector<std::uint32_t>& walls,
              const std::vector<std::int64_t>& wall_start, const std::vector<Entry>& wall_entries,
              const Eigen::VectorXd& y, Eigen::VectorXd& out) {
-    const auto n = y.size();
-    scratch_.data().resize(p.n_total);
-    for (Eigen::Index q = 0; q < n; ++q) scratch_[columns[static_cast<std::size_t>(q)]] = y[q];
-    ranks.refresh_halo(p, scratch_);
-    yg_.resize(static_cast<Eigen::Index>(columns.size()));
-    yg_.head(n) = y;
-    for (std::size_t c = static_cast<std::size_t>(n); c < columns.size(); ++c)
-      yg_[static_cast<Eigen::Index>(c)] = scratch_[columns[c]];
+    gather_ghosts(p, ranks, columns, y);
     out = A * yg_;
     const std::vector<double> w = from_owners(p, ranks, walls, [&](std::size_t k) {
       double sum = 0.0;
@@ -79,9 +107,22 @@ class HaloWalls {
   }
 
  private:
+  // yg_ = y with its ghost columns (the halo's fluid) from their owners (collective).
+  void gather_ghosts(ParticleSet<D>& p, RankExchange<D>& ranks, const std::vector<std::uint32_t>& columns,
+                     const Eigen::VectorXd& y) {
+    const auto n = y.size();
+    scratch_.data().resize(p.n_total);
+    for (Eigen::Index q = 0; q < n; ++q) scratch_[columns[static_cast<std::size_t>(q)]] = y[q];
+    ranks.refresh_halo(p, scratch_);
+    yg_.resize(static_cast<Eigen::Index>(columns.size()));
+    yg_.head(n) = y;
+    for (std::size_t c = static_cast<std::size_t>(n); c < columns.size(); ++c)
+      yg_[static_cast<Eigen::Index>(c)] = scratch_[columns[c]];
+  }
+
   std::vector<std::uint32_t> ghosts_;
   Field<double> scratch_{"halo_walls_exchange", "", 0};  // one value per particle, for the refreshes
-  Eigen::VectorXd yg_;
+  Eigen::VectorXd yg_, w_;
 };
 
 }  // namespace hemosph::fluid

@@ -35,7 +35,7 @@ void PressurePoisson<D>::assemble(ParticleSet<D>& p, const VerletList<D>& list, 
   row_of_ = std::move(u.row_of);
   wall_of_ = std::move(u.wall_of);
   column_particle_ = std::move(u.column_particle);
-  halo_walls_.number(p, wall_of_);  // the halo's walls: the columns of B_
+  halo_walls_.number(p, wall_of_);  // the halo's walls: the last columns of W_
   const int T = parallel_pair_loop(static_cast<std::int64_t>(row_particle_.size())) ? sparse_rows::thread_count() : 1;
   std::visit(
       [&](auto shape) {
@@ -49,7 +49,7 @@ void PressurePoisson<D>::assemble(ParticleSet<D>& p, const VerletList<D>& list, 
         std::vector<int> row_count(row_particle_.size(), 0), wall_row_count(row_particle_.size(), 0);
         assemble_rows<Shape>(p, list, m, dt, T, rows, row_count, wall_rows, wall_row_count);
         sparse_rows::set_matrix(A_, rows, row_count, T, column_particle_.size());
-        sparse_rows::set_matrix(B_, wall_rows, wall_row_count, T, halo_walls_.count());
+        sparse_rows::set_matrix(W_, wall_rows, wall_row_count, T, wall_particle_.size() + halo_walls_.count());
       },
       m.kernel);
   if (ranks) reduce_stats(*ranks);
@@ -95,9 +95,11 @@ void PressurePoisson<D>::assemble_walls(const ParticleSet<D>& p, const VerletLis
   sparse_rows::concatenate(wall_buf, wall_count, T, wall_start_, wall_entries_);
 }
 
-// Fluid rows, multiplied by m_i dt: A_ii = dt m_i sum_j k_ij, A_ij = -dt m_i k_ij (fluid j; a wall j
-// spreads -dt m_i k_ij c_wf over its fluid; a halo wall: B_iw = -dt m_i k_iw), b_i = -m_i div(v*)_i
-// + dt m_i sum_w k_iw r_w, with k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0.
+// Fluid rows, multiplied by m_i dt: A_ii = dt m_i sum_j k_ij, A_ij = -dt m_i k_ij (fluid j), W_iw =
+// -dt m_i k_iw (a wall w: its increment sum_f c_wf dp_f + r_w is applied as a factor, not spread
+// over its fluid), b_i = -m_i div(v*)_i + dt m_i sum_w k_iw r_w, with
+// k_ij = -m_j 8 / (rho_i + rho_j)^2 r . grad W / (r^2 + eta^2) >= 0. The diagonal of the whole
+// operator, A_ii + sum_w W_iw c_wi, is kept for the preconditioner.
 template <int D>
 template <class Shape>
 void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
@@ -107,6 +109,7 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
   const double eta2 = m.viscosity_eta2 * m.h * m.h;
   const std::size_t n_rows = row_particle_.size();
   b_.setZero(static_cast<Eigen::Index>(n_rows));
+  diagonal_.setZero(static_cast<Eigen::Index>(n_rows));
   std::vector<double> div_dt(n_rows, 0.0), rho_err(n_rows, 0.0), scale(n_rows, 0.0);
   support_gradient_.assign(n_rows, Vec<D>::Zero());
 #pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
@@ -115,13 +118,15 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
     auto& wbuf = wall_buf[static_cast<std::size_t>(th)];
     buf.clear();
     wbuf.clear();
-    RowAccumulator row(column_particle_.size()), wall_row(halo_walls_.count());
+    const std::size_t n_walls = wall_particle_.size();
+    RowAccumulator row(column_particle_.size()), wall_row(n_walls + halo_walls_.count());
     const auto [b, e] = chunk(n_rows, th, T);
     for (std::size_t q = b; q < e; ++q) {
       const std::size_t i = row_particle_[q];
       const double m_i = p.mass[i], rho_i = p.density[i];
       const Vec<D> v_i = p.velocity[i];
       double diag = 0.0, rhs = 0.0, flux = 0.0;  // flux = -rho_i div(v)_i
+      double wall_diag = 0.0;                    // sum_w -k_iw c_wi: the walls' share of the diagonal
       double rho_sum = m_i * W.value(0.0);
       list.for_each_neighbour(p, i, W.radius(), [&](std::uint32_t j, const Vec<D>& r, double r2) {
         if (j == i) return;
@@ -141,19 +146,21 @@ void PressurePoisson<D>::assemble_rows(const ParticleSet<D>& p, const VerletList
           return;
         }
         flux += p.mass[j] * (v_i - p.motion(src)).dot(gradW);  // the wall's own motion
-        if (src >= p.n_real) {                                 // a halo wall: its increment is its owner's unknown
+        if (src >= p.n_real) {                                 // a halo wall: its increment is its owner's
           const int g = wall_of_[src];
           rhs += k * ghost_wall_offset_[static_cast<std::size_t>(g)];
-          wall_row.add(g, -k);
+          wall_row.add(static_cast<int>(n_walls) + g, -k);
           return;
         }
         const auto slot = static_cast<std::size_t>(wall_of_[src]);
         rhs += k * wall_offset_[slot];
+        wall_row.add(static_cast<int>(slot), -k);
         for (auto s = wall_start_[slot]; s < wall_start_[slot + 1]; ++s) {
           const WallEntry& we = wall_entries_[static_cast<std::size_t>(s)];
-          row.add(we.row, -k * we.c);
+          if (we.row == static_cast<int>(q)) wall_diag -= k * we.c;
         }
       });
+      diagonal_[static_cast<Eigen::Index>(q)] = dt * m_i * (diag * (1.0 + kNullSpaceShift) + wall_diag);
       row.add(static_cast<int>(q), diag * (1.0 + kNullSpaceShift));
       const std::size_t before = buf.size();
       row.emit([&](int col, double v) { buf.emplace_back(col, dt * m_i * v); });
@@ -205,6 +212,21 @@ void PressurePoisson<D>::reduce_stats(RankExchange<D>& ranks) {
 }
 
 template <int D>
+typename PressurePoisson<D>::Matrix PressurePoisson<D>::matrix() const {
+  // The extrapolation C (own walls x fluid columns) from the walls' entries, then A + W C.
+  std::vector<Eigen::Triplet<double>> c;
+  c.reserve(wall_entries_.size());
+  for (std::size_t k = 0; k < wall_particle_.size(); ++k)
+    for (auto s = wall_start_[k]; s < wall_start_[k + 1]; ++s)
+      c.emplace_back(static_cast<int>(k), wall_entries_[static_cast<std::size_t>(s)].row,
+                     wall_entries_[static_cast<std::size_t>(s)].c);
+  Matrix C(static_cast<Eigen::Index>(wall_particle_.size()), A_.cols());
+  C.setFromTriplets(c.begin(), c.end());
+  const Matrix own_walls = W_.leftCols(static_cast<Eigen::Index>(wall_particle_.size()));
+  return A_ + Matrix(own_walls * C);
+}
+
+template <int D>
 PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance, int max_iterations,
                                              RankExchange<D>* ranks) {
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
@@ -219,17 +241,12 @@ PressureSolveStats PressurePoisson<D>::solve(ParticleSet<D>& p, double tolerance
   x_.setZero(n);
   if (b_norm <= tolerance * b_ref || b_norm == 0.0) return stats_;
   const auto apply = [&](const Eigen::VectorXd& y, Eigen::VectorXd& out) {
-    if (ranks)
-      halo_walls_.apply(p, *ranks, A_, B_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
-    else
-      out.noalias() = A_ * y;
+    halo_walls_.apply_factored(p, ranks, A_, W_, column_particle_, wall_particle_, wall_start_, wall_entries_, y, out);
   };
   auto sum = [&](double* v, int k) {
     if (ranks) ranks->sum(v, k);
   };
-  Eigen::VectorXd inv_diag(n);
-  for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
-  const ConstantModeDeflation<decltype(sum)> precondition(apply, std::move(inv_diag), sum);
+  const ConstantModeDeflation<decltype(sum)> precondition(apply, diagonal_.cwiseInverse(), sum);
   const auto r = bicgstab_van_der_vorst_1992(apply, precondition, b_, x_, tolerance * b_ref, max_iterations, sum);
   stats_.iterations = r.iterations;
   stats_.residual = r.residual / b_ref;

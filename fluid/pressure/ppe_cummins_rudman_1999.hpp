@@ -27,24 +27,29 @@
 //
 // Walls take the pressure of Adami, Hu & Adams (2012), their Eq. 27, extrapolated from the fluid,
 //   p_w = sum_f c_wf p_f + (g - a_w) . sum_f c_wf rho_f (x_w - x_f),   c_wf = W_wf / sum_f W_wf,
-// a Neumann condition consistent with the momentum equation, imposed on p^{n+1}. It is substituted
-// into the fluid rows, so the unknowns are the fluid particles' increments and the matrix is not
-// symmetric: BiCGSTAB (bicgstab_van_der_vorst_1992.hpp) solves it from dp = 0. A domain closed by walls and periodic
-// sides fixes the pressure only up to a constant: the diagonal is raised by a relative 1e-10 (a compressibility far
-// below any physical one) and the mean fluid pressure is held at zero (the difference form does not
-// see the constant); wall pressures are relative to it. The preconditioner is the diagonal with a
-// coarse correction on that constant mode (deflation_nicolaides_1987.hpp), which a right-hand side
-// the closed domain cannot satisfy fills with 1e10 times the mismatch: 11.7 iterations a step on the
-// immersed-cell stenosis against 48 with the diagonal alone.
+// a Neumann condition consistent with the momentum equation, imposed on p^{n+1}. The unknowns are
+// the fluid particles' increments; a wall's, sum_f c_wf dp_f + r_w, enters the fluid rows as a
+// factor, A dp + W (C dp + r) (halo_walls.hpp, apply_factored): substituted, it would fill each row
+// next to a wall with the fluid that its walls see, and gathering those products was the larger
+// part of the assembly (the immersed-cell stenosis: 13.0 -> 11.6 s a simulated ms on one thread,
+// bench_case_variants). The operator is not symmetric: BiCGSTAB
+// (bicgstab_van_der_vorst_1992.hpp) solves it from dp = 0. A domain closed by walls and periodic
+// sides fixes the pressure only up to a constant: the diagonal is raised by a relative 1e-10 (a
+// compressibility far below any physical one) and the mean fluid pressure is held at zero (the
+// difference form does not see the constant); wall pressures are relative to it. The
+// preconditioner is the operator's diagonal with a coarse correction on that constant mode
+// (deflation_nicolaides_1987.hpp), which a right-hand side the closed domain cannot satisfy fills
+// with 1e10 times the mismatch: 11.7 iterations a step on the immersed-cell stenosis against 48
+// with the diagonal alone.
 //
 // Rows are gathered per particle over contiguous ranges of rows (fluid/sparse_rows.hpp): the matrix
 // and the solution do not depend on the thread count.
 //
 // Across ranks (`ranks` given): the rows are this rank's fluid, the columns also the halo's fluid
-// (ghosts); a wall of the halo stays its owner's unknown, its increment sum_f c_wf dp_f exchanged
-// and carried by a second matrix B (halo_walls.hpp): no wider halo is needed.
-// The solve is the same BiCGSTAB with the reductions over the ranks, the mean pressure, the momentum correction and the
-// reported errors summed over the ranks.
+// (ghosts); a wall of the halo stays its owner's, its increment sum_f c_wf dp_f computed there and
+// exchanged into W's last columns: no wider halo is needed. The solve is the same BiCGSTAB with the
+// reductions over the ranks; the mean pressure, the momentum correction and the reported errors
+// are summed over the ranks.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -89,7 +94,8 @@ class PressurePoisson {
   void project(ParticleSet<D>& p, const VerletList<D>& list, const Model<D>& m, double dt,
                RankExchange<D>* ranks = nullptr);
 
-  const Matrix& matrix() const { return A_; }
+  // The operator with the own walls' extrapolation folded in, A + W C (one process: every wall its own).
+  Matrix matrix() const;
   const Eigen::VectorXd& rhs() const { return b_; }
   const std::vector<std::uint32_t>& rows() const { return row_particle_; }  // particle of each row
 
@@ -113,15 +119,15 @@ class PressurePoisson {
   void reduce_stats(RankExchange<D>& ranks);
   void set_increments(ParticleSet<D>& p, RankExchange<D>* ranks);
 
-  Matrix A_;  // fluid columns: the rows, then the halo's fluid (ghosts); own walls folded in
-  Matrix B_;  // across ranks: the rows' coupling to the halo's walls, -dt m_i k_iw
-  Eigen::VectorXd b_, x_;
+  Matrix A_;  // fluid columns: the rows, then the halo's fluid (ghosts)
+  Matrix W_;  // the rows' coupling to the walls' increments, -dt m_i k_iw: own walls, then the halo's
+  Eigen::VectorXd b_, x_, diagonal_;  // diagonal_: of the whole operator, A + W C
   double b_scale_ = 0.0;
   std::vector<std::uint32_t> row_particle_;
   std::vector<std::uint32_t> column_particle_;  // the particle of each column of A_ (rows, then ghosts)
   std::vector<int> row_of_;                     // fluid row or ghost column of each particle, -1 for walls
   std::vector<std::uint32_t> wall_particle_;    // real boundary particles
-  HaloWalls<D> halo_walls_;                     // the halo's boundary particles: columns of B_
+  HaloWalls<D> halo_walls_;                     // the halo's boundary particles: the last columns of W_
   std::vector<int> wall_of_;  // wall slot of each real particle (-1 for fluid), ghost wall slot of a halo one
   std::vector<double> ghost_wall_offset_;  // r_w of the halo's walls, from their owners
   std::vector<std::int64_t> wall_start_;   // CSR of the walls' fluid neighbours
