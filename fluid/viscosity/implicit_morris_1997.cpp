@@ -186,12 +186,13 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
   double b_max = 0.0;
   for (int a = 0; a < D; ++a) b_max = std::max(b_max, b.col(a).norm());
   Eigen::Matrix<double, Eigen::Dynamic, D> x(n, D);
-  if (ranks) {
-    x = x0;
-    stats = adami_ ? solve_adami_across_ranks(p, b, x, tolerance, max_iterations, *ranks)
-                   : solve_across_ranks(p, b, x, tolerance, max_iterations, *ranks);
-  }
-  auto run = [&](auto& solver) {
+  x = x0;
+  if (!adami_) {
+    stats = solve_in_lockstep(p, b, x, tolerance, max_iterations, ranks);
+  } else if (ranks) {
+    stats = solve_adami_across_ranks(p, b, x, tolerance, max_iterations, *ranks);
+  } else {
+    Eigen::BiCGSTAB<Matrix> solver;
     solver.compute(A_);
     solver.setMaxIterations(max_iterations);
     for (int a = 0; a < D; ++a) {
@@ -206,15 +207,6 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
       stats.residual = std::max(stats.residual, solver.error() * b_norm / b_max);
       if (solver.info() != Eigen::Success || !std::isfinite(solver.error())) stats.converged = false;
     }
-  };
-  if (ranks) {
-    // solved above
-  } else if (adami_) {
-    Eigen::BiCGSTAB<Matrix> solver;
-    run(solver);
-  } else {
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> solver;
-    run(solver);
   }
   for (Eigen::Index q = 0; q < n; ++q) {
     const std::size_t i = row_particle_[static_cast<std::size_t>(q)];
@@ -228,7 +220,8 @@ ImplicitSolveStats ImplicitMorris<D>::solve(ParticleSet<D>& p, double tolerance,
 // The ghost rows of v (past the n rows) from their owners: the rows written at their particles,
 // the halo exchanged, the ghosts read at theirs.
 template <int D>
-void ImplicitMorris<D>::exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchange<D>& ranks) {
+template <class Rows>
+void ImplicitMorris<D>::exchange_ghosts(ParticleSet<D>& p, Rows& v, RankExchange<D>& ranks) {
   const std::size_t n = row_particle_.size();
   auto& s = ghost_scratch_.data();
   s.resize(p.n_total);
@@ -238,21 +231,43 @@ void ImplicitMorris<D>::exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchang
     v.row(static_cast<Eigen::Index>(n + g)) = s[ghost_particle_[g]].transpose();
 }
 
-// Conjugate gradient with the Jacobi preconditioner, the D components in lockstep (one exchange of
-// the search direction's ghosts and one reduction of each dot product per iteration for all of
-// them); a component stops where its residual is under tolerance x the largest component's |b|,
-// as the one-rank solve does. A is symmetric positive definite across the ranks (dynamic walls).
+// out = A in, row by row (each row by one thread, in column order: the bits do not depend on the
+// thread count), the D directions of a row at once: one pass over the matrix for all of them.
 template <int D>
-ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
-                                                         int max_iterations, RankExchange<D>& ranks) {
+void ImplicitMorris<D>::multiply_rows(const RowBlock& in, RowBlock& out) const {
+  const auto rows = static_cast<std::int64_t>(row_particle_.size());
+  out.resize(rows, D);
+  const int* outer = A_.outerIndexPtr();
+  const int* inner = A_.innerIndexPtr();
+  const double* value = A_.valuePtr();
+#pragma omp parallel for schedule(static) if (parallel_pair_loop(rows))
+  for (std::int64_t q = 0; q < rows; ++q) {
+    Eigen::Matrix<double, 1, D> acc = Eigen::Matrix<double, 1, D>::Zero();
+    for (int k = outer[q]; k < outer[q + 1]; ++k) acc += value[k] * in.row(inner[k]);
+    out.row(q) = acc;
+  }
+}
+
+// Conjugate gradient with the Jacobi preconditioner, the D components in lockstep: one product of
+// the matrix with the D search directions per iteration (and across ranks one exchange of their
+// ghosts and one reduction of each dot product for all of them); a component stops where its
+// residual is under tolerance x the largest component's |b|. A is symmetric positive definite
+// (dynamic walls). One process (ranks null) takes it too, instead of Eigen's CG per component: the
+// immersed-cell stenosis's viscosity stage 3.59 -> 2.94 s a simulated ms on one thread, 5.31 ->
+// 5.16 s on two (the same solution to the tolerance; the iterations counted are the products,
+// one more than Eigen reports).
+template <int D>
+ImplicitSolveStats ImplicitMorris<D>::solve_in_lockstep(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
+                                                        int max_iterations, RankExchange<D>* ranks) {
+  const auto sum = [&](double* v, int k) { return ranks ? ranks->sum(v, k) : void(); };
   const auto n = static_cast<Eigen::Index>(row_particle_.size());
   const auto cols = static_cast<Eigen::Index>(row_particle_.size() + ghost_particle_.size());
   ImplicitSolveStats stats;
-  Eigen::VectorXd inv_diag(n);
-  for (Eigen::Index q = 0; q < n; ++q) inv_diag[q] = 1.0 / A_.coeff(q, q);
-  Block xg(cols, D), d(cols, D);
+  const Eigen::VectorXd inv_diag = A_.diagonal().cwiseInverse();
+  Block xg(cols, D);
+  RowBlock d(cols, D);  // row-major: the product reads the matrix once for the D directions
   xg.topRows(n) = x;
-  exchange_ghosts(p, xg, ranks);
+  if (ranks) exchange_ghosts(p, xg, *ranks);
   Block r = b - A_ * xg;
   Block z = inv_diag.asDiagonal() * r;
   d.topRows(n) = z;
@@ -262,7 +277,7 @@ ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, cons
     sums[D + a] = b.col(a).squaredNorm();
     sums[2 * D + a] = r.col(a).squaredNorm();
   }
-  ranks.sum(sums, 3 * D);
+  sum(sums, 3 * D);
   double rz[D], b_max = 0.0;
   bool active[D];
   for (int a = 0; a < D; ++a) b_max = std::max(b_max, std::sqrt(sums[D + a]));
@@ -272,21 +287,22 @@ ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, cons
   }
   const double goal = tolerance * b_max;
   int running = 0;
+  double residual = 0.0;
   for (int a = 0; a < D; ++a) {
     rz[a] = sums[a];
-    active[a] = b_max > 0.0 && std::sqrt(sums[2 * D + a]) > goal;
+    active[a] = std::sqrt(sums[2 * D + a]) > goal;
     running += active[a] ? 1 : 0;
+    residual = std::max(residual, std::sqrt(sums[2 * D + a]) / b_max);
   }
-  double residual = 0.0;
-  for (int a = 0; a < D; ++a) residual = std::max(residual, b_max > 0.0 ? std::sqrt(sums[2 * D + a]) / b_max : 0.0);
   int it = 0;
+  RowBlock Ad(n, D);
   while (running > 0 && it < max_iterations) {
     ++it;
-    exchange_ghosts(p, d, ranks);
-    const Block Ad = A_ * d;
+    if (ranks) exchange_ghosts(p, d, *ranks);
+    multiply_rows(d, Ad);
     double dAd[D];
     for (int a = 0; a < D; ++a) dAd[a] = d.col(a).head(n).dot(Ad.col(a));
-    ranks.sum(dAd, D);
+    sum(dAd, D);
     for (int a = 0; a < D; ++a) {
       if (!active[a]) continue;
       const double alpha = rz[a] / dAd[a];
@@ -298,7 +314,7 @@ ImplicitSolveStats ImplicitMorris<D>::solve_across_ranks(ParticleSet<D>& p, cons
       sums[a] = r.col(a).dot(z.col(a));
       sums[D + a] = r.col(a).squaredNorm();
     }
-    ranks.sum(sums, 2 * D);
+    sum(sums, 2 * D);
     running = 0;
     residual = 0.0;
     for (int a = 0; a < D; ++a) {

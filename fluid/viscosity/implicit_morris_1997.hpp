@@ -12,7 +12,8 @@
 // m_i k_ij is symmetric in i and j, so over fluid pairs the matrix M + dt L is symmetric positive
 // definite and every column of L sums to zero (momentum is conserved). Walls:
 //   dynamic boundary particles carry their prescribed velocity, with the no-slip factor beta of
-//     Morris et al. (1997): diagonal and right-hand side only, the matrix stays SPD (Eigen's CG);
+//     Morris et al. (1997): diagonal and right-hand side only, the matrix stays SPD (conjugate
+//     gradients, the D components in lockstep);
 //   Adami et al. (2012) walls carry v~_w = 2 v_w - sum_f c_wf v_f, c_wf = W_wf / sum_f W_wf, which
 //     is implicit in the fluid velocities: A_if += dt m_i k_iw c_wf. The matrix is then not
 //     symmetric but strictly diagonally dominant (sum_f c_wf = 1); Eigen's BiCGSTAB solves it.
@@ -81,11 +82,14 @@ class ImplicitMorris {
   };
   using RowBuffers = sparse_rows::RowBuffers;
   using Block = Eigen::Matrix<double, Eigen::Dynamic, D>;
-  ImplicitSolveStats solve_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
-                                        int max_iterations, RankExchange<D>& ranks);
+  using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, D, Eigen::RowMajor>;
+  ImplicitSolveStats solve_in_lockstep(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
+                                       int max_iterations, RankExchange<D>* ranks);
   ImplicitSolveStats solve_adami_across_ranks(ParticleSet<D>& p, const Block& b, Block& x, double tolerance,
                                               int max_iterations, RankExchange<D>& ranks);
-  void exchange_ghosts(ParticleSet<D>& p, Block& v, RankExchange<D>& ranks);
+  template <class Rows>
+  void exchange_ghosts(ParticleSet<D>& p, Rows& v, RankExchange<D>& ranks);
+  void multiply_rows(const RowBlock& in, RowBlock& out) const;  // out = A in
   void number_unknowns(const ParticleSet<D>& p);
   // Pass 1, walls: the fluid each wall particle sees (the Adami weights and the reaction coefficients).
   template <class Shape>
