@@ -68,14 +68,8 @@ class HaloWalls {
     }
     out.noalias() = A * *yg;
     w_.resize(W.cols());
-    for (std::size_t k = 0; k < walls.size(); ++k) {
-      double sum = 0.0;
-      for (auto s = wall_start[k]; s < wall_start[k + 1]; ++s) {
-        const Entry& e = wall_entries[static_cast<std::size_t>(s)];
-        sum += e.c * (*yg)[e.row];
-      }
-      w_[static_cast<Eigen::Index>(k)] = sum;
-    }
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      w_[static_cast<Eigen::Index>(k)] = extrapolated(k, wall_start, wall_entries, *yg);
     if (ranks) {
       const std::vector<double> halo =
           from_owners(p, *ranks, walls, [&](std::size_t k) { return w_[static_cast<Eigen::Index>(k)]; });
@@ -95,18 +89,24 @@ class HaloWalls {
              const Eigen::VectorXd& y, Eigen::VectorXd& out) {
     gather_ghosts(p, ranks, columns, y);
     out = A * yg_;
-    const std::vector<double> w = from_owners(p, ranks, walls, [&](std::size_t k) {
-      double sum = 0.0;
-      for (auto s = wall_start[k]; s < wall_start[k + 1]; ++s) {
-        const Entry& e = wall_entries[static_cast<std::size_t>(s)];
-        sum += e.c * yg_[e.row];
-      }
-      return sum;
-    });
+    const std::vector<double> w =
+        from_owners(p, ranks, walls, [&](std::size_t k) { return extrapolated(k, wall_start, wall_entries, yg_); });
     if (!w.empty()) out += B * Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
   }
 
  private:
+  // Own wall k's sum_f c_wf y_f over its entries [wall_start[k], wall_start[k + 1]).
+  template <class Entry>
+  static double extrapolated(std::size_t k, const std::vector<std::int64_t>& wall_start,
+                             const std::vector<Entry>& wall_entries, const Eigen::VectorXd& y) {
+    double sum = 0.0;
+    for (auto s = wall_start[k]; s < wall_start[k + 1]; ++s) {
+      const Entry& e = wall_entries[static_cast<std::size_t>(s)];
+      sum += e.c * y[e.row];
+    }
+    return sum;
+  }
+
   // yg_ = y with its ghost columns (the halo's fluid) from their owners (collective).
   void gather_ghosts(ParticleSet<D>& p, RankExchange<D>& ranks, const std::vector<std::uint32_t>& columns,
                      const Eigen::VectorXd& y) {
